@@ -3,6 +3,7 @@ give_up_timeout: 10.0   # [s] then the task fails (NO_PLAN / INFEASIBLE_HORIZON 
 speed_scale: 0.5        # nominal trajectories at half the UR10e joint speed limits (collaborative operation)
 input_timeout: 0.2       # [s] RS4 publishes once per camera frame (24 Hz); on this 2-core machine under the whole
                          # architecture a separation can be 0.1 s old without any fault
-human_clearance: 0.05    # [m] the lab is cramped: the operator works ~0.4 m from the robot's pick points, and
-                         # 0.21 m around his shells would cover the goals of the neighbouring area
+human_clearance: 0.05    # [m] margin that plans keep beyond the protective distance from the operator's shells. The
+                         # operator's wrists work ~0.45 m from the nearest goal of the neighbouring area, and the shells
+                         # grow by 0.14 s of his motion; the lab scenarios (test/lab.test) were run with 0.05 m
 use_separation: false    # no RS4 in the lab use case (thesis 4.3.1: OptiTrack instead of RS4 and perception)

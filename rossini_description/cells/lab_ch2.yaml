@@ -38,10 +38,12 @@ static_geometry:
 
 areas:   # same areas as lab.yaml (Table 4.2); the layout (USB left, shapes centre, weights right) is assumed. The thesis
          # has no access zoning for the lab, so every area is shared (the robot is simply never given T1-T3).
-  - {id: 1, name: "USB packaging", access: shared, min: [-0.80, -0.42, 0.90], max: [-0.40, 0.05, 1.40]}
-  - {id: 2, name: "shapes pick&place", access: shared, min: [-0.30, -0.42, 0.90], max: [0.30, 0.10, 1.40]}
-  - {id: 3, name: "weights pick&place", access: shared, min: [0.40, -0.42, 0.90], max: [0.80, 0.05, 1.45]}
-  # Distance from the robot base (0, 0.40) to the farthest bottom corner: area 1 1.15 m, area 2 0.87 m, area 3 1.15 m (< 1.2 m).
+  - {id: 1, name: "USB packaging", access: shared, min: [-1.00, -0.42, 0.90], max: [-0.60, 0.05, 1.40]}
+  - {id: 2, name: "shapes pick&place", access: shared, min: [-0.25, -0.42, 0.90], max: [0.25, 0.10, 1.40]}
+  - {id: 3, name: "weights pick&place", access: shared, min: [0.58, -0.42, 0.90], max: [0.98, 0.05, 1.45]}
+  # Why 0.33-0.35 m between areas: the schedules run the robot in area 2 while the operator works in area 1 or 3,
+  # so his wrists (work_at: area centre +- 0.12 m +- the motion) must stay outside the robot's Table 4.3 protective
+  # distance (C + Z_r = 0.22 m beyond both shells) at the nearest shape. Robot goals reach at most 1.14 m from the base.
 
 cameras:   # ASSUMED placement: four corners at 2.5 m, all looking at the bench centre
   - {name: cam_nw, position: [-1.5, 1.3, 2.5], look_at: [0.0, -0.15, 0.95], width: 320, height: 240, horizontal_fov: 1.2, rate: 24.0, min_range: 0.3, max_range: 6.0}
@@ -50,93 +52,93 @@ cameras:   # ASSUMED placement: four corners at 2.5 m, all looking at the bench 
   - {name: cam_se, position: [1.5, -1.5, 2.5], look_at: [0.0, -0.15, 0.95], width: 320, height: 240, horizontal_fov: 1.2, rate: 24.0, min_range: 0.3, max_range: 6.0}
 
 objects:   # sizes assumed; size = full extents [m] (for cylinders: [diameter, diameter, height], axis = local z)
-  - {id: usb_key_1, type: box, size: [0.06, 0.02, 0.01], pose: {xyz: [-0.70, 0.00, 0.905], rpy: [0, 0, 0]}, area: 1}
-  - {id: usb_key_2, type: box, size: [0.06, 0.02, 0.01], pose: {xyz: [-0.60, 0.00, 0.905], rpy: [0, 0, 0]}, area: 1}
-  - {id: usb_key_3, type: box, size: [0.06, 0.02, 0.01], pose: {xyz: [-0.50, 0.00, 0.905], rpy: [0, 0, 0]}, area: 1}
-  - {id: usb_box_1, type: box, size: [0.08, 0.08, 0.04], pose: {xyz: [-0.70, -0.30, 0.92], rpy: [0, 0, 0]}, area: 1}
-  - {id: usb_box_2, type: box, size: [0.08, 0.08, 0.04], pose: {xyz: [-0.60, -0.30, 0.92], rpy: [0, 0, 0]}, area: 1}
-  - {id: usb_box_3, type: box, size: [0.08, 0.08, 0.04], pose: {xyz: [-0.50, -0.30, 0.92], rpy: [0, 0, 0]}, area: 1}
-  - {id: shape_circle, type: cylinder, size: [0.08, 0.08, 0.03], pose: {xyz: [-0.20, -0.02, 0.915], rpy: [0, 0, 0]}, area: 2}
-  - {id: shape_cross, type: box, size: [0.08, 0.08, 0.03], pose: {xyz: [-0.07, -0.02, 0.915], rpy: [0, 0, 0]}, area: 2}
-  - {id: shape_square, type: box, size: [0.07, 0.07, 0.03], pose: {xyz: [0.07, -0.02, 0.915], rpy: [0, 0, 0]}, area: 2}
-  - {id: shape_u, type: box, size: [0.08, 0.06, 0.03], pose: {xyz: [0.20, -0.02, 0.915], rpy: [0, 0, 0]}, area: 2}
-  - {id: shape_board, type: box, size: [0.52, 0.12, 0.03], pose: {xyz: [0.0, -0.30, 0.915], rpy: [0, 0, 0]}, area: 2}   # one slot per shape, at the x of the shape
-  - {id: weight_1, type: cylinder, size: [0.1, 0.1, 0.15], pose: {xyz: [0.50, -0.02, 0.975], rpy: [0, 0, 0]}, area: 3}
-  - {id: weight_2, type: cylinder, size: [0.1, 0.1, 0.15], pose: {xyz: [0.70, -0.02, 0.975], rpy: [0, 0, 0]}, area: 3}
-  - {id: weight_target_1, type: box, size: [0.12, 0.12, 0.01], pose: {xyz: [0.50, -0.32, 0.905], rpy: [0, 0, 0]}, area: 3}
-  - {id: weight_target_2, type: box, size: [0.12, 0.12, 0.01], pose: {xyz: [0.70, -0.32, 0.905], rpy: [0, 0, 0]}, area: 3}
+  - {id: usb_key_1, type: box, size: [0.06, 0.02, 0.01], pose: {xyz: [-0.90, 0.00, 0.905], rpy: [0, 0, 0]}, area: 1}
+  - {id: usb_key_2, type: box, size: [0.06, 0.02, 0.01], pose: {xyz: [-0.80, 0.00, 0.905], rpy: [0, 0, 0]}, area: 1}
+  - {id: usb_key_3, type: box, size: [0.06, 0.02, 0.01], pose: {xyz: [-0.70, 0.00, 0.905], rpy: [0, 0, 0]}, area: 1}
+  - {id: usb_box_1, type: box, size: [0.08, 0.08, 0.04], pose: {xyz: [-0.90, -0.30, 0.92], rpy: [0, 0, 0]}, area: 1}
+  - {id: usb_box_2, type: box, size: [0.08, 0.08, 0.04], pose: {xyz: [-0.80, -0.30, 0.92], rpy: [0, 0, 0]}, area: 1}
+  - {id: usb_box_3, type: box, size: [0.08, 0.08, 0.04], pose: {xyz: [-0.70, -0.30, 0.92], rpy: [0, 0, 0]}, area: 1}
+  - {id: shape_circle, type: cylinder, size: [0.08, 0.08, 0.03], pose: {xyz: [-0.15, -0.02, 0.915], rpy: [0, 0, 0]}, area: 2}
+  - {id: shape_cross, type: box, size: [0.08, 0.08, 0.03], pose: {xyz: [-0.05, -0.02, 0.915], rpy: [0, 0, 0]}, area: 2}
+  - {id: shape_square, type: box, size: [0.07, 0.07, 0.03], pose: {xyz: [0.05, -0.02, 0.915], rpy: [0, 0, 0]}, area: 2}
+  - {id: shape_u, type: box, size: [0.08, 0.06, 0.03], pose: {xyz: [0.15, -0.02, 0.915], rpy: [0, 0, 0]}, area: 2}
+  - {id: shape_board, type: box, size: [0.42, 0.12, 0.03], pose: {xyz: [0.0, -0.30, 0.915], rpy: [0, 0, 0]}, area: 2}   # one slot per shape, at the x of the shape
+  - {id: weight_1, type: cylinder, size: [0.1, 0.1, 0.15], pose: {xyz: [0.68, -0.02, 0.975], rpy: [0, 0, 0]}, area: 3}
+  - {id: weight_2, type: cylinder, size: [0.1, 0.1, 0.15], pose: {xyz: [0.88, -0.02, 0.975], rpy: [0, 0, 0]}, area: 3}
+  - {id: weight_target_1, type: box, size: [0.12, 0.12, 0.01], pose: {xyz: [0.68, -0.32, 0.905], rpy: [0, 0, 0]}, area: 3}
+  - {id: weight_target_2, type: box, size: [0.12, 0.12, 0.01], pose: {xyz: [0.88, -0.32, 0.905], rpy: [0, 0, 0]}, area: 3}
 
 tasks:   # Table 2.1 and 2.2 (task ids of chapter 2). Goals are [rad] ur10e joints: pre-grasp, grasp, pre-place, place.
   - task: 1   # pick&place square shape
     robot: arm
     area: 2
     goals:
-      - [-0.256, -2.025, 2.372, -1.919, -1.571, 0.000]
-      - [-0.256, -1.820, 2.566, -2.317, -1.571, 0.000]
-      - [-0.150, -1.511, 1.917, -1.977, -1.571, 0.000]
-      - [-0.150, -1.371, 2.063, -2.263, -1.571, 0.000]
+      - [-0.306, -2.031, 2.375, -1.914, -1.571, 0.000]
+      - [-0.306, -1.827, 2.570, -2.314, -1.571, 0.000]
+      - [-0.179, -1.514, 1.920, -1.977, -1.571, 0.000]
+      - [-0.179, -1.374, 2.066, -2.263, -1.571, 0.000]
     human_location: [0.0, -0.85, 0.0]
   - task: 2   # pick&place U shape
     robot: arm
     area: 2
     goals:
-      - [0.061, -1.933, 2.323, -1.960, -1.571, 0.000]
-      - [0.061, -1.731, 2.504, -2.344, -1.571, 0.000]
-      - [0.037, -1.471, 1.873, -1.973, -1.571, 0.000]
-      - [0.037, -1.335, 2.016, -2.252, -1.571, 0.000]
+      - [-0.058, -1.977, 2.348, -1.942, -1.571, 0.000]
+      - [-0.058, -1.773, 2.535, -2.332, -1.571, 0.000]
+      - [-0.034, -1.491, 1.895, -1.975, -1.571, 0.000]
+      - [-0.034, -1.353, 2.039, -2.257, -1.571, 0.000]
     human_location: [0.0, -0.85, 0.0]
   - task: 3   # pick&place circular shape (precedence 1,2 -> 3)
     robot: arm
     area: 2
     goals:
-      - [-0.828, -1.933, 2.323, -1.960, -1.571, 0.000]
-      - [-0.828, -1.731, 2.504, -2.344, -1.571, 0.000]
-      - [-0.520, -1.471, 1.873, -1.973, -1.571, 0.000]
-      - [-0.520, -1.335, 2.016, -2.252, -1.571, 0.000]
+      - [-0.744, -1.977, 2.348, -1.942, -1.571, 0.000]
+      - [-0.744, -1.773, 2.535, -2.333, -1.571, 0.000]
+      - [-0.457, -1.491, 1.895, -1.975, -1.571, 0.000]
+      - [-0.457, -1.353, 2.039, -2.257, -1.571, 0.000]
     human_location: [0.0, -0.85, 0.0]
   - task: 4   # pick&place cross shape (precedence 1,2 -> 4)
     robot: arm
     area: 2
     goals:
-      - [-0.587, -2.025, 2.372, -1.919, -1.571, 0.000]
-      - [-0.587, -1.820, 2.566, -2.317, -1.571, 0.000]
-      - [-0.350, -1.511, 1.917, -1.977, -1.571, 0.000]
-      - [-0.350, -1.371, 2.063, -2.263, -1.571, 0.000]
+      - [-0.544, -2.031, 2.375, -1.914, -1.571, 0.000]
+      - [-0.543, -1.827, 2.570, -2.314, -1.571, 0.000]
+      - [-0.322, -1.514, 1.920, -1.977, -1.571, 0.000]
+      - [-0.322, -1.373, 2.066, -2.263, -1.571, 0.000]
     human_location: [0.0, -0.85, 0.0]
   - task: 5   # pick&place weight (k_51 = 9): weight_1 -> weight_target_1
     robot: arm
     area: 3
     goals:
-      - [0.602, -1.646, 1.884, -1.809, -1.571, 0.000]
-      - [0.602, -1.546, 2.072, -2.096, -1.571, 0.000]
-      - [0.407, -1.278, 1.456, -1.748, -1.571, 0.000]
-      - [0.407, -1.205, 1.632, -1.997, -1.571, 0.000]
-    human_location: [0.60, -0.85, 0.0]
+      - [0.798, -1.402, 1.627, -1.796, -1.571, 0.000]
+      - [0.798, -1.315, 1.802, -2.058, -1.571, 0.000]
+      - [0.580, -1.085, 1.184, -1.670, -1.571, 0.000]
+      - [0.580, -1.029, 1.367, -1.909, -1.571, 0.000]
+    human_location: [0.78, -0.85, 0.0]
   - task: 6   # pick&place weight (k_61 = 9): weight_2 -> weight_target_2
     robot: arm
     area: 3
     goals:
-      - [0.815, -1.374, 1.594, -1.791, -1.571, 0.000]
-      - [0.815, -1.289, 1.767, -2.048, -1.571, 0.000]
-      - [0.597, -1.060, 1.145, -1.656, -1.571, 0.000]
-      - [0.597, -1.007, 1.331, -1.895, -1.571, 0.000]
-    human_location: [0.60, -0.85, 0.0]
+      - [0.946, -1.110, 1.237, -1.698, -1.571, 0.000]
+      - [0.946, -1.048, 1.415, -1.938, -1.571, 0.000]
+      - [0.731, -0.782, 0.687, -1.476, -1.571, 0.000]
+      - [0.731, -0.771, 0.930, -1.730, -1.571, 0.000]
+    human_location: [0.78, -0.85, 0.0]
   # T7-T9 packaging USB key: w_R = 1000, capability = 0 (eq. 2.4), so the robot cannot do them.
   - task: 7
     robot: arm
     area: 1
     robot_capable: false
     goals: []
-    human_location: [-0.60, -0.85, 0.0]
+    human_location: [-0.80, -0.85, 0.0]
   - task: 8
     robot: arm
     area: 1
     robot_capable: false
     goals: []
-    human_location: [-0.60, -0.85, 0.0]
+    human_location: [-0.80, -0.85, 0.0]
   - task: 9
     robot: arm
     area: 1
     robot_capable: false
     goals: []
-    human_location: [-0.60, -0.85, 0.0]
+    human_location: [-0.80, -0.85, 0.0]

@@ -25,7 +25,7 @@ JointMap at(const std::string& joint, const Vec3& p) {
 
 TEST(AreaMonitor, ExactAtTheBoundaries) {
   const auto cell = labCell();
-  const auto& box = cell.area("1").box;  // [-0.80, -0.42, 0.90] .. [-0.40, 0.05, 1.40]
+  const auto& box = cell.area("1").box;  // [-1.00, -0.42, 0.90] .. [-0.60, 0.05, 1.40]
   const Vec3 c = 0.5 * (box.min + box.max);
   for (int axis = 0; axis < 3; ++axis)
     for (int side = 0; side < 2; ++side) {

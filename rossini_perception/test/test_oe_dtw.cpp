@@ -119,7 +119,7 @@ TEST(TaskProgressEstimator, SimulatedWorkerAgainstStoredReference) {
       TaskProgressEstimator est(refs);
       AreaMonitor areas(cell.areas, AreaMonitor::Params{});
       rossini_sim::HumanScript script;
-      script.start_position = rossini_core::Vec3(-0.60, -0.85, 0.0);
+      script.start_position = rossini_core::Vec3(-0.80, -0.85, 0.0);
       script.start_yaw = M_PI / 2;
       rossini_sim::HumanSegment w;
       w.type = rossini_sim::HumanSegment::Type::WorkAt;

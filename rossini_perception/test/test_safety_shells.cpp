@@ -196,7 +196,7 @@ TEST(HumanShells, RecordedSimFramesContainEveryVoxel) {
   script.start_position = Vec3(-1.5, -1.3, 0.0);
   rossini_sim::HumanSegment walk;
   walk.type = rossini_sim::HumanSegment::Type::WalkTo;
-  walk.point = Vec3(-0.6, -0.85, 0.0);
+  walk.point = Vec3(-0.8, -0.85, 0.0);
   walk.speed = 1.2;
   rossini_sim::HumanSegment work;
   work.type = rossini_sim::HumanSegment::Type::WorkAt;

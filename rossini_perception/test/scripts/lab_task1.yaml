@@ -2,12 +2,12 @@
 # exactly t_H = 25 s of task 1 (no variation, so the simulated work matches the OE-DTW reference's length)
 # and steps back out. It first stands 5 s (sim time) outside the areas so that the checker's task message
 # (latched /cognitive/human_task) reaches human_monitor before the work starts (the checker asserts it did).
-start: {position: [-0.60, -1.45], yaw: 1.5708}
+start: {position: [-0.80, -1.45], yaw: 1.5708}
 seed: 0
 variation: 0.0
 segments:
   - {type: stand, duration: 5.0}
-  - {type: walk_to, point: [-0.60, -0.85], speed: 1.0}
+  - {type: walk_to, point: [-0.80, -0.85], speed: 1.0}
   - {type: work_at, area: 1, duration: 25.0, motion: {amplitude: 0.05, period: 2.0}}
   - {type: stand, duration: 1.0}
-  - {type: leave, point: [-0.60, -1.60], speed: 1.0}
+  - {type: leave, point: [-0.80, -1.60], speed: 1.0}

@@ -5,5 +5,5 @@ seed: 1
 variation: 0.0
 segments:
   - {type: stand, duration: 4.0}
-  - {type: walk_to, point: [-0.60, -0.85], speed: 1.2}
+  - {type: walk_to, point: [-0.80, -0.85], speed: 1.2}
   - {type: work_at, area: 1, duration: 60.0, motion: {amplitude: 0.05, period: 2.0}}

@@ -4,7 +4,7 @@ start: {position: [-2.4, -1.3], yaw: 0.0}    # [m] outside the lab bounds (x < -
 seed: 1
 variation: 0.1                               # speeds and durations vary by +-10 % with the seed
 segments:
-  - {type: walk_to, point: [-0.60, -0.85], speed: 1.2}                                   # task 1-3 human_location
+  - {type: walk_to, point: [-0.80, -0.85], speed: 1.2}                                   # task 1-3 human_location
   - {type: work_at, area: 1, duration: 20.0, motion: {amplitude: 0.05, period: 2.0}}    # packaging motion
   - {type: stand, duration: 1.0}
   - {type: leave, point: [-2.4, -1.3], speed: 1.2}
