@@ -136,7 +136,7 @@ HumanScriptContext HumanScriptContext::fromCell(const rossini_core::CellDescript
 
 HumanScript HumanScript::load(const std::string& path, const HumanScriptContext& context) {
   const Field root = rossini_core::loadYamlFile(path);
-  root.allowKeys({"start", "seed", "variation", "segments"});
+  root.allowKeys({"start", "seed", "variation", "segments", "interrupts"});
   HumanScript s;
   s.file = path;
   const Field start = root["start"];
@@ -155,6 +155,17 @@ HumanScript HumanScript::load(const std::string& path, const HumanScriptContext&
   const auto segments = root["segments"].list();
   if (segments.empty()) root["segments"].fail("a script needs at least one segment");
   for (std::size_t i = 0; i < segments.size(); ++i) s.segments.push_back(readSegment(segments[i], i, context));
+  if (auto interrupts = root.optional("interrupts")) {
+    for (const Field& f : interrupts->list()) {
+      f.allowKeys({"when_robot_starts", "segments"});
+      HumanInterrupt in;
+      in.when_robot_starts = f["when_robot_starts"].id();
+      const auto list = f["segments"].list();
+      if (list.empty()) f["segments"].fail("an interrupt needs at least one segment");
+      for (std::size_t i = 0; i < list.size(); ++i) in.segments.push_back(readSegment(list[i], i, context));
+      s.interrupts.push_back(std::move(in));
+    }
+  }
   return s;
 }
 

@@ -71,6 +71,27 @@ TEST(HumanScript, ValidationNamesFileSegmentAndField) {
               "expected 2 numbers");
   expectError("variation", std::string("variation: 1.5\n") + kHeader, "variation", "must be below 1");
   expectError("no_segments", "start: {position: [0, 0]}\nsegments: []\n", "segments", "at least one segment");
+  expectError("interrupt_segment", std::string(kHeader) + "interrupts:\n  - {when_robot_starts: 4, segments: [{type: hinder, point: [1, 0]}]}\n",
+              "interrupts[0].segments[0].duration", "missing required key");
+  expectError("interrupt_empty", std::string(kHeader) + "interrupts:\n  - {when_robot_starts: 4, segments: []}\n",
+              "interrupts[0].segments", "at least one segment");
+  expectError("interrupt_key", std::string(kHeader) + "interrupts:\n  - {when: 4, segments: [{type: stand, duration: 1}]}\n",
+              "interrupts[0].when", "unknown key");
+}
+
+TEST(HumanScript, InterruptsAreReadInOrder) {
+  const HumanScript s = HumanScript::load(
+      writeScript("interrupts", std::string(kHeader) +
+                                    "interrupts:\n"
+                                    "  - {when_robot_starts: 4, segments: [{type: hinder, point: [1.0, 0.2], duration: 15}, {type: stand, duration: 1}]}\n"
+                                    "  - {when_robot_starts: '9', segments: [{type: stand, duration: 2}]}\n"),
+      context());
+  ASSERT_EQ(s.interrupts.size(), 2u);
+  EXPECT_EQ(s.interrupts[0].when_robot_starts, "4");
+  ASSERT_EQ(s.interrupts[0].segments.size(), 2u);
+  EXPECT_EQ(s.interrupts[0].segments[0].type, rossini_sim::HumanSegment::Type::Hinder);
+  EXPECT_DOUBLE_EQ(s.interrupts[0].segments[0].duration, 15.0);
+  EXPECT_EQ(s.interrupts[1].when_robot_starts, "9");
 }
 
 TEST(HumanScript, SampleLabScriptIsValidForTheLabCell) {

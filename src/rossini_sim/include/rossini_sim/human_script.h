@@ -45,6 +45,14 @@ struct HumanSegment {
   double stop_distance = 0.0;   ///< [m] approach: horizontal distance to the link at which the human stops
 };
 
+/// Segments the human plays when the robot starts a given task (only with human_sim's ~follow_tasks, where the
+/// scheduler drives the human): the human interrupts his current task, plays them, then resumes that task.
+/// Each interrupt fires once, on the first start of its task. Its segments are not varied.
+struct HumanInterrupt {
+  std::string when_robot_starts;          ///< task id (of the cell's task database)
+  std::vector<HumanSegment> segments;     ///< at least one
+};
+
 /// A loaded and validated script.
 struct HumanScript {
   std::string file;
@@ -53,6 +61,7 @@ struct HumanScript {
   std::uint32_t seed = 0;       ///< seed of the variation
   double variation = 0.0;       ///< [-] fraction in [0, 1): speeds and timings are scaled by 1 + variation * U(-1, 1)
   std::vector<HumanSegment> segments;
+  std::vector<HumanInterrupt> interrupts;  ///< key `interrupts` (optional)
 
   /// Loads and validates a script file against the context (area ids, link frames).
   static HumanScript load(const std::string& path, const HumanScriptContext& context);

@@ -6,6 +6,8 @@
 /// With ~follow_tasks the script only opens the run: each task the scheduler gives the human
 /// (std_msgs/String on topics::kHumanTask) replaces the rest of it by "walk to the task's human_location
 /// (cell task database), then work at its area until the next task"; "" means stand where you are.
+/// The script's `interrupts` (follow_tasks only) fire on the scheduler's TaskEvents: when the robot first starts
+/// the named task, the human plays the interrupt's segments, then resumes his current task.
 #include "rossini_sim/human_script.h"
 #include "rossini_sim/human_simulator.h"
 #include "rossini_sim/ros_params.h"
@@ -13,6 +15,7 @@
 #include <rossini_core/description.h>
 #include <rossini_msgs/CapsuleArray.h>
 #include <rossini_msgs/HumanSkeleton.h>
+#include <rossini_msgs/TaskEvent.h>
 #include <rossini_msgs/topics.h>
 
 #include <ros/ros.h>
@@ -57,10 +60,22 @@ class HumanSimNode {
     if (params_.seed) script.seed = static_cast<std::uint32_t>(*params_.seed);
     if (params_.variation) script.variation = *params_.variation;
     const std::size_t segments = script.segments.size();
+    if (!script.interrupts.empty() && !params_.follow_tasks)
+      throw std::runtime_error("human script " + params_.script + " has interrupts, which fire on the scheduler's task events: set " +
+                               pnh.resolveName("follow_tasks") + " true");
+    for (const auto& in : script.interrupts) {
+      bool known = false;
+      for (const auto& t : cell.tasks) known = known || t.task == in.when_robot_starts;
+      if (!known)
+        throw std::runtime_error("human script " + params_.script + ": interrupt when_robot_starts '" + in.when_robot_starts +
+                                 "' is not a task of cell " + params_.cell_file);
+    }
+    interrupts_ = script.interrupts;
     sim_.emplace(rossini_core::loadHumanModel(params_.human_model), script.varied(), context.areas);
     if (params_.follow_tasks) {
       cell_ = cell;
       task_sub_ = nh.subscribe(rossini_msgs::topics::kHumanTask, 10, &HumanSimNode::onHumanTask, this);
+      if (!interrupts_.empty()) event_sub_ = nh.subscribe(rossini_msgs::topics::kTaskEvents, 50, &HumanSimNode::onTaskEvent, this);
     }
     skeleton_pub_ = nh.advertise<rossini_msgs::HumanSkeleton>(rossini_msgs::topics::kHumanSkeleton, 10);
     truth_pub_ = nh.advertise<rossini_msgs::CapsuleArray>(rossini_msgs::topics::kGroundTruthHuman, 10);
@@ -110,36 +125,66 @@ class HumanSimNode {
     }
   }
 
-  void onHumanTask(const std_msgs::String::ConstPtr& msg) {
-    std::vector<HumanSegment> segments;
-    if (msg->data.empty()) {
+  /// What the human does for a task: walk to its human_location and work at its area; "" = stand. Empty if the
+  /// task is not in the cell's task database.
+  std::optional<std::vector<HumanSegment>> taskSegments(const std::string& id) const {
+    if (id.empty()) {
       HumanSegment stand;
       stand.type = HumanSegment::Type::Stand;
       stand.duration = 1e9;
-      segments.push_back(stand);
-    } else {
-      const rossini_core::TaskGoalsSpec* task = nullptr;
-      for (const auto& t : cell_->tasks)
-        if (t.task == msg->data) task = &t;
-      if (!task) {
-        ROS_ERROR("human_sim: task '%s' on %s is not in the cell's task database; the human keeps doing what it does",
-                  msg->data.c_str(), rossini_msgs::topics::kHumanTask.c_str());
-        return;
-      }
-      HumanSegment walk;
-      walk.type = HumanSegment::Type::WalkTo;
-      walk.point = rossini_core::Vec3(task->human_location.x(), task->human_location.y(), 0.0);
-      walk.speed = params_.walk_speed;
-      HumanSegment work;
-      work.type = HumanSegment::Type::WorkAt;
-      work.area = task->area;
-      work.duration = 1e9;
-      work.motion.amplitude = 0.05;
-      work.motion.period = 2.0;
-      segments = {walk, work};
+      return std::vector<HumanSegment>{stand};
     }
-    sim_->replaceSegments(segments);
+    const rossini_core::TaskGoalsSpec* task = nullptr;
+    for (const auto& t : cell_->tasks)
+      if (t.task == id) task = &t;
+    if (!task) return std::nullopt;
+    HumanSegment walk;
+    walk.type = HumanSegment::Type::WalkTo;
+    walk.point = rossini_core::Vec3(task->human_location.x(), task->human_location.y(), 0.0);
+    walk.speed = params_.walk_speed;
+    HumanSegment work;
+    work.type = HumanSegment::Type::WorkAt;
+    work.area = task->area;
+    work.duration = 1e9;
+    work.motion.amplitude = 0.05;
+    work.motion.period = 2.0;
+    return std::vector<HumanSegment>{walk, work};
+  }
+
+  void onHumanTask(const std_msgs::String::ConstPtr& msg) {
+    std::optional<std::vector<HumanSegment>> segments = taskSegments(msg->data);
+    if (!segments) {
+      ROS_ERROR("human_sim: task '%s' on %s is not in the cell's task database; the human keeps doing what it does",
+                msg->data.c_str(), rossini_msgs::topics::kHumanTask.c_str());
+      return;
+    }
+    task_ = msg->data;
+    // A new task during an interrupt: the interrupt is played to its end first.
+    std::vector<HumanSegment> rest;
+    if (sim_->segmentIndex() < interrupt_end_)
+      rest = std::vector<HumanSegment>(interrupt_segments_.begin() + static_cast<long>(sim_->segmentIndex()), interrupt_segments_.end());
+    interrupt_end_ = rest.size();
+    interrupt_segments_ = rest;
+    rest.insert(rest.end(), segments->begin(), segments->end());
+    sim_->replaceSegments(rest);
     ROS_INFO("human_sim: following human task '%s'", msg->data.c_str());
+  }
+
+  void onTaskEvent(const rossini_msgs::TaskEvent::ConstPtr& e) {
+    if (e->event != rossini_msgs::TaskEvent::STARTED || e->agent != rossini_msgs::TaskEvent::AGENT_ROBOT) return;
+    for (auto it = interrupts_.begin(); it != interrupts_.end(); ++it) {
+      if (it->when_robot_starts != e->task_id) continue;
+      interrupt_segments_ = it->segments;
+      interrupt_end_ = interrupt_segments_.size();
+      std::vector<HumanSegment> segments = interrupt_segments_;
+      const auto resume = taskSegments(task_);
+      if (resume) segments.insert(segments.end(), resume->begin(), resume->end());
+      sim_->replaceSegments(segments);
+      ROS_INFO("human_sim: the robot started task %s: interrupting task '%s' for %zu scripted segment(s)", e->task_id.c_str(),
+               task_.c_str(), interrupt_end_);
+      interrupts_.erase(it);
+      return;
+    }
   }
 
   void onTimer(const ros::TimerEvent&) {
@@ -220,8 +265,12 @@ class HumanSimNode {
   std::optional<HumanSimulator> sim_;
   ros::Publisher skeleton_pub_, truth_pub_;
   ros::Timer timer_;
-  ros::Subscriber task_sub_;
+  ros::Subscriber task_sub_, event_sub_;
   std::optional<rossini_core::CellDescription> cell_;
+  std::string task_;                              ///< follow_tasks: the human's current task ("" none)
+  std::vector<HumanInterrupt> interrupts_;        ///< not fired yet
+  std::vector<HumanSegment> interrupt_segments_;  ///< the interrupt being played (segments 0..interrupt_end_-1)
+  std::size_t interrupt_end_ = 0;
   ros::Time last_step_;
   std::vector<rossini_core::Vec3> previous_;
   std::deque<Measurement> pending_;
