@@ -75,7 +75,13 @@ def figures(run):
         "iso_row_violations": r["iso_row_violations"],
         "protective_stop_cycles": r["protective_stop_cycles"],
         "control_cycles": r["control_cycles"],
+        "latency_tracker_to_command": r.get("latency_tracker_to_command"),
+        "latency_rs4_frame_to_command": r.get("latency_rs4_frame_to_command"),
     }
+
+
+def latency_ms(stats, key):
+    return None if not stats else 1000.0 * stats[key]
 
 
 def plot_signals(runs, path):
@@ -87,11 +93,16 @@ def plot_signals(runs, path):
             axes[0].plot([float(r["t"]) for r in ex], [float(r["alpha"]) for r in ex], color=color, lw=0.8, label=label)
         sep = [r for r in run["separation"] if r["valid"] == "1" and r["min_distance"] not in ("inf", "")]
         if sep:
-            axes[1].plot([float(r["t"]) for r in sep], [float(r["min_distance"]) for r in sep], color=color, lw=0.8, label=label)
+            axes[1].plot([float(r["t"]) for r in sep], [float(r["min_distance"]) for r in sep], color=color, lw=0.8,
+                         label=label + ", RS4 d_min")
+        shells = [r for r in ex if r["min_distance"] not in ("inf", "")]
+        if shells:
+            axes[1].plot([float(r["t"]) for r in shells], [float(r["min_distance"]) for r in shells], color=color, lw=0.8,
+                         ls="--" if sep else "-", label=label + ", nearest control point - shell")
     axes[0].set_ylabel("alpha [-]")
     axes[0].set_ylim(-0.05, 1.05)
     axes[0].legend(loc="lower right")
-    axes[1].set_ylabel("RS4 d_min [m]")
+    axes[1].set_ylabel("d_min [m]")
     axes[1].set_xlabel("sim time [s]")
     axes[1].legend(loc="upper right")
     for ax in axes:
@@ -162,9 +173,33 @@ def main():
         "",
         "Failure reasons: baseline %s; proposed %s." % (fb["robot_task_failure_reasons"] or "none", fp["robot_task_failure_reasons"] or "none"),
         "",
+        "The shells are the tracked capsules grown by the human's speed over latency + reaction time (0.14 s), so a",
+        "distance of 0 means a grown shell reached a link, not that the human touched the robot.",
+        "",
+        "## Latency: tracker frame to the first scaled command that used it",
+        "",
+        "Measured per new shells stamp (= the skeleton's measurement time), in sim time. It includes the",
+        "simulated tracker's delivery latency (human_sim `~latency`, 20 ms); the target of issue #8 is at most",
+        "15 ms beyond the frame period (240 Hz tracker: 4.2 ms).",
+        "",
+        "| | baseline | proposed |",
+        "|---|---|---|",
     ]
+    for name, key in (("median", "median_s"), ("p95", "p95_s"), ("max", "max_s")):
+        vals = [latency_ms(f["latency_tracker_to_command"], key) for f in (fb, fp)]
+        lines.append("| %s [ms] | %s | %s |" % (name, *("-" if v is None else "%.1f" % v for v in vals)))
+    lines.append("")
     if perf:
-        lines += ["## Performance", "", "```", json.dumps(perf, indent=2), "```", ""]
+        procs = sorted({p for run in perf.values() for p in run.get("cpu_percent_of_one_core", {})})
+        runs = list(perf.keys())
+        lines += ["## Performance", "", "rtf achieved = sim makespan / wall time of the run (launch included); CPU in % of one core",
+                  "(`ps` cumulative CPU time over the wall time).", "",
+                  "| | " + " | ".join(runs) + " |", "|---|" + "---|" * len(runs),
+                  "| wall [s] | " + " | ".join("%.0f" % perf[r]["wall_s"] for r in runs) + " |",
+                  "| rtf achieved | " + " | ".join("%.2f" % perf[r]["rtf_achieved"] for r in runs) + " |"]
+        for p_ in procs:
+            lines.append("| CPU %s | " % p_ + " | ".join("%.1f" % perf[r]["cpu_percent_of_one_core"].get(p_, 0.0) for r in runs) + " |")
+        lines.append("")
     lines += ["## Pictures", "", "![Gantt](gantt.png)", "", "![alpha and d_min](alpha_dmin.png)", ""]
     for run in (base, prop):
         shots = sorted(glob.glob(os.path.join(run["dir"], "*.png")))

@@ -41,6 +41,10 @@ class RunRecorder:
         self.row_violations = 0
         self.max_ratio = 0.0
         self.min_point_distance = math.inf
+        self.last_point_distance = math.inf   # [m] nearest control point to the human shells, last cycle
+        # [s] input stamp -> first control cycle that used that input (ScalingState stamp): tracker (shells) and RS4
+        self.latencies = {"shells": [], "separation": []}
+        self.last_input_stamp = {"shells": None, "separation": None}
         self.protective_cycles = 0
         self.held_cycles = 0
         self.beta_cycles = 0
@@ -84,9 +88,14 @@ class RunRecorder:
                 if any(c != 0.0 for c in m.command):
                     self.stop_violations += 1
             self.beta_cycles += int(m.beta)
+            for key, stamp in (("shells", m.shells_stamp), ("separation", m.separation_stamp)):
+                if not stamp.is_zero() and stamp != self.last_input_stamp[key]:
+                    self.last_input_stamp[key] = stamp
+                    self.latencies[key].append((m.header.stamp - stamp).to_sec())
             held = bool(m.hold_reason) and m.hold_reason != "idle: no trajectory"
             self.held_cycles += int(held)
             self.last_alpha = m.alpha
+            self.last_point_distance = dmin
             if self.cycles % self.decimation == 0 or m.protective_stop:
                 self.execution.append((t, m.alpha, int(m.beta), int(m.protective_stop), dmin, ratio, m.hold_reason))
         if m.protective_stop and "protective_stop" not in self.snapshot_done:
@@ -131,7 +140,12 @@ class RunRecorder:
             return
         self.last_progress = t
         sep = self.separation[-1] if self.separation else None
-        dmin = "%.2f m" % sep[3] if sep and math.isfinite(sep[3]) else "-"
+        if sep and math.isfinite(sep[3]):
+            dmin = "%.2f m (RS4)" % sep[3]
+        elif math.isfinite(self.last_point_distance):
+            dmin = "%.2f m (shells)" % self.last_point_distance
+        else:
+            dmin = "-"
         rospy.loginfo("[progress] sim %.1f s | robot task %s | human task %s | alpha %.2f | d_min %s | replans %d",
                       t, self.robot_task or "-", self.human_task or "-", self.last_alpha, dmin, self.replans)
 
@@ -163,6 +177,12 @@ class RunRecorder:
                 w.writerow(["t", "task", "agent", "event", "detail"])
                 w.writerows(self.events)
             fin = lambda v: v if math.isfinite(v) else None  # noqa: E731
+
+            def stats(values):
+                if not values:
+                    return None
+                v = sorted(values)
+                return {"n": len(v), "median_s": v[len(v) // 2], "p95_s": v[min(len(v) - 1, int(0.95 * len(v)))], "max_s": v[-1]}
             summary = {
                 "control_cycles": self.cycles,
                 "iso_rows_checked": self.rows_checked,
@@ -177,6 +197,8 @@ class RunRecorder:
                 "beta_cycles": self.beta_cycles,
                 "replans": self.replans,
                 "robot_task_results": self.results,
+                "latency_tracker_to_command": stats(self.latencies["shells"]),
+                "latency_rs4_frame_to_command": stats(self.latencies["separation"]),
             }
         with open(os.path.join(self.out, "recorder.json"), "w") as f:
             json.dump(summary, f, indent=2)
