@@ -1,14 +1,19 @@
 #!/usr/bin/python3
-"""rostest checker of the lab use case (test/lab.test at the repository root): runs launch/lab.launch twice,
-slow human with the baseline scheduler then with the proposed one (penalty), each with a roslaunch of its own on
-its own loopback port, and asserts on their run records and run_recorder summaries:
-  - every task of the job was done once, precedences kept (check_job_run.check_record);
-  - the proposed makespan is below the baseline's;
-  - the safety invariant held: no ISO/TS 15066 row exceeded (commanded speed toward the human <= v_max + 1e-9
-    in every control cycle), and every cycle that used an RS4 stop commanded zero.
+"""rostest checker of the lab use case (test/lab.test at the repository root): runs launch/lab.launch three times,
+each with a roslaunch of its own on its own loopback port: the slow human with the baseline scheduler, then with
+the proposed one (penalty), then the human who hinders the robot (~hinder_script) with the proposed one. It asserts
+on their run records and run_recorder summaries:
+  - every task of the job was done once, precedences kept (check_job_run.check_record), in every run;
+  - the safety invariant held in every run: no ISO/TS 15066 row exceeded (commanded speed toward the human
+    <= v_max + 1e-9 in every control cycle), and every cycle that used an RS4 stop commanded zero;
+  - slow human: the proposed makespan is below the baseline's;
+  - proposed scheduler, both runs (isHA): no robot task started while the human was working at a task of the
+    same area;
+  - hinder (isFA): the robot failed a task, the scheduler marked its area failed and gave the robot a task of
+    another area next (the baseline would retry the same task), and the failed task was done later.
 
-Parameters (private): ~lab_launch (path of launch/lab.launch), ~job, ~out, ~real_time_factor, ~timeout (wall s per run),
-~port (first port; the second run uses port + 1).
+Parameters (private): ~lab_launch (path of launch/lab.launch), ~job, ~hinder_script, ~out, ~real_time_factor,
+~timeout (wall s per run), ~port (first port; run i uses port + i).
 """
 import json
 import os
@@ -25,12 +30,15 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from check_job_run import check_record  # noqa: E402
 
 
-def run_lab(launch, scheduler, out, rtf, port, timeout):
+def run_lab(launch, scheduler, out, rtf, port, timeout, human_script=None):
     os.makedirs(out, exist_ok=True)
     env = dict(os.environ, ROS_MASTER_URI="http://127.0.0.1:%d" % port, ROS_IP="127.0.0.1")
+    args = ["roslaunch", "-p", str(port), launch, "scheduler:=" + scheduler, "out:=" + out, "real_time_factor:=%s" % rtf,
+            "snapshots:=false"]
+    if human_script:
+        args.append("human_script:=" + human_script)
     with open(os.path.join(out, "launch.log"), "w") as log:
-        proc = subprocess.Popen(["roslaunch", "-p", str(port), launch, "scheduler:=" + scheduler, "out:=" + out,
-                                 "real_time_factor:=%s" % rtf, "snapshots:=false"], stdout=log, stderr=subprocess.STDOUT, env=env)
+        proc = subprocess.Popen(args, stdout=log, stderr=subprocess.STDOUT, env=env)
         try:
             proc.wait(timeout=timeout)
         except subprocess.TimeoutExpired:
@@ -41,35 +49,74 @@ def run_lab(launch, scheduler, out, rtf, port, timeout):
     return os.path.join(out, records[0]) if records else None
 
 
+def robot_starts_in_human_area(record, job):
+    """Robot tasks of the executed schedule that started while the human worked at a task of the same area."""
+    area = {str(t["id"]): str(t.get("area", "")) for t in job["tasks"]}
+    human = [e for e in record["executed"] if e["agent"] == "human"]
+    bad = []
+    for r in record["executed"]:
+        if r["agent"] != "robot" or not area.get(str(r["task"])):
+            continue
+        for h in human:
+            if area.get(str(h["task"])) == area[str(r["task"])] and h["start"] < r["start"] < h["end"]:
+                bad.append("robot task %s at %.1f s in area %s while the human did task %s (%.1f-%.1f s)"
+                           % (r["task"], r["start"], area[str(r["task"])], h["task"], h["start"], h["end"]))
+    return bad
+
+
 class LabUseCase(unittest.TestCase):
-    def test_slow_human_baseline_against_proposed(self):
-        launch = rospy.get_param("~lab_launch")
-        out = rospy.get_param("~out")
-        rtf = float(rospy.get_param("~real_time_factor", 1.0))
-        timeout = float(rospy.get_param("~timeout", 400.0))
-        port = int(rospy.get_param("~port", 11470))
+    def run_and_check(self, name, scheduler, job, human_script=None):
+        """One lab run; asserts the job and the safety invariant; returns (record, recorder summary)."""
+        out = os.path.join(self.out, name)
+        t0 = time.time()
+        record_file = run_lab(self.launch, scheduler, out, self.rtf, self.port + self.runs, self.timeout, human_script)
+        self.runs += 1
+        self.assertIsNotNone(record_file, "%s: the job did not finish within %.0f s wall; see %s/launch.log" % (name, self.timeout, out))
+        with open(record_file) as f:
+            record = yaml.safe_load(f)
+        check_record(self, record, job)
+        with open(os.path.join(out, "recorder.json")) as f:
+            rec = json.load(f)
+        rospy.loginfo("check_lab: %s: makespan %.1f s in %.0f s wall, %d control cycles, max v/v_max %.3f, %d replans, "
+                      "%d robot task failures", name, record["kpis"]["makespan"], time.time() - t0, rec["control_cycles"],
+                      rec["max_speed_ratio"], rec["replans"], sum(1 for r in rec["robot_task_results"] if r["error"] != 0))
+        self.assertGreater(rec["control_cycles"], 1000, "%s: the execution layer hardly ran" % name)
+        self.assertEqual(rec["iso_row_violations"], 0, "%s: commanded speed toward the human above v_max" % name)
+        self.assertEqual(rec["rs4_stop_violations"], 0, "%s: a cycle that used an RS4 stop moved the robot" % name)
+        return record, rec
+
+    def test_lab_scenarios(self):
+        self.launch = rospy.get_param("~lab_launch")
+        self.out = rospy.get_param("~out")
+        self.rtf = float(rospy.get_param("~real_time_factor", 1.0))
+        self.timeout = float(rospy.get_param("~timeout", 400.0))
+        self.port = int(rospy.get_param("~port", 11470))
+        self.runs = 0
         with open(rospy.get_param("~job")) as f:
             job = yaml.safe_load(f)
-        makespans = {}
-        for i, scheduler in enumerate(["baseline", "penalty"]):
-            t0 = time.time()
-            record_file = run_lab(launch, scheduler, os.path.join(out, scheduler), rtf, port + i, timeout)
-            self.assertIsNotNone(record_file, "%s: the job did not finish within %.0f s wall; see %s/launch.log"
-                                 % (scheduler, timeout, os.path.join(out, scheduler)))
-            with open(record_file) as f:
-                record = yaml.safe_load(f)
-            check_record(self, record, job)
-            with open(os.path.join(out, scheduler, "recorder.json")) as f:
-                rec = json.load(f)
-            makespans[scheduler] = record["kpis"]["makespan"]
-            rospy.loginfo("check_lab: %s: makespan %.1f s in %.0f s wall, %d control cycles, max v/v_max %.3f, %d replans, "
-                          "%d robot task failures", scheduler, makespans[scheduler], time.time() - t0, rec["control_cycles"],
-                          rec["max_speed_ratio"], rec["replans"], sum(1 for r in rec["robot_task_results"] if r["error"] != 0))
-            self.assertGreater(rec["control_cycles"], 1000, "%s: the execution layer hardly ran" % scheduler)
-            self.assertEqual(rec["iso_row_violations"], 0, "%s: commanded speed toward the human above v_max" % scheduler)
-            self.assertEqual(rec["rs4_stop_violations"], 0, "%s: a cycle that used an RS4 stop moved the robot" % scheduler)
-        self.assertLess(makespans["penalty"], makespans["baseline"],
+        area = {str(t["id"]): str(t.get("area", "")) for t in job["tasks"]}
+
+        baseline, _ = self.run_and_check("slow_baseline", "baseline", job)
+        proposed, _ = self.run_and_check("slow_penalty", "penalty", job)
+        self.assertLess(proposed["kpis"]["makespan"], baseline["kpis"]["makespan"],
                         "the proposed scheduler should finish the slow-human job sooner than the baseline")
+        self.assertEqual(robot_starts_in_human_area(proposed, job), [], "slow human, proposed scheduler: isHA not kept")
+
+        hinder, _ = self.run_and_check("hinder_penalty", "penalty", job, rospy.get_param("~hinder_script"))
+        self.assertEqual(robot_starts_in_human_area(hinder, job), [], "hinder, proposed scheduler: isHA not kept")
+        robot = [e for e in hinder["executed"] if e["agent"] == "robot"]
+        failed = [i for i, e in enumerate(robot) if not e["success"]]
+        self.assertTrue(failed, "hinder: no robot task failed; the operator did not hinder the robot (executed: %s)" % robot)
+        first = robot[failed[0]]
+        self.assertTrue(any("marked failed (isFA)" in ev["what"] and ev["time"] >= first["end"] - 0.5 for ev in hinder["events"]),
+                        "hinder: no isFA event after robot task %s failed at %.1f s" % (first["task"], first["end"]))
+        later = [e for e in robot[failed[0] + 1:] if e["task"] != "home"]
+        self.assertTrue(later, "hinder: the robot did nothing after its failure")
+        self.assertNotEqual(area[str(later[0]["task"])], area[str(first["task"])],
+                            "hinder: after robot task %s failed in area %s the robot's next task %s is in the same area"
+                            % (first["task"], area[str(first["task"])], later[0]["task"]))
+        self.assertTrue(any(str(e["task"]) == str(first["task"]) and e["success"] and e["start"] > first["end"]
+                            for e in hinder["executed"]), "hinder: the failed task %s was never done" % first["task"])
 
 
 if __name__ == "__main__":
