@@ -24,11 +24,26 @@ std::shared_ptr<fcl::CollisionObjectd> capsuleObject(const rossini_core::Capsule
   return std::make_shared<fcl::CollisionObjectd>(shape, t);
 }
 
+/// An axis-aligned box as an FCL box and its pose.
+std::shared_ptr<fcl::CollisionObjectd> boxObject(const rossini_core::Aabb& b) {
+  fcl::Transform3d t = fcl::Transform3d::Identity();
+  t.translation() = (b.min + b.max) / 2.0;
+  const Eigen::Vector3d size = (b.max - b.min).cwiseMax(1e-9);
+  return std::make_shared<fcl::CollisionObjectd>(std::make_shared<fcl::Boxd>(size.x(), size.y(), size.z()), t);
+}
+
+bool collide(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b) {
+  fcl::CollisionRequestd req;
+  fcl::CollisionResultd res;
+  return fcl::collide(&a, &b, req, res) > 0;
+}
+
 }  // namespace
 
 struct CollisionChecker::Impl {
   std::vector<std::shared_ptr<fcl::CollisionObjectd>> statics;
   std::vector<rossini_core::Capsule> humans;
+  std::vector<std::pair<std::string, std::shared_ptr<fcl::CollisionObjectd>>> keep_out;
 };
 
 CollisionChecker::CollisionChecker(rossini_core::KinematicChain chain, const Eigen::Isometry3d& base,
@@ -59,6 +74,26 @@ bool mountedOnSurface(const rossini_core::KinematicChain& chain, const rossini_c
 
 void CollisionChecker::setHumanCapsules(const std::vector<rossini_core::Capsule>& capsules) { impl_->humans = capsules; }
 
+void CollisionChecker::setKeepOut(std::vector<KeepOutBox> boxes) {
+  impl_->keep_out.clear();
+  for (const auto& b : boxes) impl_->keep_out.emplace_back(b.name, boxObject(b.box));
+}
+
+std::vector<std::string> CollisionChecker::keepOutViolations(const Eigen::VectorXd& q) const {
+  std::vector<std::string> names;
+  if (impl_->keep_out.empty() || !chain_.withinLimits(q)) return names;
+  const auto caps = chain_.capsules(q);
+  for (const auto& [name, box] : impl_->keep_out) {
+    for (const auto& cap : caps) {
+      if (collide(*capsuleObject({base_ * cap.a, base_ * cap.b, cap.radius}, padding_), *box)) {
+        names.push_back(name);
+        break;
+      }
+    }
+  }
+  return names;
+}
+
 bool CollisionChecker::isValid(const Eigen::VectorXd& q, std::string* why) const {
   if (!chain_.withinLimits(q)) {
     if (why) *why = "configuration outside the joint limits or not finite";
@@ -71,10 +106,17 @@ bool CollisionChecker::isValid(const Eigen::VectorXd& q, std::string* why) const
     if (!mountedOnSurface(chain_, lc)) {
       const auto obj = capsuleObject(c, padding_);
       for (const auto& s : impl_->statics) {
-        fcl::CollisionRequestd req;
-        fcl::CollisionResultd res;
-        if (fcl::collide(obj.get(), s.get(), req, res) > 0) {
+        if (collide(*obj, *s)) {
           if (why) *why = "link " + lc.link + " collides with the cell geometry";
+          return false;
+        }
+      }
+    }
+    if (!impl_->keep_out.empty()) {
+      const auto obj = capsuleObject(c, padding_);
+      for (const auto& [name, box] : impl_->keep_out) {
+        if (collide(*obj, *box)) {
+          if (why) *why = "link " + lc.link + " enters area " + name + ", which the human occupies (avoid_areas)";
           return false;
         }
       }

@@ -1,5 +1,6 @@
 #include "rossini_execution/motion_supervisor.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace rossini_execution {
@@ -20,6 +21,17 @@ void MotionSupervisor::setHumanCapsules(const std::vector<rossini_core::Capsule>
   std::vector<rossini_core::Capsule> padded = capsules;
   for (auto& c : padded) c.radius += options_.human_clearance;
   checker_->setHumanCapsules(padded);
+}
+
+std::vector<std::string> MotionSupervisor::setKeepOutAreas(const std::vector<KeepOutBox>& boxes, const Eigen::VectorXd& q) {
+  checker_->setKeepOut(boxes);
+  const std::vector<std::string> inside = checker_->keepOutViolations(q);
+  if (inside.empty()) return inside;
+  std::vector<KeepOutBox> kept;
+  for (const auto& b : boxes)
+    if (std::find(inside.begin(), inside.end(), b.name) == inside.end()) kept.push_back(b);
+  checker_->setKeepOut(kept);
+  return inside;
 }
 
 std::string MotionSupervisor::checkGoal(const Eigen::VectorXd& goal) const {

@@ -59,9 +59,11 @@ class ExecutionInputs : public ::testing::Test {
     cell_->reset(cell_->cell.robot("arm").home);
     ASSERT_TRUE(idle(0.02));
   }
-  static rossini_msgs::ExecuteTaskResult::ConstPtr run(const std::string& task, double sim_timeout) {
+  static rossini_msgs::ExecuteTaskResult::ConstPtr run(const std::string& task, double sim_timeout,
+                                                       const std::vector<std::string>& avoid_areas = {}) {
     rossini_msgs::ExecuteTaskGoal g;
     g.task_id = task;
+    g.avoid_areas = avoid_areas;
     cell_->client->sendGoal(g);
     if (!cycleUntil([] { return cell_->client->getState().isDone(); }, sim_timeout)) return nullptr;
     return cell_->client->getResult();
@@ -94,6 +96,20 @@ TEST_F(ExecutionInputs, GoalInCollisionIsAbortedWithTheReason) {
   EXPECT_NE(r->reason.find("collision"), std::string::npos) << r->reason;
   EXPECT_NE(r->reason.find("upper_arm_link"), std::string::npos) << "the reason should name the colliding link: " << r->reason;
   EXPECT_LT(speed(), 1e-9);
+}
+
+TEST_F(ExecutionInputs, AvoidAreasRefuseAGoalInTheHumansAreaAndAnUnknownArea) {
+  restAtHome();
+  auto r = run("free", 5.0, {"7"});
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->error, Result::INVALID_INPUT);
+  EXPECT_NE(r->reason.find("'7'"), std::string::npos) << r->reason;
+  r = run("free", 5.0, {"2"});
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->error, Result::NO_PLAN);
+  EXPECT_NE(r->reason.find("area 2"), std::string::npos) << r->reason;
+  EXPECT_NE(r->reason.find("avoid_areas"), std::string::npos) << r->reason;
+  EXPECT_LT(speed(), 1e-9) << "a refused task must not move the robot";
 }
 
 TEST_F(ExecutionInputs, NanJointStatesStopAtOnceAndAbortTheTask) {

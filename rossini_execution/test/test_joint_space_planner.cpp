@@ -62,3 +62,49 @@ TEST(JointSpacePlanner, ReportsWhyItCannotPlan) {
   r = planner.plan(Eigen::VectorXd::Zero(3), a);
   EXPECT_NE(r.reason.find("wrong number of joints"), std::string::npos) << r.reason;
 }
+
+namespace {
+rossini_execution::KeepOutBox area(const rossini_core::CellDescription& cell, const std::string& id) {
+  for (const auto& a : cell.areas)
+    if (a.id == id) return {a.id, a.box};
+  throw std::out_of_range("no area " + id);
+}
+}  // namespace
+
+TEST(CollisionChecker, KeepOutAreasRejectConfigurationsThatEnterThem) {
+  Lab lab;
+  const Eigen::VectorXd place4 = lab.cell.task("4").goals.back(), place8 = lab.cell.task("8").goals.back();
+  lab.checker.setKeepOut({area(lab.cell, "2")});
+  std::string why;
+  EXPECT_FALSE(lab.checker.isValid(place4, &why)) << "task 4 places in area 2";
+  EXPECT_NE(why.find("enters area 2"), std::string::npos) << why;
+  EXPECT_EQ(lab.checker.keepOutViolations(place4), std::vector<std::string>{"2"});
+  EXPECT_TRUE(lab.checker.isValid(place8, &why)) << "task 8 is in area 3: " << why;
+  EXPECT_TRUE(lab.checker.keepOutViolations(place8).empty());
+  lab.checker.setKeepOut({});
+  EXPECT_TRUE(lab.checker.isValid(place4, &why)) << why;
+}
+
+TEST(JointSpacePlanner, PathsKeepOutOfTheHumansArea) {
+  Lab lab;
+  seedPlanner(7);
+  // From task 8's grasp (area 3, tool0 0.27 m above the bench) to the other side of the bench (shoulder pan
+  // swung over), with area 2 kept out: the direct pan motion sweeps the wrist through area 2 (up to 0.5 m
+  // above the bench); the plan must go over or around it.
+  const Eigen::VectorXd a = lab.cell.task("8").goals.at(1);
+  Eigen::VectorXd b = a;
+  b(0) = -1.45;
+  lab.checker.setKeepOut({area(lab.cell, "2")});
+  std::string why;
+  ASSERT_TRUE(lab.checker.isValid(a, &why)) << why;
+  ASSERT_TRUE(lab.checker.isValid(b, &why)) << why;
+  JointSpacePlanner planner(lab.checker, {2.0, 0.005, true});
+  ASSERT_FALSE(planner.segmentValid(a, b)) << "the direct motion does not cross area 2: the test shows nothing";
+  const PlanResult r = planner.plan(a, b);
+  ASSERT_TRUE(r.success) << r.reason;
+  for (std::size_t k = 1; k < r.waypoints.size(); ++k)
+    for (int i = 0; i <= 100; ++i) {
+      const Eigen::VectorXd q = r.waypoints[k - 1] + (r.waypoints[k] - r.waypoints[k - 1]) * (i / 100.0);
+      EXPECT_TRUE(lab.checker.keepOutViolations(q).empty()) << "segment " << k << " enters area 2 at " << i << " %";
+    }
+}

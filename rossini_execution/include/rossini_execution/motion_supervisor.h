@@ -44,6 +44,13 @@ class MotionSupervisor {
   /// them by human_clearance more.
   void setHumanCapsules(const std::vector<rossini_core::Capsule>& capsules);
 
+  /// Areas that the planner and the horizon checks keep every link out of (ExecuteTask avoid_areas: the work
+  /// areas the human occupies); an empty list clears them. Boxes that the configuration `q` already enters
+  /// are left out, so that the robot can leave them; their names are returned.
+  std::vector<std::string> setKeepOutAreas(const std::vector<KeepOutBox>& boxes, const Eigen::VectorXd& q);
+  /// Names of the keep-out areas that the configuration `q` enters.
+  std::vector<std::string> keepOutViolations(const Eigen::VectorXd& q) const { return checker_->keepOutViolations(q); }
+
   /// Why `goal` can never be reached whatever the human does (outside the joint limits, wrong size, in
   /// collision with the cell), or "".
   std::string checkGoal(const Eigen::VectorXd& goal) const;

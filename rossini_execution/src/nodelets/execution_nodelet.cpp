@@ -351,11 +351,37 @@ class ExecutionNodelet : public nodelet::Nodelet {
         return abort(Result::UNKNOWN_TASK, std::string("unknown task: ") + e.what(), start);
       }
     }
-    if (!goal->avoid_areas.empty())
-      NODELET_WARN("execution %s: avoid_areas is not supported by the planner; planning through every area", params_.robot.c_str());
     for (std::size_t i = 0; i < goals.size(); ++i) {
       const std::string why = supervisor_->checkGoal(goals[i]);
       if (!why.empty()) return abort(Result::NO_PLAN, "goal " + std::to_string(i) + " of task " + goal->task_id + ": " + why, start);
+    }
+    // avoid_areas: the planner keeps every link out of the areas the human occupies, for this goal only.
+    std::vector<KeepOutBox> keep_out;
+    for (const auto& id : goal->avoid_areas) {
+      const auto area = std::find_if(cell_.areas.begin(), cell_.areas.end(), [&](const auto& a) { return a.id == id; });
+      if (area == cell_.areas.end())
+        return abort(Result::INVALID_INPUT, "avoid_areas names area '" + id + "', which cell " + cell_.name + " does not have", start);
+      keep_out.push_back({area->id, area->box});
+    }
+    struct KeepOutReset {
+      MotionSupervisor& supervisor;
+      ~KeepOutReset() { supervisor.setKeepOutAreas({}, Eigen::VectorXd()); }
+    } keep_out_reset{*supervisor_};
+    if (!keep_out.empty()) {
+      Eigen::VectorXd q;
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (have_output_) q = last_q_;
+      }
+      for (const auto& left_out : supervisor_->setKeepOutAreas(keep_out, q))
+        NODELET_WARN("execution %s: task %s: the robot is already in area %s, which the human occupies: planning may pass through it",
+                     params_.robot.c_str(), goal->task_id.c_str(), left_out.c_str());
+      for (std::size_t i = 0; i < goals.size(); ++i) {
+        const auto inside = supervisor_->keepOutViolations(goals[i]);
+        if (!inside.empty())
+          return abort(Result::NO_PLAN, "goal " + std::to_string(i) + " of task " + goal->task_id + " is in area " + inside.front() +
+                                            ", which the human occupies (avoid_areas)", start);
+      }
     }
     NODELET_INFO("execution %s: task %s, %zu goal configuration(s)", params_.robot.c_str(), goal->task_id.c_str(), goals.size());
     for (std::size_t i = 0; i < goals.size(); ++i) {

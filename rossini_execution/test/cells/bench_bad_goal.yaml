@@ -1,6 +1,6 @@
 # Test cell for execution_inputs.test: the lab's UR10e-class arm on a bench, with a task whose goal puts the
 # upper arm into the bench top (shoulder_lift = +0.8 rad points it below the mounting plane), one free task
-# and one task the robot cannot do.
+# and one task the robot cannot do. Area 2 holds the free goal's tool but not home's (avoid_areas).
 cell:
   name: bench_bad_goal
   description: "execution_inputs.test: goals in collision, unknown and robot-incapable tasks"
@@ -15,6 +15,7 @@ static_geometry:
   - {id: bench_top, type: box, size: [2.0, 1.0, 0.05], pose: {xyz: [0.0, 0.0, 0.875], rpy: [0, 0, 0]}}
 areas:
   - {id: 1, name: "bench", access: shared, min: [-0.8, -0.45, 0.9], max: [0.8, 0.45, 1.5]}
+  - {id: 2, name: "around the free goal's tool (0.32, 0.09, 1.45), away from home's (0, -0.05, 1.45)", access: shared, min: [0.22, -0.05, 1.30], max: [0.45, 0.25, 1.70]}
 cameras: []
 objects: []
 tasks:
