@@ -1,6 +1,7 @@
 #include "rossini_execution/dynamic_planner.h"
 
 #include <algorithm>
+#include <iterator>
 #include <stdexcept>
 
 namespace rossini_execution {
@@ -23,26 +24,41 @@ std::string DynamicPlanner::start(const Eigen::VectorXd& q_i, const Eigen::Vecto
   return {};
 }
 
-const JointTrajectory::Piece& JointTrajectory::pieceAt(double t) const {
-  if (pieces_.empty()) throw std::logic_error("JointTrajectory: empty (the planner has not succeeded)");
-  for (auto it = pieces_.rbegin(); it != pieces_.rend(); ++it)
-    if (t >= it->t0) return *it;
-  return pieces_.front();
+JointTrajectory::State JointTrajectory::stateOf(const std::vector<Piece>& pieces, double t) {
+  if (pieces.empty()) throw std::logic_error("JointTrajectory: empty (the planner has not succeeded)");
+  auto it = pieces.rbegin();
+  while (std::next(it) != pieces.rend() && t < it->t0) ++it;
+  const Piece& p = *it;
+  const double local = std::clamp(t - p.t0, 0.0, p.law->duration());
+  State s{p.law->position(local), p.law->velocity(local), p.law->acceleration(local)};
+  if (t >= p.law->duration() + p.t0) {
+    s.v.setZero();
+    s.a.setZero();
+  }
+  const double tau = t - p.t0;
+  if (p.prior && p.blend > 0.0 && tau >= 0.0 && tau < p.blend) {
+    // Quintic blend from the prior trajectory (see the header): sigma and its time derivatives.
+    const double x = tau / p.blend;
+    const double sigma = x * x * x * (10.0 - 15.0 * x + 6.0 * x * x);
+    const double dsigma = 30.0 * x * x * (1.0 - x) * (1.0 - x) / p.blend;
+    const double ddsigma = 60.0 * x * (1.0 - x) * (1.0 - 2.0 * x) / (p.blend * p.blend);
+    const State o = stateOf(*p.prior, t);
+    const Eigen::VectorXd dq = s.q - o.q, dv = s.v - o.v;
+    s.a = (1.0 - sigma) * o.a + sigma * s.a + 2.0 * dsigma * dv + ddsigma * dq;
+    s.v = (1.0 - sigma) * o.v + sigma * s.v + dsigma * dq;
+    s.q = o.q + sigma * dq;
+  }
+  return s;
 }
 
-Eigen::VectorXd JointTrajectory::position(double t) const {
-  const Piece& p = pieceAt(t);
-  return p.law->position(std::clamp(t - p.t0, 0.0, p.law->duration()));
-}
+Eigen::VectorXd JointTrajectory::position(double t) const { return stateOf(pieces_, t).q; }
+Eigen::VectorXd JointTrajectory::velocity(double t) const { return stateOf(pieces_, t).v; }
+Eigen::VectorXd JointTrajectory::acceleration(double t) const { return stateOf(pieces_, t).a; }
 
-Eigen::VectorXd JointTrajectory::velocity(double t) const {
-  const Piece& p = pieceAt(t);
-  return p.law->velocity(std::clamp(t - p.t0, 0.0, p.law->duration()));
-}
-
-void JointTrajectory::mergeAt(double t, std::shared_ptr<const TimedPath> law) {
+void JointTrajectory::mergeAt(double t, std::shared_ptr<const TimedPath> law, double blend) {
+  auto prior = pieces_.empty() || !(blend > 0.0) ? nullptr : std::make_shared<const std::vector<Piece>>(pieces_);
   while (!pieces_.empty() && pieces_.back().t0 > t) pieces_.pop_back();
-  pieces_.push_back({t, std::move(law)});
+  pieces_.push_back({t, std::move(law), std::move(prior), blend});
 }
 
 std::optional<rossini_core::BlendedPath> DynamicPlanner::blend(const std::vector<Eigen::VectorXd>& waypoints) const {
@@ -80,7 +96,7 @@ std::string DynamicPlanner::replan(double t_now, double t_rp) {
   auto law = std::make_shared<const TimedPath>(
       TimedPath::compute(*path, options_.qd_max, options_.qdd_max, options_.grid_step, speed));
   last_speed_lowered_ = law->initialSpeedLowered();
-  trajectory_.mergeAt(t_now, law);
+  trajectory_.mergeAt(t_now, law, options_.merge_blend);
   ++replans_;
   return {};
 }

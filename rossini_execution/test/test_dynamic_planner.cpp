@@ -1,5 +1,5 @@
 // Alg. 4-5 on the lab cell: a human stepping into the planned motion triggers a replan from the last
-// feasible horizon configuration; the merged trajectory is continuous in position and velocity, avoids the
+// feasible horizon configuration; the merged trajectory is continuous in position, velocity and acceleration, avoids the
 // human, and reaches the goal.
 #include "rossini_execution/dynamic_planner.h"
 
@@ -49,6 +49,20 @@ TEST(DynamicPlanner, ReplansWhenTheHumanStepsIntoTheHorizon) {
   // eq. 3.15: position and velocity continuous at the merge.
   EXPECT_NEAR((dp.position(t_rp - 1e-9) - dp.position(t_rp)).norm(), 0.0, 1e-6);
   EXPECT_NEAR((dp.velocity(t_rp - 1e-9) - dp.velocity(t_rp)).norm(), 0.0, 1e-3);
+  // ... and acceleration too (the quintic blend of merge_blend): the step across the merge is no larger
+  // than 1e-3 rad/s^2, while the old and the new time laws' accelerations differ there.
+  const JointTrajectory& traj = dp.trajectory();
+  EXPECT_NEAR((traj.acceleration(t_rp - 1e-7) - traj.acceleration(t_rp + 1e-7)).norm(), 0.0, 1e-3);
+  // Inside the blend window the velocity is the derivative of the position and the acceleration that of
+  // the velocity (central differences, h = 1e-5 s; the TOPP-RA laws' own acceleration steps at their grid
+  // points are excluded by the tolerance on a 2e-5 s interval).
+  const double blend = limits().merge_blend;
+  for (double t = t_rp + 0.005; t < t_rp + blend; t += 0.01) {
+    const double h = 1e-5;
+    EXPECT_NEAR(((dp.position(t + h) - dp.position(t - h)) / (2 * h) - dp.velocity(t)).norm(), 0.0, 1e-4) << "t - t_rp = " << t - t_rp;
+    EXPECT_NEAR(((traj.velocity(t + h) - traj.velocity(t - h)) / (2 * h) - traj.acceleration(t)).norm(), 0.0, 0.5)
+        << "t - t_rp = " << t - t_rp;
+  }
   // The new part avoids the human and ends at the goal.
   for (double t = t_rp; t <= dp.endTime(); t += 0.005) {
     std::string why;

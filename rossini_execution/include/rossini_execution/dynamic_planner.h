@@ -6,9 +6,11 @@
 ///
 /// Merge: the old trajectory is kept up to the current time t; from there the new path follows the old
 /// path (known to be free) up to the last feasible horizon configuration q_rp and continues with the path
-/// planned from q_rp to the goal; its time law starts at the current path speed, so position and velocity
-/// are continuous (eq. 3.15) and the robot has the old path prefix to slow down for the new one. The
-/// acceleration may jump at the merge (within the joint limits): the time law is recomputed, not spliced.
+/// planned from q_rp to the goal; its time law starts at the current path speed, and the robot has the old
+/// path prefix to slow down for the new one. For merge_blend seconds after the merge the trajectory moves
+/// from the old one to the new one with a quintic blend, q = (1 - σ) q_old + σ q_new, σ(0) = σ'(0) = σ''(0)
+/// = 0, σ(1) = 1, σ'(1) = σ''(1) = 0: position, velocity and acceleration are continuous (eq. 3.15) even
+/// though the new time law is recomputed, not spliced (both follow the same, free path prefix meanwhile).
 /// Every blended path is checked for collisions (blending cuts corners) and re-blended tighter if needed.
 #pragma once
 
@@ -29,6 +31,8 @@ class JointTrajectory {
   struct Piece {
     double t0;                               ///< [s] trajectory time where this law takes over
     std::shared_ptr<const TimedPath> law;    ///< local time = t - t0
+    std::shared_ptr<const std::vector<Piece>> prior;  ///< the trajectory before this merge (blended from), or null
+    double blend = 0.0;                      ///< [s] window after t0 of the quintic blend from `prior` to `law`
   };
   bool empty() const { return pieces_.empty(); }
   /// Trajectory time at which the last piece starts (0 before any replanning).
@@ -39,11 +43,18 @@ class JointTrajectory {
   /// std::logic_error when empty.
   Eigen::VectorXd position(double t) const;
   Eigen::VectorXd velocity(double t) const;
-  /// Drops the pieces starting after t and appends `law` from t.
-  void mergeAt(double t, std::shared_ptr<const TimedPath> law);
+  Eigen::VectorXd acceleration(double t) const;
+  /// Drops the pieces starting after t and appends `law` from t; with blend > 0 [s] the trajectory moves from
+  /// the old one to `law` over [t, t + blend] (quintic blend, see the file comment).
+  void mergeAt(double t, std::shared_ptr<const TimedPath> law, double blend = 0.0);
+
+  /// Position, velocity and acceleration at trajectory time t of a piece list.
+  struct State {
+    Eigen::VectorXd q, v, a;
+  };
 
  private:
-  const Piece& pieceAt(double t) const;
+  static State stateOf(const std::vector<Piece>& pieces, double t);
   std::vector<Piece> pieces_;
 };
 
@@ -52,6 +63,7 @@ struct DynamicPlannerOptions {
   double horizon_step = 0.05;       ///< [s] trajectory time between two horizon configurations
   double blend_deviation = 0.05;    ///< [rad] corner blending of the planned paths
   double grid_step = 0.005;         ///< TOPP-RA grid step
+  double merge_blend = 0.1;         ///< [s] quintic blend from the old to the new trajectory after a merge
   Eigen::VectorXd qd_max, qdd_max;  ///< joint limits
 };
 
