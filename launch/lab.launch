@@ -3,7 +3,10 @@
      perception layer and the rs4 layer have been substituted with the Optitrack system"), RS4 and the depth
      cameras are not run: the simulated tracker's skeleton alone gives the human shells. The "slow human"
      scenario of the thesis is the default: the operator takes 1.4 x the nominal t_H. Run it once with
-     scheduler:=baseline and once with the proposed scheduler (penalty) to compare makespans. -->
+     scheduler:=baseline and once with the proposed scheduler (penalty) to compare makespans.
+     rs4:=true adds RS4 on the depth cameras camera_1..camera_4 (cell camera names, "" = none; RS4 fuses them all)
+     and makes the execution layer use its separation: the architecture of Fig. 4.1 rather than the thesis' lab
+     setup, heavier than two cores keep up with at rtf 1 with more than two cameras. -->
 <launch>
   <arg name="scheduler" default="penalty"/>
   <arg name="human_slowdown" default="1.4"/>
@@ -13,6 +16,11 @@
   <arg name="snapshot_times" default="[3.0, 20.0, 45.0, 70.0]"/>
   <arg name="bag" default=""/>
   <arg name="out" default="$(env PWD)/out/lab"/>
+  <arg name="rs4" default="false"/>
+  <arg name="camera_1" default=""/>
+  <arg name="camera_2" default=""/>
+  <arg name="camera_3" default=""/>
+  <arg name="camera_4" default=""/>
   <include file="$(dirname)/rossini.launch">
     <arg name="cell" value="lab"/>
     <arg name="robot" value="arm"/>
@@ -27,10 +35,11 @@
     <arg name="bag" value="$(arg bag)"/>
     <arg name="out" value="$(arg out)"/>
     <arg name="execution_overrides" value="$(dirname)/lab/execution.yaml"/>
-    <arg name="rs4" value="false"/>
-    <arg name="camera_1" value=""/>
-    <arg name="camera_2" value=""/>
-    <arg name="camera_3" value=""/>
-    <arg name="camera_4" value=""/>
+    <arg name="rs4" value="$(arg rs4)"/>
+    <arg name="cameras" value="$(eval '[' + ', '.join(filter(None, [camera_1, camera_2, camera_3, camera_4])) + ']')"/>
+    <arg name="camera_1" value="$(arg camera_1)"/>
+    <arg name="camera_2" value="$(arg camera_2)"/>
+    <arg name="camera_3" value="$(arg camera_3)"/>
+    <arg name="camera_4" value="$(arg camera_4)"/>
   </include>
 </launch>

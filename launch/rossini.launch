@@ -59,6 +59,7 @@
     <arg name="cell_file" value="$(arg cell_file)"/>
     <arg name="robot" value="$(arg robot)"/>
     <arg name="overrides" value="$(arg execution_overrides)"/>
+    <arg name="use_separation" value="$(arg rs4)"/>
   </include>
 
   <node pkg="rossini_cognitive" type="scheduler_node" name="scheduler" output="screen" required="true">

@@ -176,18 +176,22 @@ def main():
         "The shells are the tracked capsules grown by the human's speed over latency + reaction time (0.14 s), so a",
         "distance of 0 means a grown shell reached a link, not that the human touched the robot.",
         "",
-        "## Latency: tracker frame to the first scaled command that used it",
+        "## Latency: sensor frame to the first scaled command that used it",
         "",
-        "Measured per new shells stamp (= the skeleton's measurement time), in sim time. It includes the",
-        "simulated tracker's delivery latency (human_sim `~latency`, 20 ms); the target of issue #8 is at most",
-        "15 ms beyond the frame period (240 Hz tracker: 4.2 ms).",
+        "Per new input stamp, the ScalingState stamp of the first control cycle that used it minus that stamp, in sim",
+        "time. Tracker: the skeleton's measurement time (it includes the simulated tracker's delivery latency,",
+        "human_sim `~latency`, 20 ms; 240 Hz, frame period 4.2 ms). RS4: the depth frames' stamp (24 Hz, 41.7 ms; only",
+        "with `--rs4`). Target of issue #8: at most 15 ms beyond the frame period.",
         "",
         "| | baseline | proposed |",
         "|---|---|---|",
     ]
-    for name, key in (("median", "median_s"), ("p95", "p95_s"), ("max", "max_s")):
-        vals = [latency_ms(f["latency_tracker_to_command"], key) for f in (fb, fp)]
-        lines.append("| %s [ms] | %s | %s |" % (name, *("-" if v is None else "%.1f" % v for v in vals)))
+    for sensor, field in (("tracker", "latency_tracker_to_command"), ("RS4 frame", "latency_rs4_frame_to_command")):
+        if not any(f[field] for f in (fb, fp)):
+            continue
+        for name, key in (("median", "median_s"), ("p95", "p95_s"), ("max", "max_s")):
+            vals = [latency_ms(f[field], key) for f in (fb, fp)]
+            lines.append("| %s %s [ms] | %s | %s |" % (sensor, name, *("-" if v is None else "%.1f" % v for v in vals)))
     lines.append("")
     if perf:
         procs = sorted({p for run in perf.values() for p in run.get("cpu_percent_of_one_core", {})})
