@@ -24,17 +24,17 @@ std::string DynamicPlanner::start(const Eigen::VectorXd& q_i, const Eigen::Vecto
   return {};
 }
 
-JointTrajectory::State JointTrajectory::stateOf(const std::vector<Piece>& pieces, double t) {
+JointTrajectory::State JointTrajectory::stateOf(const std::vector<Piece>& pieces, double t, int order) {
   if (pieces.empty()) throw std::logic_error("JointTrajectory: empty (the planner has not succeeded)");
   auto it = pieces.rbegin();
   while (std::next(it) != pieces.rend() && t < it->t0) ++it;
   const Piece& p = *it;
   const double local = std::clamp(t - p.t0, 0.0, p.law->duration());
-  State s{p.law->position(local), p.law->velocity(local), p.law->acceleration(local)};
-  if (t >= p.law->duration() + p.t0) {
-    s.v.setZero();
-    s.a.setZero();
-  }
+  const bool ended = t >= p.law->duration() + p.t0;
+  State s;
+  s.q = p.law->position(local);
+  if (order >= 1) s.v = ended ? Eigen::VectorXd::Zero(s.q.size()) : p.law->velocity(local);
+  if (order >= 2) s.a = ended ? Eigen::VectorXd::Zero(s.q.size()) : p.law->acceleration(local);
   const double tau = t - p.t0;
   if (p.prior && p.blend > 0.0 && tau >= 0.0 && tau < p.blend) {
     // Quintic blend from the prior trajectory (see the header): sigma and its time derivatives.
@@ -42,18 +42,18 @@ JointTrajectory::State JointTrajectory::stateOf(const std::vector<Piece>& pieces
     const double sigma = x * x * x * (10.0 - 15.0 * x + 6.0 * x * x);
     const double dsigma = 30.0 * x * x * (1.0 - x) * (1.0 - x) / p.blend;
     const double ddsigma = 60.0 * x * (1.0 - x) * (1.0 - 2.0 * x) / (p.blend * p.blend);
-    const State o = stateOf(*p.prior, t);
-    const Eigen::VectorXd dq = s.q - o.q, dv = s.v - o.v;
-    s.a = (1.0 - sigma) * o.a + sigma * s.a + 2.0 * dsigma * dv + ddsigma * dq;
-    s.v = (1.0 - sigma) * o.v + sigma * s.v + dsigma * dq;
+    const State o = stateOf(*p.prior, t, order);
+    const Eigen::VectorXd dq = s.q - o.q;
+    if (order >= 2) s.a = (1.0 - sigma) * o.a + sigma * s.a + 2.0 * dsigma * (s.v - o.v) + ddsigma * dq;
+    if (order >= 1) s.v = (1.0 - sigma) * o.v + sigma * s.v + dsigma * dq;
     s.q = o.q + sigma * dq;
   }
   return s;
 }
 
-Eigen::VectorXd JointTrajectory::position(double t) const { return stateOf(pieces_, t).q; }
-Eigen::VectorXd JointTrajectory::velocity(double t) const { return stateOf(pieces_, t).v; }
-Eigen::VectorXd JointTrajectory::acceleration(double t) const { return stateOf(pieces_, t).a; }
+Eigen::VectorXd JointTrajectory::position(double t) const { return stateOf(pieces_, t, 0).q; }
+Eigen::VectorXd JointTrajectory::velocity(double t) const { return stateOf(pieces_, t, 1).v; }
+Eigen::VectorXd JointTrajectory::acceleration(double t) const { return stateOf(pieces_, t, 2).a; }
 
 void JointTrajectory::mergeAt(double t, std::shared_ptr<const TimedPath> law, double blend) {
   auto prior = pieces_.empty() || !(blend > 0.0) ? nullptr : std::make_shared<const std::vector<Piece>>(pieces_);

@@ -54,7 +54,8 @@ class JointTrajectory {
   };
 
  private:
-  static State stateOf(const std::vector<Piece>& pieces, double t);
+  /// q, and v (order >= 1) and a (order >= 2) at t; the others are left empty.
+  static State stateOf(const std::vector<Piece>& pieces, double t, int order);
   std::vector<Piece> pieces_;
 };
 
