@@ -49,9 +49,14 @@ def run_lab(launch, scheduler, out, rtf, port, timeout, human_script=None):
     return os.path.join(out, records[0]) if records else None
 
 
+def task_areas(job):
+    """Task id -> area id ("" when the task has none)."""
+    return {str(t["id"]): str(t.get("area", "")) for t in job["tasks"]}
+
+
 def robot_starts_in_human_area(record, job):
     """Robot tasks of the executed schedule that started while the human worked at a task of the same area."""
-    area = {str(t["id"]): str(t.get("area", "")) for t in job["tasks"]}
+    area = task_areas(job)
     human = [e for e in record["executed"] if e["agent"] == "human"]
     bad = []
     for r in record["executed"]:
@@ -94,7 +99,7 @@ class LabUseCase(unittest.TestCase):
         self.runs = 0
         with open(rospy.get_param("~job")) as f:
             job = yaml.safe_load(f)
-        area = {str(t["id"]): str(t.get("area", "")) for t in job["tasks"]}
+        area = task_areas(job)
 
         baseline, _ = self.run_and_check("slow_baseline", "baseline", job)
         proposed, _ = self.run_and_check("slow_penalty", "penalty", job)

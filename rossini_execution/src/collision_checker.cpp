@@ -7,6 +7,7 @@
 #include <fcl/narrowphase/collision_object.h>
 #include <fcl/narrowphase/distance.h>
 
+#include <algorithm>
 #include <limits>
 
 namespace rossini_execution {
@@ -82,15 +83,10 @@ void CollisionChecker::setKeepOut(std::vector<KeepOutBox> boxes) {
 std::vector<std::string> CollisionChecker::keepOutViolations(const Eigen::VectorXd& q) const {
   std::vector<std::string> names;
   if (impl_->keep_out.empty() || !chain_.withinLimits(q)) return names;
-  const auto caps = chain_.capsules(q);
-  for (const auto& [name, box] : impl_->keep_out) {
-    for (const auto& cap : caps) {
-      if (collide(*capsuleObject({base_ * cap.a, base_ * cap.b, cap.radius}, padding_), *box)) {
-        names.push_back(name);
-        break;
-      }
-    }
-  }
+  std::vector<std::shared_ptr<fcl::CollisionObjectd>> links;
+  for (const auto& cap : chain_.capsules(q)) links.push_back(capsuleObject({base_ * cap.a, base_ * cap.b, cap.radius}, padding_));
+  for (const auto& [name, box] : impl_->keep_out)
+    if (std::any_of(links.begin(), links.end(), [&](const auto& link) { return collide(*link, *box); })) names.push_back(name);
   return names;
 }
 
@@ -103,8 +99,9 @@ bool CollisionChecker::isValid(const Eigen::VectorXd& q, std::string* why) const
   for (std::size_t k = 0; k < caps.size(); ++k) {
     const auto& lc = chain_.linkCapsules()[k];
     rossini_core::Capsule c{base_ * caps[k].a, base_ * caps[k].b, caps[k].radius};
-    if (!mountedOnSurface(chain_, lc)) {
-      const auto obj = capsuleObject(c, padding_);
+    const bool mounted = mountedOnSurface(chain_, lc);
+    const auto obj = !mounted || !impl_->keep_out.empty() ? capsuleObject(c, padding_) : nullptr;
+    if (!mounted) {
       for (const auto& s : impl_->statics) {
         if (collide(*obj, *s)) {
           if (why) *why = "link " + lc.link + " collides with the cell geometry";
@@ -113,7 +110,6 @@ bool CollisionChecker::isValid(const Eigen::VectorXd& q, std::string* why) const
       }
     }
     if (!impl_->keep_out.empty()) {
-      const auto obj = capsuleObject(c, padding_);
       for (const auto& [name, box] : impl_->keep_out) {
         if (collide(*obj, *box)) {
           if (why) *why = "link " + lc.link + " enters area " + name + ", which the human occupies (avoid_areas)";

@@ -59,12 +59,15 @@ class ExecutionInputs : public ::testing::Test {
     cell_->reset(cell_->cell.robot("arm").home);
     ASSERT_TRUE(idle(0.02));
   }
-  static rossini_msgs::ExecuteTaskResult::ConstPtr run(const std::string& task, double sim_timeout,
-                                                       const std::vector<std::string>& avoid_areas = {}) {
+  static void send(const std::string& task, const std::vector<std::string>& avoid_areas = {}) {
     rossini_msgs::ExecuteTaskGoal g;
     g.task_id = task;
     g.avoid_areas = avoid_areas;
     cell_->client->sendGoal(g);
+  }
+  static rossini_msgs::ExecuteTaskResult::ConstPtr run(const std::string& task, double sim_timeout,
+                                                       const std::vector<std::string>& avoid_areas = {}) {
+    send(task, avoid_areas);
     if (!cycleUntil([] { return cell_->client->getState().isDone(); }, sim_timeout)) return nullptr;
     return cell_->client->getResult();
   }
@@ -114,9 +117,7 @@ TEST_F(ExecutionInputs, AvoidAreasRefuseAGoalInTheHumansAreaAndAnUnknownArea) {
 
 TEST_F(ExecutionInputs, NanJointStatesStopAtOnceAndAbortTheTask) {
   restAtHome();
-  rossini_msgs::ExecuteTaskGoal g;
-  g.task_id = "free";
-  cell_->client->sendGoal(g);
+  send("free");
   ASSERT_TRUE(cycleUntil([] { return speed() > 0.2 && cell_->scaling->s > 0.15; }, 2.0)) << "the robot did not start moving";
   CycleInputs nan;
   Eigen::VectorXd q = cell_->sim->position();
@@ -141,9 +142,7 @@ TEST_F(ExecutionInputs, NanJointStatesStopAtOnceAndAbortTheTask) {
 
 TEST_F(ExecutionInputs, StaleShellsStopTheRobotUntilTheyAreFresh) {
   restAtHome();
-  rossini_msgs::ExecuteTaskGoal g;
-  g.task_id = "free";
-  cell_->client->sendGoal(g);
+  send("free");
   ASSERT_TRUE(cycleUntil([] { return speed() > 0.2; }, 2.0));
   CycleInputs silent;
   silent.publish_shells = false;
@@ -165,9 +164,7 @@ TEST_F(ExecutionInputs, StaleShellsStopTheRobotUntilTheyAreFresh) {
 
 TEST_F(ExecutionInputs, PersistentRs4StopAbortsTheTask) {
   restAtHome();
-  rossini_msgs::ExecuteTaskGoal g;
-  g.task_id = "free";
-  cell_->client->sendGoal(g);
+  send("free");
   ASSERT_TRUE(cycleUntil([] { return speed() > 0.2; }, 2.0));
   CycleInputs stop;
   stop.stop = true;
@@ -182,9 +179,7 @@ TEST_F(ExecutionInputs, PersistentRs4StopAbortsTheTask) {
 
 TEST_F(ExecutionInputs, PreemptionBringsTheRobotToASafeStop) {
   restAtHome();
-  rossini_msgs::ExecuteTaskGoal g;
-  g.task_id = "free";
-  cell_->client->sendGoal(g);
+  send("free");
   ASSERT_TRUE(cycleUntil([] { return speed() > 0.5; }, 2.0));
   cell_->client->cancelGoal();
   const double t_cancel = cell_->time();

@@ -161,9 +161,8 @@ class HumanSimNode {
     task_ = msg->data;
     // A new task during an interrupt: the interrupt is played to its end first.
     std::vector<HumanSegment> rest;
-    if (sim_->segmentIndex() < interrupt_end_)
+    if (sim_->segmentIndex() < interrupt_segments_.size())
       rest = std::vector<HumanSegment>(interrupt_segments_.begin() + static_cast<long>(sim_->segmentIndex()), interrupt_segments_.end());
-    interrupt_end_ = rest.size();
     interrupt_segments_ = rest;
     rest.insert(rest.end(), segments->begin(), segments->end());
     sim_->replaceSegments(rest);
@@ -175,13 +174,12 @@ class HumanSimNode {
     for (auto it = interrupts_.begin(); it != interrupts_.end(); ++it) {
       if (it->when_robot_starts != e->task_id) continue;
       interrupt_segments_ = it->segments;
-      interrupt_end_ = interrupt_segments_.size();
       std::vector<HumanSegment> segments = interrupt_segments_;
       const auto resume = taskSegments(task_);
       if (resume) segments.insert(segments.end(), resume->begin(), resume->end());
       sim_->replaceSegments(segments);
       ROS_INFO("human_sim: the robot started task %s: interrupting task '%s' for %zu scripted segment(s)", e->task_id.c_str(),
-               task_.c_str(), interrupt_end_);
+               task_.c_str(), interrupt_segments_.size());
       interrupts_.erase(it);
       return;
     }
@@ -269,8 +267,7 @@ class HumanSimNode {
   std::optional<rossini_core::CellDescription> cell_;
   std::string task_;                              ///< follow_tasks: the human's current task ("" none)
   std::vector<HumanInterrupt> interrupts_;        ///< not fired yet
-  std::vector<HumanSegment> interrupt_segments_;  ///< the interrupt being played (segments 0..interrupt_end_-1)
-  std::size_t interrupt_end_ = 0;
+  std::vector<HumanSegment> interrupt_segments_;  ///< the interrupt being played: the simulator's first segments
   ros::Time last_step_;
   std::vector<rossini_core::Vec3> previous_;
   std::deque<Measurement> pending_;
