@@ -17,7 +17,7 @@ void SsmParameters::validate() const {
   check(robot_position_uncertainty, robot_position_uncertainty >= 0.0, "robot_position_uncertainty (Z_r, must be >= 0 m)");
 }
 
-std::vector<std::string> ssmPresetNames() { return {"fig3_2", "table4_3"}; }
+std::vector<std::string> ssmPresetNames() { return {"fig3_2", "table4_3", "prbt_sec3_5"}; }
 
 SsmParameters ssmPreset(const std::string& name) {
   SsmParameters p;
@@ -31,6 +31,18 @@ SsmParameters ssmPreset(const std::string& name) {
     p.max_deceleration = 3.71;  // printed as -3.71 m/s^2: a deceleration, used as absolute value
     p.reaction_time = 0.002;
     p.intrusion_distance = 0.21;
+    p.human_position_uncertainty = 0.0;
+    p.robot_position_uncertainty = 0.01;
+    return p;
+  }
+  if (name == "prbt_sec3_5") {
+    // Section 3.5 gives no SSM values for the PRBT; ISO/TS 15066 asks for the robot's own stopping
+    // performance. a: joint 1 braking at the PRBT's 3.49 rad/s^2 (Pilz joint_limits.yaml) moves the flange,
+    // 0.44 m from the axis in the q_i <-> q_f sweep, at 3.49 * 0.44 = 1.54 m/s^2. T_r: the PRBT takes a new
+    // set-point every 50 ms (20 Hz), as Table 4.3's T_r = 2 ms is the UR10e's 500 Hz period.
+    p.max_deceleration = 1.54;
+    p.reaction_time = 0.05;
+    p.intrusion_distance = 0.21;  // C, Z_d, Z_r as in Table 4.3
     p.human_position_uncertainty = 0.0;
     p.robot_position_uncertainty = 0.01;
     return p;

@@ -30,6 +30,19 @@ TEST(Ssm, Table43Preset) {
   EXPECT_THROW(ssmPreset("nope"), std::invalid_argument);
 }
 
+TEST(Ssm, PrbtSection35Preset) {
+  const auto p = ssmPreset("prbt_sec3_5");
+  EXPECT_NEAR(p.max_deceleration, 3.49 * 0.44, 0.005);  // 1.5356, rounded to 1.54
+  EXPECT_DOUBLE_EQ(p.reaction_time, 0.05);
+  EXPECT_DOUBLE_EQ(p.constantTerms(), 0.22);
+  // A standing human 0.1 m beyond C + Z_d + Z_r: sqrt((a T_r)^2 + 2 a 0.1) - a T_r, about 0.48 m/s, below
+  // the 0.69 m/s the flange sweeps at; with table4_3 the same distance allows about 0.85 m/s.
+  const double aTr = 1.54 * 0.05;
+  EXPECT_NEAR(maxRobotSpeed(0.32, 0.0, p), std::sqrt(aTr * aTr + 0.2 * 1.54) - aTr, 1e-12);
+  EXPECT_LT(maxRobotSpeed(0.32, 0.0, p), 0.5);
+  EXPECT_GT(maxRobotSpeed(0.32, 0.0, ssmPreset("table4_3")), 0.8);
+}
+
 TEST(Ssm, MaxSpeedInvertsTheProtectiveDistance) {
   // v_max is the robot speed at which S_p equals the separation (eq. 3.4 = separation).
   for (const auto& name : rossini_core::ssmPresetNames()) {

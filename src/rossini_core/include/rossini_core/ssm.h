@@ -37,9 +37,12 @@ struct SsmParameters {
   void validate() const;
 };
 
-/// Named presets from the thesis: "fig3_2" (Fig. 3.2: a = 7.5 m/s^2, T_r = 2 ms, C + Z_d + Z_r = 1.3 m,
-/// all of it attributed to C) and "table4_3" (Table 4.3: a = 3.71 m/s^2, T_r = 2 ms, C = 0.21 m,
-/// Z_d = 0, Z_r = 0.01 m). Throws std::invalid_argument for an unknown name, listing the known ones.
+/// Named presets: "fig3_2" (Fig. 3.2: a = 7.5 m/s^2, T_r = 2 ms, C + Z_d + Z_r = 1.3 m, all of it
+/// attributed to C), "table4_3" (Table 4.3: a = 3.71 m/s^2, T_r = 2 ms, C = 0.21 m, Z_d = 0, Z_r = 0.01 m)
+/// and "prbt_sec3_5" (the PRBT of section 3.5, which gives no values: a = 1.54 m/s^2,
+/// the flange's deceleration when joint 1 brakes at its 3.49 rad/s^2 limit in the q_i <-> q_f sweep;
+/// T_r = 50 ms, the 20 Hz set-point period; C, Z_d, Z_r of Table 4.3). Throws std::invalid_argument for
+/// an unknown name, listing the known ones.
 SsmParameters ssmPreset(const std::string& name);
 /// Names accepted by ssmPreset().
 std::vector<std::string> ssmPresetNames();
