@@ -5,6 +5,7 @@ alpha_min: 0.2              # eq. 3.21
 input_timeout: 0.1          # [s] joint states, RS4 separation and human shells older than this: alpha = 0
 use_separation: true        # require RS4 (delta_s, stop)
 use_shells: true            # require the perception's human shells
+retreat_in_protective_stop: false   # true: inside the protective distance the robot may move away from the human
 beta_enabled: true          # alpha <= alpha_min asks the planner for a new trajectory
 beta_replan_period: 0.5     # [s] at most one beta replan per period
 horizon_rate: 20.0          # [Hz] Alg. 4 horizon checks
@@ -14,6 +15,7 @@ planning_time: 0.5          # [s] RRT-Connect time limit per (re)plan
 clearance: 0.01             # [m] padding of the link capsules for planning
 human_clearance: 0.21       # [m] extra padding of the human shells for planning: clearance + 0.21 = C + Z_r of
                             # Table 4.3, so that planned paths stay out of the protective stop
+# horizon_clearance: 0.21   # [m] the same padding for the horizon check (Alg. 4); default: human_clearance
 give_up_timeout: 10.0       # [s] unplannable start, failed replanning, or a persistent stop before aborting the task
 goal_tolerance: 0.002       # [rad | m]
 tracking_gain: 20.0         # [1/s] feedback toward q(s), scaled with the command

@@ -147,4 +147,13 @@ double CollisionChecker::clearance(const Eigen::VectorXd& q) const {
   return best;
 }
 
+double CollisionChecker::humanDistance(const Eigen::VectorXd& q) const {
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& cap : chain_.capsules(q)) {
+    const rossini_core::Capsule c{base_ * cap.a, base_ * cap.b, cap.radius + padding_};
+    for (const auto& h : impl_->humans) best = std::min(best, rossini_core::capsuleDistance(c, h).distance);
+  }
+  return best;
+}
+
 }  // namespace rossini_execution

@@ -6,16 +6,29 @@
 
 namespace rossini_execution {
 
-DynamicPlanner::DynamicPlanner(const CollisionChecker& checker, const JointSpacePlanner& planner, DynamicPlannerOptions options)
-    : checker_(checker), planner_(planner), options_(std::move(options)) {
+DynamicPlanner::DynamicPlanner(const CollisionChecker& checker, const JointSpacePlanner& planner, DynamicPlannerOptions options,
+                               std::vector<const JointSpacePlanner*> fallbacks)
+    : checker_(checker), planner_(planner), options_(std::move(options)), fallbacks_(std::move(fallbacks)) {
   if (options_.horizon < 1 || !(options_.horizon_step > 0.0)) throw std::invalid_argument("DynamicPlanner: horizon must be >= 1 and its step > 0");
+}
+
+PlanResult DynamicPlanner::plan(const Eigen::VectorXd& from, const Eigen::VectorXd& to) const {
+  PlanResult r = planner_.plan(from, to);
+  std::string reasons = r.reason;
+  for (const JointSpacePlanner* fallback : fallbacks_) {
+    if (r.success) break;
+    r = fallback->plan(from, to);
+    reasons += "; with a narrower human padding: " + r.reason;
+  }
+  if (!r.success) r.reason = reasons;
+  return r;
 }
 
 std::string DynamicPlanner::start(const Eigen::VectorXd& q_i, const Eigen::VectorXd& q_f) {
   goal_ = q_f;
   trajectory_ = JointTrajectory();
   replans_ = 0;
-  const PlanResult r = planner_.plan(q_i, q_f);
+  const PlanResult r = plan(q_i, q_f);
   if (!r.success) return r.reason;
   const auto path = blend(r.waypoints);
   if (!path) return "the planned path collides once its corners are blended";
@@ -71,10 +84,10 @@ std::optional<rossini_core::BlendedPath> DynamicPlanner::blend(const std::vector
   return std::nullopt;
 }
 
-std::string DynamicPlanner::replan(double t_now, double t_rp) {
+std::string DynamicPlanner::replan(double t_now, double t_rp, bool at_rest) {
   // Alg. 5 with the merge described in the header.
   const Eigen::VectorXd q_now = position(t_now);
-  const Eigen::VectorXd v_now = velocity(t_now);
+  const Eigen::VectorXd v_now = at_rest ? Eigen::VectorXd::Zero(q_now.size()) : velocity(t_now);
   const double speed = v_now.norm();
   std::vector<Eigen::VectorXd> waypoints{q_now};
   double t_prefix = t_now + 0.05;
@@ -86,7 +99,7 @@ std::string DynamicPlanner::replan(double t_now, double t_rp) {
   for (double t = t_prefix; t < t_rp; t += 0.05) waypoints.push_back(position(t));  // the old, free prefix
   const Eigen::VectorXd q_rp = position(t_rp);
   if ((q_rp - waypoints.back()).norm() > 1e-9) waypoints.push_back(q_rp);
-  const PlanResult r = planner_.plan(q_rp, goal_);
+  const PlanResult r = plan(q_rp, goal_);
   if (!r.success) return r.reason;
   waypoints.insert(waypoints.end(), r.waypoints.begin() + 1, r.waypoints.end());
   if (waypoints.size() < 2) waypoints.push_back(goal_);
@@ -96,12 +109,14 @@ std::string DynamicPlanner::replan(double t_now, double t_rp) {
   auto law = std::make_shared<const TimedPath>(
       TimedPath::compute(*path, options_.qd_max, options_.qdd_max, options_.grid_step, speed));
   last_speed_lowered_ = law->initialSpeedLowered();
-  trajectory_.mergeAt(t_now, law, options_.merge_blend);
+  // At rest the new law starts from rest where the robot stands: nothing to blend. (A blend would start with
+  // the old path's direction, which the scaling may forbid, e.g. toward the human: s would never advance.)
+  trajectory_.mergeAt(t_now, law, at_rest ? 0.0 : options_.merge_blend);
   ++replans_;
   return {};
 }
 
-DynamicPlanner::Update DynamicPlanner::update(double t, bool beta) {
+DynamicPlanner::Update DynamicPlanner::update(double t, bool beta, bool at_rest) {
   Update u;
   if (trajectory_.empty()) {
     u.failed = true;
@@ -120,7 +135,7 @@ DynamicPlanner::Update DynamicPlanner::update(double t, bool beta) {
     const double ti = std::min(end, t + i * options_.horizon_step);
     if (!checker_.isValid(position(ti))) {
       u.horizon_infeasible = true;
-      const std::string why = replan(t, last_feasible);
+      const std::string why = replan(t, last_feasible, at_rest);
       u.replanned = why.empty();
       u.failed = !why.empty();
       u.velocity_continuous = !u.replanned || !last_speed_lowered_;
@@ -132,7 +147,7 @@ DynamicPlanner::Update DynamicPlanner::update(double t, bool beta) {
   }
   // Alg. 4 lines 13-15: beta requests a more efficient trajectory from the current configuration.
   if (beta) {
-    const std::string why = replan(t, t);
+    const std::string why = replan(t, t, at_rest);
     u.replanned = why.empty();
     u.failed = !why.empty();
     u.velocity_continuous = !u.replanned || !last_speed_lowered_;

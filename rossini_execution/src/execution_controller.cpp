@@ -135,14 +135,16 @@ ControlOutput ExecutionController::step(const ControlInputs& in) {
     const double decel = std::min(-options_.limits.qdd_min[j], options_.limits.qdd_max[j]);
     stopping_time = std::max(stopping_time, std::abs(in.q_dot[j]) / decel);
   }
-  for (const auto& p : out.points) {
+  for (auto& p : out.points) {
     const double s_p = p.human_speed * (options_.ssm.reaction_time + stopping_time) + options_.ssm.constantTerms();
     if (p.distance < s_p) {
       out.protective_stop = true;
-      break;
+      if (!options_.retreat_in_protective_stop) break;
+      p.v_max = 0.0;  // this point may still move away from the human, or sideways, never toward him
     }
   }
-  out.delta_s = why.empty() && !out.protective_stop ? delta_s : 0.0;
+  const bool hold_all = out.protective_stop && !options_.retreat_in_protective_stop;
+  out.delta_s = why.empty() && !hold_all ? delta_s : 0.0;
 
   // Path-velocity decomposition with position feedback: the direction d = q'(s) + K (q(s) - q) is what
   // alpha scales, so the feedback obeys the same rows of (3.16) as the nominal velocity.

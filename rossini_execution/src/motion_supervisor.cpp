@@ -11,26 +11,58 @@ MotionSupervisor::MotionSupervisor(const rossini_core::KinematicChain& chain, co
   if (!(options_.give_up_timeout > 0.0)) throw std::invalid_argument("MotionSupervisor: give_up_timeout must be > 0 s");
   if (!(options_.human_clearance >= 0.0)) throw std::invalid_argument("MotionSupervisor: human_clearance must be >= 0 m");
   if (!(options_.beta_replan_period >= 0.0)) throw std::invalid_argument("MotionSupervisor: beta_replan_period must be >= 0 s");
+  if (!(options_.horizon_clearance >= 0.0 && options_.horizon_clearance <= options_.human_clearance))
+    throw std::invalid_argument("MotionSupervisor: horizon_clearance must be in [0, human_clearance] m");
   checker_ = std::make_unique<CollisionChecker>(chain, base, static_geometry, options_.clearance);
+  horizon_checker_ = std::make_unique<CollisionChecker>(chain, base, static_geometry, options_.clearance);
   static_checker_ = std::make_unique<CollisionChecker>(chain, base, static_geometry, options_.clearance);
   planner_ = std::make_unique<JointSpacePlanner>(*checker_, options_.planner);
-  dynamic_ = std::make_unique<DynamicPlanner>(*checker_, *planner_, options_.dynamic);
+  std::vector<const JointSpacePlanner*> fallbacks;
+  if (options_.horizon_clearance < options_.human_clearance) {
+    keep_distance_checker_ = std::make_unique<CollisionChecker>(chain, base, static_geometry, options_.clearance);
+    keep_distance_planner_ = std::make_unique<JointSpacePlanner>(*keep_distance_checker_, options_.planner);
+    fallback_planner_ = std::make_unique<JointSpacePlanner>(*horizon_checker_, options_.planner);
+    fallbacks = {keep_distance_planner_.get(), fallback_planner_.get()};
+  }
+  dynamic_ = std::make_unique<DynamicPlanner>(*horizon_checker_, *planner_, options_.dynamic, fallbacks);
 }
 
+namespace {
+std::vector<rossini_core::Capsule> padded(const std::vector<rossini_core::Capsule>& capsules, double by) {
+  std::vector<rossini_core::Capsule> out = capsules;
+  for (auto& c : out) c.radius += by;
+  return out;
+}
+}  // namespace
+
 void MotionSupervisor::setHumanCapsules(const std::vector<rossini_core::Capsule>& capsules) {
-  std::vector<rossini_core::Capsule> padded = capsules;
-  for (auto& c : padded) c.radius += options_.human_clearance;
-  checker_->setHumanCapsules(padded);
+  humans_ = capsules;
+  checker_->setHumanCapsules(padded(capsules, options_.human_clearance));
+  horizon_checker_->setHumanCapsules(padded(capsules, options_.horizon_clearance));
+  if (keep_distance_checker_) keep_distance_checker_->setHumanCapsules(padded(capsules, options_.horizon_clearance));
+}
+
+void MotionSupervisor::keepDistanceFrom(const Eigen::VectorXd& q) {
+  if (!keep_distance_checker_) return;
+  // The padding that q just clears (2 mm to spare), within [horizon_clearance, human_clearance]: a path
+  // planned with it keeps the human at least as far as he is from q.
+  keep_distance_checker_->setHumanCapsules(humans_);
+  const double distance = keep_distance_checker_->humanDistance(q);
+  const double pad = std::clamp(distance - 0.002, options_.horizon_clearance, options_.human_clearance);
+  keep_distance_checker_->setHumanCapsules(padded(humans_, pad));
 }
 
 std::vector<std::string> MotionSupervisor::setKeepOutAreas(const std::vector<KeepOutBox>& boxes, const Eigen::VectorXd& q) {
-  checker_->setKeepOut(boxes);
-  const std::vector<std::string> inside = checker_->keepOutViolations(q);
-  if (inside.empty()) return inside;
+  const std::vector<std::string> inside = [&] {
+    horizon_checker_->setKeepOut(boxes);
+    return horizon_checker_->keepOutViolations(q);
+  }();
   std::vector<KeepOutBox> kept;
   for (const auto& b : boxes)
     if (std::find(inside.begin(), inside.end(), b.name) == inside.end()) kept.push_back(b);
   checker_->setKeepOut(kept);
+  horizon_checker_->setKeepOut(kept);
+  if (keep_distance_checker_) keep_distance_checker_->setKeepOut(kept);
   return inside;
 }
 
@@ -48,13 +80,15 @@ std::string MotionSupervisor::checkGoal(const Eigen::VectorXd& goal) const {
 std::string MotionSupervisor::plan(const Eigen::VectorXd& q, const Eigen::VectorXd& goal) {
   failing_since_.reset();
   last_beta_replan_ = -1e300;
+  keepDistanceFrom(q);
   return dynamic_->start(q, goal);
 }
 
-MotionSupervisor::Tick MotionSupervisor::tick(double now, double s, bool beta) {
+MotionSupervisor::Tick MotionSupervisor::tick(double now, double s, bool beta, bool at_rest) {
   Tick t;
   const bool beta_allowed = options_.beta_enabled && beta && now - last_beta_replan_ >= options_.beta_replan_period;
-  const DynamicPlanner::Update u = dynamic_->update(s, beta_allowed);
+  if (dynamic_->hasTrajectory()) keepDistanceFrom(dynamic_->position(s));
+  const DynamicPlanner::Update u = dynamic_->update(s, beta_allowed, at_rest);
   t.replanned = u.replanned;
   t.reason = u.reason;
   if (u.replanned && beta_allowed && !u.horizon_infeasible) last_beta_replan_ = now;

@@ -1,7 +1,8 @@
 // Alg. 4-5 on the lab cell: a human stepping into the planned motion triggers a replan from the last
 // feasible horizon configuration; the merged trajectory is continuous in position, velocity and acceleration, avoids the
-// human, and reaches the goal.
+// human, and reaches the goal. MotionSupervisor: the horizon and planning paddings (horizon_clearance).
 #include "rossini_execution/dynamic_planner.h"
+#include "rossini_execution/motion_supervisor.h"
 
 #include "lab_fixture.h"
 
@@ -95,4 +96,99 @@ TEST(DynamicPlanner, BetaReplansFromTheCurrentConfigurationAndFailureIsReported)
   EXPECT_NE(f.reason.find("goal configuration is invalid"), std::string::npos) << f.reason;
   DynamicPlanner empty(lab.checker, planner, limits());
   EXPECT_TRUE(empty.update(0.0, false).failed);
+}
+
+TEST(DynamicPlanner, AtRestABetaReplanStartsFromRestWithoutBlend) {
+  Lab lab;
+  seedPlanner(5);
+  JointSpacePlanner planner(lab.checker, {1.0, 0.005, true});
+  DynamicPlanner dp(lab.checker, planner, limits());
+  const Eigen::VectorXd a = lab.cell.task("4").goals.back(), b = lab.cell.task("8").goals.back();
+  ASSERT_EQ(dp.start(a, b), "");
+  const double t = 0.4 * dp.endTime();
+  const Eigen::VectorXd q = dp.position(t);
+  ASSERT_GT(dp.velocity(t).norm(), 0.1);  // the old trajectory moves there; the robot is held (alpha = 0)
+  const auto u = dp.update(t, /*beta=*/true, /*at_rest=*/true);
+  ASSERT_TRUE(u.replanned) << u.reason;
+  EXPECT_NEAR((dp.position(t) - q).norm(), 0.0, 1e-9);
+  EXPECT_NEAR(dp.velocity(t).norm(), 0.0, 1e-9);          // from rest, not along the old path
+  EXPECT_NEAR((dp.position(t + 1e-3) - q).norm(), 0.0, 1e-4);
+}
+
+namespace {
+
+/// The lab arm's MotionSupervisor with the given horizon clearance (human_clearance 0.21 m).
+std::unique_ptr<MotionSupervisor> supervisor(const Lab& lab, double horizon_clearance) {
+  MotionSupervisorOptions o;
+  o.planner = {2.0, 0.005, true};
+  o.dynamic = limits();
+  o.human_clearance = 0.21;
+  o.horizon_clearance = horizon_clearance;
+  return std::make_unique<MotionSupervisor>(lab.model.chain(), lab.arm.base_pose.isometry(), lab.cell.static_geometry, o);
+}
+
+/// Smallest human distance of the padded link capsules along a trajectory (every 10 ms).
+double closestApproach(const CollisionChecker& c, const JointTrajectory& traj, double from = 0.0) {
+  double d = 1e9;
+  for (double t = from; t <= traj.endTime(); t += 0.01) d = std::min(d, c.humanDistance(traj.position(t)));
+  return d;
+}
+
+}  // namespace
+
+TEST(MotionSupervisor, HorizonClearanceLeavesNearPathsToTheScalingWhilePlansKeepTheWidePadding) {
+  Lab lab;
+  const Eigen::VectorXd a = lab.cell.task("4").goals.back(), b = lab.cell.task("8").goals.back();
+  EXPECT_THROW(supervisor(lab, 0.3), std::invalid_argument);
+  seedPlanner(7);
+  auto wide = supervisor(lab, 0.21);
+  ASSERT_EQ(wide->plan(a, b), "");
+  const JointTrajectory nominal = wide->trajectory();
+  const double T = nominal.endTime();
+  // A hand beside the path's middle: 0.08-0.18 m from the padded links at the closest (inside the
+  // protective distance, not in collision), clear of the start and the goal.
+  const Eigen::Isometry3d base = lab.arm.base_pose.isometry();
+  const rossini_core::Vec3 mid = base * lab.checker.chain().tipPose(nominal.position(0.5 * T)).translation();
+  std::vector<rossini_core::Capsule> hand;
+  for (const rossini_core::Vec3& dir : {rossini_core::Vec3(0, 0, 1), rossini_core::Vec3(0, -1, 0), rossini_core::Vec3(0, 1, 0),
+                                       rossini_core::Vec3(1, 0, 0), rossini_core::Vec3(-1, 0, 0)}) {
+    for (double offset = 0.15; offset <= 0.3 && hand.empty(); offset += 0.01) {
+      const rossini_core::Vec3 c = mid + offset * dir;
+      lab.checker.setHumanCapsules({{c, c, 0.04}});
+      const double d = closestApproach(lab.checker, nominal);
+      if (d > 0.08 && d < 0.18 && lab.checker.humanDistance(a) > 0.25 && lab.checker.humanDistance(b) > 0.25)
+        hand = {{c, c, 0.04}};
+    }
+  }
+  ASSERT_FALSE(hand.empty()) << "test setup: no place for the hand beside the path";
+  lab.checker.setHumanCapsules(hand);
+  double t_close = 0.0, d_close = 1e9;
+  for (double s = 0.0; s <= T; s += 0.01) {
+    const double d = lab.checker.humanDistance(nominal.position(s));
+    if (d < d_close) d_close = d, t_close = s;
+  }
+  const double s_check = std::max(0.0, t_close - 0.5);  // the closest approach is in the 1 s horizon
+
+  // Equal paddings (the default): the horizon replans as soon as the path comes within 0.22 m of the hand.
+  wide->setHumanCapsules(hand);
+  EXPECT_TRUE(wide->tick(0.0, s_check, false).replanned);
+
+  // horizon_clearance 0.05 m: the same path is feasible (the scaling slows the robot down there) ...
+  seedPlanner(7);
+  auto narrow = supervisor(lab, 0.05);
+  ASSERT_EQ(narrow->plan(a, b), "");
+  narrow->setHumanCapsules(hand);
+  EXPECT_LT(closestApproach(lab.checker, narrow->trajectory()), 0.18);
+  const auto t = narrow->tick(0.0, s_check, false);
+  EXPECT_FALSE(t.replanned) << t.reason;
+  // ... but a new plan keeps the wide padding: 0.21 m from the hand (+ the links' 0.01 m).
+  ASSERT_EQ(narrow->plan(a, b), "");
+  EXPECT_GE(closestApproach(lab.checker, narrow->trajectory()), 0.21 - 1e-3);
+
+  // From a configuration inside the wide padding the wide planner cannot start; the supervisor falls back to
+  // the padding that this configuration clears: the new path never comes closer to the hand.
+  const Eigen::VectorXd q_close = nominal.position(t_close);
+  EXPECT_NE(wide->plan(q_close, b), "");
+  ASSERT_EQ(narrow->plan(q_close, b), "");
+  EXPECT_GE(closestApproach(lab.checker, narrow->trajectory()), d_close - 0.002 - 1e-3);
 }

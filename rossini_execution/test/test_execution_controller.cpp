@@ -21,17 +21,20 @@ namespace {
 constexpr double kPeriod = 0.002;  // [s] 500 Hz
 
 struct Loop {
+  explicit Loop(bool retreat_in_protective_stop = false)
+      : options(makeOptions(lab, retreat_in_protective_stop)), controller(lab.model.chain(), lab.arm.base_pose.isometry(), options) {}
   Lab lab;
   Eigen::VectorXd a = lab.cell.task("4").goals.back(), b = lab.cell.task("8").goals.back();
-  ExecutionControllerOptions options = makeOptions(lab);
-  ExecutionController controller{lab.model.chain(), lab.arm.base_pose.isometry(), options};
+  ExecutionControllerOptions options;
+  ExecutionController controller;
   rossini_sim::RobotSimulator robot{rossini_sim::RobotSimulatorConfig::fromModel(lab.model, lab.checker.chain(), 1.0 / kPeriod, 25), a};
   double t = 0.0;
   SeparationInput separation{0.0, true, false, 1.0, ""};
   HumanShells shells{0.0, true, "", {}, {}};
 
-  static ExecutionControllerOptions makeOptions(const Lab& lab) {
+  static ExecutionControllerOptions makeOptions(const Lab& lab, bool retreat_in_protective_stop) {
     ExecutionControllerOptions o;
+    o.retreat_in_protective_stop = retreat_in_protective_stop;
     o.limits.qd_max = lab.checker.chain().velocityLimits();
     o.limits.qd_min = -o.limits.qd_max;
     o.limits.qdd_max = lab.model.accelerationLimits();
@@ -181,6 +184,55 @@ TEST(ExecutionController, ApproachingHumanNeverSeesTheRobotFasterThanVmax) {
   EXPECT_GT(closest, 0.0) << "the robot must never touch the capsule";
   RecordProperty("iso_bound_cycles", limited);
   RecordProperty("protective_stop_cycles", stops);
+}
+
+TEST(ExecutionController, InsideTheProtectiveDistanceTheRobotHoldsOrOnlyRetreats) {
+  // A small capsule 0.12 or 0.17 m from the moving tool, in 6 directions: inside the protective separation
+  // distance (C + Z_r = 0.22 m) of some control points. The default protective stop holds the robot in every
+  // case. With retreat_in_protective_stop the robot goes on exactly when none of the points inside moves
+  // toward the capsule (else an ISO row of such a point holds it); both happen among the placements.
+  int moved = 0, held = 0;
+  for (const bool retreat : {false, true}) {
+    for (int k = 0; k < 12; ++k) {
+      rossini_core::Vec3 dir = rossini_core::Vec3::Zero();
+      dir[k % 3] = (k / 3) % 2 ? -1.0 : 1.0;
+      const double offset = k < 6 ? 0.12 : 0.17;
+      SCOPED_TRACE(std::string(retreat ? "retreat" : "hold") + ", placement " + std::to_string(k));
+      seedPlanner(3);
+      Loop loop(retreat);
+      loop.controller.follow(loop.plan());
+      for (int i = 0; i < 150; ++i) loop.cycle();  // 0.3 s: the robot is moving
+      const rossini_core::Vec3 tool =
+          loop.lab.arm.base_pose.isometry() * loop.lab.checker.chain().tipPose(loop.robot.position()).translation();
+      const rossini_core::Vec3 c = tool + offset * dir;
+      loop.shells.capsules = {{c, c, 0.02}};
+      loop.shells.velocities = {rossini_core::Vec3::Zero()};
+      const ControlOutput out = loop.cycle();
+      bool inside = false;
+      for (const auto& p : out.points) inside |= p.distance < loop.options.ssm.constantTerms();
+      if (!inside) continue;
+      ASSERT_TRUE(out.protective_stop);
+      if (!retreat) {
+        EXPECT_EQ(out.q_dot_cmd.norm(), 0.0);
+        continue;
+      }
+      if (out.q_dot_cmd.norm() > 0.0) {
+        ++moved;
+        for (std::size_t i = 0; i < out.points.size(); ++i) {
+          if (out.points[i].distance < loop.options.ssm.constantTerms()) {
+            EXPECT_LE(out.scaling.velocity_toward_human[i], 1e-9) << out.points[i].name;
+          }
+        }
+      } else {
+        ++held;
+        EXPECT_NE(out.scaling.binding.find("iso:"), std::string::npos) << out.scaling.binding;
+      }
+    }
+  }
+  EXPECT_GT(moved, 0) << "no placement let the robot retreat";
+  EXPECT_GT(held, 0) << "no placement held the robot";
+  RecordProperty("retreating_placements", moved);
+  RecordProperty("held_placements", held);
 }
 
 TEST(ExecutionController, ReplaceKeepsTheTrajectoryTimeAndClearHolds) {

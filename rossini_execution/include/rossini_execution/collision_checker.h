@@ -44,6 +44,9 @@ class CollisionChecker {
   bool isValid(const Eigen::VectorXd& q, std::string* why = nullptr) const;
   /// Smallest distance [m] from any checked link capsule to the static geometry and the human capsules.
   double clearance(const Eigen::VectorXd& q) const;
+  /// Smallest distance [m] from any link capsule (padded by `clearance`) to the human capsules; infinity
+  /// without humans.
+  double humanDistance(const Eigen::VectorXd& q) const;
 
   const rossini_core::KinematicChain& chain() const { return chain_; }
 

@@ -12,6 +12,11 @@
 /// = 0, σ(1) = 1, σ'(1) = σ''(1) = 0: position, velocity and acceleration are continuous (eq. 3.15) even
 /// though the new time law is recomputed, not spliced (both follow the same, free path prefix meanwhile).
 /// Every blended path is checked for collisions (blending cuts corners) and re-blended tighter if needed.
+///
+/// Feasibility and planning may use different human paddings: `checker` decides what is feasible (the horizon
+/// check, the blended paths: the old path prefix is only known to be feasible); `planner` plans the new part,
+/// usually with a wider padding (paths that keep out of the protective distance), and the `fallbacks`, in
+/// order, when it finds no path (e.g. the robot already is inside the wider padding).
 #pragma once
 
 #include "rossini_execution/joint_space_planner.h"
@@ -70,7 +75,9 @@ struct DynamicPlannerOptions {
 
 class DynamicPlanner {
  public:
-  DynamicPlanner(const CollisionChecker& checker, const JointSpacePlanner& planner, DynamicPlannerOptions options);
+  /// The `fallbacks` must outlive the planner, as `checker` and `planner` do.
+  DynamicPlanner(const CollisionChecker& checker, const JointSpacePlanner& planner, DynamicPlannerOptions options,
+                 std::vector<const JointSpacePlanner*> fallbacks = {});
 
   /// Alg. 4 line 2: plans from q_i to q_f. Returns "" or the reason of failure.
   std::string start(const Eigen::VectorXd& q_i, const Eigen::VectorXd& q_f);
@@ -88,8 +95,10 @@ class DynamicPlanner {
   };
   /// Alg. 4 lines 6-16 at the current trajectory time `t` (the q_c of eq. 3.20 as a time on the current
   /// trajectory): check the horizon, replan from the last feasible configuration if a configuration of the
-  /// horizon collides, replan from the current configuration if `beta`.
-  Update update(double t, bool beta);
+  /// horizon collides, replan from the current configuration if `beta`. `at_rest`: the scaling holds the
+  /// robot (alpha = 0), so a beta replan starts from rest, in the direction of the new path, instead of
+  /// continuing along the old one.
+  Update update(double t, bool beta, bool at_rest = false);
 
   bool hasTrajectory() const { return !trajectory_.empty(); }
   /// The merged trajectory (a cheap copy for the control loop).
@@ -102,12 +111,15 @@ class DynamicPlanner {
   int replans() const { return replans_; }
 
  private:
-  std::string replan(double t_now, double t_rp);
+  std::string replan(double t_now, double t_rp, bool at_rest = false);
+  /// planner_, then the fallbacks until one succeeds; the reason of failure names every attempt.
+  PlanResult plan(const Eigen::VectorXd& from, const Eigen::VectorXd& to) const;
   /// A collision-free blended path through the waypoints, or nullopt.
   std::optional<rossini_core::BlendedPath> blend(const std::vector<Eigen::VectorXd>& waypoints) const;
   const CollisionChecker& checker_;
   const JointSpacePlanner& planner_;
   DynamicPlannerOptions options_;
+  std::vector<const JointSpacePlanner*> fallbacks_;
   Eigen::VectorXd goal_;
   JointTrajectory trajectory_;
   int replans_ = 0;

@@ -14,7 +14,10 @@
 ///   d_i < v_h,i (T_r + T_s) + C + Z_d + Z_r,
 /// where T_s = max_j |q_dot_j| / qdd_max,j is the time the robot needs to stop at its joint acceleration
 /// limits (eq. 3.4 with S_r = S_s = 0, since the command after the stop is zero). This also covers
-/// motion tangential to the human, which the rows of (3.16) leave free.
+/// motion tangential to the human, which the rows of (3.16) leave free. With retreat_in_protective_stop,
+/// the points inside their protective distance get v_max = 0 instead: the robot may still move along its
+/// path if none of them moves toward the human (the letter of (3.16), which limits only the velocity toward
+/// the human), so that a beta replan can take it away.
 ///
 /// beta is raised only when the human shells keep alpha at or below alpha_min (an ISO row binds or the
 /// protective stop holds): not for input faults, not when RS4's delta_s is the bound (a new path cannot
@@ -48,6 +51,9 @@ struct ExecutionControllerOptions {
   double goal_tolerance = 1e-3;      ///< [rad | m] max joint error at the end of a trajectory
   bool use_separation = true;        ///< require RS4's Separation (delta_s, stop)
   bool use_shells = true;            ///< require the perception's human shells
+  /// false: the protective stop holds the robot (alpha = 0); true: inside the protective distance the
+  /// robot may only move away from the human or sideways (see the file comment)
+  bool retreat_in_protective_stop = false;
 };
 
 /// The human shells at one instant, in `world`.
@@ -89,6 +95,9 @@ enum class HoldCause {
 /// [s] of trajectory time that counts as progress when a task is watched for being stuck (the nodelet's
 /// give_up_timeout): creeping at a tiny alpha (eq. 3.14 near d = C) is no progress.
 inline constexpr double kMinTaskProgress = 0.1;
+/// Scaling factors at or below this count as "the controller holds the robot" for the planner
+/// (MotionSupervisor::tick's at_rest).
+inline constexpr double kAtRestAlpha = 1e-3;
 
 struct ControlOutput {
   Eigen::VectorXd q_dot_cmd;          ///< eq. 3.18 (+ scaled tracking feedback); zero on hold

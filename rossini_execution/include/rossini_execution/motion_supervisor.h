@@ -30,6 +30,12 @@ struct MotionSupervisorOptions {
   /// [m] extra padding of the human capsules for planning: paths keep this much farther from the human
   /// than from the cell, so that they do not run into the protective stop (C + Z_d + Z_r - clearance)
   double human_clearance = 0.21;
+  /// [m] extra padding of the human capsules for feasibility (the horizon check of Alg. 4 and the merged
+  /// paths), <= human_clearance. Smaller: the horizon replans only when the path would (nearly) collide, and
+  /// a path that merely comes too close is left to the scaling and beta (section 3.5). When the robot is
+  /// already inside human_clearance, plans fall back first to the padding that keeps the human as far as
+  /// he is now (so that the new path does not approach him), then to this one.
+  double horizon_clearance = 0.21;
   double give_up_timeout = 5.0;        ///< [s] continuous replanning failure before giving up
   double beta_replan_period = 0.5;     ///< [s] at most one beta replan per period
   bool beta_enabled = true;            ///< false: alpha <= alpha_min does not replan (the robot waits)
@@ -49,7 +55,7 @@ class MotionSupervisor {
   /// are left out, so that the robot can leave them; their names are returned.
   std::vector<std::string> setKeepOutAreas(const std::vector<KeepOutBox>& boxes, const Eigen::VectorXd& q);
   /// Names of the keep-out areas that the configuration `q` enters.
-  std::vector<std::string> keepOutViolations(const Eigen::VectorXd& q) const { return checker_->keepOutViolations(q); }
+  std::vector<std::string> keepOutViolations(const Eigen::VectorXd& q) const { return horizon_checker_->keepOutViolations(q); }
 
   /// Why `goal` can never be reached whatever the human does (outside the joint limits, wrong size, in
   /// collision with the cell), or "".
@@ -64,16 +70,24 @@ class MotionSupervisor {
     bool gave_up = false;   ///< failing for longer than give_up_timeout
     std::string reason;
   };
-  /// Alg. 4 lines 6-16 at controller time `s`; `beta` is the controller's latest request.
-  Tick tick(double now, double s, bool beta);
+  /// Alg. 4 lines 6-16 at controller time `s`; `beta` is the controller's latest request; `at_rest`: the
+  /// controller holds the robot (alpha = 0), see DynamicPlanner::update.
+  Tick tick(double now, double s, bool beta, bool at_rest = false);
   int replans() const { return dynamic_->replans(); }
   const MotionSupervisorOptions& options() const { return options_; }
 
  private:
+  /// Pads the keep-distance checker's humans so that `q` just clears them (see horizon_clearance).
+  void keepDistanceFrom(const Eigen::VectorXd& q);
   MotionSupervisorOptions options_;
-  std::unique_ptr<CollisionChecker> checker_;
+  std::unique_ptr<CollisionChecker> checker_;          ///< human padded by human_clearance: planning
+  std::unique_ptr<CollisionChecker> horizon_checker_;  ///< human padded by horizon_clearance: feasibility
   std::unique_ptr<CollisionChecker> static_checker_;  ///< cell geometry only, for checkGoal
   std::unique_ptr<JointSpacePlanner> planner_;
+  std::unique_ptr<JointSpacePlanner> fallback_planner_;  ///< on horizon_checker_; null if the paddings are equal
+  std::unique_ptr<CollisionChecker> keep_distance_checker_;  ///< human padded to the current distance (see tick)
+  std::unique_ptr<JointSpacePlanner> keep_distance_planner_;
+  std::vector<rossini_core::Capsule> humans_;               ///< as given to setHumanCapsules
   std::unique_ptr<DynamicPlanner> dynamic_;
   std::optional<double> failing_since_;
   double last_beta_replan_ = -1e300;

@@ -61,6 +61,7 @@ class ExecutionNodelet : public nodelet::Nodelet {
     double input_timeout = 0.1;     ///< [s] joint states, separation and shells older than this stop the robot
     bool use_separation = true;     ///< require RS4
     bool use_shells = true;         ///< require the perception's human shells
+    bool retreat_in_protective_stop = false;  ///< inside the protective distance: move away or hold
     bool beta_enabled = true;       ///< alpha <= alpha_min replans (false: the robot waits)
     double beta_replan_period = 0.5;  ///< [s]
     double horizon_rate = 20.0;     ///< [Hz] Alg. 4 horizon checks
@@ -69,6 +70,7 @@ class ExecutionNodelet : public nodelet::Nodelet {
     double planning_time = 0.5;     ///< [s] RRT-Connect time limit per (re)plan
     double clearance = 0.01;        ///< [m] link capsule padding for planning
     double human_clearance = 0.21;  ///< [m] extra padding of the human shells for planning
+    double horizon_clearance = 0.21;  ///< [m] the same for the horizon check; unset: human_clearance
     double give_up_timeout = 10.0;  ///< [s] replanning failures / unplannable start / persistent stop before aborting
     double goal_tolerance = 2e-3;   ///< [rad | m]
     double tracking_gain = 20.0;    ///< [1/s]
@@ -104,6 +106,7 @@ class ExecutionNodelet : public nodelet::Nodelet {
       co.input_timeout = params_.input_timeout;
       co.use_separation = params_.use_separation;
       co.use_shells = params_.use_shells;
+      co.retreat_in_protective_stop = params_.retreat_in_protective_stop;
       co.goal_tolerance = params_.goal_tolerance;
       co.tracking_gain = params_.tracking_gain;
       controller_ = std::make_unique<ExecutionController>(chain, instance.base_pose.isometry(), co);
@@ -116,6 +119,7 @@ class ExecutionNodelet : public nodelet::Nodelet {
       so.dynamic.qdd_max = co.limits.qdd_max;
       so.clearance = params_.clearance;
       so.human_clearance = params_.human_clearance;
+      so.horizon_clearance = params_.horizon_clearance;
       so.give_up_timeout = params_.give_up_timeout;
       so.beta_replan_period = params_.beta_replan_period;
       so.beta_enabled = params_.beta_enabled;
@@ -157,6 +161,7 @@ class ExecutionNodelet : public nodelet::Nodelet {
     p.input_timeout = optionalParam(pnh, "input_timeout", p.input_timeout);
     p.use_separation = optionalParam(pnh, "use_separation", p.use_separation);
     p.use_shells = optionalParam(pnh, "use_shells", p.use_shells);
+    p.retreat_in_protective_stop = optionalParam(pnh, "retreat_in_protective_stop", p.retreat_in_protective_stop);
     p.beta_enabled = optionalParam(pnh, "beta_enabled", p.beta_enabled);
     p.beta_replan_period = optionalParam(pnh, "beta_replan_period", p.beta_replan_period);
     p.horizon_rate = optionalParam(pnh, "horizon_rate", p.horizon_rate);
@@ -165,6 +170,7 @@ class ExecutionNodelet : public nodelet::Nodelet {
     p.planning_time = optionalParam(pnh, "planning_time", p.planning_time);
     p.clearance = optionalParam(pnh, "clearance", p.clearance);
     p.human_clearance = optionalParam(pnh, "human_clearance", p.human_clearance);
+    p.horizon_clearance = optionalParam(pnh, "horizon_clearance", p.human_clearance);
     p.give_up_timeout = optionalParam(pnh, "give_up_timeout", p.give_up_timeout);
     p.goal_tolerance = optionalParam(pnh, "goal_tolerance", p.goal_tolerance);
     p.tracking_gain = optionalParam(pnh, "tracking_gain", p.tracking_gain);
@@ -440,7 +446,7 @@ class ExecutionNodelet : public nodelet::Nodelet {
         }
         if (finished) break;
         if (shells_ok) supervisor_->setHumanCapsules(human);
-        const MotionSupervisor::Tick t = supervisor_->tick(ros::Time::now().toSec(), s, beta);
+        const MotionSupervisor::Tick t = supervisor_->tick(ros::Time::now().toSec(), s, beta, alpha <= kAtRestAlpha);
         {
           std::lock_guard<std::mutex> lock(mutex_);
           if (t.replanned) {
