@@ -23,6 +23,7 @@
   <arg name="camera_1" default="cam_front_left"/>
   <arg name="camera_2" default="cam_front_right"/>
   <arg name="camera_3" default="cam_back"/>
+  <arg name="tracker_noise" default="0.0005" doc="[m] section 3.5 tracked the arm with OptiTrack (sub-millimetre); the simulator's default is 5 mm"/>
   <arg name="cell_file" value="$(find rossini_description)/cells/$(arg cell).yaml"/>
 
   <param name="robot_description" textfile="$(find rossini_description)/urdf/$(arg model).urdf"/>
@@ -35,6 +36,7 @@
     <arg name="camera_1" value="$(arg camera_1)"/>
     <arg name="camera_2" value="$(arg camera_2)"/>
     <arg name="camera_3" value="$(arg camera_3)"/>
+    <arg name="tracker_noise" value="$(arg tracker_noise)"/>
   </include>
 
   <include file="$(find rossini_perception)/launch/perception.launch">

@@ -30,6 +30,7 @@ from rossini_msgs.msg import ExecuteTaskAction, ExecuteTaskGoal, ScalingState
 
 SCALING_TOPIC = "/execution/scaling_state"   # rossini_msgs/topics.h kScalingState
 ACTION = "/execution/execute_task"           # rossini_msgs/topics.h kExecuteTaskAction
+NEAR = 0.4   # [m] "near the human" for alpha_near_toward / alpha_near_away
 ERRORS = {0: "SUCCESS", 1: "NO_PLAN", 2: "INFEASIBLE_HORIZON", 3: "STOPPED", 4: "PREEMPTED", 5: "UNKNOWN_TASK",
           6: "INVALID_INPUT"}
 
@@ -186,6 +187,26 @@ def write_outputs(out, rec, tasks, t_start, alpha_min, beta_enabled, script, dur
         if states[i - 1][4]:
             stop_time += dt
     finite_d = [d for d in dmin if math.isfinite(d)]
+    # Scaling while moving toward / away from the human (Fig. 3.7c): mean alpha over the moving cycles with the
+    # closest control point within NEAR of him, split by the sign of that point's commanded velocity toward him.
+    # Also the fraction of those cycles in which an ISO/TS 15066 row was the bound.
+    toward, away = [], []
+    iso_toward, iso_away = 0, 0
+    iso_moving = 0
+    for s in states:
+        if s[5].startswith("idle") or not s[7] or s[1] <= 0.0:
+            continue
+        iso = "iso:" in s[6]
+        iso_moving += iso
+        d, v, _ = min(s[7].values())
+        if d < NEAR and abs(v) > 1e-4:
+            if v > 0:
+                toward.append(s[1])
+                iso_toward += iso
+            else:
+                away.append(s[1])
+                iso_away += iso
+    done = [t for t in tasks if t[3] == 0]
     # A beta replan is "human" when the last beta = 1 cycle before it was bound by an ISO/TS 15066 row or in a
     # protective stop; otherwise alpha was low for another reason (acceleration rows after a merge or at the end).
     beta_human = 0
@@ -222,7 +243,16 @@ def write_outputs(out, rec, tasks, t_start, alpha_min, beta_enabled, script, dur
         "time_protective_stop": round(stop_time, 2),
         "min_alpha_active": round(min((a for a, ac in zip(alpha, active) if ac), default=-1.0), 4),
         "end_effector": ee,
-        "mean_task_duration": round(sum(t[5] for t in tasks if t[3] == 0) / max(1, sum(1 for t in tasks if t[3] == 0)), 3),
+        "mean_task_duration": round(sum(t[5] for t in done) / max(1, len(done)), 3),
+        "longest_task_duration": round(max((t[5] for t in done), default=0.0), 3),
+        "iso_bound_moving_cycles": iso_moving,
+        "near_distance": NEAR,
+        "alpha_near_toward": round(sum(toward) / len(toward), 4) if toward else None,
+        "alpha_near_away": round(sum(away) / len(away), 4) if away else None,
+        "near_cycles_toward": len(toward),
+        "near_cycles_away": len(away),
+        "iso_fraction_near_toward": round(iso_toward / len(toward), 4) if toward else None,
+        "iso_fraction_near_away": round(iso_away / len(away), 4) if away else None,
     }
     plots(out, rec, states, ts, alpha, beta, active, dmin, ee, replans, tasks, alpha_min, summary)
     with open(os.path.join(out, "summary.json"), "w") as f:

@@ -13,6 +13,7 @@
   <arg name="camera_4" default=""/>
   <arg name="cell_file" default="$(find rossini_description)/cells/$(arg cell).yaml"/>
   <arg name="follow_tasks" default="false" doc="the human walks to and works at the scheduler's current human task"/>
+  <arg name="tracker_noise" default="" doc="[m] skeleton noise standard deviation; empty: config/human_sim.yaml"/>
 
   <param name="/use_sim_time" value="true"/>
 
@@ -32,6 +33,7 @@
     <param name="cell_file" value="$(arg cell_file)"/>
     <param name="script" value="$(arg human_script)"/>
     <param name="follow_tasks" value="$(arg follow_tasks)"/>
+    <param if="$(eval tracker_noise != '')" name="noise_stddev" value="$(arg tracker_noise)"/>
   </node>
 
   <node if="$(arg start_manager)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen"/>

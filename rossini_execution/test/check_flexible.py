@@ -1,0 +1,99 @@
+#!/usr/bin/python3
+"""rostest checker of the section 3.5 experiment (test/flexible.test at the repository root): runs
+launch/flexible_execution.launch four times, each in a roslaunch of its own on its own loopback port, with the
+scenarios of ./rossini demo flexible (no snapshots), and asserts on the experiment driver's summary.json:
+  - every run: no task failed, at least ~duration / 4 tasks done, the commanded speed toward the human never
+    above v_max (max ratio <= 1 + 1e-6);
+  - approach (Fig. 3.7): ISO/TS 15066 rows bound the moving robot in at least 10 cycles; near the operator
+    (closest control point within 0.4 m) they bound at least 20 % of the cycles in which that point moved toward
+    him and at most 2 % of those in which it moved away, and the mean alpha was lower moving toward him (by
+    0.02 at least);
+  - hinder (Fig. 3.5c-d): at least one horizon replan (Alg. 4-5);
+  - very close, beta on (Fig. 3.5e, 3.9): at least one beta replan, and no sweep took 7 s or more (the operator
+    stands there 6 s; a sweep takes ~3.1 s);
+  - very close, beta off (Fig. 3.5f): no beta replan, and one sweep took 7.5 s or more: the robot waited for
+    him to leave, then completed it.
+
+Parameters (private): ~launch (path of launch/flexible_execution.launch), ~scripts (directory of the prbt_*.yaml
+human scripts), ~out, ~duration (sim s per run), ~timeout (wall s per run), ~port (first port; run i uses port + i).
+"""
+import json
+import os
+import subprocess
+import sys
+import unittest
+
+import rospy
+import rostest
+
+
+def run_experiment(launch, script, beta, out, duration, port, timeout):
+    """One roslaunch of the experiment; returns its summary (dict) or None if it wrote none."""
+    os.makedirs(out, exist_ok=True)
+    summary = os.path.join(out, "summary.json")
+    if os.path.exists(summary):
+        os.remove(summary)
+    env = dict(os.environ, ROS_MASTER_URI="http://127.0.0.1:%d" % port, ROS_IP="127.0.0.1")
+    args = ["roslaunch", "-p", str(port), launch, "human_script:=" + script, "beta_enabled:=" + beta, "out:=" + out,
+            "duration:=%s" % duration, "snapshots:=false"]
+    with open(os.path.join(out, "launch.log"), "w") as log:
+        proc = subprocess.Popen(args, stdout=log, stderr=subprocess.STDOUT, env=env)
+        try:
+            proc.wait(timeout=timeout)
+        except subprocess.TimeoutExpired:
+            proc.send_signal(2)
+            proc.wait(timeout=30)
+    if not os.path.exists(summary):
+        return None
+    with open(summary) as f:
+        return json.load(f)
+
+
+class FlexibleExecution(unittest.TestCase):
+    def run_and_check(self, name, script, beta):
+        out = os.path.join(self.out, name)
+        s = run_experiment(self.launch, os.path.join(self.scripts, script), beta, out, self.duration,
+                           self.port + self.runs, self.timeout)
+        self.runs += 1
+        self.assertIsNotNone(s, "%s: no summary.json within %.0f s wall; see %s/launch.log" % (name, self.timeout, out))
+        rospy.loginfo("check_flexible: %s: %s", name, json.dumps(s, sort_keys=True))
+        self.assertEqual(s["tasks_failed"], 0, "%s: tasks failed: %s" % (name, s["task_errors"]))
+        self.assertGreaterEqual(s["tasks_done"], int(self.duration / 4), "%s: too few tasks done" % name)
+        self.assertLessEqual(s["max_velocity_ratio"], 1.0 + 1e-6, "%s: speed toward the human above v_max at %s"
+                             % (name, s["max_velocity_ratio_at"]))
+        return s
+
+    def test_section_3_5(self):
+        self.launch = rospy.get_param("~launch")
+        self.scripts = rospy.get_param("~scripts")
+        self.out = rospy.get_param("~out")
+        self.duration = float(rospy.get_param("~duration", 40.0))
+        self.timeout = float(rospy.get_param("~timeout", 240.0))
+        self.port = int(rospy.get_param("~port", 11480))
+        self.runs = 0
+
+        a = self.run_and_check("approach", "prbt_approach.yaml", "true")
+        self.assertGreaterEqual(a["iso_bound_moving_cycles"], 10, "approach: the ISO/TS 15066 rows hardly slowed the robot")
+        self.assertIsNotNone(a["alpha_near_toward"], "approach: the robot never moved toward the operator near him")
+        self.assertIsNotNone(a["alpha_near_away"], "approach: the robot never moved away from the operator near him")
+        self.assertGreaterEqual(a["iso_fraction_near_toward"], 0.2, "approach: moving toward the operator, hardly any scaling")
+        self.assertLessEqual(a["iso_fraction_near_away"], 0.02, "approach: scaled while moving away from the operator")
+        self.assertLess(a["alpha_near_toward"] + 0.02, a["alpha_near_away"],
+                        "approach: alpha near the operator is not lower while moving toward him (%.3f) than away (%.3f)"
+                        % (a["alpha_near_toward"], a["alpha_near_away"]))
+
+        h = self.run_and_check("hinder", "prbt_hinder.yaml", "true")
+        self.assertGreaterEqual(h["horizon_replans"], 1, "hinder: the hands in the sweep caused no horizon replan")
+
+        on = self.run_and_check("very_close", "prbt_very_close.yaml", "true")
+        self.assertGreaterEqual(on["beta_replans"], 1, "very close, beta on: no beta replan")
+        self.assertLess(on["longest_task_duration"], 7.0, "very close, beta on: a sweep waited for the operator")
+
+        off = self.run_and_check("very_close_no_beta", "prbt_very_close.yaml", "false")
+        self.assertEqual(off["beta_replans"], 0, "very close, beta off: beta replanned")
+        self.assertGreaterEqual(off["longest_task_duration"], 7.5, "very close, beta off: the robot did not wait for the operator")
+
+
+if __name__ == "__main__":
+    rospy.init_node("check_flexible")
+    rostest.rosrun("rossini_execution", "check_flexible", FlexibleExecution, sys.argv)
