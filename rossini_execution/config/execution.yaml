@@ -6,6 +6,7 @@ input_timeout: 0.1          # [s] joint states, RS4 separation and human shells 
 use_separation: true        # require RS4 (delta_s, stop)
 use_shells: true            # require the perception's human shells
 retreat_in_protective_stop: false   # true: inside the protective distance the robot may move away from the human
+speed_limit_margin: 0.0     # [m] the ISO/TS 15066 rows bring the robot to rest this far outside the protective distance
 beta_enabled: true          # alpha <= alpha_min asks the planner for a new trajectory
 beta_replan_period: 0.5     # [s] at most one beta replan per period
 horizon_rate: 20.0          # [Hz] Alg. 4 horizon checks

@@ -15,6 +15,10 @@ horizon_clearance: 0.05
 # away, so that a beta replan can take it out (Fig. 3.5e). Without beta its path leads on toward the human,
 # and it stays where it is until he leaves (Fig. 3.5f).
 retreat_in_protective_stop: true
+# The rows of (3.16) bring the robot to rest 5 mm outside the protective distance: its one-cycle lag carries it
+# 1-3 mm further, and inside, only a path leading straight away would let it move. Outside, a beta replan
+# that keeps the human as far as he is (MotionSupervisor's fallback) can start.
+speed_limit_margin: 0.005
 # Work-around: with the PRBT's position interface the simulated robot stops on every 20 Hz position set-point
 # (q + q_dot_cmd T_r, eq. 3.20), so it reaches only ~1/3 of the commanded speed; the acceleration rows of (3.16),
 # which use the measured q_dot, then hold alpha at ~0.21 on the whole path (binding "acceleration:0") and beta

@@ -8,9 +8,12 @@ the task results; at the end writes into `~out`:
                       d_<point>, v_<point> (velocity toward the human), vmax_<point>
   tasks.csv           task, start, end, error, reason, duration, replans
   replans.csv         t, kind (beta | horizon), message
+  joints.csv          t, s (trajectory time), the measured joint positions
   alpha.png           alpha(t) with beta and replan markers (Fig. 3.9)
   ee_velocity.png     end-effector velocity toward the human against v_max (Fig. 3.7d)
   distance.png        minimum distance robot-human shells (t)
+  trajectory.png      one sweep, the one with the most ISO-bound cycles: the joints executed against time and
+                      against the trajectory time s, i.e. the planned time law (Fig. 3.6, 3.8)
   summary.json
 Exits non-zero (and the launch with it: the node is required) with a clear message if no ScalingState
 arrives or the action server never comes up.
@@ -23,12 +26,16 @@ import sys
 import threading
 import time
 
+import bisect
+
 import actionlib
 import rospy
 from rosgraph_msgs.msg import Log
+from sensor_msgs.msg import JointState
 from rossini_msgs.msg import ExecuteTaskAction, ExecuteTaskGoal, ScalingState
 
 SCALING_TOPIC = "/execution/scaling_state"   # rossini_msgs/topics.h kScalingState
+JOINTS_TOPIC = "/joint_states"               # rossini_msgs/topics.h kJointStates
 ACTION = "/execution/execute_task"           # rossini_msgs/topics.h kExecuteTaskAction
 NEAR = 0.4   # [m] "near the human" for alpha_near_toward / alpha_near_away
 ERRORS = {0: "SUCCESS", 1: "NO_PLAN", 2: "INFEASIBLE_HORIZON", 3: "STOPPED", 4: "PREEMPTED", 5: "UNKNOWN_TASK",
@@ -41,7 +48,16 @@ class Recorder:
         self.states = []      # tuples, see on_state
         self.points = None    # control point names (from the first message with points)
         self.replans = []     # (t, kind, message)
+        self.joints = []      # (t, positions)
+        self.joint_names = None
         self.t0 = None
+
+    def on_joints(self, m):
+        with self.lock:
+            if self.joint_names is None:
+                self.joint_names = list(m.name)
+            if list(m.name) == self.joint_names:
+                self.joints.append((m.header.stamp.to_sec(), list(m.position)))
 
     def on_state(self, m):
         t = m.header.stamp.to_sec()
@@ -81,6 +97,7 @@ def main():
     rec = Recorder()
     rospy.Subscriber(SCALING_TOPIC, ScalingState, rec.on_state, queue_size=200, tcp_nodelay=True)
     rospy.Subscriber("/rosout_agg", Log, rec.on_log, queue_size=200)
+    rospy.Subscriber(JOINTS_TOPIC, JointState, rec.on_joints, queue_size=200, tcp_nodelay=True)
 
     client = actionlib.SimpleActionClient(ACTION, ExecuteTaskAction)
     if not client.wait_for_server(rospy.Duration(60.0)):
@@ -133,6 +150,8 @@ def write_outputs(out, rec, tasks, t_start, alpha_min, beta_enabled, script, dur
         states = [s for s in rec.states if s[0] >= t_start]
         points = rec.points or []
         replans = [(t - t_start, k, m) for (t, k, m) in rec.replans if t >= t_start]
+        joints = [(t - t_start, q) for (t, q) in rec.joints if t >= t_start]
+        joint_names = rec.joint_names or []
     if not states:
         rospy.logfatal("experiment: no ScalingState recorded during the run")
         sys.exit(3)
@@ -161,6 +180,13 @@ def write_outputs(out, rec, tasks, t_start, alpha_min, beta_enabled, script, dur
             w.writerow(["%.3f" % r[0], r[1], r[2]])
 
     ts = [s[0] - t_start for s in states]
+    # s at each joint state: that of the last control cycle at or before it
+    joint_s = [states[max(0, bisect.bisect_right(ts, t) - 1)][3] for (t, _) in joints]
+    with open(os.path.join(out, "joints.csv"), "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["t", "s"] + joint_names)
+        for (t, q), s_ in zip(joints, joint_s):
+            w.writerow(["%.4f" % t, "%.4f" % s_] + ["%.5f" % x for x in q])
     alpha = [s[1] for s in states]
     beta = [s[2] for s in states]
     active = [not s[5].startswith("idle") for s in states]
@@ -255,6 +281,7 @@ def write_outputs(out, rec, tasks, t_start, alpha_min, beta_enabled, script, dur
         "iso_fraction_near_away": round(iso_away / len(away), 4) if away else None,
     }
     plots(out, rec, states, ts, alpha, beta, active, dmin, ee, replans, tasks, alpha_min, summary)
+    trajectory_plot(out, states, ts, joints, joint_s, joint_names, tasks, summary)
     with open(os.path.join(out, "summary.json"), "w") as f:
         json.dump(summary, f, indent=2)
 
@@ -317,6 +344,38 @@ def plots(out, rec, states, ts, alpha, beta, active, dmin, ee, replans, tasks, a
     ax.legend(loc="upper right", fontsize=8)
     fig.tight_layout()
     fig.savefig(os.path.join(out, "distance.png"), dpi=110)
+    plt.close(fig)
+
+
+def trajectory_plot(out, states, ts, joints, joint_s, joint_names, tasks, summary):
+    """Fig. 3.6 / 3.8: for the successful sweep with the most ISO-bound cycles (the first one if none), every
+    joint that moves, executed against time and against the trajectory time s (the planned time law)."""
+    done = [t for t in tasks if t[3] == 0]
+    if not done or not joints:
+        return
+    iso = [sum(1 for s, t in zip(states, ts) if task[1] <= t <= task[2] and "iso:" in s[6] and s[1] > 0) for task in done]
+    task = done[max(range(len(done)), key=lambda i: (iso[i], -i))]
+    rows = [(t - task[1], s_, q) for (t, q), s_ in zip(joints, joint_s) if task[1] <= t <= task[2]]
+    if len(rows) < 2:
+        return
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(11, 4))
+    for j, name in enumerate(joint_names):
+        q = [r[2][j] for r in rows]
+        if max(q) - min(q) < 0.05:
+            continue
+        line, = ax.plot([r[0] for r in rows], q, lw=1.2, label="%s executed, q(t)" % name)
+        ax.plot([r[1] for r in rows], q, lw=1.0, ls="--", color=line.get_color(), label="%s planned, q(s)" % name)
+    ax.set_xlabel("time since the task started [s] (dashed: trajectory time s)")
+    ax.set_ylabel("[rad]")
+    ax.set_title("Task %s at %.1f s, %d ISO-bound cycles: executed vs planned time law (cf. Fig. 3.6, 3.8): %s, beta %s"
+                 % (task[0], task[1], iso[done.index(task)], summary["human_script"], "on" if summary["beta_enabled"] else "off"),
+                 fontsize=9)
+    ax.legend(loc="best", fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "trajectory.png"), dpi=110)
     plt.close(fig)
 
 

@@ -84,9 +84,10 @@ std::optional<rossini_core::BlendedPath> DynamicPlanner::blend(const std::vector
   return std::nullopt;
 }
 
-std::string DynamicPlanner::replan(double t_now, double t_rp, bool at_rest) {
+std::string DynamicPlanner::replan(double t_now, double t_rp, bool at_rest, const std::vector<Eigen::VectorXd>& lead_in) {
   // Alg. 5 with the merge described in the header.
-  const Eigen::VectorXd q_now = position(t_now);
+  const bool from_lead_in = at_rest && !lead_in.empty() && t_rp <= t_now;
+  const Eigen::VectorXd q_now = from_lead_in ? lead_in.front() : position(t_now);
   const Eigen::VectorXd v_now = at_rest ? Eigen::VectorXd::Zero(q_now.size()) : velocity(t_now);
   const double speed = v_now.norm();
   std::vector<Eigen::VectorXd> waypoints{q_now};
@@ -97,9 +98,13 @@ std::string DynamicPlanner::replan(double t_now, double t_rp, bool at_rest) {
     t_prefix += 0.05;
   }
   for (double t = t_prefix; t < t_rp; t += 0.05) waypoints.push_back(position(t));  // the old, free prefix
-  const Eigen::VectorXd q_rp = position(t_rp);
-  if ((q_rp - waypoints.back()).norm() > 1e-9) waypoints.push_back(q_rp);
-  const PlanResult r = plan(q_rp, goal_);
+  if (!from_lead_in) {
+    const Eigen::VectorXd q_rp = position(t_rp);
+    if ((q_rp - waypoints.back()).norm() > 1e-9) waypoints.push_back(q_rp);
+  }
+  for (const auto& q : lead_in)
+    if (from_lead_in && (q - waypoints.back()).norm() > 1e-9) waypoints.push_back(q);
+  const PlanResult r = plan(waypoints.back(), goal_);
   if (!r.success) return r.reason;
   waypoints.insert(waypoints.end(), r.waypoints.begin() + 1, r.waypoints.end());
   if (waypoints.size() < 2) waypoints.push_back(goal_);
@@ -116,7 +121,7 @@ std::string DynamicPlanner::replan(double t_now, double t_rp, bool at_rest) {
   return {};
 }
 
-DynamicPlanner::Update DynamicPlanner::update(double t, bool beta, bool at_rest) {
+DynamicPlanner::Update DynamicPlanner::update(double t, bool beta, bool at_rest, const std::vector<Eigen::VectorXd>& lead_in) {
   Update u;
   if (trajectory_.empty()) {
     u.failed = true;
@@ -147,7 +152,7 @@ DynamicPlanner::Update DynamicPlanner::update(double t, bool beta, bool at_rest)
   }
   // Alg. 4 lines 13-15: beta requests a more efficient trajectory from the current configuration.
   if (beta) {
-    const std::string why = replan(t, t, at_rest);
+    const std::string why = replan(t, t, at_rest, lead_in);
     u.replanned = why.empty();
     u.failed = !why.empty();
     u.velocity_continuous = !u.replanned || !last_speed_lowered_;

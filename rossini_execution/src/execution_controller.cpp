@@ -119,6 +119,8 @@ ControlOutput ExecutionController::step(const ControlInputs& in) {
   if (why.empty() && options_.use_shells && !in.shells->capsules.empty()) {
     const HumanShells root = toRootFrame(*in.shells, base_);
     out.points = controlPoints(chain_, in.q, root.capsules, root.velocities, options_.ssm);
+    if (options_.speed_limit_margin > 0.0)
+      for (auto& p : out.points) p.v_max = rossini_core::maxRobotSpeed(p.distance - options_.speed_limit_margin, p.human_speed, options_.ssm);
   }
   if (why.empty() && trajectory_.empty()) {
     why = "idle: no trajectory";

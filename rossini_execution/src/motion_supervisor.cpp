@@ -84,11 +84,48 @@ std::string MotionSupervisor::plan(const Eigen::VectorXd& q, const Eigen::Vector
   return dynamic_->start(q, goal);
 }
 
-MotionSupervisor::Tick MotionSupervisor::tick(double now, double s, bool beta, bool at_rest) {
+std::vector<Eigen::VectorXd> MotionSupervisor::retreatFrom(const Eigen::VectorXd& q) {
+  std::vector<Eigen::VectorXd> steps;
+  if (!keep_distance_checker_ || humans_.empty()) return steps;
+  keep_distance_checker_->setHumanCapsules(humans_);
+  const CollisionChecker& c = *keep_distance_checker_;
+  constexpr double kStep = 0.02, kH = 1e-4;  // [rad]
+  Eigen::VectorXd x = q;
+  double d = c.humanDistance(x);
+  // 2 cm beyond human_clearance: clear of where the ISO rows allow no speed toward him (C + Z_d + Z_r plus the
+  // controller's speed_limit_margin), so that the plan from there may pass him at that distance.
+  for (int i = 0; i < 25 && d < options_.human_clearance + 0.02; ++i) {
+    Eigen::VectorXd grad(x.size());
+    for (Eigen::Index j = 0; j < x.size(); ++j) {
+      Eigen::VectorXd lo = x, hi = x;
+      lo[j] -= kH;
+      hi[j] += kH;
+      grad[j] = (c.humanDistance(hi) - c.humanDistance(lo)) / (2.0 * kH);
+    }
+    if (!(grad.norm() > 1e-9)) break;
+    const Eigen::VectorXd next = x + kStep * grad.normalized();
+    const double d_next = c.humanDistance(next);
+    if (!(d_next > d) || !static_checker_->isValid(next)) break;
+    x = next;
+    d = d_next;
+    steps.push_back(x);
+  }
+  return steps;
+}
+
+MotionSupervisor::Tick MotionSupervisor::tick(double now, double s, bool beta, const Eigen::VectorXd* held_at) {
   Tick t;
   const bool beta_allowed = options_.beta_enabled && beta && now - last_beta_replan_ >= options_.beta_replan_period;
-  if (dynamic_->hasTrajectory()) keepDistanceFrom(dynamic_->position(s));
-  const DynamicPlanner::Update u = dynamic_->update(s, beta_allowed, at_rest);
+  const bool at_rest = held_at && held_at->size() == static_cast<Eigen::Index>(static_checker_->chain().dof()) && held_at->allFinite();
+  std::vector<Eigen::VectorXd> lead_in;
+  if (dynamic_->hasTrajectory()) {
+    if (beta_allowed && at_rest) {
+      lead_in = retreatFrom(*held_at);
+      lead_in.insert(lead_in.begin(), *held_at);
+    }
+    keepDistanceFrom(lead_in.empty() ? dynamic_->position(s) : lead_in.back());
+  }
+  const DynamicPlanner::Update u = dynamic_->update(s, beta_allowed, at_rest, lead_in);
   t.replanned = u.replanned;
   t.reason = u.reason;
   if (u.replanned && beta_allowed && !u.horizon_infeasible) last_beta_replan_ = now;

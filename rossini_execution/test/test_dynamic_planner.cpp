@@ -171,7 +171,7 @@ TEST(MotionSupervisor, HorizonClearanceLeavesNearPathsToTheScalingWhilePlansKeep
 
   // Equal paddings (the default): the horizon replans as soon as the path comes within 0.22 m of the hand.
   wide->setHumanCapsules(hand);
-  EXPECT_TRUE(wide->tick(0.0, s_check, false).replanned);
+  EXPECT_TRUE(wide->tick(0.0, s_check, false, nullptr).replanned);
 
   // horizon_clearance 0.05 m: the same path is feasible (the scaling slows the robot down there) ...
   seedPlanner(7);
@@ -179,7 +179,7 @@ TEST(MotionSupervisor, HorizonClearanceLeavesNearPathsToTheScalingWhilePlansKeep
   ASSERT_EQ(narrow->plan(a, b), "");
   narrow->setHumanCapsules(hand);
   EXPECT_LT(closestApproach(lab.checker, narrow->trajectory()), 0.18);
-  const auto t = narrow->tick(0.0, s_check, false);
+  const auto t = narrow->tick(0.0, s_check, false, nullptr);
   EXPECT_FALSE(t.replanned) << t.reason;
   // ... but a new plan keeps the wide padding: 0.21 m from the hand (+ the links' 0.01 m).
   ASSERT_EQ(narrow->plan(a, b), "");
@@ -191,4 +191,22 @@ TEST(MotionSupervisor, HorizonClearanceLeavesNearPathsToTheScalingWhilePlansKeep
   EXPECT_NE(wide->plan(q_close, b), "");
   ASSERT_EQ(narrow->plan(q_close, b), "");
   EXPECT_GE(closestApproach(lab.checker, narrow->trajectory()), d_close - 0.002 - 1e-3);
+
+  // A robot held at rest that close (alpha = 0, beta raised): the beta replan starts where it stands and
+  // first retreats from the hand, then goes on to the goal.
+  seedPlanner(7);
+  auto held = supervisor(lab, 0.05);
+  ASSERT_EQ(held->plan(a, b), "");
+  held->setHumanCapsules(hand);
+  const double s_held = held->trajectory().endTime() * t_close / T;
+  const Eigen::VectorXd q_held = held->trajectory().position(s_held) + Eigen::VectorXd::Constant(6, 0.002);  // tracking error
+  const auto r = held->tick(10.0, s_held, true, &q_held);
+  ASSERT_TRUE(r.replanned) << r.reason;
+  const JointTrajectory& after = held->trajectory();
+  EXPECT_NEAR((after.position(s_held) - q_held).norm(), 0.0, 1e-9);
+  EXPECT_NEAR(after.velocity(s_held).norm(), 0.0, 1e-9);
+  const double d_held = lab.checker.humanDistance(q_held);
+  ASSERT_LT(d_held, 0.21 + 0.02);
+  EXPECT_GT(lab.checker.humanDistance(after.position(s_held + 0.2)), d_held);
+  EXPECT_NEAR((after.position(after.endTime()) - b).norm(), 0.0, 1e-6);
 }

@@ -21,8 +21,9 @@ namespace {
 constexpr double kPeriod = 0.002;  // [s] 500 Hz
 
 struct Loop {
-  explicit Loop(bool retreat_in_protective_stop = false)
-      : options(makeOptions(lab, retreat_in_protective_stop)), controller(lab.model.chain(), lab.arm.base_pose.isometry(), options) {}
+  explicit Loop(bool retreat_in_protective_stop = false, double speed_limit_margin = 0.0)
+      : options(makeOptions(lab, retreat_in_protective_stop, speed_limit_margin)),
+        controller(lab.model.chain(), lab.arm.base_pose.isometry(), options) {}
   Lab lab;
   Eigen::VectorXd a = lab.cell.task("4").goals.back(), b = lab.cell.task("8").goals.back();
   ExecutionControllerOptions options;
@@ -32,9 +33,10 @@ struct Loop {
   SeparationInput separation{0.0, true, false, 1.0, ""};
   HumanShells shells{0.0, true, "", {}, {}};
 
-  static ExecutionControllerOptions makeOptions(const Lab& lab, bool retreat_in_protective_stop) {
+  static ExecutionControllerOptions makeOptions(const Lab& lab, bool retreat_in_protective_stop, double speed_limit_margin) {
     ExecutionControllerOptions o;
     o.retreat_in_protective_stop = retreat_in_protective_stop;
+    o.speed_limit_margin = speed_limit_margin;
     o.limits.qd_max = lab.checker.chain().velocityLimits();
     o.limits.qd_min = -o.limits.qd_max;
     o.limits.qdd_max = lab.model.accelerationLimits();
@@ -233,6 +235,42 @@ TEST(ExecutionController, InsideTheProtectiveDistanceTheRobotHoldsOrOnlyRetreats
   EXPECT_GT(held, 0) << "no placement held the robot";
   RecordProperty("retreating_placements", moved);
   RecordProperty("held_placements", held);
+}
+
+TEST(ExecutionController, SpeedLimitMarginShiftsTheIsoRowsOutward) {
+  // speed_limit_margin m: every point's v_max is eq. 3.14 at its distance minus m, so the rows stop the robot
+  // m outside the protective distance; the protective stop itself does not move. A small capsule above the
+  // moving tool, placed so that the closest point lies inside the margin beyond C + Z_d + Z_r.
+  const double margin = 0.05;
+  bool placed = false;
+  for (double offset = 0.25; offset < 0.45 && !placed; offset += 0.01) {
+    seedPlanner(3);
+    Loop loop(false, margin);
+    loop.controller.follow(loop.plan());
+    for (int i = 0; i < 150; ++i) loop.cycle();
+    const rossini_core::Vec3 tool =
+        loop.lab.arm.base_pose.isometry() * loop.lab.checker.chain().tipPose(loop.robot.position()).translation();
+    const rossini_core::Vec3 c = tool + rossini_core::Vec3(0.0, 0.0, offset);
+    loop.shells.capsules = {{c, c, 0.02}};
+    loop.shells.velocities = {rossini_core::Vec3::Zero()};
+    const ControlOutput out = loop.cycle();
+    double closest = 1e9;
+    for (const auto& p : out.points) closest = std::min(closest, p.distance);
+    const double c_z = loop.options.ssm.constantTerms();
+    if (!(closest > c_z + 0.005 && closest < c_z + margin - 0.005)) continue;
+    placed = true;
+    EXPECT_FALSE(out.protective_stop);
+    for (std::size_t k = 0; k < out.points.size(); ++k) {
+      const auto& p = out.points[k];
+      EXPECT_NEAR(p.v_max, rossini_core::maxRobotSpeed(p.distance - margin, p.human_speed, loop.options.ssm), 1e-12) << p.name;
+      EXPECT_LE(out.scaling.velocity_toward_human[k], p.v_max + 1e-9) << p.name;
+      if (p.distance == closest) {
+        EXPECT_EQ(p.v_max, 0.0) << p.name;
+        EXPECT_GT(rossini_core::maxRobotSpeed(p.distance, p.human_speed, loop.options.ssm), 0.1) << p.name;
+      }
+    }
+  }
+  EXPECT_TRUE(placed) << "test setup: no offset put the closest point inside the margin";
 }
 
 TEST(ExecutionController, ReplaceKeepsTheTrajectoryTimeAndClearHolds) {

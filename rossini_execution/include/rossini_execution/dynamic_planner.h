@@ -97,8 +97,11 @@ class DynamicPlanner {
   /// trajectory): check the horizon, replan from the last feasible configuration if a configuration of the
   /// horizon collides, replan from the current configuration if `beta`. `at_rest`: the scaling holds the
   /// robot (alpha = 0), so a beta replan starts from rest, in the direction of the new path, instead of
-  /// continuing along the old one.
-  Update update(double t, bool beta, bool at_rest = false);
+  /// continuing along the old one. `lead_in` (beta replans at rest only): the configurations the new path
+  /// goes through first, e.g. a retreat from the human; the path starts at the first one (where the held robot
+  /// actually stands: the trajectory jumps there, by the tracking error, so that the tracking feedback does not
+  /// pull the robot back along the old path) and the plan to the goal at the last one.
+  Update update(double t, bool beta, bool at_rest = false, const std::vector<Eigen::VectorXd>& lead_in = {});
 
   bool hasTrajectory() const { return !trajectory_.empty(); }
   /// The merged trajectory (a cheap copy for the control loop).
@@ -111,7 +114,7 @@ class DynamicPlanner {
   int replans() const { return replans_; }
 
  private:
-  std::string replan(double t_now, double t_rp, bool at_rest = false);
+  std::string replan(double t_now, double t_rp, bool at_rest = false, const std::vector<Eigen::VectorXd>& lead_in = {});
   /// planner_, then the fallbacks until one succeeds; the reason of failure names every attempt.
   PlanResult plan(const Eigen::VectorXd& from, const Eigen::VectorXd& to) const;
   /// A collision-free blended path through the waypoints, or nullopt.

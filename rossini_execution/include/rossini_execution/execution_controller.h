@@ -54,6 +54,10 @@ struct ExecutionControllerOptions {
   /// false: the protective stop holds the robot (alpha = 0); true: inside the protective distance the
   /// robot may only move away from the human or sideways (see the file comment)
   bool retreat_in_protective_stop = false;
+  /// [m] >= 0: the ISO/TS 15066 rows (eq. 3.14) use each point's distance minus this margin, so that a robot
+  /// slowed to rest by them stops this much outside the protective distance, and tracking noise or its own
+  /// one-cycle lag do not carry it into the protective stop (where only retreating is allowed, if at all)
+  double speed_limit_margin = 0.0;
 };
 
 /// The human shells at one instant, in `world`.

@@ -70,15 +70,22 @@ class MotionSupervisor {
     bool gave_up = false;   ///< failing for longer than give_up_timeout
     std::string reason;
   };
-  /// Alg. 4 lines 6-16 at controller time `s`; `beta` is the controller's latest request; `at_rest`: the
-  /// controller holds the robot (alpha = 0), see DynamicPlanner::update.
-  Tick tick(double now, double s, bool beta, bool at_rest = false);
+  /// Alg. 4 lines 6-16 at controller time `s`; `beta` is the controller's latest request. `held_at`: the
+  /// measured configuration when the controller holds the robot (alpha = 0), else null; a beta replan then
+  /// starts there, from rest (DynamicPlanner::update), and, near the human (retreatFrom; only when
+  /// horizon_clearance is smaller than human_clearance), first retreats from him: a path that merely keeps
+  /// its distance would start toward him, which the scaling forbids there.
+  Tick tick(double now, double s, bool beta, const Eigen::VectorXd* held_at = nullptr);
   int replans() const { return dynamic_->replans(); }
   const MotionSupervisorOptions& options() const { return options_; }
 
  private:
   /// Pads the keep-distance checker's humans so that `q` just clears them (see horizon_clearance).
   void keepDistanceFrom(const Eigen::VectorXd& q);
+  /// From a configuration closer to the human than human_clearance + 2 cm: steps of 0.02 rad up the gradient
+  /// of the distance to him until that is cleared (at most 25 steps, each valid against the cell, each farther
+  /// from him than the last); empty if q is not that close or no step gains distance.
+  std::vector<Eigen::VectorXd> retreatFrom(const Eigen::VectorXd& q);
   MotionSupervisorOptions options_;
   std::unique_ptr<CollisionChecker> checker_;          ///< human padded by human_clearance: planning
   std::unique_ptr<CollisionChecker> horizon_checker_;  ///< human padded by horizon_clearance: feasibility

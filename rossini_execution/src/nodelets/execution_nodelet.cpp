@@ -62,6 +62,7 @@ class ExecutionNodelet : public nodelet::Nodelet {
     bool use_separation = true;     ///< require RS4
     bool use_shells = true;         ///< require the perception's human shells
     bool retreat_in_protective_stop = false;  ///< inside the protective distance: move away or hold
+    double speed_limit_margin = 0.0;  ///< [m] the ISO rows stop the robot this far outside the protective distance
     bool beta_enabled = true;       ///< alpha <= alpha_min replans (false: the robot waits)
     double beta_replan_period = 0.5;  ///< [s]
     double horizon_rate = 20.0;     ///< [Hz] Alg. 4 horizon checks
@@ -107,6 +108,7 @@ class ExecutionNodelet : public nodelet::Nodelet {
       co.use_separation = params_.use_separation;
       co.use_shells = params_.use_shells;
       co.retreat_in_protective_stop = params_.retreat_in_protective_stop;
+      co.speed_limit_margin = params_.speed_limit_margin;
       co.goal_tolerance = params_.goal_tolerance;
       co.tracking_gain = params_.tracking_gain;
       controller_ = std::make_unique<ExecutionController>(chain, instance.base_pose.isometry(), co);
@@ -162,6 +164,7 @@ class ExecutionNodelet : public nodelet::Nodelet {
     p.use_separation = optionalParam(pnh, "use_separation", p.use_separation);
     p.use_shells = optionalParam(pnh, "use_shells", p.use_shells);
     p.retreat_in_protective_stop = optionalParam(pnh, "retreat_in_protective_stop", p.retreat_in_protective_stop);
+    p.speed_limit_margin = optionalParam(pnh, "speed_limit_margin", p.speed_limit_margin);
     p.beta_enabled = optionalParam(pnh, "beta_enabled", p.beta_enabled);
     p.beta_replan_period = optionalParam(pnh, "beta_replan_period", p.beta_replan_period);
     p.horizon_rate = optionalParam(pnh, "horizon_rate", p.horizon_rate);
@@ -187,6 +190,8 @@ class ExecutionNodelet : public nodelet::Nodelet {
     if (!(p.alpha_min >= 0.0 && p.alpha_min < 1.0)) throw std::runtime_error("parameter " + pnh.resolveName("alpha_min") + " must be in [0, 1)");
     if (!(p.speed_scale > 0.0 && p.speed_scale <= 1.0)) throw std::runtime_error("parameter " + pnh.resolveName("speed_scale") + " must be in (0, 1]");
     if (p.horizon < 1) throw std::runtime_error("parameter " + pnh.resolveName("horizon") + " must be >= 1");
+    if (!(p.speed_limit_margin >= 0.0 && p.speed_limit_margin < 0.1))
+      throw std::runtime_error("parameter " + pnh.resolveName("speed_limit_margin") + " must be in [0, 0.1) m");
     return p;
   }
 
@@ -428,6 +433,7 @@ class ExecutionNodelet : public nodelet::Nodelet {
         HoldCause cause = HoldCause::None;
         std::vector<rossini_core::Capsule> human;
         bool shells_ok = false;
+        Eigen::VectorXd q_measured;
         {
           std::lock_guard<std::mutex> lock(mutex_);
           s = controller_->s();
@@ -437,6 +443,7 @@ class ExecutionNodelet : public nodelet::Nodelet {
           hold = last_output_.hold_reason;
           cause = last_output_.hold_cause;
           protective = last_protective_stop_;
+          q_measured = last_q_;
           binding = last_output_.scaling.binding;
           end = supervisor_->trajectory().endTime();
           if (shells_ && shells_->valid) {
@@ -446,7 +453,8 @@ class ExecutionNodelet : public nodelet::Nodelet {
         }
         if (finished) break;
         if (shells_ok) supervisor_->setHumanCapsules(human);
-        const MotionSupervisor::Tick t = supervisor_->tick(ros::Time::now().toSec(), s, beta, alpha <= kAtRestAlpha);
+        const MotionSupervisor::Tick t =
+            supervisor_->tick(ros::Time::now().toSec(), s, beta, alpha <= kAtRestAlpha ? &q_measured : nullptr);
         {
           std::lock_guard<std::mutex> lock(mutex_);
           if (t.replanned) {

@@ -4,7 +4,7 @@
 # ~0.07 m radius) is the robot's front at x ~ -0.51. Standing at x = -0.945 his torso shell passes ~0.23 m from the
 # wrist, just outside the protective separation distance (C + Z_d + Z_r = 0.22 m for a standing human). With the
 # PRBT's SSM parameters (config/flexible_execution.yaml: a = 1.54 m/s^2, T_r = 50 ms) v_max (eq. 3.14) falls below
-# the wrist's speed toward him within ~0.15 m of that: the robot slows down while it moves toward him and goes
+# the wrist's speed toward him within ~0.19 m of that: the robot slows down while it moves toward him and goes
 # at full speed again once it moves away.
 start: {position: [-2.6, 0.0], yaw: 0.0}
 segments:
