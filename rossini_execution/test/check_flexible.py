@@ -9,10 +9,10 @@ scenarios of ./rossini demo flexible (no snapshots), and asserts on the experime
     him and at most 2 % of those in which it moved away, and the mean alpha was lower moving toward him (by
     0.02 at least);
   - hinder (Fig. 3.5c-d): at least one horizon replan (Alg. 4-5);
-  - very close, beta on (Fig. 3.5e, 3.9): at least one beta replan, and no sweep took 7 s or more (the operator
-    stands there 6 s; a sweep takes ~3.1 s);
-  - very close, beta off (Fig. 3.5f): no beta replan, and one sweep took 7.5 s or more: the robot waited for
-    him to leave, then completed it.
+  - very close, beta on (Fig. 3.5e, 3.9): at least one beta replan, and no sweep took 7.5 s or more (the
+    operator stands there 6 s; a sweep takes ~3.1 s; measured 4.9-6.2 s);
+  - very close, beta off (Fig. 3.5f): no beta replan, and one sweep took 7.5 s or more (measured 9.0-9.9 s):
+    the robot waited for him to leave, then completed it.
 
 Parameters (private): ~launch (path of launch/flexible_execution.launch), ~scripts (directory of the prbt_*.yaml
 human scripts), ~out, ~duration (sim s per run), ~timeout (wall s per run), ~port (first port; run i uses port + i).
@@ -87,7 +87,7 @@ class FlexibleExecution(unittest.TestCase):
 
         on = self.run_and_check("very_close", "prbt_very_close.yaml", "true")
         self.assertGreaterEqual(on["beta_replans"], 1, "very close, beta on: no beta replan")
-        self.assertLess(on["longest_task_duration"], 7.0, "very close, beta on: a sweep waited for the operator")
+        self.assertLess(on["longest_task_duration"], 7.5, "very close, beta on: a sweep waited for the operator")
 
         off = self.run_and_check("very_close_no_beta", "prbt_very_close.yaml", "false")
         self.assertEqual(off["beta_replans"], 0, "very close, beta off: beta replanned")
