@@ -30,6 +30,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -423,7 +424,7 @@ class ExecutionNodelet : public nodelet::Nodelet {
         controller_->hold("");
         last_output_.finished = false;
       }
-      double progress_s = 0.0;
+      double best_remaining = std::numeric_limits<double>::infinity();  // [s] of trajectory time left
       ros::Time progress_time = ros::Time::now();
       while (ros::ok()) {
         if (server_->isPreemptRequested()) return abort(Result::PREEMPTED, "preempted: the robot brakes to a stop", start);
@@ -466,10 +467,12 @@ class ExecutionNodelet : public nodelet::Nodelet {
         }
         if (t.gave_up) return abort(Result::INFEASIBLE_HORIZON, "goal " + std::to_string(i) + ": " + t.reason, start);
         // No progress along the trajectory for give_up_timeout aborts the task with the cause: a stop or
-        // bad input that persists, a horizon that stays infeasible, or a human who stays too close
-        // (progress: kMinTaskProgress of trajectory time).
-        if (s >= progress_s + kMinTaskProgress) {
-          progress_s = s;
+        // bad input that persists, a horizon that stays infeasible, or a human who stays too close.
+        // Progress: the trajectory time left falls kMinTaskProgress below its least value so far. (Counting s
+        // alone, a held robot's beta replans, each a new law from rest along which s runs on while the robot
+        // barely moves before it is held again, looked like progress, and the task never gave up.)
+        if (end - s <= best_remaining - kMinTaskProgress) {
+          best_remaining = end - s;
           progress_time = ros::Time::now();
         } else if ((ros::Time::now() - progress_time).toSec() > params_.give_up_timeout) {
           std::string why = !hold.empty()  ? hold
