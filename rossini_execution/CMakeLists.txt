@@ -19,7 +19,7 @@ catkin_package(
 
 # ROS-free core
 add_library(rossini_execution_core src/trajectory_scaler.cpp src/collision_checker.cpp src/joint_space_planner.cpp
-  src/time_parametrization.cpp src/dynamic_planner.cpp src/execution_controller.cpp src/motion_supervisor.cpp)
+  src/time_parametrization.cpp src/dynamic_planner.cpp src/braking_envelope.cpp src/execution_controller.cpp src/motion_supervisor.cpp)
 target_include_directories(rossini_execution_core PUBLIC include)
 target_link_libraries(rossini_execution_core ${rossini_core_LIBRARIES} ${OMPL_LIBRARIES} fcl)
 
@@ -48,6 +48,10 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_trajectory_scaler test/test_trajectory_scaler.cpp)
   target_link_libraries(test_trajectory_scaler rossini_execution_core gtest_main)
   target_compile_definitions(test_trajectory_scaler PRIVATE
+    ROSSINI_DESCRIPTION_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../rossini_description")
+  catkin_add_gtest(test_braking_envelope test/test_braking_envelope.cpp)
+  target_link_libraries(test_braking_envelope rossini_execution_core gtest_main)
+  target_compile_definitions(test_braking_envelope PRIVATE
     ROSSINI_DESCRIPTION_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../rossini_description")
   catkin_add_gtest(test_time_parametrization test/test_time_parametrization.cpp)
   target_link_libraries(test_time_parametrization rossini_execution_core gtest_main)

@@ -1,8 +1,10 @@
 // bench_execution: the cost of the execution layer's cores on the lab cell's UR10e-class arm: one scaling
-// solve (3.16) with its control points and a whole ExecutionController cycle (every control cycle, 500 Hz),
+// solve (3.16) with its control points, the protective stop's braking envelope at its most expensive, and a
+// whole ExecutionController cycle (every control cycle, 500 Hz),
 // TOPP-RA of a planned path, RRT-Connect plans around a human (lab and section 3.5 scenes), one horizon
 // check (Alg. 4), one replan-and-merge (Alg. 5), and the timing of a 500 Hz loop running the controller on
 // this machine. Prints a table; run by ./rossini bench.
+#include "rossini_execution/braking_envelope.h"
 #include "rossini_execution/dynamic_planner.h"
 #include "rossini_execution/execution_controller.h"
 #include "rossini_execution/trajectory_scaler.h"
@@ -136,7 +138,28 @@ int main(int argc, char** argv) {
     if (failed) std::printf("(section 3.5 scene: %d of 20 plans failed)\n", failed);
   }
 
-  // One ExecutionController cycle (inputs check, control points, (3.16), s update) with 12 capsules.
+  // The protective stop's braking envelope at its most expensive: the arm at 2 rad/s on three joints (0.32 rad
+  // of braking each, sampled every 0.02 rad) beside the 12 capsules, so that the bound does not rule it out.
+  {
+    StoppingPerformance perf;
+    perf.deceleration = limits.qdd_max;
+    perf.reaction_time = 0.002;
+    const BrakingEnvelope envelope(perf, HumanMotionBound{}, ssm, 6);
+    Eigen::VectorXd v = Eigen::VectorXd::Zero(6);
+    v.head<3>().setConstant(2.0);
+    std::vector<double> check;
+    int samples = 0;
+    for (int k = 0; k < 500; ++k) {
+      const auto t0 = Clock::now();
+      const EnvelopeCheck r = envelope.check(checker.chain(), a, v, body, vel, 0.004);
+      check.push_back(us(t0));
+      samples = r.samples;
+    }
+    row("BrakingEnvelope check, 2 rad/s on 3 joints beside 12 capsules (worst case) [us]", check, "us", 1.0);
+    std::printf("(that check sampled %d configurations)\n", samples);
+  }
+
+  // One ExecutionController cycle (inputs check, control points, (3.16), braking envelope, s update) with 12 capsules.
   ExecutionControllerOptions co;
   co.limits = limits;
   co.limits.T_r = 0.002;

@@ -7,6 +7,8 @@ use_separation: true        # require RS4 (delta_s, stop)
 use_shells: true            # require the perception's human shells
 retreat_in_protective_stop: false   # true: inside the protective distance the robot may move away from the human
 speed_limit_margin: 0.0     # [m] the ISO/TS 15066 rows bring the robot to rest this far outside the protective distance
+human_max_speed: 2.0        # [m/s] protective stop: the operator's top speed (ISO 13855 hand speed), or the measured one if faster
+human_max_acceleration: 20.0  # [m/s^2] protective stop: how fast a body part speeds up (a 0.3 m minimum-jerk reach in 0.3 s)
 beta_enabled: true          # alpha <= alpha_min asks the planner for a new trajectory
 beta_replan_period: 0.5     # [s] at most one beta replan per period
 horizon_rate: 20.0          # [Hz] Alg. 4 horizon checks

@@ -11,6 +11,27 @@ namespace {
 
 bool finite(const Eigen::VectorXd& v) { return v.allFinite(); }
 
+/// `o` after checking it against a chain of `dof` joints; throws std::invalid_argument naming the bad field.
+ExecutionControllerOptions validated(ExecutionControllerOptions o, std::size_t dof) {
+  const auto n = static_cast<Eigen::Index>(dof);
+  const ScalingLimits& l = o.limits;
+  if (l.qd_min.size() != n || l.qd_max.size() != n || l.qdd_min.size() != n || l.qdd_max.size() != n)
+    throw std::invalid_argument("ExecutionController: the joint limits must have " + std::to_string(n) + " entries (one per chain joint)");
+  if (!(o.input_timeout > 0.0)) throw std::invalid_argument("ExecutionController: input_timeout must be > 0 s");
+  if (!(o.tracking_gain >= 0.0)) throw std::invalid_argument("ExecutionController: tracking_gain must be >= 0");
+  o.ssm.validate();
+  return o;
+}
+
+/// The robot's stopping performance from the controller's limits: each joint brakes at its smaller
+/// acceleration limit; the reaction time is T_r of the SSM parameters, at least one control period.
+StoppingPerformance stoppingPerformance(const ExecutionControllerOptions& o) {
+  StoppingPerformance p;
+  p.deceleration = (-o.limits.qdd_min).cwiseMin(o.limits.qdd_max);
+  p.reaction_time = std::max(o.ssm.reaction_time, o.limits.T_r);
+  return p;
+}
+
 std::string fmt(double v) {
   std::ostringstream s;
   s.precision(3);
@@ -33,15 +54,8 @@ HumanShells toRootFrame(const HumanShells& world, const Eigen::Isometry3d& root_
 
 ExecutionController::ExecutionController(rossini_core::KinematicChain chain, const Eigen::Isometry3d& base,
                                          ExecutionControllerOptions options)
-    : chain_(std::move(chain)), base_(base), base_inverse_(base.inverse()), options_(std::move(options)), scaler_(options_.limits) {
-  const auto n = static_cast<Eigen::Index>(chain_.dof());
-  const ScalingLimits& l = options_.limits;
-  if (l.qd_min.size() != n || l.qd_max.size() != n || l.qdd_min.size() != n || l.qdd_max.size() != n)
-    throw std::invalid_argument("ExecutionController: the joint limits must have " + std::to_string(n) + " entries (one per chain joint)");
-  if (!(options_.input_timeout > 0.0)) throw std::invalid_argument("ExecutionController: input_timeout must be > 0 s");
-  if (!(options_.tracking_gain >= 0.0)) throw std::invalid_argument("ExecutionController: tracking_gain must be >= 0");
-  options_.ssm.validate();
-}
+    : chain_(std::move(chain)), base_(base), base_inverse_(base.inverse()), options_(validated(std::move(options), chain_.dof())),
+      scaler_(options_.limits), envelope_(stoppingPerformance(options_), options_.human_bound, options_.ssm, chain_.dof()) {}
 
 void ExecutionController::follow(const JointTrajectory& trajectory) {
   trajectory_ = trajectory;
@@ -93,6 +107,35 @@ std::string ExecutionController::checkInputs(const ControlInputs& in, double* de
   return {};
 }
 
+Eigen::VectorXd ExecutionController::nextVelocity(const Eigen::VectorXd& q_dot, const Eigen::VectorXd& command) const {
+  const ScalingLimits& l = options_.limits;
+  return command.cwiseMax(q_dot + l.T_r * l.qdd_min).cwiseMin(q_dot + l.T_r * l.qdd_max);
+}
+
+void ExecutionController::protectiveStop(const ControlInputs& in, const HumanShells& root, ScalingInput si, ControlOutput* out) const {
+  const double age = std::max(0.0, in.time - in.shells->stamp);
+  auto envelope = [&](const ScalingResult& r) {
+    return envelope_.check(chain_, in.q, nextVelocity(in.q_dot, r.q_dot_cmd), root.capsules, root.velocities, age);
+  };
+  out->envelope = envelope(out->scaling);
+  if (!out->envelope.stop) return;
+  out->protective_stop = true;
+  const double moving_delta_s = si.delta_s;
+  si.delta_s = 0.0;
+  const ScalingResult held = scaler_.solve(si);
+  out->scaling = held;
+  if (!options_.retreat_in_protective_stop) return;
+  // Retreat: no point may move toward the human; take that motion only if its braking envelope comes no
+  // closer to the human than holding does.
+  si.delta_s = moving_delta_s;
+  for (auto& p : si.points) p.v_max = 0.0;
+  const ScalingResult retreat = scaler_.solve(si);
+  if (envelope(retreat).clearance >= envelope(held).clearance) {
+    out->scaling = retreat;
+    for (auto& p : out->points) p.v_max = 0.0;
+  }
+}
+
 ControlOutput ExecutionController::step(const ControlInputs& in) {
   const auto n = static_cast<Eigen::Index>(chain_.dof());
   ControlOutput out;
@@ -116,9 +159,10 @@ ControlOutput ExecutionController::step(const ControlInputs& in) {
   double delta_s = 1.0;
   HoldCause cause = HoldCause::None;
   std::string why = checkInputs(in, &delta_s, &cause);
+  std::optional<HumanShells> root;
   if (why.empty() && options_.use_shells && !in.shells->capsules.empty()) {
-    const HumanShells root = toRootFrame(*in.shells, base_);
-    out.points = controlPoints(chain_, in.q, root.capsules, root.velocities, options_.ssm);
+    root = toRootFrame(*in.shells, base_);
+    out.points = controlPoints(chain_, in.q, root->capsules, root->velocities, options_.ssm);
     if (options_.speed_limit_margin > 0.0)
       for (auto& p : out.points) p.v_max = rossini_core::maxRobotSpeed(p.distance - options_.speed_limit_margin, p.human_speed, options_.ssm);
   }
@@ -130,23 +174,7 @@ ControlOutput ExecutionController::step(const ControlInputs& in) {
     why = hold_;
     cause = HoldCause::Held;
   }
-
-  // Protective stop (see the header): T_s from the current joint speeds and the deceleration limits.
-  double stopping_time = 0.0;
-  for (Eigen::Index j = 0; j < n; ++j) {
-    const double decel = std::min(-options_.limits.qdd_min[j], options_.limits.qdd_max[j]);
-    stopping_time = std::max(stopping_time, std::abs(in.q_dot[j]) / decel);
-  }
-  for (auto& p : out.points) {
-    const double s_p = p.human_speed * (options_.ssm.reaction_time + stopping_time) + options_.ssm.constantTerms();
-    if (p.distance < s_p) {
-      out.protective_stop = true;
-      if (!options_.retreat_in_protective_stop) break;
-      p.v_max = 0.0;  // this point may still move away from the human, or sideways, never toward him
-    }
-  }
-  const bool hold_all = out.protective_stop && !options_.retreat_in_protective_stop;
-  out.delta_s = why.empty() && !hold_all ? delta_s : 0.0;
+  out.delta_s = why.empty() ? delta_s : 0.0;
 
   // Path-velocity decomposition with position feedback: the direction d = q'(s) + K (q(s) - q) is what
   // alpha scales, so the feedback obeys the same rows of (3.16) as the nominal velocity.
@@ -167,6 +195,7 @@ ControlOutput ExecutionController::step(const ControlInputs& in) {
   si.points = out.points;
   si.delta_s = out.delta_s;
   out.scaling = scaler_.solve(si);
+  if (root) protectiveStop(in, *root, si, &out);
   out.q_dot_cmd = out.scaling.q_dot_cmd;
   if (!trajectory_.empty()) {
     s_ = std::min(end, TrajectoryScaler::advance(s_, 1.0, out.scaling.alpha, options_.limits.T_r));

@@ -15,6 +15,7 @@
 
 using namespace rossini_execution;
 using rossini_execution_test::Lab;
+using rossini_core::Vec3;
 
 namespace {
 
@@ -190,9 +191,10 @@ TEST(ExecutionController, ApproachingHumanNeverSeesTheRobotFasterThanVmax) {
 
 TEST(ExecutionController, InsideTheProtectiveDistanceTheRobotHoldsOrOnlyRetreats) {
   // A small capsule 0.12 or 0.17 m from the moving tool, in 6 directions: inside the protective separation
-  // distance (C + Z_r = 0.22 m) of some control points. The default protective stop holds the robot in every
-  // case. With retreat_in_protective_stop the robot goes on exactly when none of the points inside moves
-  // toward the capsule (else an ISO row of such a point holds it); both happen among the placements.
+  // distance (C + Z_r = 0.22 m) of some control points. The default protective stop zeroes the command in
+  // every case and the robot comes to rest. With retreat_in_protective_stop, while the stop holds, no point
+  // may move toward the capsule, and the robot either retreats (its closest distance grows) or comes to rest;
+  // both happen among the placements.
   int moved = 0, held = 0;
   for (const bool retreat : {false, true}) {
     for (int k = 0; k < 12; ++k) {
@@ -209,26 +211,30 @@ TEST(ExecutionController, InsideTheProtectiveDistanceTheRobotHoldsOrOnlyRetreats
       const rossini_core::Vec3 c = tool + offset * dir;
       loop.shells.capsules = {{c, c, 0.02}};
       loop.shells.velocities = {rossini_core::Vec3::Zero()};
-      const ControlOutput out = loop.cycle();
+      ControlOutput out = loop.cycle();
       bool inside = false;
-      for (const auto& p : out.points) inside |= p.distance < loop.options.ssm.constantTerms();
+      double closest = 1e9;
+      for (const auto& p : out.points) inside |= p.distance < loop.options.ssm.constantTerms(), closest = std::min(closest, p.distance);
       if (!inside) continue;
       ASSERT_TRUE(out.protective_stop);
       if (!retreat) {
         EXPECT_EQ(out.q_dot_cmd.norm(), 0.0);
         continue;
       }
-      if (out.q_dot_cmd.norm() > 0.0) {
-        ++moved;
-        for (std::size_t i = 0; i < out.points.size(); ++i) {
-          if (out.points[i].distance < loop.options.ssm.constantTerms()) {
-            EXPECT_LE(out.scaling.velocity_toward_human[i], 1e-9) << out.points[i].name;
-          }
-        }
-      } else {
-        ++held;
-        EXPECT_NE(out.scaling.binding.find("iso:"), std::string::npos) << out.scaling.binding;
+      // 0.6 s of the protective stop: the robot brakes, then retreats or rests.
+      const double first_closest = closest;
+      double travelled_in_stop = 0.0;
+      for (int i = 0; i < 300; ++i) {
+        const Eigen::VectorXd q0 = loop.robot.position();
+        out = loop.cycle();
+        if (!out.protective_stop) break;
+        for (std::size_t j = 0; j < out.points.size(); ++j) EXPECT_LE(out.scaling.velocity_toward_human[j], 1e-9) << out.points[j].name;
+        if (out.q_dot_cmd.norm() > 0.0) travelled_in_stop += (loop.robot.position() - q0).norm();
+        closest = 1e9;
+        for (const auto& p : out.points) closest = std::min(closest, p.distance);
       }
+      if (travelled_in_stop > 1e-3 && closest > first_closest) ++moved;
+      if (loop.robot.velocity().norm() < 1e-6) ++held;
     }
   }
   EXPECT_GT(moved, 0) << "no placement let the robot retreat";
@@ -237,10 +243,71 @@ TEST(ExecutionController, InsideTheProtectiveDistanceTheRobotHoldsOrOnlyRetreats
   RecordProperty("held_placements", held);
 }
 
+TEST(ExecutionController, AHandShootingOutAtAPassingLinkFindsItAtRest) {
+  // Issue 22 in closed loop: an operator stands still beside the robot's way, his hand (true radius 0.05 m,
+  // shell padded by 0.05 m) hanging 0.30-0.45 m beside the tool's path; when the tool comes within
+  // `trigger` of the hand, the hand goes for it at 18 m/s^2 up to 2 m/s (ISO 13855's hand speed). At rest, a
+  // measured speed of zero let the old stop (v_h (T_r + T_s) + C + Z_d + Z_r with the measured v_h) wait
+  // until C + Z_d + Z_r: too late for a robot passing at speed. The robot must be at rest at every contact,
+  // and the hand must get there (the test means something).
+  int reached = 0, placements = 0;
+  for (const double side : {0.30, 0.45}) {
+    for (const double trigger : {side + 0.05, side + 0.3}) {
+      for (int k = 0; k < 4; ++k) {
+        SCOPED_TRACE("side " + std::to_string(side) + " m, trigger " + std::to_string(trigger) + " m, direction " + std::to_string(k));
+        seedPlanner(3);
+        Loop loop;
+        const JointTrajectory trajectory = loop.plan();
+        loop.controller.follow(trajectory);
+        const auto& chain = loop.lab.checker.chain();
+        const Eigen::Isometry3d base = loop.lab.arm.base_pose.isometry();
+        // Beside the tool's position half way, across its motion there.
+        const double tm = 0.5 * trajectory.endTime();
+        const Vec3 p0 = base * chain.tipPose(trajectory.position(tm)).translation();
+        const Vec3 p1 = base * chain.tipPose(trajectory.position(tm + 0.01)).translation();
+        const Vec3 motion = (p1 - p0).normalized();
+        Vec3 across = motion.cross(Vec3::UnitZ()).normalized();
+        if (k % 2) across = -across;
+        if (k >= 2) across = (across + motion.cross(across)).normalized();
+        Vec3 hand = p0 + side * across, velocity = Vec3::Zero();
+        bool going = false;
+        double closest = 1e9;
+        ++placements;
+        for (int i = 0; i < 2500; ++i) {
+          const Vec3 tool = base * chain.tipPose(loop.robot.position()).translation();
+          going |= (tool - hand).norm() < trigger;
+          if (going) {
+            const Vec3 to = tool - hand;
+            const Vec3 wanted = to.normalized() * std::min(2.0, to.norm() / kPeriod);
+            const Vec3 dv = wanted - velocity;
+            velocity += dv.norm() <= 18.0 * kPeriod ? dv : Vec3(dv.normalized() * 18.0 * kPeriod);
+            hand += velocity * kPeriod;
+          }
+          loop.shells.capsules = {{hand, hand, 0.10}};
+          loop.shells.velocities = {velocity};
+          std::vector<rossini_core::Capsule> links = chain.capsules(loop.robot.position());
+          for (auto& c : links) c.a = base * c.a, c.b = base * c.b;
+          const double d = rossini_core::minimumDistance(links, {{hand, hand, 0.05}}).closest.distance;
+          closest = std::min(closest, d);
+          const bool moving = loop.robot.velocity().cwiseAbs().maxCoeff() > 1e-3;
+          if (d <= 0.0) {
+            ASSERT_FALSE(moving) << "contact while the robot moves at t = " << loop.t;
+          }
+          loop.cycle();
+        }
+        if (closest <= 0.0) ++reached;
+      }
+    }
+  }
+  EXPECT_GT(reached, placements / 2) << "the hand rarely reached the robot";
+  RecordProperty("placements_reached", reached);
+}
+
 TEST(ExecutionController, SpeedLimitMarginShiftsTheIsoRowsOutward) {
   // speed_limit_margin m: every point's v_max is eq. 3.14 at its distance minus m, so the rows stop the robot
-  // m outside the protective distance; the protective stop itself does not move. A small capsule above the
-  // moving tool, placed so that the closest point lies inside the margin beyond C + Z_d + Z_r.
+  // m outside the protective distance (the protective stop, which here also holds the fast robot, does not
+  // depend on the margin). A small capsule above the moving tool, placed so that the closest point lies inside
+  // the margin beyond C + Z_d + Z_r.
   const double margin = 0.05;
   bool placed = false;
   for (double offset = 0.25; offset < 0.45 && !placed; offset += 0.01) {
@@ -259,7 +326,6 @@ TEST(ExecutionController, SpeedLimitMarginShiftsTheIsoRowsOutward) {
     const double c_z = loop.options.ssm.constantTerms();
     if (!(closest > c_z + 0.005 && closest < c_z + margin - 0.005)) continue;
     placed = true;
-    EXPECT_FALSE(out.protective_stop);
     for (std::size_t k = 0; k < out.points.size(); ++k) {
       const auto& p = out.points[k];
       EXPECT_NEAR(p.v_max, rossini_core::maxRobotSpeed(p.distance - margin, p.human_speed, loop.options.ssm), 1e-12) << p.name;

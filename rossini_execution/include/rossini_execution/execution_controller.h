@@ -8,16 +8,16 @@
 /// stale or invalid separation (RS4) or shells (perception), an RS4 stop, or no trajectory give
 /// alpha = 0 and a zero command, with `hold_reason` naming the cause.
 ///
-/// Protective stop (ISO/TS 15066, clause 5.5.4): besides the speed rows of (3.16), which limit each
-/// point's speed *toward* the human, the robot is stopped (alpha = 0) when a control point is closer to
-/// the human than its protective separation distance with the robot at rest,
-///   d_i < v_h,i (T_r + T_s) + C + Z_d + Z_r,
-/// where T_s = max_j |q_dot_j| / qdd_max,j is the time the robot needs to stop at its joint acceleration
-/// limits (eq. 3.4 with S_r = S_s = 0, since the command after the stop is zero). This also covers
-/// motion tangential to the human, which the rows of (3.16) leave free. With retreat_in_protective_stop,
-/// the points inside their protective distance get v_max = 0 instead: the robot may still move along its
-/// path if none of them moves toward the human (the letter of (3.16), which limits only the velocity toward
-/// the human), so that a beta replan can take it away.
+/// Protective stop (ISO/TS 15066, clause 5.5.4; BrakingEnvelope derives the condition term by term): besides
+/// the speed rows of (3.16), which limit each point's speed *toward* the human, every cycle checks that the
+/// robot, moving with this cycle's command for its reaction time and then braking every joint at its
+/// deceleration limit, keeps C + Z_d + Z_r from every human capsule grown by the distance it can cover in
+/// (shell age + time into the stop), from its measured speed within `human_bound`. If it would not, the
+/// command is zero (alpha = 0) and `protective_stop` is set. This also covers motion tangential to the
+/// human, which the rows of (3.16) leave free. With retreat_in_protective_stop, every point gets v_max = 0
+/// instead, so that the robot may still move along its path away from the human or sideways (the letter of
+/// (3.16)), as long as that leaves a braking envelope no closer than holding would; a beta replan can then
+/// take it away.
 ///
 /// beta is raised only when the human shells keep alpha at or below alpha_min (an ISO row binds or the
 /// protective stop holds): not for input faults, not when RS4's delta_s is the bound (a new path cannot
@@ -27,6 +27,7 @@
 /// Frames: human capsules in `world`; the chain's root sits at `base` in `world`.
 #pragma once
 
+#include "rossini_execution/braking_envelope.h"
 #include "rossini_execution/dynamic_planner.h"
 #include "rossini_execution/trajectory_scaler.h"
 
@@ -58,6 +59,8 @@ struct ExecutionControllerOptions {
   /// slowed to rest by them stops this much outside the protective distance, and tracking noise or its own
   /// one-cycle lag do not carry it into the protective stop (where only retreating is allowed, if at all)
   double speed_limit_margin = 0.0;
+  /// what the operator can do while the robot stops (the protective stop's braking envelope)
+  HumanMotionBound human_bound;
 };
 
 /// The human shells at one instant, in `world`.
@@ -112,7 +115,8 @@ struct ControlOutput {
   double s_dot = 1.0;                 ///< nominal path speed
   std::string hold_reason;            ///< non-empty when an input condition forced alpha = 0
   HoldCause hold_cause = HoldCause::None;
-  bool protective_stop = false;       ///< a point was inside its protective separation distance
+  bool protective_stop = false;       ///< the braking envelope of this cycle's command reached the human
+  EnvelopeCheck envelope;             ///< that check (clearance, link, time into the stop)
   bool finished = false;              ///< the trajectory ended and the robot is at its goal
 };
 
@@ -142,10 +146,16 @@ class ExecutionController {
  private:
   /// Why the inputs do not allow motion, or "" (and delta_s set); `cause` says which input.
   std::string checkInputs(const ControlInputs& in, double* delta_s, HoldCause* cause) const;
+  /// The joint velocity the robot holds during the next period when commanded `command`.
+  Eigen::VectorXd nextVelocity(const Eigen::VectorXd& q_dot, const Eigen::VectorXd& command) const;
+  /// Checks the braking envelope of out->scaling; when it reaches the human, replaces out->scaling by the
+  /// held (or, with retreat_in_protective_stop, the retreating) solution of `si`.
+  void protectiveStop(const ControlInputs& in, const HumanShells& root, ScalingInput si, ControlOutput* out) const;
   rossini_core::KinematicChain chain_;
   Eigen::Isometry3d base_, base_inverse_;
   ExecutionControllerOptions options_;
   TrajectoryScaler scaler_;
+  BrakingEnvelope envelope_;
   JointTrajectory trajectory_;
   double s_ = 0.0;
   bool last_beta_ = false;

@@ -64,6 +64,7 @@ class ExecutionNodelet : public nodelet::Nodelet {
     bool use_shells = true;         ///< require the perception's human shells
     bool retreat_in_protective_stop = false;  ///< inside the protective distance: move away or hold
     double speed_limit_margin = 0.0;  ///< [m] the ISO rows stop the robot this far outside the protective distance
+    HumanMotionBound human_bound;     ///< human_max_speed, human_max_acceleration: the protective stop's operator
     bool beta_enabled = true;       ///< alpha <= alpha_min replans (false: the robot waits)
     double beta_replan_period = 0.5;  ///< [s]
     double horizon_rate = 20.0;     ///< [Hz] Alg. 4 horizon checks
@@ -110,6 +111,7 @@ class ExecutionNodelet : public nodelet::Nodelet {
       co.use_shells = params_.use_shells;
       co.retreat_in_protective_stop = params_.retreat_in_protective_stop;
       co.speed_limit_margin = params_.speed_limit_margin;
+      co.human_bound = params_.human_bound;
       co.goal_tolerance = params_.goal_tolerance;
       co.tracking_gain = params_.tracking_gain;
       controller_ = std::make_unique<ExecutionController>(chain, instance.base_pose.isometry(), co);
@@ -166,6 +168,8 @@ class ExecutionNodelet : public nodelet::Nodelet {
     p.use_shells = optionalParam(pnh, "use_shells", p.use_shells);
     p.retreat_in_protective_stop = optionalParam(pnh, "retreat_in_protective_stop", p.retreat_in_protective_stop);
     p.speed_limit_margin = optionalParam(pnh, "speed_limit_margin", p.speed_limit_margin);
+    p.human_bound.max_speed = optionalParam(pnh, "human_max_speed", p.human_bound.max_speed);
+    p.human_bound.max_acceleration = optionalParam(pnh, "human_max_acceleration", p.human_bound.max_acceleration);
     p.beta_enabled = optionalParam(pnh, "beta_enabled", p.beta_enabled);
     p.beta_replan_period = optionalParam(pnh, "beta_replan_period", p.beta_replan_period);
     p.horizon_rate = optionalParam(pnh, "horizon_rate", p.horizon_rate);
@@ -188,6 +192,9 @@ class ExecutionNodelet : public nodelet::Nodelet {
     positive(p.planning_time, "planning_time");
     positive(p.give_up_timeout, "give_up_timeout");
     positive(p.goal_tolerance, "goal_tolerance");
+    positive(p.human_bound.max_speed, "human_max_speed");
+    if (!(p.human_bound.max_acceleration >= 0.0))
+      throw std::runtime_error("parameter " + pnh.resolveName("human_max_acceleration") + " must be >= 0 m/s^2");
     if (!(p.alpha_min >= 0.0 && p.alpha_min < 1.0)) throw std::runtime_error("parameter " + pnh.resolveName("alpha_min") + " must be in [0, 1)");
     if (!(p.speed_scale > 0.0 && p.speed_scale <= 1.0)) throw std::runtime_error("parameter " + pnh.resolveName("speed_scale") + " must be in (0, 1]");
     if (p.horizon < 1) throw std::runtime_error("parameter " + pnh.resolveName("horizon") + " must be >= 1");
