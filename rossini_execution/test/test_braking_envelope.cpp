@@ -141,11 +141,23 @@ TEST(BrakingEnvelope, HumanAtRestMaySpeedUpWithinTheBound) {
   EXPECT_FALSE(f.check(e, f.sphereAt(Vec3::UnitZ(), keep + 1.1 * reach)).stop);
 }
 
-/// The tool's direction of motion when shoulder_pan turns at +1 rad/s, in the root frame.
-Vec3 toolMotion(const Envelope& f) {
+/// shoulder_pan turning at `speed` under `e`: the tool's travel from time `from` of the stop to rest, and
+/// spheres ahead of the tool (along its motion) at C + Z_d + Z_r + `near` and + `far` times that travel.
+struct AheadOfTheTool {
+  double travel = 0.0;
+  Vec3 near, far;
+};
+AheadOfTheTool aheadOfTheTool(Envelope& f, const BrakingEnvelope& e, double speed, double from, double near, double far) {
+  f.v[0] = speed;
   Eigen::VectorXd q2 = f.q;
   q2[0] += 1e-4;
-  return (f.tool(q2) - f.tool(f.q)).normalized();
+  const Vec3 ahead = (f.tool(q2) - f.tool(f.q)).normalized();
+  AheadOfTheTool r;
+  r.travel = (f.tool(e.configurationAt(f.q, f.v, 10.0)) - f.tool(e.configurationAt(f.q, f.v, from))).norm();
+  const double keep = f.ssm.constantTerms();
+  r.near = f.sphereAt(ahead, keep + near * r.travel);
+  r.far = f.sphereAt(ahead, keep + far * r.travel);
+  return r;
 }
 
 // S_r: the robot's travel during its reaction time (here 50 ms at 1 rad/s of shoulder_pan, braking almost at
@@ -153,16 +165,11 @@ Vec3 toolMotion(const Envelope& f) {
 TEST(BrakingEnvelope, RobotTravelDuringReactionTime) {
   Envelope f;
   const BrakingEnvelope e = f.make(0.05, 1e4);
-  f.v[0] = 1.0;
-  const double keep = f.ssm.constantTerms();
-  const Vec3 ahead = toolMotion(f);
-  const double travel = (f.tool(e.configurationAt(f.q, f.v, 1.0)) - f.tool(f.q)).norm();
-  ASSERT_GT(travel, 0.03);
-  const Vec3 c = f.sphereAt(ahead, keep + 0.5 * travel);
-  EXPECT_GT(f.distance(f.q, c), keep) << "the robot as it stands now keeps C + Z_d + Z_r";
-  EXPECT_TRUE(f.check(e, c).stop) << "S_r";
-  const Vec3 far = f.sphereAt(ahead, keep + 2.0 * travel);
-  EXPECT_FALSE(f.check(e, far).stop);
+  const AheadOfTheTool a = aheadOfTheTool(f, e, 1.0, 0.0, 0.5, 2.0);
+  ASSERT_GT(a.travel, 0.03);
+  EXPECT_GT(f.distance(f.q, a.near), f.ssm.constantTerms()) << "the robot as it stands now keeps C + Z_d + Z_r";
+  EXPECT_TRUE(f.check(e, a.near).stop) << "S_r";
+  EXPECT_FALSE(f.check(e, a.far).stop);
 }
 
 // S_s: the robot's travel while it brakes at its deceleration limits (1.5 rad/s of shoulder_pan at
@@ -170,15 +177,12 @@ TEST(BrakingEnvelope, RobotTravelDuringReactionTime) {
 TEST(BrakingEnvelope, RobotTravelWhileBraking) {
   Envelope f;
   const BrakingEnvelope e = f.make(0.002, 6.28);
-  f.v[0] = 1.5;
-  const double keep = f.ssm.constantTerms();
-  const Vec3 ahead = toolMotion(f);
-  const double braking = (f.tool(e.configurationAt(f.q, f.v, 10.0)) - f.tool(e.configurationAt(f.q, f.v, 0.002))).norm();
-  ASSERT_GT(braking, 0.1);
-  const Vec3 c = f.sphereAt(ahead, keep + 0.5 * braking);
-  EXPECT_GT(f.distance(e.configurationAt(f.q, f.v, 0.002), c), keep) << "the robot after its reaction keeps C + Z_d + Z_r";
-  EXPECT_TRUE(f.check(e, c).stop) << "S_s";
-  EXPECT_FALSE(f.check(e, f.sphereAt(ahead, keep + 1.5 * braking)).stop);
+  const AheadOfTheTool a = aheadOfTheTool(f, e, 1.5, 0.002, 0.5, 1.5);
+  ASSERT_GT(a.travel, 0.1);
+  EXPECT_GT(f.distance(e.configurationAt(f.q, f.v, 0.002), a.near), f.ssm.constantTerms())
+      << "the robot after its reaction keeps C + Z_d + Z_r";
+  EXPECT_TRUE(f.check(e, a.near).stop) << "S_s";
+  EXPECT_FALSE(f.check(e, a.far).stop);
 }
 
 // The whole swept link, not only where it starts and stops: a sphere beside the middle of the tool's arc.

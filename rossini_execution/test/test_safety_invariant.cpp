@@ -92,10 +92,10 @@ struct HumanScript {
 /// the base; the target is a random point on the axis of a random link capsule. Three kinds:
 ///  - WalkIn: the body walks toward the floor point under the target and on into the robot;
 ///  - Reach: the body stops once the target is within kReachStop of the pelvis (horizontally);
-///  - Ambush: the body stands still from the start, kReachStop from where the target will be on the robot's
-///    way (the link at a configuration between the start and the goal), hand down, until the target comes
-///    within a random 0.25-0.9 m of the hand: then the hand shoots out (a measured speed of zero says nothing
-///    about the next tenth of a second).
+///  - Ambush: the body stands still from the start, 0.6-1.0 m (floor distance) from where the target will be
+///    on the robot's way (the link at a configuration between the start and the goal), hand down, until the
+///    target comes within the arm's reach + 0-0.65 m of the shoulder: then the hand shoots out (a measured
+///    speed of zero says nothing about the next tenth of a second).
 /// For the other two, once the moving target is within reach + 0.3 m of the shoulder, the right hand goes for it, predicted
 /// along its current motion (lead at most 0.3 s), inside the arm's reach; the arm is straight from the
 /// shoulder to the hand. One call advances one period.
@@ -123,7 +123,8 @@ class AdversarialOperator {
     const Eigen::VectorXd on_the_way = from + (0.3 + 0.7 * u(rng)) * (to - from);
     ambush_ = targetAt(on_the_way);
     trigger_ = 0.25 + 0.65 * u(rng);
-    if (kind_ == Kind::Ambush) pelvis_xy_ = ambush_.head<2>() + kReachStop * Eigen::Vector2d(std::cos(azimuth), std::sin(azimuth));
+    stand_ = 0.6 + 0.4 * u(rng);
+    if (kind_ == Kind::Ambush) pelvis_xy_ = ambush_.head<2>() + stand_ * Eigen::Vector2d(std::cos(azimuth), std::sin(azimuth));
     sh_ = model.jointIndex("r_shoulder"), el_ = model.jointIndex("r_elbow"), wr_ = model.jointIndex("r_wrist"), ha_ = model.jointIndex("r_hand");
     const std::vector<Vec3> p = model.neutralPositions();
     upper_ = (p[el_] - p[sh_]).norm(), fore_ = (p[wr_] - p[el_]).norm(), palm_ = (p[ha_] - p[wr_]).norm();
@@ -147,7 +148,7 @@ class AdversarialOperator {
     const Vec3 shoulder = p[sh_];
     const double span = upper_ + fore_ + palm_;
     if (!hand_) {
-      const bool go = kind_ == Kind::Ambush ? (target - p[ha_]).norm() < trigger_ : te >= delay_ && (target - shoulder).norm() < span + 0.3;
+      const bool go = kind_ == Kind::Ambush ? (target - shoulder).norm() < span + trigger_ - 0.25 : te >= delay_ && (target - shoulder).norm() < span + 0.3;
       if (!go) return p;
       hand_ = p[ha_];
       hand_velocity_ = body_velocity_;
@@ -200,7 +201,7 @@ class AdversarialOperator {
   Kind kind_ = Kind::Reach;
   Eigen::Vector2d pelvis_xy_;
   Vec3 body_velocity_ = Vec3::Zero(), hand_velocity_ = Vec3::Zero(), ambush_ = Vec3::Zero();
-  double heading_ = 0.0, walk_speed_ = 1.0, hand_speed_ = 2.0, delay_ = 0.0, along_ = 0.5, trigger_ = 0.5;
+  double heading_ = 0.0, walk_speed_ = 1.0, hand_speed_ = 2.0, delay_ = 0.0, along_ = 0.5, trigger_ = 0.5, stand_ = 0.7;
   double upper_ = 0.0, fore_ = 0.0, palm_ = 0.0;
   std::size_t link_ = 0, sh_ = 0, el_ = 0, wr_ = 0, ha_ = 0;
   std::optional<Vec3> previous_target_, hand_;
@@ -386,7 +387,6 @@ void SafetyInvariant::runEpisode(int seed, const Episode& episode, Tally& T) {
     for (auto& c : links_world) c.a = lab.base * c.a, c.b = lab.base * c.b;
     const double d = rossini_core::minimumDistance(links_world, truth).closest.distance;
     T.min_distance = std::min(T.min_distance, d);
-    if (getenv("DBG")) { static std::string last; std::string cur = st->hold_reason + (st->protective_stop ? " PS" : "") ; if (cur != last || k % 100 == 0) std::printf("DBG seed %d te %.3f d %.3f v %.3f alpha %.3f [%s] %s\n", seed, te, d, lab.sim->velocity().cwiseAbs().maxCoeff(), st->alpha, cur.c_str(), episode.description.c_str()); last = cur; }
     if (d <= 0.0) {
       if (moving) {
         ++T.contacts_moving;
