@@ -28,7 +28,7 @@ control_interface: velocity
 # relaxed; alpha >= 0") after merges and at the end of a trajectory, which fires beta and cascades replans.
 tracking_gain: 5.0
 # The protective stop's operator as in the thesis: his measured speed holds while the robot stops (eq. 3.14's
-# model). The default, 20 m/s^2 (a hand that starts to move), keeps the slow-braking PRBT (3.49 rad/s^2, 50 ms)
-# at rest whenever the operator stands within ~0.8 m, as he does in every scenario here: the experiment would
-# show no scaling. This reproduces section 3.5; it is not safe against a hand that shoots out (issue 22).
+# model). With the default, 20 m/s^2 (a hand that starts to move), the slow-braking PRBT (3.49 rad/s^2, 50 ms)
+# was held 41.7 s of a 48.5 s approach run (1 task done, 4 stopped): the experiment shows no scaling. This
+# reproduces section 3.5; it is not safe against a hand that shoots out (issue 22).
 human_max_acceleration: 0.0

@@ -66,7 +66,8 @@ Eigen::VectorXd BrakingEnvelope::configurationAt(const Eigen::VectorXd& q, const
 
 EnvelopeCheck BrakingEnvelope::check(const rossini_core::KinematicChain& chain, const Eigen::VectorXd& q, const Eigen::VectorXd& velocity,
                                      const std::vector<rossini_core::Capsule>& human,
-                                     const std::vector<rossini_core::Vec3>& human_velocities, double human_age) const {
+                                     const std::vector<rossini_core::Vec3>& human_velocities, double human_age,
+                                     double min_duration) const {
   EnvelopeCheck out;
   const auto n = static_cast<Eigen::Index>(chain.dof());
   out.stopping_time = performance_.reaction_time;
@@ -75,7 +76,7 @@ EnvelopeCheck BrakingEnvelope::check(const rossini_core::KinematicChain& chain, 
   out.stop = true;
   out.clearance = -std::numeric_limits<double>::infinity();
   if (q.size() != n || velocity.size() != n || performance_.deceleration.size() != n || human_velocities.size() != human.size()) return out;
-  if (!q.allFinite() || !velocity.allFinite() || !std::isfinite(human_age)) return out;
+  if (!q.allFinite() || !velocity.allFinite() || !std::isfinite(human_age) || !std::isfinite(min_duration)) return out;
   double human_speed = 0.0;
   for (std::size_t h = 0; h < human.size(); ++h) {
     if (!human[h].a.allFinite() || !human[h].b.allFinite() || !human_velocities[h].allFinite() || !std::isfinite(human[h].radius)) return out;
@@ -83,14 +84,15 @@ EnvelopeCheck BrakingEnvelope::check(const rossini_core::KinematicChain& chain, 
   }
   const double age = std::max(0.0, human_age);
   const double t_r = performance_.reaction_time;
-  const double t_total = stoppingTime(velocity);
+  const double t_total = stoppingTime(velocity), t_end = std::max(t_total, min_duration);
   out.stopping_time = t_total;
+  out.duration = t_end;
   const double keep = ssm_.constantTerms();  // C + Z_d + Z_r
 
   // A bound first: with Theta the joints' total travel and rho0 the largest distance of a capsule end or a
   // link origin from the root, no point moves farther than rho0 (exp(2 Theta) - 1) (|p_dot| <= sum_j
   // |theta_dot_j| 2 rho, rho >= 1/2 also covers prismatic joints), no human point farther than its reach over
-  // age + T_r + T_s.
+  // age + the envelope's duration.
   const std::vector<rossini_core::Capsule> now = chain.capsules(q);
   double rho = 0.5, travel = 0.0;
   for (const auto& c : now) rho = std::max({rho, c.a.norm(), c.b.norm()});
@@ -100,7 +102,7 @@ EnvelopeCheck BrakingEnvelope::check(const rossini_core::KinematicChain& chain, 
     travel += v * t_r + v * v / (2.0 * performance_.deceleration[j]);
   }
   const double robot_reach = rho * std::expm1(2.0 * travel);
-  const double human_reach = human_.reach(human_speed, age + t_total);
+  const double human_reach = human_.reach(human_speed, age + t_end);
   const rossini_core::CapsuleSetDistance d0 = rossini_core::minimumDistance(now, human);
   const double bound = d0.closest.distance - robot_reach - human_reach - keep;
   if (bound > 0.0) {
@@ -122,6 +124,7 @@ EnvelopeCheck BrakingEnvelope::check(const rossini_core::KinematicChain& chain, 
   };
   split(0.0, t_r);
   split(t_r, t_total);
+  if (t_end > times.back()) times.push_back(t_end);  // at rest until t_end
   if (times.size() == 1) times.push_back(0.0);  // at rest, no reaction time: one interval [0, 0]
 
   std::vector<std::vector<rossini_core::Capsule>> robot;

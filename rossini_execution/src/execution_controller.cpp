@@ -114,8 +114,8 @@ Eigen::VectorXd ExecutionController::nextVelocity(const Eigen::VectorXd& q_dot, 
 
 void ExecutionController::protectiveStop(const ControlInputs& in, const HumanShells& root, ScalingInput si, ControlOutput* out) const {
   const double age = std::max(0.0, in.time - in.shells->stamp);
-  auto envelope = [&](const ScalingResult& r) {
-    return envelope_.check(chain_, in.q, nextVelocity(in.q_dot, r.q_dot_cmd), root.capsules, root.velocities, age);
+  auto envelope = [&](const ScalingResult& r, double min_duration = 0.0) {
+    return envelope_.check(chain_, in.q, nextVelocity(in.q_dot, r.q_dot_cmd), root.capsules, root.velocities, age, min_duration);
   };
   out->envelope = envelope(out->scaling);
   if (!out->envelope.stop) return;
@@ -126,11 +126,12 @@ void ExecutionController::protectiveStop(const ControlInputs& in, const HumanShe
   out->scaling = held;
   if (!options_.retreat_in_protective_stop) return;
   // Retreat: no point may move toward the human; take that motion only if its braking envelope comes no
-  // closer to the human than holding does.
+  // closer to the human than holding does over the same time (he moves on while the robot would stand).
   si.delta_s = moving_delta_s;
   for (auto& p : si.points) p.v_max = 0.0;
   const ScalingResult retreat = scaler_.solve(si);
-  if (envelope(retreat).clearance >= envelope(held).clearance) {
+  const EnvelopeCheck retreating = envelope(retreat);
+  if (retreating.clearance >= envelope(held, retreating.duration).clearance) {
     out->scaling = retreat;
     for (auto& p : out->points) p.v_max = 0.0;
   }

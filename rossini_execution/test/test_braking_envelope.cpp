@@ -205,6 +205,20 @@ TEST(BrakingEnvelope, TheLinkIsSweptBetweenStartAndRest) {
   EXPECT_LT(r.time, t);
 }
 
+// min_duration: two motions are compared over the same time; the robot rests after its stop meanwhile.
+TEST(BrakingEnvelope, MinDurationKeepsTheRobotAtRestWhileTheHumanMovesOn) {
+  Envelope f;
+  const BrakingEnvelope e = f.make();
+  const Vec3 c = f.sphereAt(Vec3::UnitZ(), f.ssm.constantTerms() + 0.05);
+  const EnvelopeCheck now = f.check(e, c, -Vec3::UnitZ());
+  EXPECT_FALSE(now.stop);
+  EXPECT_DOUBLE_EQ(now.duration, 0.002);
+  const EnvelopeCheck longer = e.check(f.chain, f.q, f.v, {{c, c, 0.02}}, {-Vec3::UnitZ()}, 0.0, 0.1);
+  EXPECT_TRUE(longer.stop) << "1 m/s for 0.1 s covers the 0.05 m";
+  EXPECT_DOUBLE_EQ(longer.duration, 0.1);
+  EXPECT_NEAR(longer.clearance, 0.05 - 0.1, 1e-3);
+}
+
 // Every human capsule counts, not only the one nearest each link: a still torso nearer than a fast hand.
 TEST(BrakingEnvelope, EveryHumanCapsuleCounts) {
   Envelope f;

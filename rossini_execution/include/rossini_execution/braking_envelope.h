@@ -75,6 +75,7 @@ struct EnvelopeCheck {
   std::size_t human = 0;          ///< index of the human capsule
   double time = 0.0;              ///< [s] of that sample, from now
   double stopping_time = 0.0;     ///< [s] T_r + T_s
+  double duration = 0.0;          ///< [s] of the envelope: stopping_time, or min_duration if longer
   int samples = 0;                ///< configurations evaluated (0: the bound ruled a stop out)
 };
 
@@ -85,10 +86,12 @@ class BrakingEnvelope {
 
   /// The check for a robot at q whose joints move with `velocity` during the reaction time and then brake.
   /// `human` and `human_velocities` (one per capsule, the fastest point of the capsule) in the chain's root
-  /// frame, measured `human_age` [s] ago. Non-finite input or mismatched sizes give stop = true.
+  /// frame, measured `human_age` [s] ago. The envelope lasts until the robot rests, or `min_duration` [s] if
+  /// longer (the robot at rest meanwhile): two motions are compared over the same time. Non-finite input or
+  /// mismatched sizes give stop = true.
   EnvelopeCheck check(const rossini_core::KinematicChain& chain, const Eigen::VectorXd& q, const Eigen::VectorXd& velocity,
                       const std::vector<rossini_core::Capsule>& human, const std::vector<rossini_core::Vec3>& human_velocities,
-                      double human_age) const;
+                      double human_age, double min_duration = 0.0) const;
 
   /// The joint positions at time t >= 0 of the stop: q + velocity t during T_r, then each joint braking
   /// at its deceleration until it rests.

@@ -16,8 +16,8 @@
 /// command is zero (alpha = 0) and `protective_stop` is set. This also covers motion tangential to the
 /// human, which the rows of (3.16) leave free. With retreat_in_protective_stop, every point gets v_max = 0
 /// instead, so that the robot may still move along its path away from the human or sideways (the letter of
-/// (3.16)), as long as that leaves a braking envelope no closer than holding would; a beta replan can then
-/// take it away.
+/// (3.16)), as long as that leaves a braking envelope no closer than holding would over the same time; a
+/// beta replan can then take it away.
 ///
 /// beta is raised only when the human shells keep alpha at or below alpha_min (an ISO row binds or the
 /// protective stop holds): not for input faults, not when RS4's delta_s is the bound (a new path cannot
