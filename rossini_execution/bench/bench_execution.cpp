@@ -155,8 +155,9 @@ int main(int argc, char** argv) {
       check.push_back(us(t0));
       samples = r.samples;
     }
-    row("BrakingEnvelope check, 2 rad/s on 3 joints beside 12 capsules (worst case) [us]", check, "us", 1.0);
-    std::printf("(that check sampled %d configurations)\n", samples);
+    char what[128];
+    std::snprintf(what, sizeof what, "BrakingEnvelope check, 2 rad/s on 3 joints beside 12 capsules, %d samples (worst case) [us]", samples);
+    row(what, check, "us", 1.0);
   }
 
   // One ExecutionController cycle (inputs check, control points, (3.16), braking envelope, s update) with 12 capsules.

@@ -32,6 +32,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <stdexcept>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -192,9 +193,12 @@ class ExecutionNodelet : public nodelet::Nodelet {
     positive(p.planning_time, "planning_time");
     positive(p.give_up_timeout, "give_up_timeout");
     positive(p.goal_tolerance, "goal_tolerance");
-    positive(p.human_bound.max_speed, "human_max_speed");
-    if (!(p.human_bound.max_acceleration >= 0.0))
-      throw std::runtime_error("parameter " + pnh.resolveName("human_max_acceleration") + " must be >= 0 m/s^2");
+    try {
+      p.human_bound.validate();
+    } catch (const std::invalid_argument& e) {
+      throw std::runtime_error("parameters " + pnh.resolveName("human_max_speed") + ", " + pnh.resolveName("human_max_acceleration") +
+                               ": " + e.what());
+    }
     if (!(p.alpha_min >= 0.0 && p.alpha_min < 1.0)) throw std::runtime_error("parameter " + pnh.resolveName("alpha_min") + " must be in [0, 1)");
     if (!(p.speed_scale > 0.0 && p.speed_scale <= 1.0)) throw std::runtime_error("parameter " + pnh.resolveName("speed_scale") + " must be in (0, 1]");
     if (p.horizon < 1) throw std::runtime_error("parameter " + pnh.resolveName("horizon") + " must be >= 1");
