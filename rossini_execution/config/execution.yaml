@@ -5,7 +5,7 @@ alpha_min: 0.2              # eq. 3.21
 input_timeout: 0.1          # [s] joint states, RS4 separation and human shells older than this: alpha = 0
 use_separation: true        # require RS4 (delta_s, stop)
 use_shells: true            # require the perception's human shells
-retreat_in_protective_stop: false   # true: inside the protective distance the robot may move away from the human
+retreat_in_protective_stop: false   # true: in the protective stop the robot may move if its braking envelope stays no closer to the human than holding
 speed_limit_margin: 0.0     # [m] the ISO/TS 15066 rows bring the robot to rest this far outside the protective distance
 human_max_speed: 2.0        # [m/s] protective stop: the operator's top speed (ISO 13855 hand speed), or the measured one if faster
 human_max_acceleration: 20.0  # [m/s^2] protective stop: how fast a body part speeds up (a 0.3 m minimum-jerk reach in 0.3 s)

@@ -120,21 +120,30 @@ void ExecutionController::protectiveStop(const ControlInputs& in, const HumanShe
   out->envelope = envelope(out->scaling);
   if (!out->envelope.stop) return;
   out->protective_stop = true;
+  const ScalingResult moving = out->scaling;
+  const EnvelopeCheck moving_envelope = out->envelope;
   const double moving_delta_s = si.delta_s;
   si.delta_s = 0.0;
   const ScalingResult held = scaler_.solve(si);
   out->scaling = held;
   if (!options_.retreat_in_protective_stop) return;
-  // Retreat: no point may move toward the human; take that motion only if its braking envelope comes no
-  // closer to the human than holding does over the same time (he moves on while the robot would stand).
+  // Retreat: a motion is taken only if its braking envelope comes no closer to the human than holding does
+  // over the same time (he moves on while the robot would stand). First, no point may move toward him.
+  auto no_closer = [&](const ScalingResult& r, const EnvelopeCheck& e) {
+    return r.alpha > 0.0 && e.clearance >= envelope(held, e.duration).clearance;
+  };
   si.delta_s = moving_delta_s;
   for (auto& p : si.points) p.v_max = 0.0;
-  const ScalingResult retreat = scaler_.solve(si);
-  const EnvelopeCheck retreating = envelope(retreat);
-  if (retreating.clearance >= envelope(held, retreating.duration).clearance) {
-    out->scaling = retreat;
+  const ScalingResult away = scaler_.solve(si);
+  if (no_closer(away, envelope(away))) {
+    out->scaling = away;
     for (auto& p : out->points) p.v_max = 0.0;
+    return;
   }
+  // Otherwise the rows of (3.16) as they are (v_max = 0 inside each point's protective distance): a path
+  // that takes the near link away may have to swing a far one toward him (section 3.5's hinder run: the
+  // shoulder, 0.44 m away, turns toward the operator while the wrist, 0.16 m from his hands, leaves).
+  if (no_closer(moving, moving_envelope)) out->scaling = moving;
 }
 
 ControlOutput ExecutionController::step(const ControlInputs& in) {

@@ -193,9 +193,11 @@ TEST(ExecutionController, InsideTheProtectiveDistanceTheRobotHoldsOrOnlyRetreats
   // A small capsule 0.12 or 0.17 m from the moving tool, in 6 directions: inside the protective separation
   // distance (C + Z_r = 0.22 m) of some control points. The default protective stop zeroes the command in
   // every case and the robot comes to rest. With retreat_in_protective_stop, while the stop holds, no point
-  // may move toward the capsule, and the robot either retreats (its closest distance grows) or comes to rest;
-  // both happen among the placements.
-  int moved = 0, held = 0;
+  // inside its protective distance (v_max = 0) moves toward the capsule and no point exceeds its row of
+  // (3.16); the robot either retreats (its closest distance grows) or comes to rest; both happen among the
+  // placements, and in some retreats a far point moves toward the capsule while the near ones leave (the
+  // second motion the stop tries).
+  int moved = 0, held = 0, far_point_approached = 0;
   for (const bool retreat : {false, true}) {
     for (int k = 0; k < 12; ++k) {
       rossini_core::Vec3 dir = rossini_core::Vec3::Zero();
@@ -223,22 +225,30 @@ TEST(ExecutionController, InsideTheProtectiveDistanceTheRobotHoldsOrOnlyRetreats
       }
       // 0.6 s of the protective stop: the robot brakes, then retreats or rests.
       const double first_closest = closest;
-      double travelled_in_stop = 0.0;
+      double travelled_in_stop = 0.0, closest_in_stop = closest;
+      bool approached = false;
       for (int i = 0; i < 300; ++i) {
         const Eigen::VectorXd q0 = loop.robot.position();
         out = loop.cycle();
         if (!out.protective_stop) break;
-        for (std::size_t j = 0; j < out.points.size(); ++j) EXPECT_LE(out.scaling.velocity_toward_human[j], 1e-9) << out.points[j].name;
+        for (std::size_t j = 0; j < out.points.size(); ++j) {
+          const double toward = out.scaling.velocity_toward_human[j];
+          EXPECT_LE(toward, std::max(0.0, out.points[j].v_max) + 1e-9) << out.points[j].name;
+          if (out.points[j].distance < loop.options.ssm.constantTerms()) EXPECT_LE(toward, 1e-9) << out.points[j].name;
+          approached |= toward > 1e-3;
+        }
         if (out.q_dot_cmd.norm() > 0.0) travelled_in_stop += (loop.robot.position() - q0).norm();
         closest = 1e9;
         for (const auto& p : out.points) closest = std::min(closest, p.distance);
+        closest_in_stop = std::min(closest_in_stop, closest);
       }
-      if (travelled_in_stop > 1e-3 && closest > first_closest) ++moved;
+      if (travelled_in_stop > 1e-3 && closest > first_closest) ++moved, far_point_approached += approached;
       if (loop.robot.velocity().norm() < 1e-6) ++held;
     }
   }
   EXPECT_GT(moved, 0) << "no placement let the robot retreat";
   EXPECT_GT(held, 0) << "no placement held the robot";
+  EXPECT_GT(far_point_approached, 0) << "no retreat let a far point move toward the capsule";
   RecordProperty("retreating_placements", moved);
   RecordProperty("held_placements", held);
 }

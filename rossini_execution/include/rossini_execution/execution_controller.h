@@ -14,10 +14,11 @@
 /// deceleration limit, keeps C + Z_d + Z_r from every human capsule grown by the distance it can cover in
 /// (shell age + time into the stop), from its measured speed within `human_bound`. If it would not, the
 /// command is zero (alpha = 0) and `protective_stop` is set. This also covers motion tangential to the
-/// human, which the rows of (3.16) leave free. With retreat_in_protective_stop, every point gets v_max = 0
-/// instead, so that the robot may still move along its path away from the human or sideways (the letter of
-/// (3.16)), as long as that leaves a braking envelope no closer than holding would over the same time; a
-/// beta replan can then take it away.
+/// human, which the rows of (3.16) leave free. With retreat_in_protective_stop the robot may still move along
+/// its path, as long as that leaves a braking envelope no closer than holding would over the same time; a
+/// beta replan can then take it away. Two motions are tried: every point with v_max = 0 (no point moves toward
+/// the human), then the rows of (3.16) as they are (only the points inside their protective distance are
+/// held back: a far link may swing toward him while the near one leaves).
 ///
 /// beta is raised only when the human shells keep alpha at or below alpha_min (an ISO row binds or the
 /// protective stop holds): not for input faults, not when RS4's delta_s is the bound (a new path cannot
@@ -52,8 +53,8 @@ struct ExecutionControllerOptions {
   double goal_tolerance = 1e-3;      ///< [rad | m] max joint error at the end of a trajectory
   bool use_separation = true;        ///< require RS4's Separation (delta_s, stop)
   bool use_shells = true;            ///< require the perception's human shells
-  /// false: the protective stop holds the robot (alpha = 0); true: inside the protective distance the
-  /// robot may only move away from the human or sideways (see the file comment)
+  /// false: the protective stop holds the robot (alpha = 0); true: in the protective stop the robot may
+  /// still move if its braking envelope comes no closer to the human than holding (see the file comment)
   bool retreat_in_protective_stop = false;
   /// [m] >= 0: the ISO/TS 15066 rows (eq. 3.14) use each point's distance minus this margin, so that a robot
   /// slowed to rest by them stops this much outside the protective distance, and tracking noise or its own

@@ -63,7 +63,7 @@ class ExecutionNodelet : public nodelet::Nodelet {
     double input_timeout = 0.1;     ///< [s] joint states, separation and shells older than this stop the robot
     bool use_separation = true;     ///< require RS4
     bool use_shells = true;         ///< require the perception's human shells
-    bool retreat_in_protective_stop = false;  ///< inside the protective distance: move away or hold
+    bool retreat_in_protective_stop = false;  ///< in the protective stop: move if no closer than holding, or hold
     double speed_limit_margin = 0.0;  ///< [m] the ISO rows stop the robot this far outside the protective distance
     HumanMotionBound human_bound;     ///< human_max_speed, human_max_acceleration: the protective stop's operator
     bool beta_enabled = true;       ///< alpha <= alpha_min replans (false: the robot waits)
