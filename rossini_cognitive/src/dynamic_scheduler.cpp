@@ -35,7 +35,19 @@ DynamicScheduler::DynamicScheduler(Job job, const Assignment& assignment, Schedu
   }
 }
 
-void DynamicScheduler::log(double now, std::string what) { events_.push_back({now, std::move(what)}); }
+const char* toString(SchedulerEvent::Kind kind) {
+  switch (kind) {
+    case SchedulerEvent::Kind::LevelStarted: return "level_started";
+    case SchedulerEvent::Kind::Reassigned: return "reassigned";
+    case SchedulerEvent::Kind::Retry: return "retry";
+    case SchedulerEvent::Kind::Stuck: return "stuck";
+  }
+  return "?";
+}
+
+void DynamicScheduler::log(double now, SchedulerEvent::Kind kind, std::vector<std::string> tasks, Agent agent, std::string what) {
+  events_.push_back({now, kind, std::move(tasks), agent, std::move(what)});
+}
 
 bool DynamicScheduler::exRobot(const std::string& task) const {
   return task == kHomeTask || job_.tasks[job_.taskIndex(task)].robot.capable;
@@ -205,7 +217,7 @@ void DynamicScheduler::reschedule(double now) {
   if (!moved.empty()) {
     std::string list;
     for (const auto& t : moved) list += (list.empty() ? "" : ", ") + t;
-    log(now, "reschedule: robot anticipates " + list + " into level " + std::to_string(level_ + 1));
+    log(now, SchedulerEvent::Kind::Reassigned, moved, Agent::Robot, "reschedule: robot anticipates " + list + " into level " + std::to_string(level_ + 1));
   }
 }
 
@@ -260,7 +272,7 @@ std::optional<std::string> DynamicScheduler::pickRobotTask(double now) {
         std::ostringstream what;
         what << "penalty: robot takes " << *best << " (gamma " << best_g << ") from the "
              << (owner == Agent::Human ? "human" : "robot") << "'s level " << from + 1;
-        log(now, what.str());
+        log(now, SchedulerEvent::Kind::Reassigned, {*best}, Agent::Robot, what.str());
       }
       return best;
     }
@@ -315,7 +327,7 @@ DynamicScheduler::Actions DynamicScheduler::step(double now) {
     }
     while (level_ + 1 < levels_.size() && levels_[level_].human.empty() && levels_[level_].robot.empty()) {
       ++level_;
-      log(now, "level " + std::to_string(level_ + 1) + " starts");
+      log(now, SchedulerEvent::Kind::LevelStarted, {}, Agent::Robot, "level " + std::to_string(level_ + 1) + " starts");
     }
     return actions;
   }
@@ -335,7 +347,7 @@ DynamicScheduler::Actions DynamicScheduler::step(double now) {
     const bool level_done = !human_task_ && !robot_task_ && levels_[level_].human.empty() && levels_[level_].robot.empty();
     if (!level_done) break;
     ++level_;
-    if (level_ < levels_.size()) log(now, "level " + std::to_string(level_ + 1) + " starts");
+    if (level_ < levels_.size()) log(now, SchedulerEvent::Kind::LevelStarted, {}, Agent::Robot, "level " + std::to_string(level_ + 1) + " starts");
   }
   return actions;
 }
@@ -371,7 +383,7 @@ std::string DynamicScheduler::humanMessage(HumanMessage message, const std::stri
       removeFromPlan(task, nullptr, &level);
     }
     levels_[std::max(level, level_)].human.push_front(task);
-    log(now, "reassign: the human takes " + task + " from the robot");
+    log(now, SchedulerEvent::Kind::Reassigned, {task}, Agent::Human, "reassign: the human takes " + task + " from the robot");
     return {};
   }
   // Alg. 3 lines 10-13: the human delegates T_del to the robot.
@@ -385,7 +397,7 @@ std::string DynamicScheduler::humanMessage(HumanMessage message, const std::stri
     removeFromPlan(task, nullptr, &level);
   }
   levels_[std::max(level, level_)].robot.push_front(task);
-  log(now, "delegate: the robot takes " + task + " from the human");
+  log(now, SchedulerEvent::Kind::Reassigned, {task}, Agent::Robot, "delegate: the robot takes " + task + " from the human");
   return {};
 }
 
@@ -402,7 +414,7 @@ void DynamicScheduler::robotFinished(bool success, double now, const std::string
     return;
   }
   if (task == kHomeTask) {
-    log(now, "homing failed: retrying");
+    log(now, SchedulerEvent::Kind::Retry, {kHomeTask}, Agent::Robot, "homing failed: retrying");
     levels_[level_].robot.push_front(kHomeTask);
     return;
   }
@@ -412,14 +424,14 @@ void DynamicScheduler::robotFinished(bool success, double now, const std::string
     case SchedulerVariant::Baseline:
       // The planner keeps searching: the same task again.
       levels_[level_].robot.push_front(task);
-      log(now, "baseline: robot retries " + task + " (" + detail + ")");
+      log(now, SchedulerEvent::Kind::Retry, {task}, Agent::Robot, "baseline: robot retries " + task + " (" + detail + ")");
       return;
     case SchedulerVariant::Rescheduling:
       // Alg. 3 lines 15-19: M_R = delegate(T_R) when the human can do it; a homing task first.
       if (exHuman(task)) {
         levels_[level_].human.push_front(task);
         levels_[level_].robot.push_front(kHomeTask);
-        log(now, "delegate: robot failed " + task + " (" + detail + "), the human takes it");
+        log(now, SchedulerEvent::Kind::Reassigned, {task}, Agent::Human, "delegate: robot failed " + task + " (" + detail + "), the human takes it");
         return;
       }
       break;
@@ -428,20 +440,20 @@ void DynamicScheduler::robotFinished(bool success, double now, const std::string
       if (!area.empty()) failed_areas_.insert(area);
       if (attempts >= params_.max_robot_attempts && exHuman(task)) {
         levels_[level_].human.push_front(task);
-        log(now, "penalty: robot failed " + task + " " + std::to_string(attempts) + " times, the human takes it");
+        log(now, SchedulerEvent::Kind::Reassigned, {task}, Agent::Human, "penalty: robot failed " + task + " " + std::to_string(attempts) + " times, the human takes it");
         return;
       }
       levels_[level_].robot.push_back(task);
-      log(now, "penalty: robot failed " + task + " (" + detail + "), area " + area + " marked failed (isFA)");
+      log(now, SchedulerEvent::Kind::Retry, {task}, Agent::Robot, "penalty: robot failed " + task + " (" + detail + "), area " + area + " marked failed (isFA)");
       return;
   }
   if (attempts >= params_.max_robot_attempts) {
     stuck_reason_ = "robot-only task '" + task + "' failed " + std::to_string(attempts) + " times (" + detail + ")";
-    log(now, stuck_reason_);
+    log(now, SchedulerEvent::Kind::Stuck, {task}, Agent::Robot, stuck_reason_);
     return;
   }
   levels_[level_].robot.push_back(task);
-  log(now, "robot retries " + task + " later (" + detail + ")");
+  log(now, SchedulerEvent::Kind::Retry, {task}, Agent::Robot, "robot retries " + task + " later (" + detail + ")");
 }
 
 }  // namespace rossini_cognitive

@@ -146,8 +146,8 @@ class SchedulerNode {
     for (std::size_t k = events_before; k < scheduler_->events().size(); ++k) {
       const auto& e = scheduler_->events()[k];
       ROS_INFO("scheduler: %s", e.what.c_str());
-      if (e.what.find("takes") != std::string::npos || e.what.find("anticipates") != std::string::npos)
-        publishEvent("", Agent::Robot, rossini_msgs::TaskEvent::REASSIGNED, 0, e.what);
+      if (e.kind == rossini_cognitive::SchedulerEvent::Kind::Reassigned)
+        publishEvent(e.tasks.size() == 1 ? e.tasks.front() : "", e.agent, rossini_msgs::TaskEvent::REASSIGNED, 0, e.what);
     }
     if (actions.abort_robot && goal_active_) {
       ROS_WARN("scheduler: aborting the robot's task (reassigned to the human)");

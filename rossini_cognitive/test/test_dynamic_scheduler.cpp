@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 using namespace rossini_cognitive;
@@ -125,7 +126,8 @@ TEST(DynamicScheduler, RescheduleFillsTheHumansRemainingTime) {
   expectValidExecution(job, r);
   expectValidExecution(job, base);
   bool anticipated = false;
-  for (const auto& e : r.events) anticipated |= e.what.rfind("reschedule: robot anticipates C", 0) == 0;
+  for (const auto& e : r.events)
+    anticipated |= e.kind == SchedulerEvent::Kind::Reassigned && e.tasks == std::vector<std::string>{"C"} && e.agent == Agent::Robot;
   EXPECT_TRUE(anticipated);
   EXPECT_NEAR(base.makespan, 55.0, 1e-9);
   EXPECT_NEAR(r.makespan, 45.0, 1e-9);
@@ -152,6 +154,14 @@ TEST(DynamicScheduler, DelegateAndReassignOfSection27) {
   EXPECT_TRUE(r.error.empty()) << r.error;
   EXPECT_EQ(agentOf(r, weight), "robot");
   EXPECT_EQ(agentOf(r, "2"), "human");
+  // The events say so in their typed fields (the scheduler node publishes REASSIGNED from these).
+  auto reassigned = [&](const std::string& task, Agent to) {
+    return std::count_if(r.events.begin(), r.events.end(), [&](const SchedulerEvent& e) {
+      return e.kind == SchedulerEvent::Kind::Reassigned && e.tasks == std::vector<std::string>{task} && e.agent == to;
+    });
+  };
+  EXPECT_EQ(reassigned(weight, Agent::Robot), 1);
+  EXPECT_EQ(reassigned("2", Agent::Human), 1);
 }
 
 TEST(DynamicScheduler, ReassignAbortsTheRobotAndSendsItHome) {
@@ -198,6 +208,9 @@ TEST(DynamicScheduler, RobotFailureIsDelegatedToTheHumanWithHoming) {
   expectValidExecution(job, r);
   EXPECT_EQ(agentOf(r, victim), "human");
   EXPECT_EQ(agentOf(r, kHomeTask), "robot");
+  EXPECT_TRUE(std::any_of(r.events.begin(), r.events.end(), [&](const SchedulerEvent& e) {
+    return e.kind == SchedulerEvent::Kind::Reassigned && e.tasks == std::vector<std::string>{victim} && e.agent == Agent::Human;
+  }));
 }
 
 TEST(DynamicScheduler, PenaltyAvoidsTheHumansAreaAndTheFailedArea) {

@@ -45,11 +45,22 @@ struct ExecutedTask {
   std::string detail;
 };
 
-/// An entry of the scheduler's log of decisions (reschedules, reassignments, refusals).
+/// An entry of the scheduler's log of decisions (reschedules, reassignments, refusals). Code reads `kind`,
+/// `tasks` and `agent`; `what` is for people (logs, run records) and may be reworded.
 struct SchedulerEvent {
+  enum class Kind {
+    LevelStarted,  ///< the next level of the assignment starts
+    Reassigned,    ///< `tasks` moved to `agent` (reschedule, reassign, delegate, penalty)
+    Retry,         ///< the robot tries `tasks` again (now or later; homing)
+    Stuck,         ///< a robot-only task failed too often: the job cannot finish
+  };
   double time = 0.0;
+  Kind kind = Kind::LevelStarted;
+  std::vector<std::string> tasks;  ///< the tasks concerned (empty for LevelStarted)
+  Agent agent = Agent::Robot;      ///< Reassigned: the agent that now does them; else the robot
   std::string what;
 };
+const char* toString(SchedulerEvent::Kind kind);
 
 class DynamicScheduler {
  public:
@@ -130,7 +141,7 @@ class DynamicScheduler {
   void reschedule(double now);
   void startRobot(const std::string& task, double now);
   void startHuman(const std::string& task, double now);
-  void log(double now, std::string what);
+  void log(double now, SchedulerEvent::Kind kind, std::vector<std::string> tasks, Agent agent, std::string what);
   bool exRobot(const std::string& task) const;
   bool exHuman(const std::string& task) const;
 
