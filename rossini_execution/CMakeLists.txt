@@ -19,7 +19,8 @@ catkin_package(
 
 # ROS-free core
 add_library(rossini_execution_core src/trajectory_scaler.cpp src/collision_checker.cpp src/joint_space_planner.cpp
-  src/time_parametrization.cpp src/dynamic_planner.cpp src/braking_envelope.cpp src/execution_controller.cpp src/motion_supervisor.cpp)
+  src/time_parametrization.cpp src/dynamic_planner.cpp src/braking_envelope.cpp src/execution_controller.cpp src/motion_supervisor.cpp
+  src/task_execution.cpp)
 target_include_directories(rossini_execution_core PUBLIC include)
 target_link_libraries(rossini_execution_core ${rossini_core_LIBRARIES} ${OMPL_LIBRARIES} fcl)
 
@@ -65,6 +66,11 @@ if(CATKIN_ENABLE_TESTING)
   target_include_directories(test_execution_controller SYSTEM PRIVATE ${rossini_sim_INCLUDE_DIRS})
   target_link_libraries(test_execution_controller rossini_execution_core ${rossini_sim_LIBRARIES} gtest_main)
   target_compile_definitions(test_execution_controller PRIVATE
+    ROSSINI_DESCRIPTION_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../rossini_description")
+  catkin_add_gtest(test_task_execution test/test_task_execution.cpp)
+  target_include_directories(test_task_execution SYSTEM PRIVATE ${rossini_sim_INCLUDE_DIRS})
+  target_link_libraries(test_task_execution rossini_execution_core ${rossini_sim_LIBRARIES} gtest_main)
+  target_compile_definitions(test_task_execution PRIVATE
     ROSSINI_DESCRIPTION_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../rossini_description")
   add_rostest_gtest(test_safety_invariant test/safety_invariant.test test/test_safety_invariant.cpp)
   target_include_directories(test_safety_invariant SYSTEM PRIVATE ${rossini_sim_INCLUDE_DIRS})

@@ -2,8 +2,8 @@
 """Experiment driver of thesis section 3.5 (launch/flexible_execution.launch).
 
 Sends ExecuteTask "1" (q_i -> q_f) and "2" (q_f -> q_i), alternating, for `~duration` sim seconds; records
-every rossini_msgs/ScalingState, the replans the execution nodelet logs (beta or horizon, from /rosout) and
-the task results; at the end writes into `~out`:
+every rossini_msgs/ScalingState, the replans the execution nodelet reports in the ExecuteTask feedback (its
+`replan` field: beta or horizon) and the task results; at the end writes into `~out`:
   scaling_state.csv   t, alpha, beta, s, protective_stop, hold_reason, binding, then per control point
                       d_<point>, v_<point> (velocity toward the human), vmax_<point>
   tasks.csv           task, start, end, error, reason, duration, replans
@@ -30,14 +30,14 @@ import bisect
 
 import actionlib
 import rospy
-from rosgraph_msgs.msg import Log
 from sensor_msgs.msg import JointState
-from rossini_msgs.msg import ExecuteTaskAction, ExecuteTaskGoal, ScalingState
+from rossini_msgs.msg import ExecuteTaskAction, ExecuteTaskFeedback, ExecuteTaskGoal, ScalingState
 
 SCALING_TOPIC = "/execution/scaling_state"   # rossini_msgs/topics.h kScalingState
 JOINTS_TOPIC = "/joint_states"               # rossini_msgs/topics.h kJointStates
 ACTION = "/execution/execute_task"           # rossini_msgs/topics.h kExecuteTaskAction
 NEAR = 0.4   # [m] "near the human" for alpha_near_toward / alpha_near_away
+REPLAN_KINDS = {ExecuteTaskFeedback.REPLAN_HORIZON: "horizon", ExecuteTaskFeedback.REPLAN_BETA: "beta"}
 ERRORS = {0: "SUCCESS", 1: "NO_PLAN", 2: "INFEASIBLE_HORIZON", 3: "STOPPED", 4: "PREEMPTED", 5: "UNKNOWN_TASK",
           6: "INVALID_INPUT"}
 
@@ -71,14 +71,13 @@ class Recorder:
                 per[name] = (m.distances[i], m.velocities_toward_human[i], m.velocity_limits[i])
             self.states.append((t, m.alpha, bool(m.beta), m.s, bool(m.protective_stop), m.hold_reason, m.binding, per))
 
-    def on_log(self, m):
-        # ExecutionNodelet: "execution <robot>: replanned (<reason>)", reason "beta: ..." or "horizon configuration i collides"
-        if "replanned (" not in m.msg:
+    def on_feedback(self, f):
+        kind = REPLAN_KINDS.get(f.replan)
+        if kind is None:
             return
-        kind = "beta" if "(beta" in m.msg else "horizon"
         t = rospy.Time.now().to_sec()
         with self.lock:
-            self.replans.append((t, kind, m.msg))
+            self.replans.append((t, kind, f.replan_reason))
 
 
 def main():
@@ -96,7 +95,6 @@ def main():
 
     rec = Recorder()
     rospy.Subscriber(SCALING_TOPIC, ScalingState, rec.on_state, queue_size=200, tcp_nodelay=True)
-    rospy.Subscriber("/rosout_agg", Log, rec.on_log, queue_size=200)
     rospy.Subscriber(JOINTS_TOPIC, JointState, rec.on_joints, queue_size=200, tcp_nodelay=True)
 
     client = actionlib.SimpleActionClient(ACTION, ExecuteTaskAction)
@@ -123,7 +121,7 @@ def main():
     while not rospy.is_shutdown() and rospy.Time.now().to_sec() - t_start < duration:
         goal = ExecuteTaskGoal(task_id=task)
         ts = rospy.Time.now().to_sec()
-        client.send_goal(goal)
+        client.send_goal(goal, feedback_cb=rec.on_feedback)
         finished = client.wait_for_result(rospy.Duration(task_timeout))
         if not finished:
             client.cancel_goal()

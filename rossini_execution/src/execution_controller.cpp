@@ -11,15 +11,12 @@ namespace {
 
 bool finite(const Eigen::VectorXd& v) { return v.allFinite(); }
 
-/// `o` after checking it against a chain of `dof` joints; throws std::invalid_argument naming the bad field.
 ExecutionControllerOptions validated(ExecutionControllerOptions o, std::size_t dof) {
-  const auto n = static_cast<Eigen::Index>(dof);
-  const ScalingLimits& l = o.limits;
-  if (l.qd_min.size() != n || l.qd_max.size() != n || l.qdd_min.size() != n || l.qdd_max.size() != n)
-    throw std::invalid_argument("ExecutionController: the joint limits must have " + std::to_string(n) + " entries (one per chain joint)");
-  if (!(o.input_timeout > 0.0)) throw std::invalid_argument("ExecutionController: input_timeout must be > 0 s");
-  if (!(o.tracking_gain >= 0.0)) throw std::invalid_argument("ExecutionController: tracking_gain must be >= 0");
-  o.ssm.validate();
+  try {
+    o.validate(dof);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("ExecutionController: ") + e.what());
+  }
   return o;
 }
 
@@ -40,6 +37,24 @@ std::string fmt(double v) {
 }
 
 }  // namespace
+
+void ExecutionControllerOptions::validate(std::size_t dof) const {
+  const auto n = static_cast<Eigen::Index>(dof);
+  const ScalingLimits& l = limits;
+  if (l.qd_min.size() != n || l.qd_max.size() != n || l.qdd_min.size() != n || l.qdd_max.size() != n)
+    throw std::invalid_argument("joint limits must have " + std::to_string(n) + " entries (one per chain joint)");
+  if (!(l.alpha_min >= 0.0 && l.alpha_min < 1.0)) throw std::invalid_argument("alpha_min must be in [0, 1)");
+  if (!(input_timeout > 0.0)) throw std::invalid_argument("input_timeout must be > 0 s");
+  if (!(tracking_gain >= 0.0)) throw std::invalid_argument("tracking_gain must be >= 0 1/s");
+  if (!(goal_tolerance > 0.0)) throw std::invalid_argument("goal_tolerance must be > 0");
+  if (!(speed_limit_margin >= 0.0 && speed_limit_margin < 0.1)) throw std::invalid_argument("speed_limit_margin must be in [0, 0.1) m");
+  try {
+    human_bound.validate();
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("human_max_speed, human_max_acceleration: ") + e.what());
+  }
+  ssm.validate();
+}
 
 HumanShells toRootFrame(const HumanShells& world, const Eigen::Isometry3d& root_in_world) {
   HumanShells out = world;

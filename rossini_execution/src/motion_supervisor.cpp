@@ -5,14 +5,26 @@
 
 namespace rossini_execution {
 
+void MotionSupervisorOptions::validate() const {
+  if (!(planner.time_limit > 0.0)) throw std::invalid_argument("planning_time must be > 0 s");
+  if (dynamic.horizon < 1) throw std::invalid_argument("horizon must be >= 1");
+  if (!(dynamic.horizon_step > 0.0)) throw std::invalid_argument("horizon_step must be > 0 s");
+  if (!(clearance >= 0.0)) throw std::invalid_argument("clearance must be >= 0 m");
+  if (!(give_up_timeout > 0.0)) throw std::invalid_argument("give_up_timeout must be > 0 s");
+  if (!(human_clearance >= 0.0)) throw std::invalid_argument("human_clearance must be >= 0 m");
+  if (!(beta_replan_period >= 0.0)) throw std::invalid_argument("beta_replan_period must be >= 0 s");
+  if (!(horizon_clearance >= 0.0 && horizon_clearance <= human_clearance))
+    throw std::invalid_argument("horizon_clearance must be in [0, human_clearance] m");
+}
+
 MotionSupervisor::MotionSupervisor(const rossini_core::KinematicChain& chain, const Eigen::Isometry3d& base,
                                    const std::vector<rossini_core::GeometrySpec>& static_geometry, MotionSupervisorOptions options)
     : options_(std::move(options)) {
-  if (!(options_.give_up_timeout > 0.0)) throw std::invalid_argument("MotionSupervisor: give_up_timeout must be > 0 s");
-  if (!(options_.human_clearance >= 0.0)) throw std::invalid_argument("MotionSupervisor: human_clearance must be >= 0 m");
-  if (!(options_.beta_replan_period >= 0.0)) throw std::invalid_argument("MotionSupervisor: beta_replan_period must be >= 0 s");
-  if (!(options_.horizon_clearance >= 0.0 && options_.horizon_clearance <= options_.human_clearance))
-    throw std::invalid_argument("MotionSupervisor: horizon_clearance must be in [0, human_clearance] m");
+  try {
+    options_.validate();
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("MotionSupervisor: ") + e.what());
+  }
   checker_ = std::make_unique<CollisionChecker>(chain, base, static_geometry, options_.clearance);
   horizon_checker_ = std::make_unique<CollisionChecker>(chain, base, static_geometry, options_.clearance);
   static_checker_ = std::make_unique<CollisionChecker>(chain, base, static_geometry, options_.clearance);
@@ -127,6 +139,7 @@ MotionSupervisor::Tick MotionSupervisor::tick(double now, double s, bool beta, c
   }
   const DynamicPlanner::Update u = dynamic_->update(s, beta_allowed, at_rest, lead_in);
   t.replanned = u.replanned;
+  t.horizon = u.horizon_infeasible;
   t.reason = u.reason;
   if (u.replanned && beta_allowed && !u.horizon_infeasible) last_beta_replan_ = now;
   if (u.failed && !u.horizon_infeasible) last_beta_replan_ = now;  // a failed beta replan: the old path is still free

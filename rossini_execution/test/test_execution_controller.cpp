@@ -234,7 +234,9 @@ TEST(ExecutionController, InsideTheProtectiveDistanceTheRobotHoldsOrOnlyRetreats
         for (std::size_t j = 0; j < out.points.size(); ++j) {
           const double toward = out.scaling.velocity_toward_human[j];
           EXPECT_LE(toward, std::max(0.0, out.points[j].v_max) + 1e-9) << out.points[j].name;
-          if (out.points[j].distance < loop.options.ssm.constantTerms()) EXPECT_LE(toward, 1e-9) << out.points[j].name;
+          if (out.points[j].distance < loop.options.ssm.constantTerms()) {
+            EXPECT_LE(toward, 1e-9) << out.points[j].name;
+          }
           approached |= toward > 1e-3;
         }
         if (out.q_dot_cmd.norm() > 0.0) travelled_in_stop += (loop.robot.position() - q0).norm();

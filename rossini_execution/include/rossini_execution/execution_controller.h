@@ -62,6 +62,10 @@ struct ExecutionControllerOptions {
   double speed_limit_margin = 0.0;
   /// what the operator can do while the robot stops (the protective stop's braking envelope)
   HumanMotionBound human_bound;
+  /// Checks the options against a chain of `dof` joints; throws std::invalid_argument whose message starts
+  /// with the name of the bad field as the nodelet's parameter (alpha_min for limits.alpha_min,
+  /// human_max_speed / human_max_acceleration for human_bound).
+  void validate(std::size_t dof) const;
 };
 
 /// The human shells at one instant, in `world`.

@@ -39,6 +39,9 @@ struct MotionSupervisorOptions {
   double give_up_timeout = 5.0;        ///< [s] continuous replanning failure before giving up
   double beta_replan_period = 0.5;     ///< [s] at most one beta replan per period
   bool beta_enabled = true;            ///< false: alpha <= alpha_min does not replan (the robot waits)
+  /// Throws std::invalid_argument whose message starts with the bad field's name as the nodelet's parameter
+  /// (planning_time for planner.time_limit, horizon and horizon_step for dynamic.*).
+  void validate() const;
 };
 
 class MotionSupervisor {
@@ -68,6 +71,7 @@ class MotionSupervisor {
     bool replanned = false;
     bool failing = false;   ///< the horizon is infeasible and replanning failed: hold the robot
     bool gave_up = false;   ///< failing for longer than give_up_timeout
+    bool horizon = false;   ///< the replan (or its failure) was for a colliding horizon (Alg. 4), not for beta
     std::string reason;
   };
   /// Alg. 4 lines 6-16 at controller time `s`; `beta` is the controller's latest request. `held_at`: the

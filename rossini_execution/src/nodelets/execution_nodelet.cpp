@@ -10,6 +10,7 @@
 ///   trajectories to the control loop. Preemption clears the trajectory: the robot brakes and holds.
 #include "rossini_execution/execution_controller.h"
 #include "rossini_execution/motion_supervisor.h"
+#include "rossini_execution/task_execution.h"
 
 #include <rossini_core/description.h>
 #include <rossini_msgs/CapsuleArray.h>
@@ -30,7 +31,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <memory>
 #include <stdexcept>
 #include <mutex>
@@ -52,6 +52,8 @@ using Server = actionlib::SimpleActionServer<rossini_msgs::ExecuteTaskAction>;
 
 class ExecutionNodelet : public nodelet::Nodelet {
  public:
+  /// The nodelet's own parameters; the layer's are read straight into the core's option structs (README.md
+  /// lists them all, config/execution.yaml sets them).
   struct Params {
     std::string cell_file;          ///< required: cells/<cell>.yaml (robot, task database, static geometry)
     std::string description_dir;    ///< rossini_description directory
@@ -59,26 +61,11 @@ class ExecutionNodelet : public nodelet::Nodelet {
     std::string control_interface;  ///< "velocity" | "position"; empty: the model's
     double rate = 0.0;              ///< [Hz] control rate, T_r = 1 / rate; <= 0: the model's control.rate
     std::string ssm_preset = "table4_3";
-    double alpha_min = 0.2;         ///< eq. 3.21
-    double input_timeout = 0.1;     ///< [s] joint states, separation and shells older than this stop the robot
-    bool use_separation = true;     ///< require RS4
-    bool use_shells = true;         ///< require the perception's human shells
-    bool retreat_in_protective_stop = false;  ///< in the protective stop: move if no closer than holding, or hold
-    double speed_limit_margin = 0.0;  ///< [m] the ISO rows stop the robot this far outside the protective distance
-    HumanMotionBound human_bound;     ///< human_max_speed, human_max_acceleration: the protective stop's operator
-    bool beta_enabled = true;       ///< alpha <= alpha_min replans (false: the robot waits)
-    double beta_replan_period = 0.5;  ///< [s]
     double horizon_rate = 20.0;     ///< [Hz] Alg. 4 horizon checks
-    int horizon = 20;               ///< N configurations
-    double horizon_step = 0.05;     ///< [s]
-    double planning_time = 0.5;     ///< [s] RRT-Connect time limit per (re)plan
-    double clearance = 0.01;        ///< [m] link capsule padding for planning
-    double human_clearance = 0.21;  ///< [m] extra padding of the human shells for planning
-    double horizon_clearance = 0.21;  ///< [m] the same for the horizon check; unset: human_clearance
-    double give_up_timeout = 10.0;  ///< [s] replanning failures / unplannable start / persistent stop before aborting
-    double goal_tolerance = 2e-3;   ///< [rad | m]
-    double tracking_gain = 20.0;    ///< [1/s]
     double speed_scale = 1.0;       ///< nominal trajectories use this fraction of the joint velocity limits
+    ExecutionControllerOptions controller;  ///< limits and ssm are filled from the robot model and ssm_preset
+    MotionSupervisorOptions supervisor;     ///< joint limits are filled from the robot model
+    TaskExecutionOptions task;
   };
 
   void onInit() override {
@@ -96,40 +83,28 @@ class ExecutionNodelet : public nodelet::Nodelet {
       if (model_.kind != rossini_core::RobotKind::Arm)
         throw std::runtime_error("robot " + params_.robot + " (" + instance.model + ") has a mobile base; this nodelet drives arms");
       const rossini_core::KinematicChain chain = model_.chain();
-      home_ = instance.home;
       const double rate = params_.rate > 0.0 ? params_.rate : model_.control_rate;
 
-      ExecutionControllerOptions co;
+      ExecutionControllerOptions& co = params_.controller;
       co.limits.qd_max = chain.velocityLimits();
       co.limits.qd_min = -co.limits.qd_max;
       co.limits.qdd_max = model_.accelerationLimits();
       co.limits.qdd_min = -co.limits.qdd_max;
       co.limits.T_r = 1.0 / rate;
-      co.limits.alpha_min = params_.alpha_min;
       co.ssm = rossini_core::ssmPreset(params_.ssm_preset);
-      co.input_timeout = params_.input_timeout;
-      co.use_separation = params_.use_separation;
-      co.use_shells = params_.use_shells;
-      co.retreat_in_protective_stop = params_.retreat_in_protective_stop;
-      co.speed_limit_margin = params_.speed_limit_margin;
-      co.human_bound = params_.human_bound;
-      co.goal_tolerance = params_.goal_tolerance;
-      co.tracking_gain = params_.tracking_gain;
-      controller_ = std::make_unique<ExecutionController>(chain, instance.base_pose.isometry(), co);
-
-      MotionSupervisorOptions so;
-      so.planner.time_limit = params_.planning_time;
-      so.dynamic.horizon = params_.horizon;
-      so.dynamic.horizon_step = params_.horizon_step;
+      MotionSupervisorOptions& so = params_.supervisor;
       so.dynamic.qd_max = co.limits.qd_max * params_.speed_scale;
       so.dynamic.qdd_max = co.limits.qdd_max;
-      so.clearance = params_.clearance;
-      so.human_clearance = params_.human_clearance;
-      so.horizon_clearance = params_.horizon_clearance;
-      so.give_up_timeout = params_.give_up_timeout;
-      so.beta_replan_period = params_.beta_replan_period;
-      so.beta_enabled = params_.beta_enabled;
+      try {
+        co.validate(chain.dof());
+        so.validate();
+      } catch (const std::invalid_argument& e) {
+        throw std::runtime_error("parameter " + pnh.getNamespace() + "/" + e.what());
+      }
+      controller_ = std::make_unique<ExecutionController>(chain, instance.base_pose.isometry(), co);
       supervisor_ = std::make_unique<MotionSupervisor>(chain, instance.base_pose.isometry(), cell_.static_geometry, so);
+      task_ = std::make_unique<TaskExecution>(cell_, params_.robot, instance.home, *supervisor_, params_.task,
+                                              [] { return ros::Time::now().toSec(); });
       joint_names_ = chain.jointNames();
     } catch (const std::exception& e) {
       NODELET_FATAL("execution: %s", e.what());
@@ -144,17 +119,20 @@ class ExecutionNodelet : public nodelet::Nodelet {
     shells_sub_ = nh.subscribe(rossini_msgs::topics::kHumanShells, 1, &ExecutionNodelet::onShells, this, ros::TransportHints().tcpNoDelay());
     separation_sub_ = nh.subscribe(rossini_msgs::topics::kSeparation, 1, &ExecutionNodelet::onSeparation, this,
                                    ros::TransportHints().tcpNoDelay());
-    watchdog_ = nh.createWallTimer(ros::WallDuration(params_.input_timeout), &ExecutionNodelet::onWatchdog, this);
+    watchdog_ = nh.createWallTimer(ros::WallDuration(params_.controller.input_timeout), &ExecutionNodelet::onWatchdog, this);
     server_ = std::make_unique<Server>(nh, rossini_msgs::topics::kExecuteTaskAction,
                                        [this](const rossini_msgs::ExecuteTaskGoalConstPtr& goal) { execute(goal); }, false);
     server_->start();
     NODELET_INFO("execution %s: %s (%zu joints), %s commands on %s at %.0f Hz, SSM %s, alpha_min %.2f, beta %s, RS4 %s, shells %s",
                  params_.robot.c_str(), model_.model.c_str(), joint_names_.size(), params_.control_interface.c_str(), command_topic.c_str(),
-                 1.0 / controller_->options().limits.T_r, params_.ssm_preset.c_str(), params_.alpha_min,
-                 params_.beta_enabled ? "on" : "off", params_.use_separation ? "required" : "off", params_.use_shells ? "required" : "off");
+                 1.0 / controller_->options().limits.T_r, params_.ssm_preset.c_str(), params_.controller.limits.alpha_min,
+                 params_.supervisor.beta_enabled ? "on" : "off", params_.controller.use_separation ? "required" : "off",
+                 params_.controller.use_shells ? "required" : "off");
   }
 
  private:
+  /// The defaults that differ from the core's are the nodelet's own (goal_tolerance 2 mm, planning_time
+  /// 0.5 s, give_up_timeout 10 s); horizon_clearance defaults to human_clearance.
   static Params readParameters(const ros::NodeHandle& pnh) {
     Params p;
     p.cell_file = requiredParam<std::string>(pnh, "cell_file");
@@ -163,47 +141,37 @@ class ExecutionNodelet : public nodelet::Nodelet {
     p.control_interface = optionalParam(pnh, "control_interface", p.control_interface);
     p.rate = optionalParam(pnh, "rate", p.rate);
     p.ssm_preset = optionalParam(pnh, "ssm_preset", p.ssm_preset);
-    p.alpha_min = optionalParam(pnh, "alpha_min", p.alpha_min);
-    p.input_timeout = optionalParam(pnh, "input_timeout", p.input_timeout);
-    p.use_separation = optionalParam(pnh, "use_separation", p.use_separation);
-    p.use_shells = optionalParam(pnh, "use_shells", p.use_shells);
-    p.retreat_in_protective_stop = optionalParam(pnh, "retreat_in_protective_stop", p.retreat_in_protective_stop);
-    p.speed_limit_margin = optionalParam(pnh, "speed_limit_margin", p.speed_limit_margin);
-    p.human_bound.max_speed = optionalParam(pnh, "human_max_speed", p.human_bound.max_speed);
-    p.human_bound.max_acceleration = optionalParam(pnh, "human_max_acceleration", p.human_bound.max_acceleration);
-    p.beta_enabled = optionalParam(pnh, "beta_enabled", p.beta_enabled);
-    p.beta_replan_period = optionalParam(pnh, "beta_replan_period", p.beta_replan_period);
     p.horizon_rate = optionalParam(pnh, "horizon_rate", p.horizon_rate);
-    p.horizon = optionalParam(pnh, "horizon", p.horizon);
-    p.horizon_step = optionalParam(pnh, "horizon_step", p.horizon_step);
-    p.planning_time = optionalParam(pnh, "planning_time", p.planning_time);
-    p.clearance = optionalParam(pnh, "clearance", p.clearance);
-    p.human_clearance = optionalParam(pnh, "human_clearance", p.human_clearance);
-    p.horizon_clearance = optionalParam(pnh, "horizon_clearance", p.human_clearance);
-    p.give_up_timeout = optionalParam(pnh, "give_up_timeout", p.give_up_timeout);
-    p.goal_tolerance = optionalParam(pnh, "goal_tolerance", p.goal_tolerance);
-    p.tracking_gain = optionalParam(pnh, "tracking_gain", p.tracking_gain);
     p.speed_scale = optionalParam(pnh, "speed_scale", p.speed_scale);
-    auto positive = [&](double v, const char* name) {
-      if (!(v > 0.0)) throw std::runtime_error("parameter " + pnh.resolveName(name) + " must be > 0");
-    };
-    positive(p.input_timeout, "input_timeout");
-    positive(p.horizon_rate, "horizon_rate");
-    positive(p.horizon_step, "horizon_step");
-    positive(p.planning_time, "planning_time");
-    positive(p.give_up_timeout, "give_up_timeout");
-    positive(p.goal_tolerance, "goal_tolerance");
-    try {
-      p.human_bound.validate();
-    } catch (const std::invalid_argument& e) {
-      throw std::runtime_error("parameters " + pnh.resolveName("human_max_speed") + ", " + pnh.resolveName("human_max_acceleration") +
-                               ": " + e.what());
-    }
-    if (!(p.alpha_min >= 0.0 && p.alpha_min < 1.0)) throw std::runtime_error("parameter " + pnh.resolveName("alpha_min") + " must be in [0, 1)");
+    if (!(p.horizon_rate > 0.0)) throw std::runtime_error("parameter " + pnh.resolveName("horizon_rate") + " must be > 0");
     if (!(p.speed_scale > 0.0 && p.speed_scale <= 1.0)) throw std::runtime_error("parameter " + pnh.resolveName("speed_scale") + " must be in (0, 1]");
-    if (p.horizon < 1) throw std::runtime_error("parameter " + pnh.resolveName("horizon") + " must be >= 1");
-    if (!(p.speed_limit_margin >= 0.0 && p.speed_limit_margin < 0.1))
-      throw std::runtime_error("parameter " + pnh.resolveName("speed_limit_margin") + " must be in [0, 0.1) m");
+
+    ExecutionControllerOptions& c = p.controller;
+    c.goal_tolerance = 2e-3;
+    c.limits.alpha_min = optionalParam(pnh, "alpha_min", c.limits.alpha_min);
+    c.input_timeout = optionalParam(pnh, "input_timeout", c.input_timeout);
+    c.use_separation = optionalParam(pnh, "use_separation", c.use_separation);
+    c.use_shells = optionalParam(pnh, "use_shells", c.use_shells);
+    c.retreat_in_protective_stop = optionalParam(pnh, "retreat_in_protective_stop", c.retreat_in_protective_stop);
+    c.speed_limit_margin = optionalParam(pnh, "speed_limit_margin", c.speed_limit_margin);
+    c.human_bound.max_speed = optionalParam(pnh, "human_max_speed", c.human_bound.max_speed);
+    c.human_bound.max_acceleration = optionalParam(pnh, "human_max_acceleration", c.human_bound.max_acceleration);
+    c.goal_tolerance = optionalParam(pnh, "goal_tolerance", c.goal_tolerance);
+    c.tracking_gain = optionalParam(pnh, "tracking_gain", c.tracking_gain);
+
+    MotionSupervisorOptions& s = p.supervisor;
+    s.planner.time_limit = 0.5;
+    s.give_up_timeout = 10.0;
+    s.beta_enabled = optionalParam(pnh, "beta_enabled", s.beta_enabled);
+    s.beta_replan_period = optionalParam(pnh, "beta_replan_period", s.beta_replan_period);
+    s.dynamic.horizon = optionalParam(pnh, "horizon", s.dynamic.horizon);
+    s.dynamic.horizon_step = optionalParam(pnh, "horizon_step", s.dynamic.horizon_step);
+    s.planner.time_limit = optionalParam(pnh, "planning_time", s.planner.time_limit);
+    s.clearance = optionalParam(pnh, "clearance", s.clearance);
+    s.human_clearance = optionalParam(pnh, "human_clearance", s.human_clearance);
+    s.horizon_clearance = optionalParam(pnh, "horizon_clearance", s.human_clearance);
+    s.give_up_timeout = optionalParam(pnh, "give_up_timeout", s.give_up_timeout);
+    p.task.give_up_timeout = s.give_up_timeout;  // one rule for the supervisor's horizon and the task's progress
     return p;
   }
 
@@ -316,7 +284,7 @@ class ExecutionNodelet : public nodelet::Nodelet {
   /// No joint state for longer than input_timeout (wall time: a stopped /clock must not hide it).
   void onWatchdog(const ros::WallTimerEvent&) {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (last_joint_wall_.isZero() || (ros::WallTime::now() - last_joint_wall_).toSec() < params_.input_timeout) return;
+    if (last_joint_wall_.isZero() || (ros::WallTime::now() - last_joint_wall_).toSec() < params_.controller.input_timeout) return;
     if (controller_->hasTrajectory())
       NODELET_ERROR_THROTTLE(1.0, "execution %s: no joint state on %s for %.2f s: commanding zero velocity", params_.robot.c_str(),
                              rossini_msgs::topics::kJointStates.c_str(), (ros::WallTime::now() - last_joint_wall_).toSec());
@@ -339,196 +307,113 @@ class ExecutionNodelet : public nodelet::Nodelet {
     }
   }
 
-  void abort(uint8_t error, const std::string& reason, const ros::Time& start) {
+  static uint8_t resultCode(TaskOutcome outcome) {
+    switch (outcome) {
+      case TaskOutcome::Running:
+      case TaskOutcome::Success: return Result::SUCCESS;
+      case TaskOutcome::UnknownTask: return Result::UNKNOWN_TASK;
+      case TaskOutcome::NoPlan: return Result::NO_PLAN;
+      case TaskOutcome::InvalidInput: return Result::INVALID_INPUT;
+      case TaskOutcome::Stopped: return Result::STOPPED;
+      case TaskOutcome::InfeasibleHorizon: return Result::INFEASIBLE_HORIZON;
+      case TaskOutcome::Preempted: return Result::PREEMPTED;
+    }
+    return Result::INVALID_INPUT;
+  }
+
+  /// The controller's latest cycle and the latest valid shells, for TaskExecution (under the lock).
+  TaskInputs taskInputs() const {
+    TaskInputs in;
+    in.preempt_requested = server_->isPreemptRequested();
+    std::lock_guard<std::mutex> lock(mutex_);
+    ControllerSnapshot& c = in.controller;
+    if (have_output_) c.q = last_q_;
+    c.s = controller_->s();
+    c.beta = controller_->lastBeta();
+    c.finished = last_output_.finished;
+    c.alpha = last_output_.scaling.alpha;
+    c.hold_reason = last_output_.hold_reason;
+    c.hold_cause = last_output_.hold_cause;
+    c.protective_stop = last_protective_stop_;
+    c.binding = last_output_.scaling.binding;
+    if (shells_ && shells_->valid) in.human = shells_->capsules;
+    return in;
+  }
+
+  /// Applies a step's command to the controller, logs it and publishes the feedback.
+  void apply(const TaskStep& step) {
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      controller_->clear();
-      controller_->hold("");
+      switch (step.command) {
+        case TaskStep::Command::None: break;
+        case TaskStep::Command::Follow:
+          controller_->follow(*step.trajectory);
+          last_output_.finished = false;
+          break;
+        case TaskStep::Command::Replace: controller_->replace(*step.trajectory); break;
+        case TaskStep::Command::Clear: controller_->clear(); break;
+      }
+      if (step.hold) controller_->hold(*step.hold);
     }
-    Result r;
-    r.error = error;
-    r.reason = reason;
-    r.duration = (ros::Time::now() - start).toSec();
-    r.replans = static_cast<uint32_t>(replans_);
-    NODELET_WARN("execution %s: task aborted: %s", params_.robot.c_str(), reason.c_str());
-    if (error == Result::PREEMPTED)
-      server_->setPreempted(r, reason);
-    else
-      server_->setAborted(r, reason);
+    for (const auto& w : step.warnings) NODELET_WARN("execution %s: %s", params_.robot.c_str(), w.c_str());
+    if (step.replan != ReplanKind::None) NODELET_INFO("execution %s: replanned (%s)", params_.robot.c_str(), step.replanned.c_str());
+    if (step.feedback) {
+      rossini_msgs::ExecuteTaskFeedback f;
+      f.goal_index = static_cast<uint32_t>(step.goal_index);
+      f.goal_count = static_cast<uint32_t>(step.goal_count);
+      f.progress = step.progress;
+      f.alpha = step.alpha;
+      f.replan = step.replan == ReplanKind::Horizon ? rossini_msgs::ExecuteTaskFeedback::REPLAN_HORIZON
+                 : step.replan == ReplanKind::Beta  ? rossini_msgs::ExecuteTaskFeedback::REPLAN_BETA
+                                                    : rossini_msgs::ExecuteTaskFeedback::REPLAN_NONE;
+      f.replan_reason = step.replanned;
+      f.replans = static_cast<uint32_t>(step.replans);
+      server_->publishFeedback(f);
+    }
   }
 
   void execute(const rossini_msgs::ExecuteTaskGoalConstPtr& goal) {
-    const ros::Time start = ros::Time::now();
-    replans_ = 0;
-    std::vector<Eigen::VectorXd> goals;
-    if (goal->task_id == "home") {
-      goals.push_back(home_);
-    } else {
-      try {
-        const rossini_core::TaskGoalsSpec& t = cell_.task(goal->task_id);
-        if (t.robot != params_.robot) return abort(Result::UNKNOWN_TASK, "task " + goal->task_id + " belongs to robot " + t.robot, start);
-        if (!t.robot_capable || t.goals.empty())
-          return abort(Result::UNKNOWN_TASK, "task " + goal->task_id + " is not robot-capable in " + cell_.name, start);
-        goals = t.goals;
-      } catch (const std::out_of_range& e) {
-        return abort(Result::UNKNOWN_TASK, std::string("unknown task: ") + e.what(), start);
-      }
-    }
-    for (std::size_t i = 0; i < goals.size(); ++i) {
-      const std::string why = supervisor_->checkGoal(goals[i]);
-      if (!why.empty()) return abort(Result::NO_PLAN, "goal " + std::to_string(i) + " of task " + goal->task_id + ": " + why, start);
-    }
-    // avoid_areas: the planner keeps every link out of the areas the human occupies, for this goal only.
-    std::vector<KeepOutBox> keep_out;
-    for (const auto& id : goal->avoid_areas) {
-      const auto area = std::find_if(cell_.areas.begin(), cell_.areas.end(), [&](const auto& a) { return a.id == id; });
-      if (area == cell_.areas.end())
-        return abort(Result::INVALID_INPUT, "avoid_areas names area '" + id + "', which cell " + cell_.name + " does not have", start);
-      keep_out.push_back({area->id, area->box});
-    }
-    struct KeepOutReset {
-      MotionSupervisor& supervisor;
-      ~KeepOutReset() { supervisor.setKeepOutAreas({}, Eigen::VectorXd()); }
-    } keep_out_reset{*supervisor_};
-    if (!keep_out.empty()) {
-      Eigen::VectorXd q;
-      {
-        std::lock_guard<std::mutex> lock(mutex_);
-        if (have_output_) q = last_q_;
-      }
-      for (const auto& left_out : supervisor_->setKeepOutAreas(keep_out, q))
-        NODELET_WARN("execution %s: task %s: the robot is already in area %s, which the human occupies: planning may pass through it",
-                     params_.robot.c_str(), goal->task_id.c_str(), left_out.c_str());
-      for (std::size_t i = 0; i < goals.size(); ++i) {
-        const auto inside = supervisor_->keepOutViolations(goals[i]);
-        if (!inside.empty())
-          return abort(Result::NO_PLAN, "goal " + std::to_string(i) + " of task " + goal->task_id + " is in area " + inside.front() +
-                                            ", which the human occupies (avoid_areas)", start);
-      }
-    }
-    NODELET_INFO("execution %s: task %s, %zu goal configuration(s)", params_.robot.c_str(), goal->task_id.c_str(), goals.size());
-    for (std::size_t i = 0; i < goals.size(); ++i) {
-      // Plan from the current configuration; the human may block the start or the goal for a while.
-      const ros::Time plan_start = ros::Time::now();
-      std::string why = "no joint state received";
-      while (ros::ok()) {
-        if (server_->isPreemptRequested()) return abort(Result::PREEMPTED, "preempted while planning", start);
-        std::optional<Eigen::VectorXd> q;
-        std::vector<rossini_core::Capsule> human;
-        {
-          std::lock_guard<std::mutex> lock(mutex_);
-          if (have_output_ && last_output_.hold_cause != HoldCause::JointState) q = last_q_;
-          if (shells_ && shells_->valid) human = shells_->capsules;
-        }
-        if (q) {
-          supervisor_->setHumanCapsules(human);
-          why = supervisor_->plan(*q, goals[i]);
-          if (why.empty()) break;
-        }
-        if ((ros::Time::now() - plan_start).toSec() > params_.give_up_timeout)
-          return abort(q ? Result::NO_PLAN : Result::INVALID_INPUT, "goal " + std::to_string(i) + ": " + why, start);
-        sleepTick();
-      }
-      {
-        std::lock_guard<std::mutex> lock(mutex_);
-        controller_->follow(supervisor_->trajectory());
-        controller_->hold("");
-        last_output_.finished = false;
-      }
-      double best_remaining = std::numeric_limits<double>::infinity();  // [s] of trajectory time left
-      ros::Time progress_time = ros::Time::now();
-      while (ros::ok()) {
-        if (server_->isPreemptRequested()) return abort(Result::PREEMPTED, "preempted: the robot brakes to a stop", start);
-        double s = 0.0, end = 0.0, alpha = 0.0;
-        bool beta = false, finished = false, protective = false;
-        std::string hold, binding;
-        HoldCause cause = HoldCause::None;
-        std::vector<rossini_core::Capsule> human;
-        bool shells_ok = false;
-        Eigen::VectorXd q_measured;
-        {
-          std::lock_guard<std::mutex> lock(mutex_);
-          s = controller_->s();
-          beta = controller_->lastBeta();
-          finished = last_output_.finished;
-          alpha = last_output_.scaling.alpha;
-          hold = last_output_.hold_reason;
-          cause = last_output_.hold_cause;
-          protective = last_protective_stop_;
-          q_measured = last_q_;
-          binding = last_output_.scaling.binding;
-          end = supervisor_->trajectory().endTime();
-          if (shells_ && shells_->valid) {
-            human = shells_->capsules;
-            shells_ok = true;
-          }
-        }
-        if (finished) break;
-        if (shells_ok) supervisor_->setHumanCapsules(human);
-        const MotionSupervisor::Tick t =
-            supervisor_->tick(ros::Time::now().toSec(), s, beta, alpha <= kAtRestAlpha ? &q_measured : nullptr);
-        {
-          std::lock_guard<std::mutex> lock(mutex_);
-          if (t.replanned) {
-            controller_->replace(supervisor_->trajectory());
-            ++replans_;
-            NODELET_INFO("execution %s: replanned (%s)", params_.robot.c_str(), t.reason.c_str());
-          }
-          controller_->hold(t.failing ? "replanning failed: " + t.reason : "");
-        }
-        if (t.gave_up) return abort(Result::INFEASIBLE_HORIZON, "goal " + std::to_string(i) + ": " + t.reason, start);
-        // No progress along the trajectory for give_up_timeout aborts the task with the cause: a stop or
-        // bad input that persists, a horizon that stays infeasible, or a human who stays too close.
-        // Progress: the trajectory time left falls kMinTaskProgress below its least value so far. (Counting s
-        // alone, a held robot's beta replans, each a new law from rest along which s runs on while the robot
-        // barely moves before it is held again, looked like progress, and the task never gave up.)
-        if (end - s <= best_remaining - kMinTaskProgress) {
-          best_remaining = end - s;
-          progress_time = ros::Time::now();
-        } else if ((ros::Time::now() - progress_time).toSec() > params_.give_up_timeout) {
-          std::string why = !hold.empty()  ? hold
-                            : protective   ? "the human stays within the protective separation distance"
-                                           : "alpha is held at " + std::to_string(alpha) + " by " + binding;
-          uint8_t code = Result::STOPPED;
-          if (cause == HoldCause::Held) code = Result::INFEASIBLE_HORIZON;
-          else if (cause == HoldCause::JointState || cause == HoldCause::Separation || cause == HoldCause::Shells)
-            code = Result::INVALID_INPUT;
-          return abort(code, "goal " + std::to_string(i) + ": no progress for " + std::to_string(params_.give_up_timeout) + " s: " + why, start);
-        }
-        rossini_msgs::ExecuteTaskFeedback f;
-        f.goal_index = static_cast<uint32_t>(i);
-        f.goal_count = static_cast<uint32_t>(goals.size());
-        f.progress = end > 0.0 ? s / end : 0.0;
-        f.alpha = alpha;
-        server_->publishFeedback(f);
-        sleepTick();
-      }
-    }
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      controller_->clear();
+    TaskStep step = task_->start(goal->task_id, goal->avoid_areas, taskInputs());
+    if (step.outcome == TaskOutcome::Running)
+      NODELET_INFO("execution %s: task %s, %zu goal configuration(s)", params_.robot.c_str(), goal->task_id.c_str(), task_->goals().size());
+    while (true) {
+      apply(step);
+      if (step.outcome != TaskOutcome::Running) break;
+      if (!step.again) sleepTick();
+      TaskInputs in = taskInputs();
+      in.preempt_requested |= !ros::ok();  // shutting down: brake and hold
+      step = task_->tick(in);
     }
     Result r;
-    r.error = Result::SUCCESS;
-    r.duration = (ros::Time::now() - start).toSec();
-    r.replans = static_cast<uint32_t>(replans_);
-    NODELET_INFO("execution %s: task %s done in %.2f s (%d replans)", params_.robot.c_str(), goal->task_id.c_str(), r.duration, replans_);
-    server_->setSucceeded(r);
+    r.error = resultCode(step.outcome);
+    r.reason = step.reason;
+    r.duration = step.duration;
+    r.replans = static_cast<uint32_t>(step.replans);
+    if (step.outcome == TaskOutcome::Success) {
+      NODELET_INFO("execution %s: task %s done in %.2f s (%d replans)", params_.robot.c_str(), goal->task_id.c_str(), r.duration, step.replans);
+      server_->setSucceeded(r);
+      return;
+    }
+    NODELET_WARN("execution %s: task aborted: %s", params_.robot.c_str(), step.reason.c_str());
+    if (step.outcome == TaskOutcome::Preempted)
+      server_->setPreempted(r, step.reason);
+    else
+      server_->setAborted(r, step.reason);
   }
 
   Params params_;
   rossini_core::CellDescription cell_;
   rossini_core::RobotModel model_;
-  Eigen::VectorXd home_;
   std::vector<std::string> joint_names_;
   std::unique_ptr<ExecutionController> controller_;
-  std::unique_ptr<MotionSupervisor> supervisor_;  ///< used by the action thread only
+  std::unique_ptr<MotionSupervisor> supervisor_;  ///< used by the action thread only (through task_)
+  std::unique_ptr<TaskExecution> task_;           ///< the action thread's
   std::unique_ptr<Server> server_;
   ros::Publisher command_pub_, scaling_pub_;
   ros::Subscriber joint_sub_, shells_sub_, separation_sub_;
   ros::WallTimer watchdog_;
 
-  std::mutex mutex_;  ///< guards everything below and controller_
+  mutable std::mutex mutex_;  ///< guards everything below and controller_
   std::optional<HumanShells> shells_;
   std::optional<SeparationInput> separation_;
   ControlOutput last_output_;
@@ -536,7 +421,6 @@ class ExecutionNodelet : public nodelet::Nodelet {
   bool last_protective_stop_ = false;
   Eigen::VectorXd last_q_;
   ros::WallTime last_joint_wall_;
-  int replans_ = 0;
 };
 
 }  // namespace rossini_execution

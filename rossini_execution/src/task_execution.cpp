@@ -1,0 +1,204 @@
+#include "rossini_execution/task_execution.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <utility>
+
+namespace rossini_execution {
+
+const char* toString(TaskOutcome outcome) {
+  switch (outcome) {
+    case TaskOutcome::Running: return "running";
+    case TaskOutcome::Success: return "success";
+    case TaskOutcome::UnknownTask: return "unknown task";
+    case TaskOutcome::NoPlan: return "no plan";
+    case TaskOutcome::InvalidInput: return "invalid input";
+    case TaskOutcome::Stopped: return "stopped";
+    case TaskOutcome::InfeasibleHorizon: return "infeasible horizon";
+    case TaskOutcome::Preempted: return "preempted";
+  }
+  return "?";
+}
+
+void TaskExecutionOptions::validate() const {
+  if (!(give_up_timeout > 0.0)) throw std::invalid_argument("give_up_timeout must be > 0 s");
+  if (!(min_progress > 0.0)) throw std::invalid_argument("min_progress must be > 0 s");
+}
+
+TaskExecution::TaskExecution(const rossini_core::CellDescription& cell, std::string robot, Eigen::VectorXd home,
+                             MotionSupervisor& supervisor, TaskExecutionOptions options, std::function<double()> clock)
+    : cell_(cell),
+      robot_(std::move(robot)),
+      home_(std::move(home)),
+      supervisor_(supervisor),
+      options_(options),
+      clock_(std::move(clock)) {
+  options_.validate();
+  if (!clock_) throw std::invalid_argument("TaskExecution: no clock");
+}
+
+TaskExecution::~TaskExecution() {
+  if (keep_out_set_) supervisor_.setKeepOutAreas({}, Eigen::VectorXd());
+}
+
+TaskStep TaskExecution::end(TaskOutcome outcome, const std::string& reason) {
+  TaskStep step;
+  step.outcome = outcome;
+  step.reason = reason;
+  step.command = TaskStep::Command::Clear;
+  step.hold = "";
+  step.goal_index = goal_;
+  step.goal_count = goals_.size();
+  step.duration = now() - start_time_;
+  step.replans = replans_;
+  if (keep_out_set_) supervisor_.setKeepOutAreas({}, Eigen::VectorXd());
+  keep_out_set_ = false;
+  phase_ = Phase::Idle;
+  return step;
+}
+
+TaskStep TaskExecution::start(const std::string& task_id, const std::vector<std::string>& avoid_areas, const TaskInputs& in) {
+  if (phase_ != Phase::Idle) throw std::logic_error("TaskExecution::start: a task is still running");
+  start_time_ = now();
+  replans_ = 0;
+  goal_ = 0;
+  goals_.clear();
+  phase_ = Phase::Planning;  // end() below returns to Idle
+  if (task_id == "home") {
+    goals_.push_back(home_);
+  } else {
+    try {
+      const rossini_core::TaskGoalsSpec& t = cell_.task(task_id);
+      if (t.robot != robot_) return end(TaskOutcome::UnknownTask, "task " + task_id + " belongs to robot " + t.robot);
+      if (!t.robot_capable || t.goals.empty()) return end(TaskOutcome::UnknownTask, "task " + task_id + " is not robot-capable in " + cell_.name);
+      goals_ = t.goals;
+    } catch (const std::out_of_range& e) {
+      return end(TaskOutcome::UnknownTask, std::string("unknown task: ") + e.what());
+    }
+  }
+  for (std::size_t i = 0; i < goals_.size(); ++i) {
+    const std::string why = supervisor_.checkGoal(goals_[i]);
+    if (!why.empty()) return end(TaskOutcome::NoPlan, "goal " + std::to_string(i) + " of task " + task_id + ": " + why);
+  }
+  // avoid_areas: the planner keeps every link out of the areas the human occupies, for this task only.
+  std::vector<KeepOutBox> keep_out;
+  for (const auto& id : avoid_areas) {
+    const auto area = std::find_if(cell_.areas.begin(), cell_.areas.end(), [&](const auto& a) { return a.id == id; });
+    if (area == cell_.areas.end())
+      return end(TaskOutcome::InvalidInput, "avoid_areas names area '" + id + "', which cell " + cell_.name + " does not have");
+    keep_out.push_back({area->id, area->box});
+  }
+  TaskStep step;
+  if (!keep_out.empty()) {
+    keep_out_set_ = true;
+    for (const auto& left_out : supervisor_.setKeepOutAreas(keep_out, in.controller.q))
+      step.warnings.push_back("task " + task_id + ": the robot is already in area " + left_out +
+                              ", which the human occupies: planning may pass through it");
+    for (std::size_t i = 0; i < goals_.size(); ++i) {
+      const auto inside = supervisor_.keepOutViolations(goals_[i]);
+      if (!inside.empty())
+        return end(TaskOutcome::NoPlan, "goal " + std::to_string(i) + " of task " + task_id + " is in area " + inside.front() +
+                                            ", which the human occupies (avoid_areas)");
+    }
+  }
+  plan_start_ = now();
+  plan_failure_ = "no joint state received";
+  step.goal_count = goals_.size();
+  step.again = true;
+  return step;
+}
+
+TaskStep TaskExecution::tick(const TaskInputs& in) {
+  if (phase_ == Phase::Idle) throw std::logic_error("TaskExecution::tick: no task is running");
+  return phase_ == Phase::Planning ? plan(in) : follow(in);
+}
+
+TaskStep TaskExecution::plan(const TaskInputs& in) {
+  // Plan from the current configuration; the human may block the start or the goal for a while.
+  if (in.preempt_requested) return end(TaskOutcome::Preempted, "preempted while planning");
+  const bool have_q = in.controller.q.size() > 0 && in.controller.hold_cause != HoldCause::JointState;
+  if (have_q) {
+    supervisor_.setHumanCapsules(in.human ? *in.human : std::vector<rossini_core::Capsule>{});
+    plan_failure_ = supervisor_.plan(in.controller.q, goals_[goal_]);
+    if (plan_failure_.empty()) {
+      phase_ = Phase::Following;
+      best_remaining_ = std::numeric_limits<double>::infinity();
+      progress_time_ = now();
+      TaskStep step;
+      step.command = TaskStep::Command::Follow;
+      step.trajectory = &supervisor_.trajectory();
+      step.hold = "";
+      step.again = true;
+      step.goal_index = goal_;
+      step.goal_count = goals_.size();
+      return step;
+    }
+  }
+  if (now() - plan_start_ > options_.give_up_timeout)
+    return end(have_q ? TaskOutcome::NoPlan : TaskOutcome::InvalidInput, "goal " + std::to_string(goal_) + ": " + plan_failure_);
+  TaskStep step;
+  step.goal_index = goal_;
+  step.goal_count = goals_.size();
+  return step;
+}
+
+TaskStep TaskExecution::follow(const TaskInputs& in) {
+  if (in.preempt_requested) return end(TaskOutcome::Preempted, "preempted: the robot brakes to a stop");
+  const ControllerSnapshot& c = in.controller;
+  if (c.finished) {
+    if (++goal_ == goals_.size()) {
+      TaskStep done = end(TaskOutcome::Success, "");
+      done.goal_index = goals_.size() - 1;
+      return done;
+    }
+    phase_ = Phase::Planning;
+    plan_start_ = now();
+    plan_failure_ = "no joint state received";
+    TaskStep step;
+    step.again = true;
+    step.goal_index = goal_;
+    step.goal_count = goals_.size();
+    return step;
+  }
+  const double end_time = supervisor_.trajectory().endTime();
+  if (in.human) supervisor_.setHumanCapsules(*in.human);
+  const bool at_rest = c.alpha <= kAtRestAlpha && c.q.size() > 0;
+  const MotionSupervisor::Tick t = supervisor_.tick(now(), c.s, c.beta, at_rest ? &c.q : nullptr);
+  TaskStep step;
+  if (t.replanned) {
+    step.command = TaskStep::Command::Replace;
+    step.trajectory = &supervisor_.trajectory();
+    step.replan = t.horizon ? ReplanKind::Horizon : ReplanKind::Beta;
+    step.replanned = t.reason;
+    ++replans_;
+  }
+  step.hold = t.failing ? "replanning failed: " + t.reason : "";
+  const std::string goal = "goal " + std::to_string(goal_) + ": ";
+  if (t.gave_up) return end(TaskOutcome::InfeasibleHorizon, goal + t.reason);
+  // Progress: the trajectory time left falls min_progress below its least value so far. (Counting s alone,
+  // a held robot's beta replans, each a new law from rest along which s runs on while the robot barely moves
+  // before it is held again, looked like progress, and the task never gave up.)
+  if (end_time - c.s <= best_remaining_ - options_.min_progress) {
+    best_remaining_ = end_time - c.s;
+    progress_time_ = now();
+  } else if (now() - progress_time_ > options_.give_up_timeout) {
+    const std::string why = !c.hold_reason.empty() ? c.hold_reason
+                            : c.protective_stop    ? "the human stays within the protective separation distance"
+                                                   : "alpha is held at " + std::to_string(c.alpha) + " by " + c.binding;
+    TaskOutcome outcome = TaskOutcome::Stopped;
+    if (c.hold_cause == HoldCause::Held)
+      outcome = TaskOutcome::InfeasibleHorizon;
+    else if (c.hold_cause == HoldCause::JointState || c.hold_cause == HoldCause::Separation || c.hold_cause == HoldCause::Shells)
+      outcome = TaskOutcome::InvalidInput;
+    return end(outcome, goal + "no progress for " + std::to_string(options_.give_up_timeout) + " s: " + why);
+  }
+  step.feedback = true;
+  step.goal_index = goal_;
+  step.goal_count = goals_.size();
+  step.progress = end_time > 0.0 ? c.s / end_time : 0.0;
+  step.alpha = c.alpha;
+  step.replans = replans_;
+  return step;
+}
+
+}  // namespace rossini_execution
