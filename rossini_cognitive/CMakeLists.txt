@@ -5,14 +5,14 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra)
 
-find_package(catkin REQUIRED COMPONENTS rossini_core rossini_msgs roscpp actionlib std_msgs)
+find_package(catkin REQUIRED COMPONENTS rossini_core rossini_msgs rossini_ros roscpp actionlib std_msgs)
 find_package(yaml-cpp REQUIRED)
 include_directories(SYSTEM ${catkin_INCLUDE_DIRS})
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES rossini_cognitive_core
-  CATKIN_DEPENDS rossini_core rossini_msgs roscpp actionlib std_msgs
+  CATKIN_DEPENDS rossini_core rossini_msgs rossini_ros roscpp actionlib std_msgs
 )
 
 # ROS-free core: job model and task assignment.

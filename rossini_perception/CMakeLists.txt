@@ -6,7 +6,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra)
 
 find_package(catkin REQUIRED COMPONENTS
-  rossini_core rossini_msgs rossini_description roscpp roslib nodelet pluginlib std_msgs sensor_msgs geometry_msgs
+  rossini_core rossini_msgs rossini_ros rossini_description roscpp roslib nodelet pluginlib std_msgs sensor_msgs geometry_msgs
   visualization_msgs)
 find_package(Eigen3 REQUIRED)
 # Only the reference generator and the tests use the simulator's human (test_depend in package.xml).
@@ -15,7 +15,7 @@ find_package(rossini_sim QUIET)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES rossini_perception_core rossini_perception_nodelets
-  CATKIN_DEPENDS rossini_core rossini_msgs roscpp nodelet sensor_msgs
+  CATKIN_DEPENDS rossini_core rossini_msgs rossini_ros roscpp nodelet sensor_msgs
 )
 
 include_directories(include)

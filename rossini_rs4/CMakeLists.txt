@@ -6,7 +6,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra)
 
 find_package(catkin REQUIRED COMPONENTS
-  rossini_core rossini_msgs rossini_description roscpp roslib nodelet pluginlib std_msgs sensor_msgs geometry_msgs
+  rossini_core rossini_msgs rossini_ros rossini_description roscpp roslib nodelet pluginlib std_msgs sensor_msgs geometry_msgs
   visualization_msgs diagnostic_updater tf2_ros tf2_eigen)
 find_package(Eigen3 REQUIRED)
 find_package(octomap REQUIRED)
@@ -16,7 +16,7 @@ find_package(PCL REQUIRED COMPONENTS common kdtree search segmentation)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES rossini_rs4_core
-  CATKIN_DEPENDS rossini_core rossini_msgs roscpp nodelet sensor_msgs
+  CATKIN_DEPENDS rossini_core rossini_msgs rossini_ros roscpp nodelet sensor_msgs
   DEPENDS OCTOMAP
 )
 

@@ -10,7 +10,7 @@
 #include <rossini_msgs/ExecuteTaskAction.h>
 #include <rossini_msgs/HumanCommand.h>
 #include <rossini_msgs/TaskEvent.h>
-#include <rossini_msgs/topics.h>
+#include <rossini_ros/topics.h>
 #include <std_msgs/String.h>
 
 #include <memory>
@@ -19,7 +19,7 @@
 namespace rossini_cognitive {
 namespace {
 
-namespace topics = rossini_msgs::topics;
+namespace topics = rossini_ros::topics;
 using ExecuteTaskClient = actionlib::SimpleActionClient<rossini_msgs::ExecuteTaskAction>;
 
 struct Params {

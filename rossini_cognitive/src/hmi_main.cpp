@@ -6,11 +6,11 @@
 #include <ros/ros.h>
 #include <rossini_msgs/HumanCommand.h>
 #include <rossini_msgs/TaskEvent.h>
-#include <rossini_msgs/topics.h>
+#include <rossini_ros/topics.h>
 
 #include <iostream>
 
-namespace topics = rossini_msgs::topics;
+namespace topics = rossini_ros::topics;
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "hmi", ros::init_options::AnonymousName);

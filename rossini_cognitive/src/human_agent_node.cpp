@@ -8,14 +8,14 @@
 #include <ros/ros.h>
 #include <rossini_msgs/HumanCommand.h>
 #include <rossini_msgs/HumanState.h>
-#include <rossini_msgs/topics.h>
+#include <rossini_ros/topics.h>
 #include <std_msgs/String.h>
 
 #include <map>
 
 namespace {
 
-namespace topics = rossini_msgs::topics;
+namespace topics = rossini_ros::topics;
 
 struct ScriptedMessage {
   double time = 0.0;  ///< [s] after the first task starts

@@ -12,7 +12,7 @@
 #include <rossini_msgs/HumanState.h>
 #include <rossini_msgs/Schedule.h>
 #include <rossini_msgs/TaskEvent.h>
-#include <rossini_msgs/topics.h>
+#include <rossini_ros/topics.h>
 #include <std_msgs/String.h>
 
 #include <cstdlib>
@@ -24,7 +24,7 @@
 namespace rossini_cognitive {
 namespace {
 
-namespace topics = rossini_msgs::topics;
+namespace topics = rossini_ros::topics;
 using ExecuteTaskClient = actionlib::SimpleActionClient<rossini_msgs::ExecuteTaskAction>;
 
 struct Params {

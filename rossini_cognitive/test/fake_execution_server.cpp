@@ -7,7 +7,7 @@
 #include <actionlib/server/simple_action_server.h>
 #include <ros/ros.h>
 #include <rossini_msgs/ExecuteTaskAction.h>
-#include <rossini_msgs/topics.h>
+#include <rossini_ros/topics.h>
 
 #include <map>
 
@@ -33,7 +33,7 @@ int main(int argc, char** argv) {
   // An execute callback: actionlib runs one goal at a time in its own thread (a new goal preempts it).
   Server* server_ptr = nullptr;
   Server server(
-      nh, rossini_msgs::topics::kExecuteTaskAction,
+      nh, rossini_ros::topics::kExecuteTaskAction,
       [&](const rossini_msgs::ExecuteTaskGoalConstPtr& goal) {
         Server& srv = *server_ptr;
         rossini_msgs::ExecuteTaskResult r;

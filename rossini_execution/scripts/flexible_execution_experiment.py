@@ -33,9 +33,9 @@ import rospy
 from sensor_msgs.msg import JointState
 from rossini_msgs.msg import ExecuteTaskAction, ExecuteTaskFeedback, ExecuteTaskGoal, ScalingState
 
-SCALING_TOPIC = "/execution/scaling_state"   # rossini_msgs/topics.h kScalingState
-JOINTS_TOPIC = "/joint_states"               # rossini_msgs/topics.h kJointStates
-ACTION = "/execution/execute_task"           # rossini_msgs/topics.h kExecuteTaskAction
+SCALING_TOPIC = "/execution/scaling_state"   # rossini_ros/topics.h kScalingState
+JOINTS_TOPIC = "/joint_states"               # rossini_ros/topics.h kJointStates
+ACTION = "/execution/execute_task"           # rossini_ros/topics.h kExecuteTaskAction
 NEAR = 0.4   # [m] "near the human" for alpha_near_toward / alpha_near_away
 REPLAN_KINDS = {ExecuteTaskFeedback.REPLAN_HORIZON: "horizon", ExecuteTaskFeedback.REPLAN_BETA: "beta"}
 ERRORS = {0: "SUCCESS", 1: "NO_PLAN", 2: "INFEASIBLE_HORIZON", 3: "STOPPED", 4: "PREEMPTED", 5: "UNKNOWN_TASK",

@@ -11,7 +11,7 @@
 #include <rossini_msgs/ExecuteTaskAction.h>
 #include <rossini_msgs/ScalingState.h>
 #include <rossini_msgs/Separation.h>
-#include <rossini_msgs/topics.h>
+#include <rossini_ros/topics.h>
 #include <rossini_sim/robot_simulator.h>
 
 #include <actionlib/client/simple_action_client.h>
@@ -59,12 +59,12 @@ class LockstepCell {
     model = rossini_core::loadRobotModel(description, cell.robot(robot).model);
     chain.emplace(model.chain());
     base = cell.robot(robot).base_pose.isometry();
-    clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>(rossini_msgs::topics::kClock, 10);
-    joint_pub_ = nh_.advertise<sensor_msgs::JointState>(rossini_msgs::topics::kJointStates, 10);
-    shells_pub_ = nh_.advertise<rossini_msgs::CapsuleArray>(rossini_msgs::topics::kHumanShells, 10);
-    separation_pub_ = nh_.advertise<rossini_msgs::Separation>(rossini_msgs::topics::kSeparation, 10);
+    clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>(rossini_ros::topics::kClock, 10);
+    joint_pub_ = nh_.advertise<sensor_msgs::JointState>(rossini_ros::topics::kJointStates, 10);
+    shells_pub_ = nh_.advertise<rossini_msgs::CapsuleArray>(rossini_ros::topics::kHumanShells, 10);
+    separation_pub_ = nh_.advertise<rossini_msgs::Separation>(rossini_ros::topics::kSeparation, 10);
     scaling_sub_ = nh_.subscribe<rossini_msgs::ScalingState>(
-        rossini_msgs::topics::kScalingState, 100,
+        rossini_ros::topics::kScalingState, 100,
         [this](const rossini_msgs::ScalingState::ConstPtr& m) {
           std::lock_guard<std::mutex> lock(mutex_);
           scaling_ = m;
@@ -72,7 +72,7 @@ class LockstepCell {
         },
         ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay());
     command_sub_ = nh_.subscribe<std_msgs::Float64MultiArray>(
-        rossini_msgs::topics::velocityCommand(robot), 100,
+        rossini_ros::topics::velocityCommand(robot), 100,
         [this](const std_msgs::Float64MultiArray::ConstPtr& m) {
           std::lock_guard<std::mutex> lock(mutex_);
           command_ = m->data;
@@ -88,8 +88,8 @@ class LockstepCell {
       clock_pub_.publish(c);
       ros::WallDuration(0.01).sleep();
     }
-    if (ros::Time::now().isZero()) throw std::runtime_error("this node does not receive its own " + rossini_msgs::topics::kClock);
-    client = std::make_unique<Client>(rossini_msgs::topics::kExecuteTaskAction, false);
+    if (ros::Time::now().isZero()) throw std::runtime_error("this node does not receive its own " + rossini_ros::topics::kClock);
+    client = std::make_unique<Client>(rossini_ros::topics::kExecuteTaskAction, false);
     reset(cell.robot(robot).home);
   }
 

@@ -463,8 +463,8 @@ void progress(const std::string& family, int done, int seeds, const Tally& T) {
 }
 
 TEST_F(SafetyInvariant, HoldsOnRandomizedHumanScripts) {
-  ASSERT_TRUE(lab_->waitForNodelet()) << "the execution nodelet does not answer on " << rossini_msgs::topics::kScalingState << " and "
-                                      << rossini_msgs::topics::kExecuteTaskAction;
+  ASSERT_TRUE(lab_->waitForNodelet()) << "the execution nodelet does not answer on " << rossini_ros::topics::kScalingState << " and "
+                                      << rossini_ros::topics::kExecuteTaskAction;
   Tally tally;
   for (int seed = first_seed_; seed < first_seed_ + seeds_; ++seed) {
     std::mt19937 rng(static_cast<unsigned>(seed));
@@ -486,8 +486,8 @@ TEST_F(SafetyInvariant, HoldsOnRandomizedHumanScripts) {
 }
 
 TEST_F(SafetyInvariant, HoldsOnAdversarialOperators) {
-  ASSERT_TRUE(lab_->waitForNodelet()) << "the execution nodelet does not answer on " << rossini_msgs::topics::kScalingState << " and "
-                                      << rossini_msgs::topics::kExecuteTaskAction;
+  ASSERT_TRUE(lab_->waitForNodelet()) << "the execution nodelet does not answer on " << rossini_ros::topics::kScalingState << " and "
+                                      << rossini_ros::topics::kExecuteTaskAction;
   Tally tally;
   for (int seed = first_seed_; seed < first_seed_ + adversarial_seeds_; ++seed) {
     std::mt19937 rng(static_cast<unsigned>(seed) + 7919u);  // other draws than the randomized family's

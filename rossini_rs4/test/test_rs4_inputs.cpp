@@ -6,7 +6,7 @@
 // camera gives stop within the watchdog time.
 #include <rossini_core/description.h>
 #include <rossini_msgs/Separation.h>
-#include <rossini_msgs/topics.h>
+#include <rossini_ros/topics.h>
 #include <rossini_sim/depth_camera_simulator.h>
 
 #include <ros/ros.h>
@@ -46,16 +46,16 @@ class Rs4Inputs : public ::testing::Test {
     camera_->setCapsules(robot_caps_);
 
     clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
-    joint_pub_ = nh_.advertise<sensor_msgs::JointState>(rossini_msgs::topics::kJointStates, 10);
-    cloud_pub_ = nh_.advertise<sensor_msgs::PointCloud2>(rossini_msgs::topics::cameraPoints("cam_nw"), 10);
-    sep_sub_ = nh_.subscribe(rossini_msgs::topics::kSeparation, 100, &Rs4Inputs::onSeparation, this);
-    stop_sub_ = nh_.subscribe<std_msgs::Bool>(rossini_msgs::topics::kSafeStop, 10, [this](const std_msgs::Bool::ConstPtr& m) {
+    joint_pub_ = nh_.advertise<sensor_msgs::JointState>(rossini_ros::topics::kJointStates, 10);
+    cloud_pub_ = nh_.advertise<sensor_msgs::PointCloud2>(rossini_ros::topics::cameraPoints("cam_nw"), 10);
+    sep_sub_ = nh_.subscribe(rossini_ros::topics::kSeparation, 100, &Rs4Inputs::onSeparation, this);
+    stop_sub_ = nh_.subscribe<std_msgs::Bool>(rossini_ros::topics::kSafeStop, 10, [this](const std_msgs::Bool::ConstPtr& m) {
       std::lock_guard<std::mutex> lock(mutex_);
       stop_ = m->data;
     });
     geometry_msgs::TransformStamped tf = tf2::eigenToTransform(spec_.opticalPose());
     tf.header.frame_id = "world";
-    tf.child_frame_id = rossini_msgs::topics::cameraFrame("cam_nw");
+    tf.child_frame_id = rossini_ros::topics::cameraFrame("cam_nw");
     tf_broadcaster_.sendTransform(tf);
     spinner_.start();
     // Wait (wall time) until the node is connected.
@@ -86,7 +86,7 @@ class Rs4Inputs : public ::testing::Test {
   sensor_msgs::PointCloud2Ptr render() {
     auto cloud = boost::make_shared<sensor_msgs::PointCloud2>();
     cloud->header.stamp = ros::Time(now_);
-    cloud->header.frame_id = rossini_msgs::topics::cameraFrame("cam_nw");
+    cloud->header.frame_id = rossini_ros::topics::cameraFrame("cam_nw");
     sensor_msgs::PointCloud2Modifier mod(*cloud);
     mod.setPointCloud2FieldsByString(1, "xyz");
     mod.resize(static_cast<std::size_t>(camera_->width() * camera_->height()));

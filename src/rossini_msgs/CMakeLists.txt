@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.10)
 project(rossini_msgs)
 
-find_package(catkin REQUIRED COMPONENTS message_generation std_msgs geometry_msgs actionlib_msgs roscpp roslib)
+find_package(catkin REQUIRED COMPONENTS message_generation std_msgs geometry_msgs actionlib_msgs)
 
 add_message_files(FILES
   Capsule.msg
@@ -24,6 +24,5 @@ add_action_files(FILES
   ExecuteTask.action)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs actionlib_msgs)
 
-catkin_package(INCLUDE_DIRS include CATKIN_DEPENDS message_runtime std_msgs geometry_msgs actionlib_msgs roscpp roslib)
+catkin_package(CATKIN_DEPENDS message_runtime std_msgs geometry_msgs actionlib_msgs)
 
-install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})

@@ -11,7 +11,5 @@
   <depend>std_msgs</depend>
   <depend>geometry_msgs</depend>
   <depend>actionlib_msgs</depend>
-  <depend>roscpp</depend>
-  <depend>roslib</depend>
   <exec_depend>message_runtime</exec_depend>
 </package>

@@ -6,14 +6,14 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra)
 
 find_package(catkin REQUIRED COMPONENTS
-  rossini_core rossini_msgs rossini_description roscpp roslib nodelet pluginlib std_msgs sensor_msgs geometry_msgs rosgraph_msgs
+  rossini_core rossini_msgs rossini_ros rossini_description roscpp roslib nodelet pluginlib std_msgs sensor_msgs geometry_msgs rosgraph_msgs
   tf2_ros tf2_eigen)
 find_package(Eigen3 REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES rossini_sim_core rossini_sim_nodelets
-  CATKIN_DEPENDS rossini_core rossini_msgs roscpp nodelet sensor_msgs
+  CATKIN_DEPENDS rossini_core rossini_msgs rossini_ros roscpp nodelet sensor_msgs
 )
 
 include_directories(include)

@@ -6,13 +6,13 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra)
 
 find_package(catkin REQUIRED COMPONENTS
-  roscpp roslib rviz rossini_msgs rossini_core std_msgs geometry_msgs visualization_msgs tf2_ros urdf)
+  roscpp roslib rviz rossini_msgs rossini_ros rossini_core std_msgs geometry_msgs visualization_msgs tf2_ros urdf)
 find_package(Qt5 REQUIRED COMPONENTS Widgets)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES rossini_snapshot_markers
-  CATKIN_DEPENDS rossini_msgs rossini_core visualization_msgs
+  CATKIN_DEPENDS rossini_msgs rossini_ros rossini_core visualization_msgs
 )
 
 # Markers of cells and capsule arrays (no Qt, no rviz).

@@ -16,6 +16,7 @@
   <depend>roslib</depend>
   <depend>rviz</depend>
   <depend>rossini_msgs</depend>
+  <depend>rossini_ros</depend>
   <depend>rossini_core</depend>
   <depend>std_msgs</depend>
   <depend>geometry_msgs</depend>

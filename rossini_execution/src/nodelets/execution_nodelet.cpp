@@ -17,8 +17,10 @@
 #include <rossini_msgs/ExecuteTaskAction.h>
 #include <rossini_msgs/ScalingState.h>
 #include <rossini_msgs/Separation.h>
-#include <rossini_msgs/params.h>
-#include <rossini_msgs/topics.h>
+#include <rossini_ros/capsules.h>
+#include <rossini_ros/joint_state.h>
+#include <rossini_ros/params.h>
+#include <rossini_ros/topics.h>
 
 #include <actionlib/server/simple_action_server.h>
 #include <nodelet/nodelet.h>
@@ -42,8 +44,8 @@ namespace rossini_execution {
 
 namespace {
 
-using rossini_msgs::optionalParam;
-using rossini_msgs::requiredParam;
+using rossini_ros::optionalParam;
+using rossini_ros::requiredParam;
 using Result = rossini_msgs::ExecuteTaskResult;
 using Server = actionlib::SimpleActionServer<rossini_msgs::ExecuteTaskAction>;
 
@@ -111,16 +113,16 @@ class ExecutionNodelet : public nodelet::Nodelet {
       throw;
     }
 
-    const std::string command_topic = params_.control_interface == "velocity" ? rossini_msgs::topics::velocityCommand(params_.robot)
-                                                                             : rossini_msgs::topics::positionCommand(params_.robot);
+    const std::string command_topic = params_.control_interface == "velocity" ? rossini_ros::topics::velocityCommand(params_.robot)
+                                                                             : rossini_ros::topics::positionCommand(params_.robot);
     command_pub_ = nh.advertise<std_msgs::Float64MultiArray>(command_topic, 1);
-    scaling_pub_ = nh.advertise<rossini_msgs::ScalingState>(rossini_msgs::topics::kScalingState, 50);
-    joint_sub_ = nh.subscribe(rossini_msgs::topics::kJointStates, 1, &ExecutionNodelet::onJointState, this, ros::TransportHints().tcpNoDelay());
-    shells_sub_ = nh.subscribe(rossini_msgs::topics::kHumanShells, 1, &ExecutionNodelet::onShells, this, ros::TransportHints().tcpNoDelay());
-    separation_sub_ = nh.subscribe(rossini_msgs::topics::kSeparation, 1, &ExecutionNodelet::onSeparation, this,
+    scaling_pub_ = nh.advertise<rossini_msgs::ScalingState>(rossini_ros::topics::kScalingState, 50);
+    joint_sub_ = nh.subscribe(rossini_ros::topics::kJointStates, 1, &ExecutionNodelet::onJointState, this, ros::TransportHints().tcpNoDelay());
+    shells_sub_ = nh.subscribe(rossini_ros::topics::kHumanShells, 1, &ExecutionNodelet::onShells, this, ros::TransportHints().tcpNoDelay());
+    separation_sub_ = nh.subscribe(rossini_ros::topics::kSeparation, 1, &ExecutionNodelet::onSeparation, this,
                                    ros::TransportHints().tcpNoDelay());
     watchdog_ = nh.createWallTimer(ros::WallDuration(params_.controller.input_timeout), &ExecutionNodelet::onWatchdog, this);
-    server_ = std::make_unique<Server>(nh, rossini_msgs::topics::kExecuteTaskAction,
+    server_ = std::make_unique<Server>(nh, rossini_ros::topics::kExecuteTaskAction,
                                        [this](const rossini_msgs::ExecuteTaskGoalConstPtr& goal) { execute(goal); }, false);
     server_->start();
     NODELET_INFO("execution %s: %s (%zu joints), %s commands on %s at %.0f Hz, SSM %s, alpha_min %.2f, beta %s, RS4 %s, shells %s",
@@ -137,7 +139,7 @@ class ExecutionNodelet : public nodelet::Nodelet {
     Params p;
     p.cell_file = requiredParam<std::string>(pnh, "cell_file");
     p.robot = requiredParam<std::string>(pnh, "robot");
-    p.description_dir = rossini_msgs::packagePathParam(pnh, "description_dir", "rossini_description");
+    p.description_dir = rossini_ros::packagePathParam(pnh, "description_dir", "rossini_description");
     p.control_interface = optionalParam(pnh, "control_interface", p.control_interface);
     p.rate = optionalParam(pnh, "rate", p.rate);
     p.ssm_preset = optionalParam(pnh, "ssm_preset", p.ssm_preset);
@@ -186,11 +188,9 @@ class ExecutionNodelet : public nodelet::Nodelet {
       s.valid = false;
       s.reason = "shells in frame '" + msg->header.frame_id + "', expected '" + cell_.frame + "'";
     }
-    for (const auto& c : msg->capsules) {
-      if (c.owner != rossini_msgs::Capsule::OWNER_HUMAN) continue;
-      s.capsules.push_back({{c.a.x, c.a.y, c.a.z}, {c.b.x, c.b.y, c.b.z}, c.radius});
-      s.velocities.emplace_back(c.velocity.x, c.velocity.y, c.velocity.z);
-    }
+    rossini_ros::CapsuleSet human = rossini_ros::capsulesOf(*msg, rossini_msgs::Capsule::OWNER_HUMAN);
+    s.capsules = std::move(human.capsules);
+    s.velocities = std::move(human.velocities);
     std::lock_guard<std::mutex> lock(mutex_);
     shells_ = std::move(s);
   }
@@ -206,31 +206,25 @@ class ExecutionNodelet : public nodelet::Nodelet {
     separation_ = s;
   }
 
-  /// Joint positions and velocities of this robot's chain from a JointState, or nullopt when the message
-  /// belongs to another robot (a chain joint is missing).
-  std::optional<std::pair<Eigen::VectorXd, Eigen::VectorXd>> extract(const sensor_msgs::JointState& msg) const {
-    const auto n = static_cast<Eigen::Index>(joint_names_.size());
-    Eigen::VectorXd q(n), qd(n);
-    for (Eigen::Index j = 0; j < n; ++j) {
-      const auto it = std::find(msg.name.begin(), msg.name.end(), joint_names_[static_cast<std::size_t>(j)]);
-      if (it == msg.name.end()) return std::nullopt;
-      const auto k = static_cast<std::size_t>(it - msg.name.begin());
-      q[j] = k < msg.position.size() ? msg.position[k] : std::nan("");
-      qd[j] = k < msg.velocity.size() ? msg.velocity[k] : std::nan("");
-    }
-    return std::make_pair(q, qd);
-  }
-
   // ---------------------------------------------------------------- control loop
 
   void onJointState(const sensor_msgs::JointState::ConstPtr& msg) {
-    const auto joints = extract(*msg);
-    if (!joints) return;
+    rossini_ros::JointReading joints = rossini_ros::readJoints(*msg, joint_names_);
+    if (joints.status == rossini_ros::JointReading::Status::OtherRobot) return;
+    if (joints.ok() && joints.q_dot.size() == 0) {
+      joints.status = rossini_ros::JointReading::Status::Malformed;
+      joints.error = "joint state has no velocities";
+    }
+    if (!joints.ok()) {
+      // A cycle all the same: the controller holds the robot (HoldCause::JointState) and says so.
+      NODELET_ERROR_THROTTLE(1.0, "execution %s: %s: holding", params_.robot.c_str(), joints.error.c_str());
+      joints.q = joints.q_dot = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(joint_names_.size()), std::nan(""));
+    }
     std::lock_guard<std::mutex> lock(mutex_);
     ControlInputs in;
     in.time = msg->header.stamp.toSec();
-    in.q = joints->first;
-    in.q_dot = joints->second;
+    in.q = joints.q;
+    in.q_dot = joints.q_dot;
     in.shells = shells_;
     in.separation = separation_;
     last_joint_wall_ = ros::WallTime::now();
@@ -287,7 +281,7 @@ class ExecutionNodelet : public nodelet::Nodelet {
     if (last_joint_wall_.isZero() || (ros::WallTime::now() - last_joint_wall_).toSec() < params_.controller.input_timeout) return;
     if (controller_->hasTrajectory())
       NODELET_ERROR_THROTTLE(1.0, "execution %s: no joint state on %s for %.2f s: commanding zero velocity", params_.robot.c_str(),
-                             rossini_msgs::topics::kJointStates.c_str(), (ros::WallTime::now() - last_joint_wall_).toSec());
+                             rossini_ros::topics::kJointStates.c_str(), (ros::WallTime::now() - last_joint_wall_).toSec());
     if (params_.control_interface == "velocity")
       publishCommand(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(joint_names_.size())), last_q_);
   }

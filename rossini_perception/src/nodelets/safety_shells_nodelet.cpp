@@ -8,7 +8,7 @@
 #include <pluginlib/class_list_macros.hpp>
 #include <ros/ros.h>
 #include <rossini_msgs/HumanSkeleton.h>
-#include <rossini_msgs/topics.h>
+#include <rossini_ros/topics.h>
 #include <sensor_msgs/JointState.h>
 #include <sensor_msgs/PointCloud2.h>
 #include <sensor_msgs/point_cloud2_iterator.h>
@@ -21,7 +21,7 @@
 
 namespace rossini_perception {
 
-namespace topics = rossini_msgs::topics;
+namespace topics = rossini_ros::topics;
 
 class SafetyShellsNodelet : public nodelet::Nodelet {
  public:
@@ -155,32 +155,29 @@ class SafetyShellsNodelet : public nodelet::Nodelet {
     if (best && std::abs((best->stamp - voxel_stamp_).toSec()) <= skeleton_timeout_) human_->fuseVoxels(pts, best->p, best->v);
   }
 
+  /// rossini_ros::readJoints' rule: a malformed joint state of a robot makes this cycle's robot shells invalid,
+  /// naming what is wrong; without velocities the shells grow from joint speeds of zero.
   void onJoints(const sensor_msgs::JointState::ConstPtr& msg) {
-    if (msg->position.size() != msg->name.size()) return;
-    const bool have_v = msg->velocity.size() == msg->name.size();
     bool any = false;
+    std::string malformed;
     for (std::size_t r = 0; r < robots_.size(); ++r) {
-      const auto& names = robots_[r].chain().jointNames();
-      Eigen::VectorXd q(names.size()), qd(names.size());
-      bool all = true;
-      for (std::size_t j = 0; j < names.size() && all; ++j) {
-        auto it = std::find(msg->name.begin(), msg->name.end(), names[j]);
-        if (it == msg->name.end()) { all = false; break; }
-        const auto k = static_cast<std::size_t>(it - msg->name.begin());
-        q[static_cast<Eigen::Index>(j)] = msg->position[k];
-        qd[static_cast<Eigen::Index>(j)] = have_v ? msg->velocity[k] : 0.0;
-      }
-      if (!all) continue;
-      robot_q_[r] = q;
-      robot_qdot_[r] = qd;
-      robot_seen_[r] = true;
+      const rossini_ros::JointReading joints = rossini_ros::readJoints(*msg, robots_[r].chain().jointNames());
+      if (joints.status == rossini_ros::JointReading::Status::OtherRobot) continue;
       any = true;
+      if (!joints.ok()) {
+        malformed += robots_[r].name() + ": " + joints.error + "; ";
+        continue;
+      }
+      robot_q_[r] = joints.q;
+      robot_qdot_[r] = joints.q_dot.size() > 0 ? joints.q_dot : Eigen::VectorXd::Zero(joints.q.size());
+      robot_seen_[r] = true;
     }
     if (!any) return;
     auto out = boost::make_shared<rossini_msgs::CapsuleArray>();
     out->header.stamp = msg->header.stamp;
     out->header.frame_id = "world";
-    out->valid = true;
+    out->valid = malformed.empty();
+    out->reason = malformed;
     std::vector<Shell> all;
     for (std::size_t r = 0; r < robots_.size(); ++r) {
       if (!robot_seen_[r]) {
@@ -200,7 +197,7 @@ class SafetyShellsNodelet : public nodelet::Nodelet {
     robot_pub_.publish(out);
     if (marker_pub_.getNumSubscribers() > 0) {
       auto m = boost::make_shared<visualization_msgs::MarkerArray>();
-      toMarkers(*out, "robot_shells", 0.2f, 0.4f, 1.0f, *m);
+      *m = rossini_ros::capsuleMarkers(*out, "robot_shells", rossini_ros::Rgba{0.2f, 0.4f, 1.0f, 0.4f});
       marker_pub_.publish(m);
     }
   }
@@ -233,7 +230,7 @@ class SafetyShellsNodelet : public nodelet::Nodelet {
     human_pub_.publish(out);
     if (marker_pub_.getNumSubscribers() > 0) {
       auto m = boost::make_shared<visualization_msgs::MarkerArray>();
-      toMarkers(*out, "human_shells", 1.0f, 0.5f, 0.1f, *m);
+      *m = rossini_ros::capsuleMarkers(*out, "human_shells", rossini_ros::Rgba{1.0f, 0.5f, 0.1f, 0.4f});
       marker_pub_.publish(m);
     }
   }

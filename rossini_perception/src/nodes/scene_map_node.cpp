@@ -7,7 +7,7 @@
 
 #include <ros/ros.h>
 #include <rossini_msgs/SceneObjects.h>
-#include <rossini_msgs/topics.h>
+#include <rossini_ros/topics.h>
 #include <std_msgs/String.h>
 
 #include <boost/make_shared.hpp>
@@ -15,7 +15,7 @@
 #include <memory>
 
 namespace rossini_perception {
-namespace topics = rossini_msgs::topics;
+namespace topics = rossini_ros::topics;
 
 class SceneMapNode {
  public:

@@ -8,8 +8,9 @@
 
 #include <rossini_core/description.h>
 #include <rossini_msgs/Separation.h>
-#include <rossini_msgs/params.h>
-#include <rossini_msgs/topics.h>
+#include <rossini_ros/joint_state.h>
+#include <rossini_ros/params.h>
+#include <rossini_ros/topics.h>
 
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <nodelet/nodelet.h>
@@ -41,8 +42,8 @@ namespace rossini_rs4 {
 
 namespace {
 
-using rossini_msgs::optionalParam;
-using rossini_msgs::requiredParam;
+using rossini_ros::optionalParam;
+using rossini_ros::requiredParam;
 
 geometry_msgs::Point toPoint(const Vec3& v) {
   geometry_msgs::Point p;
@@ -93,25 +94,25 @@ class SeparationMonitorNodelet : public nodelet::Nodelet {
 
     tf_buffer_ = std::make_unique<tf2_ros::Buffer>();
     tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh);
-    separation_pub_ = nh.advertise<rossini_msgs::Separation>(rossini_msgs::topics::kSeparation, 10);
-    stop_pub_ = nh.advertise<std_msgs::Bool>(rossini_msgs::topics::kSafeStop, 1, true);
-    voxels_pub_ = nh.advertise<sensor_msgs::PointCloud2>(rossini_msgs::topics::kLabelledVoxels, 2);
-    human_pub_ = nh.advertise<sensor_msgs::PointCloud2>(rossini_msgs::topics::kHumanVoxels, 2);
-    markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>(rossini_msgs::topics::kVoxelMarkers, 2);
+    separation_pub_ = nh.advertise<rossini_msgs::Separation>(rossini_ros::topics::kSeparation, 10);
+    stop_pub_ = nh.advertise<std_msgs::Bool>(rossini_ros::topics::kSafeStop, 1, true);
+    voxels_pub_ = nh.advertise<sensor_msgs::PointCloud2>(rossini_ros::topics::kLabelledVoxels, 2);
+    human_pub_ = nh.advertise<sensor_msgs::PointCloud2>(rossini_ros::topics::kHumanVoxels, 2);
+    markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>(rossini_ros::topics::kVoxelMarkers, 2);
     publishStop(true);
 
     cameras_.resize(params_.cameras.size());
     for (std::size_t i = 0; i < params_.cameras.size(); ++i) {
       Camera& c = cameras_[i];
       c.name = params_.cameras[i];
-      c.topic = rossini_msgs::topics::cameraPoints(c.name);
-      c.frame = rossini_msgs::topics::cameraFrame(c.name);
+      c.topic = rossini_ros::topics::cameraPoints(c.name);
+      c.frame = rossini_ros::topics::cameraFrame(c.name);
       c.cloud.camera = c.name;
       c.sub = nh.subscribe<sensor_msgs::PointCloud2>(
           c.topic, 2, boost::function<void(const sensor_msgs::PointCloud2::ConstPtr&)>(
                           [this, i](const sensor_msgs::PointCloud2::ConstPtr& msg) { onCloud(i, msg); }));
     }
-    joint_sub_ = nh.subscribe(rossini_msgs::topics::kJointStates, 20, &SeparationMonitorNodelet::onJointState, this);
+    joint_sub_ = nh.subscribe(rossini_ros::topics::kJointStates, 20, &SeparationMonitorNodelet::onJointState, this);
 
     updater_ = std::make_unique<diagnostic_updater::Updater>(nh, pnh, getName());
     updater_->setHardwareID("rs4");
@@ -179,19 +180,15 @@ class SeparationMonitorNodelet : public nodelet::Nodelet {
     return p;
   }
 
+  /// A malformed joint state is dropped: the robot's voxels stay where the last good one put them, and the
+  /// execution layer, which reads the same message by the same rule (rossini_ros::readJoints), holds the robot.
   void onJointState(const sensor_msgs::JointState::ConstPtr& msg) {
+    const rossini_ros::JointReading joints = rossini_ros::readJoints(*msg, chain_->jointNames());
+    if (joints.status == rossini_ros::JointReading::Status::Malformed)
+      NODELET_ERROR_THROTTLE(1.0, "rs4: robot %s: %s: dropped", params_.robot.c_str(), joints.error.c_str());
+    if (!joints.ok()) return;
     std::lock_guard<std::mutex> lock(mutex_);
-    const auto& names = chain_->jointNames();
-    Eigen::VectorXd q(static_cast<Eigen::Index>(names.size()));
-    if (msg->position.size() != msg->name.size()) return;
-    for (std::size_t j = 0; j < names.size(); ++j) {
-      const auto it = std::find(msg->name.begin(), msg->name.end(), names[j]);
-      if (it == msg->name.end()) return;  // another robot's joint states
-      const double v = msg->position[static_cast<std::size_t>(it - msg->name.begin())];
-      if (!std::isfinite(v)) return;
-      q(static_cast<Eigen::Index>(j)) = v;
-    }
-    q_ = q;
+    q_ = joints.q;
     have_joints_ = true;
   }
 
@@ -236,7 +233,7 @@ class SeparationMonitorNodelet : public nodelet::Nodelet {
         add("camera " + c.name + ": silent for " + std::to_string((now - c.last_receipt).toSec()) + " s (watchdog " +
             std::to_string(params_.watchdog_time) + " s) on " + c.topic);
     }
-    if (!have_joints_) add("no joint state of robot " + params_.robot + " on " + rossini_msgs::topics::kJointStates);
+    if (!have_joints_) add("no joint state of robot " + params_.robot + " on " + rossini_ros::topics::kJointStates);
     return reason;
   }
 

@@ -1,6 +1,6 @@
 /// rostest: a velocity command moves the simulated robot (/joint_states changes); when the commands
 /// stop, the watchdog brings it to rest and it stays there. Runs on sim time (sim_clock).
-#include <rossini_msgs/topics.h>
+#include <rossini_ros/topics.h>
 
 #include <gtest/gtest.h>
 #include <ros/callback_queue.h>
@@ -17,8 +17,8 @@ namespace {
 class WatchdogTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    sub_ = nh_.subscribe(rossini_msgs::topics::kJointStates, 100, &WatchdogTest::onJointState, this);
-    pub_ = nh_.advertise<std_msgs::Float64MultiArray>(rossini_msgs::topics::velocityCommand("arm"), 10);
+    sub_ = nh_.subscribe(rossini_ros::topics::kJointStates, 100, &WatchdogTest::onJointState, this);
+    pub_ = nh_.advertise<std_msgs::Float64MultiArray>(rossini_ros::topics::velocityCommand("arm"), 10);
   }
 
   void onJointState(const sensor_msgs::JointState::ConstPtr& msg) {
@@ -54,7 +54,7 @@ class WatchdogTest : public ::testing::Test {
 };
 
 TEST_F(WatchdogTest, VelocityCommandMovesAndTheWatchdogStops) {
-  ASSERT_TRUE(waitFor([&] { return latest_ != nullptr; }, 30.0)) << "no " << rossini_msgs::topics::kJointStates;
+  ASSERT_TRUE(waitFor([&] { return latest_ != nullptr; }, 30.0)) << "no " << rossini_ros::topics::kJointStates;
   double q0;
   {
     std::lock_guard<std::mutex> lock(mutex_);

@@ -3,7 +3,7 @@
 /// organized, in the optical frame, and sees the scene (finite points) with NaN where nothing is hit.
 #include <rossini_msgs/CapsuleArray.h>
 #include <rossini_msgs/HumanSkeleton.h>
-#include <rossini_msgs/topics.h>
+#include <rossini_ros/topics.h>
 
 #include <gtest/gtest.h>
 #include <ros/callback_queue.h>
@@ -36,7 +36,7 @@ TEST(SimOutputs, SkeletonArrivesAfterItsLatency) {
   int received = 0;
   std::vector<double> delays;
   std::size_t names = 0, positions = 0;
-  auto sub = nh.subscribe<rossini_msgs::HumanSkeleton>(rossini_msgs::topics::kHumanSkeleton, 1000,
+  auto sub = nh.subscribe<rossini_msgs::HumanSkeleton>(rossini_ros::topics::kHumanSkeleton, 1000,
                                                        [&](const rossini_msgs::HumanSkeleton::ConstPtr& msg) {
                                                          ++received;
                                                          delays.push_back((ros::Time::now() - msg->header.stamp).toSec());
@@ -56,7 +56,7 @@ TEST(SimOutputs, SkeletonArrivesAfterItsLatency) {
 TEST(SimOutputs, GroundTruthCapsulesAreComplete) {
   ros::NodeHandle nh;
   rossini_msgs::CapsuleArray::ConstPtr latest;
-  auto sub = nh.subscribe<rossini_msgs::CapsuleArray>(rossini_msgs::topics::kGroundTruthHuman, 10,
+  auto sub = nh.subscribe<rossini_msgs::CapsuleArray>(rossini_ros::topics::kGroundTruthHuman, 10,
                                                       [&](const rossini_msgs::CapsuleArray::ConstPtr& msg) { latest = msg; });
   ASSERT_TRUE(waitFor([&] { return latest != nullptr; }, 60.0));
   EXPECT_TRUE(latest->valid);
@@ -71,10 +71,10 @@ TEST(SimOutputs, GroundTruthCapsulesAreComplete) {
 TEST(SimOutputs, CameraCloudIsOrganizedAndSeesTheScene) {
   ros::NodeHandle nh;
   sensor_msgs::PointCloud2::ConstPtr cloud;
-  auto sub = nh.subscribe<sensor_msgs::PointCloud2>(rossini_msgs::topics::cameraPoints("cam_north"), 2,
+  auto sub = nh.subscribe<sensor_msgs::PointCloud2>(rossini_ros::topics::cameraPoints("cam_north"), 2,
                                                     [&](const sensor_msgs::PointCloud2::ConstPtr& msg) { cloud = msg; });
   ASSERT_TRUE(waitFor([&] { return cloud != nullptr; }, 60.0));
-  EXPECT_EQ(cloud->header.frame_id, rossini_msgs::topics::cameraFrame("cam_north"));
+  EXPECT_EQ(cloud->header.frame_id, rossini_ros::topics::cameraFrame("cam_north"));
   EXPECT_EQ(cloud->width, 320u);
   EXPECT_EQ(cloud->height, 240u);
   EXPECT_FALSE(cloud->is_dense);

@@ -7,7 +7,7 @@
 
 #include <ros/package.h>
 #include <ros/ros.h>
-#include <rossini_msgs/topics.h>
+#include <rossini_ros/topics.h>
 
 #include <stdexcept>
 #include <string>
@@ -41,11 +41,11 @@ int main(int argc, char** argv) {
   try {
     const Params params = readParameters(pnh);
     const rossini_core::CellDescription cell = rossini_core::loadCell(params.cell, params.description_dir);
-    ros::Publisher publisher = nh.advertise<visualization_msgs::MarkerArray>(rossini_msgs::topics::kCellMarkers, 1, true);
+    ros::Publisher publisher = nh.advertise<visualization_msgs::MarkerArray>(rossini_ros::topics::kCellMarkers, 1, true);
     const visualization_msgs::MarkerArray markers = rossini_snapshot::cellMarkers(cell);
     publisher.publish(markers);
     ROS_INFO_STREAM("cell_markers: published " << markers.markers.size() << " markers of cell '" << cell.name << "' on "
-                                               << rossini_msgs::topics::kCellMarkers);
+                                               << rossini_ros::topics::kCellMarkers);
     ros::spin();
   } catch (const std::exception& e) {
     ROS_FATAL_STREAM("cell_markers: " << e.what());

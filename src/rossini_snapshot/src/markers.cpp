@@ -1,5 +1,7 @@
 #include "rossini_snapshot/markers.h"
 
+#include <rossini_ros/capsules.h>
+
 #include <Eigen/Geometry>
 
 #include <cmath>
@@ -18,17 +20,11 @@ std_msgs::ColorRGBA rgba(float r, float g, float b, float a) {
   return c;
 }
 
-geometry_msgs::Point point(const Eigen::Vector3d& v) {
-  geometry_msgs::Point p;
-  p.x = v.x();
-  p.y = v.y();
-  p.z = v.z();
-  return p;
-}
+using rossini_ros::toPoint;
 
 geometry_msgs::Pose pose(const Eigen::Vector3d& position, const Eigen::Quaterniond& orientation) {
   geometry_msgs::Pose p;
-  p.position = point(position);
+  p.position = toPoint(position);
   p.orientation.x = orientation.x();
   p.orientation.y = orientation.y();
   p.orientation.z = orientation.z();
@@ -57,7 +53,7 @@ Marker marker(const std::string& frame, const std::string& ns, int id, int type,
 
 Marker label(const std::string& frame, const std::string& ns, int id, const Eigen::Vector3d& at, const std::string& text) {
   Marker m = marker(frame, ns, id, Marker::TEXT_VIEW_FACING, rgba(1.0f, 1.0f, 1.0f, 0.9f));
-  m.pose.position = point(at);
+  m.pose.position = toPoint(at);
   m.scale.z = 0.08;
   m.text = text;
   return m;
@@ -107,7 +103,7 @@ visualization_msgs::MarkerArray cellMarkers(const rossini_core::CellDescription&
     Marker m = marker(frame, "areas", id, Marker::CUBE, areaColour(a.access));
     const Eigen::Vector3d centre = 0.5 * (a.box.min + a.box.max);
     const Eigen::Vector3d size = a.box.max - a.box.min;
-    m.pose.position = point(centre);
+    m.pose.position = toPoint(centre);
     m.scale.x = size.x();
     m.scale.y = size.y();
     m.scale.z = size.z();
@@ -130,51 +126,13 @@ visualization_msgs::MarkerArray cellMarkers(const rossini_core::CellDescription&
   for (const auto& c : cell.cameras) {
     Marker m = marker(frame, "cameras", id, Marker::ARROW, rgba(0.3f, 0.6f, 1.0f, 1.0f));
     const Eigen::Vector3d direction = (c.look_at - c.position).normalized();
-    m.points.push_back(point(c.position));
-    m.points.push_back(point(c.position + 0.3 * direction));
+    m.points.push_back(toPoint(c.position));
+    m.points.push_back(toPoint(c.position + 0.3 * direction));
     m.scale.x = 0.03;  // shaft diameter [m]
     m.scale.y = 0.06;  // head diameter [m]
     m.scale.z = 0.08;  // head length [m]
     out.markers.push_back(m);
     out.markers.push_back(label(frame, "camera_labels", id++, c.position + Eigen::Vector3d(0, 0, 0.1), c.name));
-  }
-  return out;
-}
-
-visualization_msgs::MarkerArray capsuleMarkers(const rossini_msgs::CapsuleArray& capsules, const std::string& ns) {
-  visualization_msgs::MarkerArray out;
-  Marker clear;
-  clear.header = capsules.header;
-  clear.ns = ns;
-  clear.action = Marker::DELETEALL;
-  out.markers.push_back(clear);
-
-  const std::string& frame = capsules.header.frame_id;
-  int id = 0;
-  for (const auto& c : capsules.capsules) {
-    std_msgs::ColorRGBA colour = rgba(0.3f, 0.9f, 0.4f, 0.6f);
-    if (c.owner == rossini_msgs::Capsule::OWNER_ROBOT) colour = rgba(0.3f, 0.5f, 1.0f, 0.6f);
-    if (c.owner == rossini_msgs::Capsule::OWNER_OBJECT) colour = rgba(0.8f, 0.6f, 0.3f, 0.6f);
-    if (!capsules.valid) colour = rgba(0.5f, 0.5f, 0.5f, 0.4f);
-    const Eigen::Vector3d a(c.a.x, c.a.y, c.a.z);
-    const Eigen::Vector3d b(c.b.x, c.b.y, c.b.z);
-    const double diameter = 2.0 * c.radius;
-    for (const Eigen::Vector3d& end : {a, b}) {
-      Marker s = marker(frame, ns, id++, Marker::SPHERE, colour);
-      s.header.stamp = capsules.header.stamp;
-      s.pose.position = point(end);
-      s.scale.x = s.scale.y = s.scale.z = diameter;
-      out.markers.push_back(s);
-    }
-    const double length = (b - a).norm();
-    if (length > 1e-9) {
-      Marker m = marker(frame, ns, id++, Marker::CYLINDER, colour);
-      m.header.stamp = capsules.header.stamp;
-      m.pose = pose(0.5 * (a + b), Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), (b - a) / length));
-      m.scale.x = m.scale.y = diameter;
-      m.scale.z = length;
-      out.markers.push_back(m);
-    }
   }
   return out;
 }

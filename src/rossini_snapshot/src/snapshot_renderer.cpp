@@ -1,7 +1,7 @@
 #include "rossini_snapshot/snapshot_renderer.h"
 
 #include <rossini_core/description.h>
-#include <rossini_msgs/topics.h>
+#include <rossini_ros/topics.h>
 #include <ros/package.h>
 #include <rviz/config.h>
 #include <rviz/display.h>
@@ -26,7 +26,7 @@
 #include <stdexcept>
 
 namespace fs = std::filesystem;
-namespace topics = rossini_msgs::topics;
+namespace topics = rossini_ros::topics;
 
 namespace rossini_snapshot {
 namespace {

@@ -9,7 +9,7 @@ import numpy  # noqa: E402
 import rospy  # noqa: E402
 from rossini_msgs.srv import Snapshot  # noqa: E402
 
-#: rossini_msgs/topics.h kSnapshotService (C++ only; the .test files remap this name for a second renderer)
+#: rossini_ros/topics.h kSnapshotService (C++ only; the .test files remap this name for a second renderer)
 SNAPSHOT_SERVICE = "/snapshot/render"
 SERVICE_TIMEOUT = 60.0  # [s] wall: a renderer starts Xvfb, Ogre and loads its configuration
 

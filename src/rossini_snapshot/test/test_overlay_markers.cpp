@@ -75,31 +75,6 @@ TEST(Markers, CellMarkersPerNamespace) {
   EXPECT_DOUBLE_EQ(bench.pose.position.z, 0.775);
 }
 
-TEST(Markers, CapsuleIsACylinderBetweenTwoSpheres) {
-  rossini_msgs::CapsuleArray array;
-  array.header.frame_id = "world";
-  array.valid = true;
-  rossini_msgs::Capsule c;
-  c.owner = rossini_msgs::Capsule::OWNER_HUMAN;
-  c.a.x = 1.0;
-  c.b.x = 1.0;
-  c.b.y = 0.5;
-  c.radius = 0.1;
-  array.capsules.push_back(c);
-  const auto markers = rs::capsuleMarkers(array, "human").markers;
-  ASSERT_EQ(markers.size(), 4u);
-  EXPECT_EQ(markers[0].action, visualization_msgs::Marker::DELETEALL);
-  EXPECT_EQ(markers[1].type, visualization_msgs::Marker::SPHERE);
-  EXPECT_DOUBLE_EQ(markers[1].scale.x, 0.2);
-  const auto& cylinder = markers[3];
-  EXPECT_EQ(cylinder.type, visualization_msgs::Marker::CYLINDER);
-  EXPECT_DOUBLE_EQ(cylinder.scale.z, 0.5);
-  EXPECT_DOUBLE_EQ(cylinder.pose.position.y, 0.25);
-  // z rotated onto +y: a rotation of -90 deg about x.
-  EXPECT_NEAR(cylinder.pose.orientation.x, -std::sqrt(0.5), 1e-9);
-  EXPECT_NEAR(cylinder.pose.orientation.w, std::sqrt(0.5), 1e-9);
-}
-
 int main(int argc, char** argv) {
   qputenv("QT_QPA_PLATFORM", "offscreen");
   QGuiApplication app(argc, argv);  // fonts for drawOverlay

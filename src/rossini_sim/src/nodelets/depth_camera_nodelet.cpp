@@ -9,7 +9,8 @@
 
 #include <rossini_core/description.h>
 #include <rossini_msgs/CapsuleArray.h>
-#include <rossini_msgs/topics.h>
+#include <rossini_ros/joint_state.h>
+#include <rossini_ros/topics.h>
 
 #include <nodelet/nodelet.h>
 #include <pluginlib/class_list_macros.hpp>
@@ -89,7 +90,7 @@ class DepthCameraNodelet : public nodelet::Nodelet {
     config.noise_quadratic = params_.noise_quadratic;
     config.seed = static_cast<std::uint32_t>(params_.seed);
     sim_.emplace(config, cell.static_geometry);
-    frame_ = rossini_msgs::topics::cameraFrame(params_.camera);
+    frame_ = rossini_ros::topics::cameraFrame(params_.camera);
 
     for (const auto& r : cell.robots) {
       const rossini_core::RobotModel model = rossini_core::loadRobotModel(params_.description_dir, r.model);
@@ -103,9 +104,9 @@ class DepthCameraNodelet : public nodelet::Nodelet {
     sendStaticTransform(optical);
 
     const double rate = params_.rate > 0.0 ? params_.rate : spec->rate;
-    cloud_pub_ = nh.advertise<sensor_msgs::PointCloud2>(rossini_msgs::topics::cameraPoints(params_.camera), 2);
-    joint_sub_ = nh.subscribe(rossini_msgs::topics::kJointStates, 20, &DepthCameraNodelet::onJointState, this);
-    human_sub_ = nh.subscribe(rossini_msgs::topics::kGroundTruthHuman, 2, &DepthCameraNodelet::onHuman, this);
+    cloud_pub_ = nh.advertise<sensor_msgs::PointCloud2>(rossini_ros::topics::cameraPoints(params_.camera), 2);
+    joint_sub_ = nh.subscribe(rossini_ros::topics::kJointStates, 20, &DepthCameraNodelet::onJointState, this);
+    human_sub_ = nh.subscribe(rossini_ros::topics::kGroundTruthHuman, 2, &DepthCameraNodelet::onHuman, this);
     timer_ = nh.createTimer(ros::Duration(1.0 / rate), &DepthCameraNodelet::onTimer, this);
     NODELET_INFO("depth camera %s: %dx%d at %.1f Hz, range [%.2f, %.2f] m, %zu static primitives, %zu robots",
                  params_.camera.c_str(), config.width, config.height, rate, config.min_range, config.max_range,
@@ -128,21 +129,14 @@ class DepthCameraNodelet : public nodelet::Nodelet {
     return p;
   }
 
+  /// rossini_ros::readJoints' rule; a malformed joint state leaves the robot drawn where it was.
   void onJointState(const sensor_msgs::JointState::ConstPtr& msg) {
     std::lock_guard<std::mutex> lock(mutex_);
     for (Robot& robot : robots_) {
-      const auto& names = robot.chain.jointNames();
-      Eigen::VectorXd q(robot.q.size());
-      bool complete = msg->position.size() == msg->name.size();
-      for (std::size_t j = 0; j < names.size() && complete; ++j) {
-        const auto it = std::find(msg->name.begin(), msg->name.end(), names[j]);
-        complete = it != msg->name.end() && std::isfinite(msg->position[static_cast<std::size_t>(it - msg->name.begin())]);
-        if (complete) q(static_cast<Eigen::Index>(j)) = msg->position[static_cast<std::size_t>(it - msg->name.begin())];
-      }
-      if (complete) {
-        robot.q = q;
-        robot.received = true;
-      }
+      const rossini_ros::JointReading joints = rossini_ros::readJoints(*msg, robot.chain.jointNames());
+      if (!joints.ok()) continue;
+      robot.q = joints.q;
+      robot.received = true;
     }
   }
 

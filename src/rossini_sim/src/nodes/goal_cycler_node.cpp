@@ -7,7 +7,7 @@
 
 #include <ros/package.h>
 #include <ros/ros.h>
-#include <rossini_msgs/topics.h>
+#include <rossini_ros/topics.h>
 #include <sensor_msgs/JointState.h>
 #include <std_msgs/Float64MultiArray.h>
 
@@ -68,8 +68,8 @@ class GoalCycler {
     const auto model = rossini_core::loadRobotModel(params_.description_dir,
                                                     rossini_core::loadCell(params_.cell_file, params_.description_dir).robot(params_.robot).model);
     joint_names_ = model.chain().jointNames();
-    pub_ = nh.advertise<std_msgs::Float64MultiArray>(rossini_msgs::topics::positionCommand(params_.robot), 1);
-    sub_ = nh.subscribe(rossini_msgs::topics::kJointStates, 10, &GoalCycler::onJointStates, this);
+    pub_ = nh.advertise<std_msgs::Float64MultiArray>(rossini_ros::topics::positionCommand(params_.robot), 1);
+    sub_ = nh.subscribe(rossini_ros::topics::kJointStates, 10, &GoalCycler::onJointStates, this);
     timer_ = nh.createTimer(ros::Duration(1.0 / params_.command_rate), &GoalCycler::tick, this);
   }
 

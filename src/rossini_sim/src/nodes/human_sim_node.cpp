@@ -16,7 +16,8 @@
 #include <rossini_msgs/CapsuleArray.h>
 #include <rossini_msgs/HumanSkeleton.h>
 #include <rossini_msgs/TaskEvent.h>
-#include <rossini_msgs/topics.h>
+#include <rossini_ros/capsules.h>
+#include <rossini_ros/topics.h>
 
 #include <ros/ros.h>
 #include <std_msgs/String.h>
@@ -74,11 +75,11 @@ class HumanSimNode {
     sim_.emplace(rossini_core::loadHumanModel(params_.human_model), script.varied(), context.areas);
     if (params_.follow_tasks) {
       cell_ = cell;
-      task_sub_ = nh.subscribe(rossini_msgs::topics::kHumanTask, 10, &HumanSimNode::onHumanTask, this);
-      if (!interrupts_.empty()) event_sub_ = nh.subscribe(rossini_msgs::topics::kTaskEvents, 50, &HumanSimNode::onTaskEvent, this);
+      task_sub_ = nh.subscribe(rossini_ros::topics::kHumanTask, 10, &HumanSimNode::onHumanTask, this);
+      if (!interrupts_.empty()) event_sub_ = nh.subscribe(rossini_ros::topics::kTaskEvents, 50, &HumanSimNode::onTaskEvent, this);
     }
-    skeleton_pub_ = nh.advertise<rossini_msgs::HumanSkeleton>(rossini_msgs::topics::kHumanSkeleton, 10);
-    truth_pub_ = nh.advertise<rossini_msgs::CapsuleArray>(rossini_msgs::topics::kGroundTruthHuman, 10);
+    skeleton_pub_ = nh.advertise<rossini_msgs::HumanSkeleton>(rossini_ros::topics::kHumanSkeleton, 10);
+    truth_pub_ = nh.advertise<rossini_msgs::CapsuleArray>(rossini_ros::topics::kGroundTruthHuman, 10);
     timer_ = nh.createTimer(ros::Duration(1.0 / params_.rate), &HumanSimNode::onTimer, this);
     ROS_INFO("human_sim: script %s (%zu segments, seed %u, variation %.2f) at %.0f Hz, noise %.4f m, latency %.3f s",
              params_.script.c_str(), segments, script.seed, script.variation, params_.rate, params_.noise_stddev,
@@ -155,7 +156,7 @@ class HumanSimNode {
     std::optional<std::vector<HumanSegment>> segments = taskSegments(msg->data);
     if (!segments) {
       ROS_ERROR("human_sim: task '%s' on %s is not in the cell's task database; the human keeps doing what it does",
-                msg->data.c_str(), rossini_msgs::topics::kHumanTask.c_str());
+                msg->data.c_str(), rossini_ros::topics::kHumanTask.c_str());
       return;
     }
     task_ = msg->data;
@@ -223,15 +224,9 @@ class HumanSimNode {
     msg->valid = true;
     for (const auto& spec : model.capsules) {
       const std::size_t a = model.jointIndex(spec.a), b = model.jointIndex(spec.b);
-      rossini_msgs::Capsule c;
-      c.id = spec.name;
-      c.owner = rossini_msgs::Capsule::OWNER_HUMAN;
-      c.a.x = m.positions[a].x(), c.a.y = m.positions[a].y(), c.a.z = m.positions[a].z();
-      c.b.x = m.positions[b].x(), c.b.y = m.positions[b].y(), c.b.z = m.positions[b].z();
-      c.radius = spec.radius;
       const rossini_core::Vec3& v = m.velocities[a].norm() >= m.velocities[b].norm() ? m.velocities[a] : m.velocities[b];
-      c.velocity.x = v.x(), c.velocity.y = v.y(), c.velocity.z = v.z();
-      msg->capsules.push_back(c);
+      msg->capsules.push_back(
+          rossini_ros::toMsg({m.positions[a], m.positions[b], spec.radius}, v, spec.name, rossini_msgs::Capsule::OWNER_HUMAN));
     }
     truth_pub_.publish(msg);
   }

@@ -1,12 +1,12 @@
 /// robot_sim: ROS wrapper of rossini_sim::RobotSimulator for one robot instance of a cell.
 /// Subscribes the joint velocity / position commands and (mobile bases) the Twist command of
-/// rossini_msgs/topics.h, steps the simulator on ROS (sim) time, publishes sensor_msgs/JointState on
+/// rossini_ros/topics.h, steps the simulator on ROS (sim) time, publishes sensor_msgs/JointState on
 /// topics::kJointStates and TF `<robot>/<link>` (world -> <robot>/<root_link> static from the cell).
 #include "rossini_sim/robot_simulator.h"
 #include "rossini_sim/ros_params.h"
 
 #include <rossini_core/description.h>
-#include <rossini_msgs/topics.h>
+#include <rossini_ros/topics.h>
 
 #include <geometry_msgs/TransformStamped.h>
 #include <geometry_msgs/Twist.h>
@@ -55,13 +55,13 @@ class RobotSimNode {
     base.child_frame_id = prefix_ + model_.root_link;
     static_tf_.sendTransform(base);
 
-    joint_states_pub_ = nh_.advertise<sensor_msgs::JointState>(rossini_msgs::topics::kJointStates, 10);
-    velocity_sub_ = nh_.subscribe(rossini_msgs::topics::velocityCommand(params_.robot), 1, &RobotSimNode::onVelocity, this,
+    joint_states_pub_ = nh_.advertise<sensor_msgs::JointState>(rossini_ros::topics::kJointStates, 10);
+    velocity_sub_ = nh_.subscribe(rossini_ros::topics::velocityCommand(params_.robot), 1, &RobotSimNode::onVelocity, this,
                                   ros::TransportHints().tcpNoDelay());
-    position_sub_ = nh_.subscribe(rossini_msgs::topics::positionCommand(params_.robot), 1, &RobotSimNode::onPosition, this,
+    position_sub_ = nh_.subscribe(rossini_ros::topics::positionCommand(params_.robot), 1, &RobotSimNode::onPosition, this,
                                   ros::TransportHints().tcpNoDelay());
     if (sim_->isMobile())
-      base_sub_ = nh_.subscribe(rossini_msgs::topics::baseVelocityCommand(params_.robot), 1, &RobotSimNode::onTwist, this,
+      base_sub_ = nh_.subscribe(rossini_ros::topics::baseVelocityCommand(params_.robot), 1, &RobotSimNode::onTwist, this,
                                 ros::TransportHints().tcpNoDelay());
     timer_ = nh_.createTimer(ros::Duration(1.0 / rate), &RobotSimNode::onTimer, this);
     ROS_INFO("robot_sim %s: %s (%zu joints) at %.1f Hz, watchdog %d cycles, cell %s", params_.robot.c_str(),
@@ -89,14 +89,14 @@ class RobotSimNode {
   }
 
   void onVelocity(const std_msgs::Float64MultiArray::ConstPtr& msg) {
-    report(sim_->commandVelocity(msg->data), rossini_msgs::topics::velocityCommand(params_.robot));
+    report(sim_->commandVelocity(msg->data), rossini_ros::topics::velocityCommand(params_.robot));
   }
   void onPosition(const std_msgs::Float64MultiArray::ConstPtr& msg) {
-    report(sim_->commandPosition(msg->data), rossini_msgs::topics::positionCommand(params_.robot));
+    report(sim_->commandPosition(msg->data), rossini_ros::topics::positionCommand(params_.robot));
   }
   void onTwist(const geometry_msgs::Twist::ConstPtr& msg) {
     report(sim_->commandBaseVelocity(msg->linear.x, msg->linear.y, msg->angular.z),
-           rossini_msgs::topics::baseVelocityCommand(params_.robot));
+           rossini_ros::topics::baseVelocityCommand(params_.robot));
   }
 
   void onTimer(const ros::TimerEvent&) {

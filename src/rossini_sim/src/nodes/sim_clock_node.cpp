@@ -8,7 +8,7 @@
 
 #include <boost/make_shared.hpp>
 
-#include <rossini_msgs/topics.h>
+#include <rossini_ros/topics.h>
 
 #include <stdexcept>
 #include <string>
@@ -24,7 +24,7 @@ class SimClockNode {
   };
 
   SimClockNode(ros::NodeHandle nh, const ros::NodeHandle& pnh) : params_(readParameters(pnh)) {
-    pub_ = nh.advertise<rosgraph_msgs::Clock>(rossini_msgs::topics::kClock, 10);
+    pub_ = nh.advertise<rosgraph_msgs::Clock>(rossini_ros::topics::kClock, 10);
   }
 
   void run() {

@@ -1,6 +1,6 @@
 /// @file markers.h
 /// rviz markers for what rviz cannot show by itself: a cell's static geometry, work areas, cameras and
-/// objects (from a rossini_core::CellDescription), and capsule arrays (rossini_msgs/CapsuleArray).
+/// objects (from a rossini_core::CellDescription). Capsule arrays: rossini_ros::capsuleMarkers.
 #pragma once
 
 #include <rossini_core/description.h>
@@ -17,10 +17,5 @@ namespace rossini_snapshot {
 /// (brown boxes), "cameras" (an arrow from the optical centre towards look_at) and "camera_labels".
 /// Every marker has a stamp of zero (latest TF) and no lifetime.
 visualization_msgs::MarkerArray cellMarkers(const rossini_core::CellDescription& cell);
-
-/// Markers of a capsule array: per capsule one cylinder on the segment and a sphere at each end, in
-/// the array's frame, namespace `ns`; a first DELETEALL marker clears capsules that disappeared.
-/// An invalid array is drawn in grey (its shells must not be trusted).
-visualization_msgs::MarkerArray capsuleMarkers(const rossini_msgs::CapsuleArray& capsules, const std::string& ns);
 
 }  // namespace rossini_snapshot

@@ -6,7 +6,7 @@
 
 #include <string>
 
-namespace rossini_msgs {
+namespace rossini_ros {
 namespace topics {
 
 // ---- simulator (/sim/*): stands in for the hardware
@@ -62,4 +62,4 @@ inline const std::string kCellMarkers = "/snapshot/cell_markers";               
 inline const std::string kHumanCapsuleMarkers = "/snapshot/human_capsules";      ///< visualization_msgs/MarkerArray of the human shells
 
 }  // namespace topics
-}  // namespace rossini_msgs
+}  // namespace rossini_ros

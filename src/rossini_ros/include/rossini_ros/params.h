@@ -9,7 +9,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace rossini_msgs {
+namespace rossini_ros {
 
 /// Reads a required parameter; throws std::runtime_error naming it when it is missing or of the wrong type.
 template <typename T>
@@ -38,4 +38,4 @@ inline std::string packagePathParam(const ros::NodeHandle& pnh, const std::strin
   return dir + suffix;
 }
 
-}  // namespace rossini_msgs
+}  // namespace rossini_ros

@@ -1,0 +1,27 @@
+cmake_minimum_required(VERSION 3.10)
+project(rossini_ros)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+add_compile_options(-Wall -Wextra)
+
+find_package(catkin REQUIRED COMPONENTS roscpp roslib sensor_msgs visualization_msgs rossini_msgs rossini_core)
+include_directories(include SYSTEM ${catkin_INCLUDE_DIRS})
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES rossini_ros
+  CATKIN_DEPENDS roscpp roslib sensor_msgs visualization_msgs rossini_msgs rossini_core
+)
+
+add_library(rossini_ros src/joint_state.cpp src/capsules.cpp)
+target_link_libraries(rossini_ros ${catkin_LIBRARIES})
+add_dependencies(rossini_ros ${catkin_EXPORTED_TARGETS})
+
+install(TARGETS rossini_ros ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION} LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(test_rossini_ros test/test_conversions.cpp)
+  target_link_libraries(test_rossini_ros rossini_ros gtest_main)
+endif()
