@@ -11,6 +11,7 @@
 #include <rossini_msgs/ExecuteTaskAction.h>
 #include <rossini_msgs/ScalingState.h>
 #include <rossini_msgs/Separation.h>
+#include <rossini_ros/capsules.h>
 #include <rossini_ros/topics.h>
 #include <rossini_sim/robot_simulator.h>
 
@@ -129,16 +130,9 @@ class LockstepCell {
       arr.header.frame_id = "world";
       arr.valid = in.shells_valid;
       arr.reason = in.shells_valid ? "" : "scripted invalid shells";
-      for (std::size_t i = 0; i < in.shells.size(); ++i) {
-        rossini_msgs::Capsule m;
-        m.id = "limb" + std::to_string(i);
-        m.owner = rossini_msgs::Capsule::OWNER_HUMAN;
-        m.a.x = in.shells[i].a.x(), m.a.y = in.shells[i].a.y(), m.a.z = in.shells[i].a.z();
-        m.b.x = in.shells[i].b.x(), m.b.y = in.shells[i].b.y(), m.b.z = in.shells[i].b.z();
-        m.radius = in.shells[i].radius;
-        m.velocity.x = in.velocities[i].x(), m.velocity.y = in.velocities[i].y(), m.velocity.z = in.velocities[i].z();
-        arr.capsules.push_back(m);
-      }
+      for (std::size_t i = 0; i < in.shells.size(); ++i)
+        arr.capsules.push_back(
+            rossini_ros::toMsg(in.shells[i], in.velocities[i], "limb" + std::to_string(i), rossini_msgs::Capsule::OWNER_HUMAN));
       shells_pub_.publish(arr);
     }
     int commands_before;

@@ -9,6 +9,7 @@
 
 #include <rossini_core/description.h>
 #include <rossini_msgs/CapsuleArray.h>
+#include <rossini_ros/capsules.h>
 #include <rossini_ros/joint_state.h>
 #include <rossini_ros/topics.h>
 
@@ -156,8 +157,7 @@ class DepthCameraNodelet : public nodelet::Nodelet {
           sim_->addCapsule({robot.world_from_root * c.a, robot.world_from_root * c.b, c.radius});
       }
       if (human_ && human_->valid)
-        for (const auto& c : human_->capsules)
-          sim_->addCapsule({{c.a.x, c.a.y, c.a.z}, {c.b.x, c.b.y, c.b.z}, c.radius});
+        for (const auto& c : human_->capsules) sim_->addCapsule(rossini_ros::fromMsg(c));
     }
     auto cloud = boost::make_shared<sensor_msgs::PointCloud2>();
     cloud->header.stamp = ros::Time::now();
