@@ -4,7 +4,7 @@
 Sends ExecuteTask "1" (q_i -> q_f) and "2" (q_f -> q_i), alternating, for `~duration` sim seconds; records
 every rossini_msgs/ScalingState, the replans the execution nodelet reports in the ExecuteTask feedback (its
 `replan` field: beta or horizon) and the task results; at the end writes into `~out`:
-  scaling_state.csv   t, alpha, beta, s, protective_stop, hold_reason, binding, then per control point
+  scaling_state.csv   t, alpha, beta, s, protective_stop, hold_reason, binding, protective_stop_detail, then per control point
                       d_<point>, v_<point> (velocity toward the human), vmax_<point>
   tasks.csv           task, start, end, error, reason, duration, replans
   replans.csv         t, kind (beta | horizon), message
@@ -69,7 +69,7 @@ class Recorder:
             per = {}
             for i, name in enumerate(m.control_points):
                 per[name] = (m.distances[i], m.velocities_toward_human[i], m.velocity_limits[i])
-            self.states.append((t, m.alpha, bool(m.beta), m.s, bool(m.protective_stop), m.hold_reason, m.binding, per))
+            self.states.append((t, m.alpha, bool(m.beta), m.s, bool(m.protective_stop), m.hold_reason, m.binding, per, m.protective_stop_detail))
 
     def on_feedback(self, f):
         kind = REPLAN_KINDS.get(f.replan)
@@ -156,12 +156,12 @@ def write_outputs(out, rec, tasks, t_start, alpha_min, beta_enabled, script, dur
 
     with open(os.path.join(out, "scaling_state.csv"), "w", newline="") as f:
         w = csv.writer(f)
-        head = ["t", "alpha", "beta", "s", "protective_stop", "hold_reason", "binding"]
+        head = ["t", "alpha", "beta", "s", "protective_stop", "hold_reason", "binding", "protective_stop_detail"]
         for p in points:
             head += ["d_" + p, "v_" + p, "vmax_" + p]
         w.writerow(head)
-        for (t, a, b, s, ps, hold, binding, per) in states:
-            row = ["%.4f" % (t - t_start), "%.5f" % a, int(b), "%.4f" % s, int(ps), hold, binding]
+        for (t, a, b, s, ps, hold, binding, per, detail) in states:
+            row = ["%.4f" % (t - t_start), "%.5f" % a, int(b), "%.4f" % s, int(ps), hold, binding, detail]
             for p in points:
                 d, v, vm = per.get(p, (float("nan"),) * 3)
                 row += ["%.4f" % d, "%.4f" % v, "%.4f" % vm]

@@ -9,9 +9,8 @@ namespace rossini_execution {
 
 namespace {
 
-constexpr double kJointStep = 0.02;  ///< [rad | m] largest joint displacement between two samples
 constexpr int kMaxIntervals = 64;    ///< per phase (reaction, braking)
-constexpr double kChordToPath = 0.55;  ///< see the header: half a path, for arcs up to 1 rad
+constexpr double kChordToPath = 0.55;  ///< see the header: half of L per unit of chord (L <= 1.1 chord for arcs up to 1 rad)
 
 }  // namespace
 
@@ -67,7 +66,7 @@ Eigen::VectorXd BrakingEnvelope::configurationAt(const Eigen::VectorXd& q, const
 EnvelopeCheck BrakingEnvelope::check(const rossini_core::KinematicChain& chain, const Eigen::VectorXd& q, const Eigen::VectorXd& velocity,
                                      const std::vector<rossini_core::Capsule>& human,
                                      const std::vector<rossini_core::Vec3>& human_velocities, double human_age,
-                                     double min_duration) const {
+                                     double min_duration, double joint_step) const {
   EnvelopeCheck out;
   const auto n = static_cast<Eigen::Index>(chain.dof());
   out.stopping_time = performance_.reaction_time;
@@ -76,7 +75,8 @@ EnvelopeCheck BrakingEnvelope::check(const rossini_core::KinematicChain& chain, 
   out.stop = true;
   out.clearance = -std::numeric_limits<double>::infinity();
   if (q.size() != n || velocity.size() != n || performance_.deceleration.size() != n || human_velocities.size() != human.size()) return out;
-  if (!q.allFinite() || !velocity.allFinite() || !std::isfinite(human_age) || !std::isfinite(min_duration)) return out;
+  if (!q.allFinite() || !velocity.allFinite() || !std::isfinite(human_age) || !std::isfinite(min_duration) || !(joint_step > 0.0))
+    return out;
   double human_speed = 0.0;
   for (std::size_t h = 0; h < human.size(); ++h) {
     if (!human[h].a.allFinite() || !human[h].b.allFinite() || !human_velocities[h].allFinite() || !std::isfinite(human[h].radius)) return out;
@@ -114,12 +114,12 @@ EnvelopeCheck BrakingEnvelope::check(const rossini_core::KinematicChain& chain, 
   }
 
   // Sample times: the reaction phase, then the braking phase, each split so that no joint moves more than
-  // kJointStep between two samples.
+  // joint_step between two samples.
   const double v_max = velocity.cwiseAbs().maxCoeff();
   std::vector<double> times{0.0};
   auto split = [&](double from, double to) {
     if (to <= from) return;
-    const int k = std::clamp(static_cast<int>(std::ceil(v_max * (to - from) / kJointStep)), 1, kMaxIntervals);
+    const int k = std::clamp(static_cast<int>(std::ceil(v_max * (to - from) / joint_step)), 1, kMaxIntervals);
     for (int i = 1; i <= k; ++i) times.push_back(from + (to - from) * i / k);
   };
   split(0.0, t_r);
@@ -141,18 +141,22 @@ EnvelopeCheck BrakingEnvelope::check(const rossini_core::KinematicChain& chain, 
     for (std::size_t h = 0; h < human.size(); ++h) grown[h].radius = human[h].radius + human_.reach(human_velocities[h].norm(), age + times[next]);
     for (std::size_t l = 0; l < links.size(); ++l) {
       if (links[l].segment == rossini_core::LinkCapsule::kRoot) continue;  // the base does not move
+      // Every point of the capsule travels at most `path` between the two samples, and its distance to the
+      // human changes no faster than it moves: over the interval the distance is at least
+      // max(d_i - x, d_next - (path - x)) >= (d_i + d_next - path) / 2 (a capsule moving straight away keeps d_i,
+      // one passing by loses path / 2).
       const double chord = std::max((robot[next][l].a - robot[i][l].a).norm(), (robot[next][l].b - robot[i][l].b).norm());
-      for (const std::size_t s : {i, next}) {
-        rossini_core::Capsule c = robot[s][l];
-        c.radius += kChordToPath * chord;
-        for (std::size_t h = 0; h < human.size(); ++h) {
-          const double margin = rossini_core::capsuleDistance(c, grown[h]).distance - keep;
-          if (margin < out.clearance) {
-            out.clearance = margin;
-            out.link = l;
-            out.human = h;
-            out.time = times[s];
-          }
+      const double path = 2.0 * kChordToPath * chord;
+      for (std::size_t h = 0; h < human.size(); ++h) {
+        const double d_i = rossini_core::capsuleDistance(robot[i][l], grown[h]).distance;
+        const double d_next = rossini_core::capsuleDistance(robot[next][l], grown[h]).distance;
+        const double lowest = std::min({d_i, d_next, 0.5 * (d_i + d_next - path)});
+        const double margin = lowest - keep;
+        if (margin < out.clearance) {
+          out.clearance = margin;
+          out.link = l;
+          out.human = h;
+          out.time = d_i <= d_next ? times[i] : times[next];
         }
       }
     }

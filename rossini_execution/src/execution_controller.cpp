@@ -129,14 +129,19 @@ Eigen::VectorXd ExecutionController::nextVelocity(const Eigen::VectorXd& q_dot, 
 
 void ExecutionController::protectiveStop(const ControlInputs& in, const HumanShells& root, ScalingInput si, ControlOutput* out) const {
   const double age = std::max(0.0, in.time - in.shells->stamp);
-  auto envelope = [&](const ScalingResult& r, double min_duration = 0.0) {
-    return envelope_.check(chain_, in.q, nextVelocity(in.q_dot, r.q_dot_cmd), root.capsules, root.velocities, age, min_duration);
+  auto envelope = [&](const ScalingResult& r, double min_duration = 0.0, double step = BrakingEnvelope::kDefaultJointStep) {
+    return envelope_.check(chain_, in.q, nextVelocity(in.q_dot, r.q_dot_cmd), root.capsules, root.velocities, age, min_duration, step);
+  };
+  auto where = [&](const EnvelopeCheck& e) {
+    const auto& caps = chain_.linkCapsules();
+    return "clearance " + fmt(e.clearance) + " m at " + (e.link < caps.size() ? caps[e.link].link : "?") + ", " +
+           fmt(e.time) + " s into the stop";
   };
   out->envelope = envelope(out->scaling);
   if (!out->envelope.stop) return;
   out->protective_stop = true;
+  out->protective_detail = "braking envelope reaches the human: " + where(out->envelope);
   const ScalingResult moving = out->scaling;
-  const EnvelopeCheck moving_envelope = out->envelope;
   const double moving_delta_s = si.delta_s;
   si.delta_s = 0.0;
   const ScalingResult held = scaler_.solve(si);
@@ -144,21 +149,37 @@ void ExecutionController::protectiveStop(const ControlInputs& in, const HumanShe
   if (!options_.retreat_in_protective_stop) return;
   // Retreat: a motion is taken only if its braking envelope comes no closer to the human than holding does
   // over the same time (he moves on while the robot would stand). First, no point may move toward him.
-  auto no_closer = [&](const ScalingResult& r, const EnvelopeCheck& e) {
-    return r.alpha > 0.0 && e.clearance >= envelope(held, e.duration).clearance;
+  // Both are sampled 10 times finer than the stop condition: the sweep between samples costs a turning link
+  // clearance the robot at rest does not lose (braking_envelope.h), and a coarse step refuses every retreat
+  // that swings a link.
+  constexpr double kRetreatJointStep = 0.1 * BrakingEnvelope::kDefaultJointStep;
+  auto refusal = [&](const ScalingResult& r) -> std::string {
+    if (r.alpha <= 0.0) return "alpha 0 (" + r.binding + ")";
+    const EnvelopeCheck e = envelope(r, 0.0, kRetreatJointStep);
+    const EnvelopeCheck h = envelope(held, e.duration, kRetreatJointStep);
+    if (e.clearance >= h.clearance) return {};
+    return where(e) + " < holding's " + fmt(h.clearance) + " m";
   };
   si.delta_s = moving_delta_s;
   for (auto& p : si.points) p.v_max = 0.0;
   const ScalingResult away = scaler_.solve(si);
-  if (no_closer(away, envelope(away))) {
+  const std::string away_refused = refusal(away);
+  if (away_refused.empty()) {
     out->scaling = away;
     for (auto& p : out->points) p.v_max = 0.0;
+    out->protective_detail += "; retreats with no point toward the human";
     return;
   }
   // Otherwise the rows of (3.16) as they are (v_max = 0 inside each point's protective distance): a path
   // that takes the near link away may have to swing a far one toward him (section 3.5's hinder run: the
   // shoulder, 0.44 m away, turns toward the operator while the wrist, 0.16 m from his hands, leaves).
-  if (no_closer(moving, moving_envelope)) out->scaling = moving;
+  const std::string rows_refused = refusal(moving);
+  if (rows_refused.empty()) {
+    out->scaling = moving;
+    out->protective_detail += "; retreats on the rows of (3.16)";
+    return;
+  }
+  out->protective_detail += "; holds (no point toward the human: " + away_refused + "; rows of (3.16): " + rows_refused + ")";
 }
 
 ControlOutput ExecutionController::step(const ControlInputs& in) {

@@ -82,8 +82,13 @@ class FlexibleExecution(unittest.TestCase):
                         "approach: alpha near the operator is not lower while moving toward him (%.3f) than away (%.3f)"
                         % (a["alpha_near_toward"], a["alpha_near_away"]))
 
+        # Section 3.5: the hands in the sweep make the trajectory infeasible and the dynamic planner plans one
+        # around them. Which of Alg. 4's replans comes first is a matter of a cycle: a beta plan made while the
+        # hands still rise is then hit by them (horizon replans), one made once they are up is not. Alg. 4's
+        # horizon replan itself is covered by test_dynamic_planner.
         h = self.run_and_check("hinder", "prbt_hinder.yaml", "true")
-        self.assertGreaterEqual(h["horizon_replans"], 1, "hinder: the hands in the sweep caused no horizon replan")
+        self.assertGreaterEqual(h["horizon_replans"] + h["beta_replans_human"], 1,
+                                "hinder: the hands in the sweep caused no replan around them")
 
         on = self.run_and_check("very_close", "prbt_very_close.yaml", "true")
         self.assertGreaterEqual(on["beta_replans"], 1, "very close, beta on: no beta replan")

@@ -205,6 +205,33 @@ TEST(BrakingEnvelope, TheLinkIsSweptBetweenStartAndRest) {
   EXPECT_LT(r.time, t);
 }
 
+// A capsule that leaves the human loses in the sweep between two samples only what it may lose by turning,
+// (d_i + d_next - L) / 2, not L / 2 of its path whatever its direction (section 3.5's retreats from a
+// protective stop were refused by the 2 mm of that). shoulder_pan at 1.5 rad/s for 50 ms, then braking: the
+// tool leaves a sphere behind it.
+TEST(BrakingEnvelope, ACapsuleMovingAwayLosesLessThanHalfItsPath) {
+  Envelope f;
+  const BrakingEnvelope e = f.make(0.05, 6.28);
+  f.v[0] = 1.5;
+  Eigen::VectorXd q2 = f.q;
+  q2[0] += 1e-4;
+  const Vec3 behind = -(f.tool(q2) - f.tool(f.q)).normalized();
+  const double keep = f.ssm.constantTerms();
+  const Vec3 c = f.sphereAt(behind, keep + 0.01);
+  ASSERT_NEAR(f.distance(f.q, c) - keep, 0.01, 1e-6);
+  const EnvelopeCheck r = f.check(e, c);
+  ASSERT_GT(r.samples, 4) << "the envelope was sampled, not ruled out by its bound";
+  ASSERT_EQ(r.time, 0.0) << "the closest place is where the link starts";
+  // The largest end-point chord of that link over the first interval (all intervals of the reaction are equal).
+  const int reaction_intervals = static_cast<int>(std::ceil(1.5 * 0.05 / 0.02));
+  const auto at0 = f.chain.capsules(f.q), at1 = f.chain.capsules(e.configurationAt(f.q, f.v, 0.05 / reaction_intervals));
+  const double chord = std::max((at1[r.link].a - at0[r.link].a).norm(), (at1[r.link].b - at0[r.link].b).norm());
+  ASSERT_GT(0.55 * chord, 0.005) << "L / 2 would be more than 5 mm";
+  EXPECT_FALSE(r.stop);
+  EXPECT_GT(r.clearance, 0.01 - 0.5 * 0.55 * chord) << "less than half of L / 2 lost";
+  EXPECT_LE(r.clearance, 0.01 + 1e-9) << "and nothing gained: the start is a sample";
+}
+
 // min_duration: two motions are compared over the same time; the robot rests after its stop meanwhile.
 TEST(BrakingEnvelope, MinDurationKeepsTheRobotAtRestWhileTheHumanMovesOn) {
   Envelope f;

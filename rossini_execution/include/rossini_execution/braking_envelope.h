@@ -17,8 +17,10 @@
 ///   - the robot moves for T_r with the joint velocity it will hold during the next period (`velocity`: the
 ///     command, limited by the acceleration limits), then each joint j brakes at its own deceleration a_j,
 ///     T_s = max_j |v_j| / a_j; the link capsules are sampled along this joint-space motion (S_r, S_s), every
-///     capsule swept: between two samples each capsule is grown by 0.55 of its largest end-point chord (a
-///     point's path of length L stays within L / 2 of one of its ends; 0.55 covers arcs up to 1 rad);
+///     capsule swept: between two samples no point of a capsule travels more than L = 1.1 times its largest
+///     end-point chord (arcs up to 1 rad), and its distance to the human changes no faster than it moves, so
+///     over the interval the distance is at least min(d_i, d_next, (d_i + d_next - L) / 2) (L / 2 less for a
+///     capsule passing by, nothing less for one moving straight away);
 ///   - every human capsule (not only the one nearest each link) grows by the distance its fastest point can
 ///     cover in (age + t) at time t of the stop (S_h): starting from the capsule's measured speed |v_h| in any
 ///     direction (the operator may turn toward any part of the robot faster than the robot stops), speeding
@@ -81,17 +83,20 @@ struct EnvelopeCheck {
 
 class BrakingEnvelope {
  public:
+  static constexpr double kDefaultJointStep = 0.02;  ///< [rad | m] see check()
+
   /// Throws std::invalid_argument for invalid performance or SSM parameters.
   BrakingEnvelope(StoppingPerformance performance, HumanMotionBound human, rossini_core::SsmParameters ssm, std::size_t dof);
 
   /// The check for a robot at q whose joints move with `velocity` during the reaction time and then brake.
   /// `human` and `human_velocities` (one per capsule, the fastest point of the capsule) in the chain's root
   /// frame, measured `human_age` [s] ago. The envelope lasts until the robot rests, or `min_duration` [s] if
-  /// longer (the robot at rest meanwhile): two motions are compared over the same time. Non-finite input or
-  /// mismatched sizes give stop = true.
+  /// longer (the robot at rest meanwhile): two motions are compared over the same time. No joint moves more
+  /// than `joint_step` [rad | m] between two samples (at most 64 per phase): a finer step loses less clearance
+  /// in the sweep. Non-finite input, a step <= 0 or mismatched sizes give stop = true.
   EnvelopeCheck check(const rossini_core::KinematicChain& chain, const Eigen::VectorXd& q, const Eigen::VectorXd& velocity,
                       const std::vector<rossini_core::Capsule>& human, const std::vector<rossini_core::Vec3>& human_velocities,
-                      double human_age, double min_duration = 0.0) const;
+                      double human_age, double min_duration = 0.0, double joint_step = kDefaultJointStep) const;
 
   /// The joint positions at time t >= 0 of the stop: q + velocity t during T_r, then each joint braking
   /// at its deceleration until it rests.

@@ -122,6 +122,7 @@ struct ControlOutput {
   HoldCause hold_cause = HoldCause::None;
   bool protective_stop = false;       ///< the braking envelope of this cycle's command reached the human
   EnvelopeCheck envelope;             ///< that check (clearance, link, time into the stop)
+  std::string protective_detail;      ///< why the stop, and whether the robot holds or retreats (and why not)
   bool finished = false;              ///< the trajectory ended and the robot is at its goal
 };
 

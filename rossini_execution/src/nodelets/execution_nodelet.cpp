@@ -262,6 +262,7 @@ class ExecutionNodelet : public nodelet::Nodelet {
     s->s_dot = out.s_dot;
     s->hold_reason = out.hold_reason;
     s->protective_stop = out.protective_stop;
+    s->protective_stop_detail = out.protective_detail;
     s->binding = out.scaling.binding;
     s->command.assign(out.q_dot_cmd.data(), out.q_dot_cmd.data() + out.q_dot_cmd.size());
     if (in.shells) s->shells_stamp = ros::Time(in.shells->stamp);

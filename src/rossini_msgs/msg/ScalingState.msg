@@ -12,6 +12,7 @@ float64[] velocity_limits            # [m/s] v_max,i of eq. 3.14 for each point
 float64[] command                    # [rad/s | m/s] q_dot_cmd of eq. 3.18 sent this cycle, chain order (zero on hold)
 string binding                       # the constraint of (3.16) that set alpha ("delta_s", "iso:<point>", "velocity:<j>", ...)
 bool protective_stop                 # a control point was inside its protective separation distance (alpha = 0)
+string protective_stop_detail        # during a protective stop: where the braking envelope reached the human, and whether the robot holds or retreats (and why)
 string hold_reason                   # non-empty when an input condition forced alpha = 0 (stale/invalid input, RS4 stop, no trajectory)
 time shells_stamp                    # stamp of the human shells used this cycle (0 when none)
 time separation_stamp                # stamp of the RS4 separation used this cycle (0 when none)
