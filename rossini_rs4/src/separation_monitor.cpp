@@ -297,95 +297,95 @@ void SeparationMonitor::learnBackground(const std::vector<CameraCloud>& clouds,
   }
 }
 
-const SeparationResult& SeparationMonitor::update(const std::vector<CameraCloud>& clouds,
-                                                  const std::vector<rossini_core::Capsule>& robot, double stamp) {
-  SeparationResult res;
-  res.stamp = stamp;
+namespace {
+void append(std::ostringstream& reason, const std::string& what) { reason << (reason.tellp() > 0 ? "; " : "") << what; }
+}  // namespace
+
+std::vector<const CameraCloud*> SeparationMonitor::freshClouds(const std::vector<CameraCloud>& clouds, double stamp,
+                                                               SeparationResult* res, std::ostringstream& reason) const {
   std::vector<const CameraCloud*> use;
-  std::ostringstream reason;
   double newest = -std::numeric_limits<double>::infinity();
   for (const auto& c : clouds) {
     if (stamp - c.stamp > params_.decay_time) {
-      reason << (reason.tellp() > 0 ? "; " : "") << "camera " << c.camera << ": cloud is " << (stamp - c.stamp)
-             << " s old (decay_time " << params_.decay_time << " s), not fused";
+      std::ostringstream why;
+      why << "camera " << c.camera << ": cloud is " << (stamp - c.stamp) << " s old (decay_time " << params_.decay_time
+          << " s), not fused";
+      append(reason, why.str());
       continue;
     }
     use.push_back(&c);
     newest = std::max(newest, c.stamp);
   }
-  if (use.empty()) reason << (reason.tellp() > 0 ? "; " : "") << "no cloud to fuse";
-  if (!use.empty()) res.stamp = newest;
+  if (use.empty()) append(reason, "no cloud to fuse");
+  else res->stamp = newest;
+  return use;
+}
 
-  std::fill(flags_.begin(), flags_.end(), 0);
-  std::fill(label_.begin(), label_.end(), 0);
-  fuse(use);
-  markRobot(robot);
-
-  const bool learning = !backgroundReady();
-  if (learning && !use.empty() && use.size() == clouds.size()) accumulateBackground();
-
-  // ---- labels
+void SeparationMonitor::labelVoxels(SeparationResult* res) {
   auto& candidates = impl_->candidates;
   candidates.clear();
-  const std::size_t total = flags_.size();
-  for (std::size_t i = 0; i < total; ++i) {
+  for (std::size_t i = 0; i < flags_.size(); ++i) {
     const std::uint8_t f = flags_[i];
     const bool observed = f & (kFree | kOccupied);
     if (f & kRobot) {
       label_[i] = static_cast<std::uint8_t>(VoxelLabel::Robot);
-      ++res.robot_voxels;
-      if (f & kOccupied) ++res.occupied_voxels;
-      else if (!observed) ++res.occluded_voxels;
+      ++res->robot_voxels;
+      if (f & kOccupied) ++res->occupied_voxels;
+      else if (!observed) ++res->occluded_voxels;
       continue;
     }
     if (f & kOccupied) {
-      ++res.occupied_voxels;
+      ++res->occupied_voxels;
       if (background_[i] & kBgOccupied) {
         label_[i] = static_cast<std::uint8_t>(VoxelLabel::Background);
-        ++res.background_voxels;
+        ++res->background_voxels;
       } else {
         candidates.push_back(static_cast<std::uint32_t>(i));
       }
     } else if (!observed) {
-      ++res.occluded_voxels;
+      ++res->occluded_voxels;
     }
   }
+}
 
-  // ---- human clusters (PCL Euclidean clustering of the candidate voxel centres)
-  auto& human = impl_->human;
+void SeparationMonitor::clusterHumans(SeparationResult* res) {
+  const auto& candidates = impl_->candidates;
   auto& human_occupied = impl_->human_occupied;
-  human.clear();
   human_occupied.clear();
-  if (!candidates.empty()) {
-    pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
-    cloud->points.reserve(candidates.size());
-    for (std::uint32_t i : candidates) {
-      const Eigen::Vector3f c = centre(i);
-      cloud->points.emplace_back(c.x(), c.y(), c.z());
-    }
-    cloud->width = static_cast<std::uint32_t>(cloud->points.size());
-    cloud->height = 1;
-    pcl::search::KdTree<pcl::PointXYZ>::Ptr kd(new pcl::search::KdTree<pcl::PointXYZ>);
-    kd->setInputCloud(cloud);
-    std::vector<pcl::PointIndices> clusters;
-    pcl::EuclideanClusterExtraction<pcl::PointXYZ> ec;
-    ec.setClusterTolerance(params_.cluster_tolerance);
-    ec.setMinClusterSize(params_.min_cluster_size);
-    ec.setMaxClusterSize(std::numeric_limits<int>::max());
-    ec.setSearchMethod(kd);
-    ec.setInputCloud(cloud);
-    ec.extract(clusters);
-    res.human_clusters = static_cast<std::uint32_t>(clusters.size());
-    for (const auto& cl : clusters)
-      for (int k : cl.indices) {
-        const std::uint32_t i = candidates[static_cast<std::size_t>(k)];
-        label_[i] = static_cast<std::uint8_t>(VoxelLabel::Human);
-        human_occupied.push_back(i);
-      }
+  if (candidates.empty()) return;
+  // PCL Euclidean clustering of the candidate voxel centres
+  pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
+  cloud->points.reserve(candidates.size());
+  for (std::uint32_t i : candidates) {
+    const Eigen::Vector3f c = centre(i);
+    cloud->points.emplace_back(c.x(), c.y(), c.z());
   }
+  cloud->width = static_cast<std::uint32_t>(cloud->points.size());
+  cloud->height = 1;
+  pcl::search::KdTree<pcl::PointXYZ>::Ptr kd(new pcl::search::KdTree<pcl::PointXYZ>);
+  kd->setInputCloud(cloud);
+  std::vector<pcl::PointIndices> clusters;
+  pcl::EuclideanClusterExtraction<pcl::PointXYZ> ec;
+  ec.setClusterTolerance(params_.cluster_tolerance);
+  ec.setMinClusterSize(params_.min_cluster_size);
+  ec.setMaxClusterSize(std::numeric_limits<int>::max());
+  ec.setSearchMethod(kd);
+  ec.setInputCloud(cloud);
+  ec.extract(clusters);
+  res->human_clusters = static_cast<std::uint32_t>(clusters.size());
+  for (const auto& cl : clusters)
+    for (int k : cl.indices) {
+      const std::uint32_t i = candidates[static_cast<std::size_t>(k)];
+      label_[i] = static_cast<std::uint8_t>(VoxelLabel::Human);
+      human_occupied.push_back(i);
+    }
+}
 
-  // ---- occluded voxels in the shadow of a human voxel, not explained by the background: possibly human
-  if (!human_occupied.empty()) {
+void SeparationMonitor::addShadowedVoxels(SeparationResult* res) {
+  // Occluded voxels in the shadow of a human voxel, not explained by the background: possibly human.
+  auto& human = impl_->human;
+  human.clear();
+  if (!impl_->human_occupied.empty()) {
     const Vec3 nd(nx_, ny_, nz_);
     const Eigen::Vector3i ni(nx_, ny_, nz_);
     const double far = nd.norm() * 2.0;
@@ -411,88 +411,145 @@ const SeparationResult& SeparationMonitor::update(const std::vector<CameraCloud>
       }
     }
   }
-  human.insert(human.end(), human_occupied.begin(), human_occupied.end());
-  res.human_voxels = static_cast<std::uint32_t>(human.size());
+  human.insert(human.end(), impl_->human_occupied.begin(), impl_->human_occupied.end());
+  res->human_voxels = static_cast<std::uint32_t>(human.size());
+}
 
-  // ---- d_min between the human set and the robot set (robot voxels on the region's boundary)
-  res.min_distance = std::numeric_limits<double>::infinity();
-  if (!human.empty() && res.robot_voxels > 0) {
-    pcl::PointCloud<pcl::PointXYZ>::Ptr robot_cloud(new pcl::PointCloud<pcl::PointXYZ>);
-    const Eigen::Vector3i& lo = impl_->robot_lo;
-    const Eigen::Vector3i& hi = impl_->robot_hi;
-    for (int z = lo.z(); z <= hi.z(); ++z)
-      for (int y = lo.y(); y <= hi.y(); ++y)
-        for (int x = lo.x(); x <= hi.x(); ++x) {
-          const std::size_t i = index(x, y, z);
-          if (!(flags_[i] & kRobot)) continue;
-          const bool inner = x > 0 && y > 0 && z > 0 && x < nx_ - 1 && y < ny_ - 1 && z < nz_ - 1 &&
-                             (flags_[i - 1] & kRobot) && (flags_[i + 1] & kRobot) && (flags_[i - nx_] & kRobot) &&
-                             (flags_[i + nx_] & kRobot) && (flags_[i - static_cast<std::size_t>(nx_) * ny_] & kRobot) &&
-                             (flags_[i + static_cast<std::size_t>(nx_) * ny_] & kRobot);
-          if (inner) continue;
-          const Eigen::Vector3f c = centre(i);
-          robot_cloud->points.emplace_back(c.x(), c.y(), c.z());
-        }
-    robot_cloud->width = static_cast<std::uint32_t>(robot_cloud->points.size());
-    robot_cloud->height = 1;
-    pcl::KdTreeFLANN<pcl::PointXYZ> kd;
-    kd.setInputCloud(robot_cloud);
-    std::vector<int> k_idx(1);
-    std::vector<float> k_d2(1);
-    float best = std::numeric_limits<float>::infinity();
-    for (std::uint32_t h : human) {
-      const Eigen::Vector3f c = centre(h);
-      if (kd.nearestKSearch(pcl::PointXYZ(c.x(), c.y(), c.z()), 1, k_idx, k_d2) < 1) continue;
-      if (k_d2[0] < best) {
-        best = k_d2[0];
-        res.closest_human = c.cast<double>();
-        const auto& rp = robot_cloud->points[static_cast<std::size_t>(k_idx[0])];
-        res.closest_robot = Vec3(rp.x, rp.y, rp.z);
+bool SeparationMonitor::isRobotSurface(int x, int y, int z) const {
+  const std::size_t i = index(x, y, z);
+  if (!(flags_[i] & kRobot)) return false;
+  const std::size_t layer = static_cast<std::size_t>(nx_) * ny_;
+  const bool inner = x > 0 && y > 0 && z > 0 && x < nx_ - 1 && y < ny_ - 1 && z < nz_ - 1 && (flags_[i - 1] & kRobot) &&
+                     (flags_[i + 1] & kRobot) && (flags_[i - nx_] & kRobot) && (flags_[i + nx_] & kRobot) &&
+                     (flags_[i - layer] & kRobot) && (flags_[i + layer] & kRobot);
+  return !inner;
+}
+
+void SeparationMonitor::closestPoints(SeparationResult* res) const {
+  // d_min between the human set and the robot voxels on the robot region's boundary
+  res->min_distance = std::numeric_limits<double>::infinity();
+  const auto& human = impl_->human;
+  if (human.empty() || res->robot_voxels == 0) return;
+  pcl::PointCloud<pcl::PointXYZ>::Ptr robot_cloud(new pcl::PointCloud<pcl::PointXYZ>);
+  const Eigen::Vector3i& lo = impl_->robot_lo;
+  const Eigen::Vector3i& hi = impl_->robot_hi;
+  for (int z = lo.z(); z <= hi.z(); ++z)
+    for (int y = lo.y(); y <= hi.y(); ++y)
+      for (int x = lo.x(); x <= hi.x(); ++x) {
+        if (!isRobotSurface(x, y, z)) continue;
+        const Eigen::Vector3f c = centre(index(x, y, z));
+        robot_cloud->points.emplace_back(c.x(), c.y(), c.z());
       }
-    }
-    if (std::isfinite(best)) {
-      res.min_distance = std::sqrt(static_cast<double>(best));
-      if (res.min_distance > 0.0) res.direction = (res.closest_human - res.closest_robot) / res.min_distance;
+  robot_cloud->width = static_cast<std::uint32_t>(robot_cloud->points.size());
+  robot_cloud->height = 1;
+  pcl::KdTreeFLANN<pcl::PointXYZ> kd;
+  kd.setInputCloud(robot_cloud);
+  std::vector<int> k_idx(1);
+  std::vector<float> k_d2(1);
+  float best = std::numeric_limits<float>::infinity();
+  for (std::uint32_t h : human) {
+    const Eigen::Vector3f c = centre(h);
+    if (kd.nearestKSearch(pcl::PointXYZ(c.x(), c.y(), c.z()), 1, k_idx, k_d2) < 1) continue;
+    if (k_d2[0] < best) {
+      best = k_d2[0];
+      res->closest_human = c.cast<double>();
+      const auto& rp = robot_cloud->points[static_cast<std::size_t>(k_idx[0])];
+      res->closest_robot = Vec3(rp.x, rp.y, rp.z);
     }
   }
+  if (std::isfinite(best)) {
+    res->min_distance = std::sqrt(static_cast<double>(best));
+    if (res->min_distance > 0.0) res->direction = (res->closest_human - res->closest_robot) / res->min_distance;
+  }
+}
 
-  // ---- human speed toward the robot: the human voxels' centroid velocity along -n_RH, first-order filter
-  if (!human_occupied.empty() && std::isfinite(res.min_distance)) {
+void SeparationMonitor::estimateHumanSpeed(SeparationResult* res) {
+  // The human voxels' centroid velocity along -n_RH, first-order filter.
+  const auto& human_occupied = impl_->human_occupied;
+  if (!human_occupied.empty() && std::isfinite(res->min_distance)) {
     Vec3 centroid = Vec3::Zero();
     for (std::uint32_t h : human_occupied) centroid += centre(h).cast<double>();
     centroid /= static_cast<double>(human_occupied.size());
-    const double dt = res.stamp - previous_stamp_;
+    const double dt = res->stamp - previous_stamp_;
     if (have_previous_ && dt > 1e-6 && dt < 0.5) {
-      const double v = std::max(0.0, -(centroid - previous_centroid_).dot(res.direction) / dt);
+      const double v = std::max(0.0, -(centroid - previous_centroid_).dot(res->direction) / dt);
       const double alpha = params_.speed_time_constant > 0.0 ? dt / (params_.speed_time_constant + dt) : 1.0;
       filtered_speed_ += alpha * (v - filtered_speed_);
     }
     if (!have_previous_ || dt > 1e-6) {
       previous_centroid_ = centroid;
-      previous_stamp_ = res.stamp;
+      previous_stamp_ = res->stamp;
     }
     have_previous_ = true;
   } else {
     have_previous_ = false;
     filtered_speed_ = 0.0;
   }
-  res.human_speed = filtered_speed_;
+  res->human_speed = filtered_speed_;
+}
 
-  // ---- speed limit and contact
+void SeparationMonitor::limitSpeed(SeparationResult* res) {
   const double separation =
-      std::isfinite(res.min_distance) ? res.min_distance : (params_.bounds.max - params_.bounds.min).norm();
-  res.max_robot_speed = rossini_core::maxRobotSpeed(separation, res.human_speed, params_.ssm);
-  if (std::isfinite(res.min_distance)) {
+      std::isfinite(res->min_distance) ? res->min_distance : (params_.bounds.max - params_.bounds.min).norm();
+  res->max_robot_speed = rossini_core::maxRobotSpeed(separation, res->human_speed, params_.ssm);
+  if (std::isfinite(res->min_distance)) {
     const double release = params_.contact_distance + 0.5 * params_.resolution;
-    contact_latched_ = res.min_distance <= params_.contact_distance || (contact_latched_ && res.min_distance <= release);
+    contact_latched_ =
+        res->min_distance <= params_.contact_distance || (contact_latched_ && res->min_distance <= release);
   } else {
     contact_latched_ = false;
   }
-  res.contact = contact_latched_;
+  res->contact = contact_latched_;
+}
 
-  // ---- OcTree of this update
+void SeparationMonitor::decide(SeparationResult* res, bool all_fused, bool learning, std::ostringstream& reason) const {
+  res->background_ready = backgroundReady();
+  if (learning) {
+    std::ostringstream why;
+    why << "learning the background of the empty cell (" << background_count_ << "/" << params_.background_frames
+        << " frames)";
+    append(reason, why.str());
+  }
+  if (!all_fused || learning) {
+    res->valid = false;
+    res->stop = true;
+  } else {
+    res->valid = true;
+    res->stop = res->contact;
+    if (res->contact) reason << "contact: d_min " << res->min_distance << " m <= " << params_.contact_distance << " m";
+  }
+  res->reason = reason.str();
+  res->delta_s = res->stop ? 0.0 : std::clamp(res->max_robot_speed / params_.reference_robot_speed, 0.0, 1.0);
+}
+
+const SeparationResult& SeparationMonitor::update(const std::vector<CameraCloud>& clouds,
+                                                  const std::vector<rossini_core::Capsule>& robot, double stamp) {
+  SeparationResult res;
+  res.stamp = stamp;
+  std::ostringstream reason;
+  const std::vector<const CameraCloud*> use = freshClouds(clouds, stamp, &res, reason);
+  std::fill(flags_.begin(), flags_.end(), 0);
+  std::fill(label_.begin(), label_.end(), 0);
+  fuse(use);
+  markRobot(robot);
+  const bool learning = !backgroundReady();
+  if (learning && !use.empty() && use.size() == clouds.size()) accumulateBackground();
+  labelVoxels(&res);
+  clusterHumans(&res);
+  addShadowedVoxels(&res);
+  closestPoints(&res);
+  estimateHumanSpeed(&res);
+  limitSpeed(&res);
+  tree_stale_ = true;
+  decide(&res, !use.empty() && use.size() == clouds.size(), learning, reason);
+  result_ = res;
+  return result_;
+}
+
+const octomap::OcTree& SeparationMonitor::octree() const {
+  if (!tree_stale_) return *tree_;
   tree_->clear();
-  for (std::size_t i = 0; i < total; ++i) {
+  for (std::size_t i = 0; i < flags_.size(); ++i) {
     const std::uint8_t f = flags_[i];
     if (f & kOccupied) {
       const Eigen::Vector3f c = centre(i);
@@ -503,25 +560,8 @@ const SeparationResult& SeparationMonitor::update(const std::vector<CameraCloud>
     }
   }
   tree_->updateInnerOccupancy();
-
-  // ---- validity
-  res.background_ready = backgroundReady();
-  if (learning) {
-    reason << (reason.tellp() > 0 ? "; " : "") << "learning the background of the empty cell ("
-           << background_count_ << "/" << params_.background_frames << " frames)";
-  }
-  if (use.size() != clouds.size() || use.empty() || learning) {
-    res.valid = false;
-    res.stop = true;
-  } else {
-    res.valid = true;
-    res.stop = res.contact;
-    if (res.contact) reason << "contact: d_min " << res.min_distance << " m <= " << params_.contact_distance << " m";
-  }
-  res.reason = reason.str();
-  res.delta_s = res.stop ? 0.0 : std::clamp(res.max_robot_speed / params_.reference_robot_speed, 0.0, 1.0);
-  result_ = res;
-  return result_;
+  tree_stale_ = false;
+  return *tree_;
 }
 
 std::vector<LabelledVoxel> SeparationMonitor::labelledVoxels() const {

@@ -20,6 +20,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -114,9 +115,10 @@ class SeparationMonitor {
   std::vector<LabelledVoxel> labelledVoxels() const;
   /// Centres of the voxels treated as human (Human + Occluded).
   std::vector<Eigen::Vector3f> humanVoxels() const;
-  /// The OcTree of the last update (occupied voxels; free ones too with octree_free_space).
-  const octomap::OcTree& octree() const { return *tree_; }
-  /// Bytes held by the OcTree plus the monitor's dense label grids.
+  /// The OcTree of the last update (occupied voxels; free ones too with octree_free_space), built on the first
+  /// call after an update (the separation itself is computed on the dense grid). Not thread-safe.
+  const octomap::OcTree& octree() const;
+  /// Bytes held by the OcTree (as last built) plus the monitor's dense label grids.
   std::size_t memoryUsage() const;
   const MonitorParams& params() const { return params_; }
   /// Number of voxels of the monitored grid along x, y, z.
@@ -127,6 +129,17 @@ class SeparationMonitor {
   void fuse(const std::vector<const CameraCloud*>& clouds);
   void markRobot(const std::vector<rossini_core::Capsule>& robot);
   void accumulateBackground();
+  // The steps of update(), in order; each fills its part of the result.
+  std::vector<const CameraCloud*> freshClouds(const std::vector<CameraCloud>& clouds, double stamp, SeparationResult* res,
+                                              std::ostringstream& reason) const;
+  void labelVoxels(SeparationResult* res);
+  void clusterHumans(SeparationResult* res);
+  void addShadowedVoxels(SeparationResult* res);
+  bool isRobotSurface(int x, int y, int z) const;
+  void closestPoints(SeparationResult* res) const;
+  void estimateHumanSpeed(SeparationResult* res);
+  void limitSpeed(SeparationResult* res);
+  void decide(SeparationResult* res, bool all_fused, bool learning, std::ostringstream& reason) const;
   std::size_t index(int x, int y, int z) const {
     return (static_cast<std::size_t>(z) * ny_ + y) * nx_ + x;
   }
@@ -141,7 +154,8 @@ class SeparationMonitor {
   std::vector<std::uint32_t> ray_mark_;   ///< dedup of the discretized rays
   std::uint32_t ray_epoch_ = 0;
   int background_count_ = 0;
-  std::unique_ptr<octomap::OcTree> tree_;
+  std::unique_ptr<octomap::OcTree> tree_;  ///< built by octree() on request
+  mutable bool tree_stale_ = false;
   std::unique_ptr<Impl> impl_;
   SeparationResult result_;
   // human speed filter
