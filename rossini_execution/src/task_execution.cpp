@@ -110,13 +110,38 @@ TaskStep TaskExecution::start(const std::string& task_id, const std::vector<std:
 
 TaskStep TaskExecution::tick(const TaskInputs& in) {
   if (phase_ == Phase::Idle) throw std::logic_error("TaskExecution::tick: no task is running");
-  return phase_ == Phase::Planning ? plan(in) : follow(in);
+  const bool planning = phase_ == Phase::Planning;
+  try {
+    return planning ? plan(in) : follow(in);
+  } catch (const std::exception& e) {
+    return end(planning ? TaskOutcome::NoPlan : TaskOutcome::InfeasibleHorizon,
+               "goal " + std::to_string(goal_) + ": the planner failed: " + e.what());
+  }
+}
+
+TaskStep TaskExecution::nextGoal() {
+  if (++goal_ == goals_.size()) {
+    TaskStep done = end(TaskOutcome::Success, "");
+    done.goal_index = goals_.size() - 1;
+    return done;
+  }
+  phase_ = Phase::Planning;
+  plan_start_ = now();
+  plan_failure_ = "no joint state received";
+  TaskStep step;
+  step.again = true;
+  step.goal_index = goal_;
+  step.goal_count = goals_.size();
+  return step;
 }
 
 TaskStep TaskExecution::plan(const TaskInputs& in) {
   // Plan from the current configuration; the human may block the start or the goal for a while.
   if (in.preempt_requested) return end(TaskOutcome::Preempted, "preempted while planning");
   const bool have_q = in.controller.q.size() > 0 && in.controller.hold_cause != HoldCause::JointState;
+  if (have_q && in.controller.q.size() == goals_[goal_].size() &&
+      (in.controller.q - goals_[goal_]).lpNorm<Eigen::Infinity>() <= kAtGoal)
+    return nextGoal();
   if (have_q) {
     supervisor_.setHumanCapsules(in.human ? *in.human : std::vector<rossini_core::Capsule>{});
     plan_failure_ = supervisor_.plan(in.controller.q, goals_[goal_]);
@@ -145,21 +170,7 @@ TaskStep TaskExecution::plan(const TaskInputs& in) {
 TaskStep TaskExecution::follow(const TaskInputs& in) {
   if (in.preempt_requested) return end(TaskOutcome::Preempted, "preempted: the robot brakes to a stop");
   const ControllerSnapshot& c = in.controller;
-  if (c.finished) {
-    if (++goal_ == goals_.size()) {
-      TaskStep done = end(TaskOutcome::Success, "");
-      done.goal_index = goals_.size() - 1;
-      return done;
-    }
-    phase_ = Phase::Planning;
-    plan_start_ = now();
-    plan_failure_ = "no joint state received";
-    TaskStep step;
-    step.again = true;
-    step.goal_index = goal_;
-    step.goal_count = goals_.size();
-    return step;
-  }
+  if (c.finished) return nextGoal();
   const double end_time = supervisor_.trajectory().endTime();
   if (in.human) supervisor_.setHumanCapsules(*in.human);
   const bool at_rest = c.alpha <= kAtRestAlpha && c.q.size() > 0;

@@ -107,6 +107,22 @@ TEST(TaskExecution, GoalsComeFromTheCellOrTheHomeConfiguration) {
   EXPECT_EQ(f.task.goals()[0], f.lab.arm.home);
 }
 
+// A goal the robot stands at needs no plan (the planner cannot make a path of no length: a task started where
+// the previous one was abandoned threw out of the action thread and took the nodelet manager down).
+TEST(TaskExecution, AGoalWhereTheRobotStandsIsReachedWithoutAPlan) {
+  seedPlanner(1);
+  Fixture f;
+  TaskStep s = f.run("home", {}, f.atRest(f.lab.arm.home));
+  EXPECT_EQ(s.outcome, TaskOutcome::Success) << s.reason;
+  EXPECT_EQ(s.command, TaskStep::Command::Clear);
+  EXPECT_EQ(s.replans, 0);
+
+  Eigen::VectorXd near = f.lab.arm.home;
+  near[0] += 0.5 * TaskExecution::kAtGoal;
+  s = f.run("home", {}, f.atRest(near));
+  EXPECT_EQ(s.outcome, TaskOutcome::Success) << s.reason;
+}
+
 TEST(TaskExecution, PlanningGivesUpWithTheCause) {
   seedPlanner(1);
   {

@@ -7,7 +7,11 @@
 ///   (the work areas the human occupies), which no goal may enter.
 /// - tick(), called at the horizon rate: plans the current goal from the measured configuration, retrying
 ///   while the human blocks it; then ticks the MotionSupervisor (Alg. 4-5, beta replans, eq. 3.21) until the
-///   controller reports the goal reached, and goes on with the next goal.
+///   controller reports the goal reached, and goes on with the next goal. A goal the robot already stands at
+///   (every joint within kAtGoal) is reached without a plan.
+/// - An exception of the planner or the supervisor ends the task (NoPlan while planning, InfeasibleHorizon
+///   while following, naming the exception) with the trajectory cleared: the robot brakes and holds; the
+///   action thread is never left by an exception.
 /// - Give-up rules: planning that fails for give_up_timeout (NoPlan; InvalidInput if no usable joint state
 ///   came), a horizon that stays infeasible (the supervisor's own timeout: InfeasibleHorizon), and no
 ///   progress for give_up_timeout: the trajectory time left has not fallen min_progress below its least value
@@ -106,6 +110,7 @@ class TaskExecution {
   TaskStep start(const std::string& task_id, const std::vector<std::string>& avoid_areas, const TaskInputs& in);
   /// One iteration while the task runs (see the file comment).
   TaskStep tick(const TaskInputs& in);
+  static constexpr double kAtGoal = 1e-6;  ///< [rad | m] a goal this close in every joint needs no plan
   bool running() const { return phase_ != Phase::Idle; }
   const std::vector<Eigen::VectorXd>& goals() const { return goals_; }
 
@@ -114,6 +119,7 @@ class TaskExecution {
   TaskStep end(TaskOutcome outcome, const std::string& reason);
   TaskStep plan(const TaskInputs& in);
   TaskStep follow(const TaskInputs& in);
+  TaskStep nextGoal();  ///< the current goal is reached: on to the next, or success after the last
   double now() const { return clock_(); }
 
   const rossini_core::CellDescription& cell_;
