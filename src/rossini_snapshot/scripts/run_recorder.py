@@ -3,7 +3,8 @@
 
 Subscribes the execution layer's ScalingState (every message is checked for the ISO/TS 15066 rows, one in
 ~decimation is stored), RS4's Separation, the scheduler's TaskEvents and the ExecuteTask results. Prints a
-progress line every ~progress_period sim seconds (sim time, current tasks, alpha, d_min, replans), asks the
+progress line every ~progress_period sim seconds (sim time, current tasks, alpha, d_min, replans; the same
+fields in ~out/progress.json, which tools/launch_runner.py prints), asks the
 snapshot renderer for a picture at key events (a robot task that fails, a reassignment, the first protective
 stop) when ~snapshots is true, and on shutdown writes into ~out:
 
@@ -148,6 +149,12 @@ class RunRecorder:
             dmin = "-"
         rospy.loginfo("[progress] sim %.1f s | robot task %s | human task %s | alpha %.2f | d_min %s | replans %d",
                       t, self.robot_task or "-", self.human_task or "-", self.last_alpha, dmin, self.replans)
+        progress = {"sim": "%.1f s" % t, "robot_task": self.robot_task or "-", "human_task": self.human_task or "-",
+                    "alpha": round(self.last_alpha, 2), "d_min": dmin, "replans": self.replans}
+        path = os.path.join(self.out, "progress.json")
+        with open(path + ".tmp", "w") as f:
+            json.dump(progress, f)
+        os.replace(path + ".tmp", path)
 
     def snapshot(self, name):
         if not self.snapshots:
