@@ -4,6 +4,7 @@ each with a roslaunch of its own on its own loopback port: the slow human with t
 the proposed one (penalty), then the human who hinders the robot (~hinder_script) with the proposed one. It asserts
 on their run records and run_recorder summaries:
   - every task of the job was done once, precedences kept (check_job_run.check_record), in every run;
+  - no process died in any run (tools/launch_runner.py's status), other than the scheduler's clean exit;
   - the safety invariant held in every run: no ISO/TS 15066 row exceeded (commanded speed toward the human
     <= v_max + 1e-9 in every control cycle), and every cycle that used an RS4 stop commanded zero;
   - slow human: the proposed makespan is below the baseline's;
@@ -12,7 +13,7 @@ on their run records and run_recorder summaries:
   - hinder (isFA): the robot failed a task, the scheduler marked its area failed and gave the robot a task of
     another area next (the baseline would retry the same task), and the failed task was done later.
 
-Parameters (private): ~lab_launch (path of launch/lab.launch), ~job, ~hinder_script, ~out, ~real_time_factor,
+Parameters (private): ~lab_launch (path of launch/lab.launch), ~runner (tools/launch_runner.py), ~job, ~hinder_script, ~out, ~real_time_factor,
 ~timeout (wall s per run), ~port (first port; run i uses port + i).
 """
 import json
@@ -30,23 +31,28 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from check_job_run import check_record  # noqa: E402
 
 
-def run_lab(launch, scheduler, out, rtf, port, timeout, human_script=None):
+def run_lab(runner, launch, scheduler, out, rtf, port, timeout, human_script=None):
+    """One lab run through tools/launch_runner.py (the scheduler is required: the launch ends with the job);
+    returns (the run record's path or None, the processes that died other than the scheduler's clean exit)."""
     os.makedirs(out, exist_ok=True)
-    env = dict(os.environ, ROS_MASTER_URI="http://127.0.0.1:%d" % port, ROS_IP="127.0.0.1")
-    args = ["roslaunch", "-p", str(port), launch, "scheduler:=" + scheduler, "out:=" + out, "real_time_factor:=%s" % rtf,
-            "snapshots:=false"]
+    status = os.path.join(out, "status.json")
+    if os.path.exists(status):
+        os.remove(status)
+    args = ["/usr/bin/python3", runner, "--port", str(port), "--log", os.path.join(out, "launch.log"), "--timeout",
+            str(timeout), "--status", status, "--expect-exit", "scheduler", "--label", os.path.basename(out), launch,
+            "scheduler:=" + scheduler, "out:=" + out, "real_time_factor:=%s" % rtf, "snapshots:=false"]
     if human_script:
         args.append("human_script:=" + human_script)
-    with open(os.path.join(out, "launch.log"), "w") as log:
-        proc = subprocess.Popen(args, stdout=log, stderr=subprocess.STDOUT, env=env)
-        try:
-            proc.wait(timeout=timeout)
-        except subprocess.TimeoutExpired:
-            proc.send_signal(2)
-            proc.wait(timeout=30)
-            return None
+    subprocess.call(args)
+    failed = ["runner wrote no status"]
+    if os.path.exists(status):
+        with open(status) as f:
+            st = json.load(f)
+        if st["ended"] == "timeout":
+            return None, st["failed"]
+        failed = st["failed"]
     records = [f for f in os.listdir(out) if f.startswith("lab_") and f.endswith(".yaml")]
-    return os.path.join(out, records[0]) if records else None
+    return (os.path.join(out, records[0]) if records else None), failed
 
 
 def task_areas(job):
@@ -74,9 +80,11 @@ class LabUseCase(unittest.TestCase):
         """One lab run; asserts the job and the safety invariant; returns (record, recorder summary)."""
         out = os.path.join(self.out, name)
         t0 = time.time()
-        record_file = run_lab(self.launch, scheduler, out, self.rtf, self.port + self.runs, self.timeout, human_script)
+        record_file, died = run_lab(self.runner, self.launch, scheduler, out, self.rtf, self.port + self.runs, self.timeout,
+                                    human_script)
         self.runs += 1
         self.assertIsNotNone(record_file, "%s: the job did not finish within %.0f s wall; see %s/launch.log" % (name, self.timeout, out))
+        self.assertEqual(died, [], "%s: processes died; see %s/launch.log" % (name, out))
         with open(record_file) as f:
             record = yaml.safe_load(f)
         check_record(self, record, job)
@@ -92,6 +100,7 @@ class LabUseCase(unittest.TestCase):
 
     def test_lab_scenarios(self):
         self.launch = rospy.get_param("~lab_launch")
+        self.runner = rospy.get_param("~runner")
         self.out = rospy.get_param("~out")
         self.rtf = float(rospy.get_param("~real_time_factor", 1.0))
         self.timeout = float(rospy.get_param("~timeout", 400.0))

@@ -8,13 +8,14 @@ scenarios of ./rossini demo flexible (no snapshots), and asserts on the experime
     (closest control point within 0.4 m) they bound at least 20 % of the cycles in which that point moved toward
     him and at most 2 % of those in which it moved away, and the mean alpha was lower moving toward him (by
     0.02 at least);
-  - hinder (Fig. 3.5c-d): at least one horizon replan (Alg. 4-5);
+  - every run: no process died (tools/launch_runner.py's status), other than the driver's clean exit;
+  - hinder (Fig. 3.5c-d): at least one replan around the hands (horizon, Alg. 4-5, or beta with him near);
   - very close, beta on (Fig. 3.5e, 3.9): at least one beta replan, and no sweep took 7.5 s or more (the
     operator stands there 6 s; a sweep takes ~3.1 s; measured 4.9-6.2 s);
   - very close, beta off (Fig. 3.5f): no beta replan, and one sweep took 7.5 s or more (measured 9.0-9.9 s):
     the robot waited for him to leave, then completed it.
 
-Parameters (private): ~launch (path of launch/flexible_execution.launch), ~scripts (directory of the prbt_*.yaml
+Parameters (private): ~launch (path of launch/flexible_execution.launch), ~runner (tools/launch_runner.py), ~scripts (directory of the prbt_*.yaml
 human scripts), ~out, ~duration (sim s per run), ~timeout (wall s per run), ~port (first port; run i uses port + i).
 """
 import json
@@ -27,35 +28,36 @@ import rospy
 import rostest
 
 
-def run_experiment(launch, script, beta, out, duration, port, timeout):
-    """One roslaunch of the experiment; returns its summary (dict) or None if it wrote none."""
+def run_experiment(runner, launch, script, beta, out, duration, port, timeout):
+    """One roslaunch of the experiment through tools/launch_runner.py; returns (summary dict or None, the
+    processes that died other than the driver's clean exit)."""
     os.makedirs(out, exist_ok=True)
-    summary = os.path.join(out, "summary.json")
-    if os.path.exists(summary):
-        os.remove(summary)
-    env = dict(os.environ, ROS_MASTER_URI="http://127.0.0.1:%d" % port, ROS_IP="127.0.0.1")
-    args = ["roslaunch", "-p", str(port), launch, "human_script:=" + script, "beta_enabled:=" + beta, "out:=" + out,
-            "duration:=%s" % duration, "snapshots:=false"]
-    with open(os.path.join(out, "launch.log"), "w") as log:
-        proc = subprocess.Popen(args, stdout=log, stderr=subprocess.STDOUT, env=env)
-        try:
-            proc.wait(timeout=timeout)
-        except subprocess.TimeoutExpired:
-            proc.send_signal(2)
-            proc.wait(timeout=30)
+    summary, status = os.path.join(out, "summary.json"), os.path.join(out, "status.json")
+    for f in (summary, status):
+        if os.path.exists(f):
+            os.remove(f)
+    subprocess.call(["/usr/bin/python3", runner, "--port", str(port), "--log", os.path.join(out, "launch.log"),
+                     "--timeout", str(timeout), "--status", status, "--expect-exit", "flexible_execution_experiment",
+                     "--label", os.path.basename(out), launch, "human_script:=" + script, "beta_enabled:=" + beta,
+                     "out:=" + out, "duration:=%s" % duration, "snapshots:=false"])
+    failed = ["runner wrote no status"]
+    if os.path.exists(status):
+        with open(status) as f:
+            failed = json.load(f)["failed"]
     if not os.path.exists(summary):
-        return None
+        return None, failed
     with open(summary) as f:
-        return json.load(f)
+        return json.load(f), failed
 
 
 class FlexibleExecution(unittest.TestCase):
     def run_and_check(self, name, script, beta):
         out = os.path.join(self.out, name)
-        s = run_experiment(self.launch, os.path.join(self.scripts, script), beta, out, self.duration,
-                           self.port + self.runs, self.timeout)
+        s, died = run_experiment(self.runner, self.launch, os.path.join(self.scripts, script), beta, out,
+                                 self.duration, self.port + self.runs, self.timeout)
         self.runs += 1
         self.assertIsNotNone(s, "%s: no summary.json within %.0f s wall; see %s/launch.log" % (name, self.timeout, out))
+        self.assertEqual(died, [], "%s: processes died; see %s/launch.log" % (name, out))
         rospy.loginfo("check_flexible: %s: %s", name, json.dumps(s, sort_keys=True))
         self.assertEqual(s["tasks_failed"], 0, "%s: tasks failed: %s" % (name, s["task_errors"]))
         self.assertGreaterEqual(s["tasks_done"], int(self.duration / 4), "%s: too few tasks done" % name)
@@ -65,6 +67,7 @@ class FlexibleExecution(unittest.TestCase):
 
     def test_section_3_5(self):
         self.launch = rospy.get_param("~launch")
+        self.runner = rospy.get_param("~runner")
         self.scripts = rospy.get_param("~scripts")
         self.out = rospy.get_param("~out")
         self.duration = float(rospy.get_param("~duration", 40.0))
