@@ -12,9 +12,6 @@ install(DIRECTORY urdf robots human cells DESTINATION ${CATKIN_PACKAGE_SHARE_DES
 if(CATKIN_ENABLE_TESTING)
   find_package(catkin REQUIRED COMPONENTS rossini_core)
   find_program(CHECK_URDF check_urdf REQUIRED)
-  catkin_add_gtest(test_descriptions test/test_descriptions.cpp)
-  target_include_directories(test_descriptions SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
-  target_link_libraries(test_descriptions ${catkin_LIBRARIES} gtest_main)
-  target_compile_definitions(test_descriptions PRIVATE
-    ROSSINI_DESCRIPTION_DIR="${CMAKE_CURRENT_SOURCE_DIR}" CHECK_URDF="${CHECK_URDF}")
+  rossini_add_gtest(test_descriptions test/test_descriptions.cpp LIBRARIES ${catkin_LIBRARIES}
+    SYSTEM_INCLUDES ${catkin_INCLUDE_DIRS} DEFINITIONS ROSSINI_DESCRIPTION_DIR="${CMAKE_CURRENT_SOURCE_DIR}" CHECK_URDF="${CHECK_URDF}")
 endif()

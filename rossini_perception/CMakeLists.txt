@@ -65,31 +65,18 @@ if(CATKIN_ENABLE_TESTING)
     ROSSINI_DESCRIPTION_DIR="${rossini_description_SOURCE_PREFIX}"
     PERCEPTION_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
-  catkin_add_gtest(test_oe_dtw test/test_oe_dtw.cpp)
-  target_link_libraries(test_oe_dtw rossini_perception_core gtest_main)
-  target_compile_definitions(test_oe_dtw PRIVATE ${PERCEPTION_TEST_DEFINITIONS})
+  set(PERCEPTION_SIM_TEST)
   if(rossini_sim_FOUND)
-    target_include_directories(test_oe_dtw SYSTEM PRIVATE ${rossini_sim_INCLUDE_DIRS})
-    target_link_libraries(test_oe_dtw ${rossini_sim_LIBRARIES})
-    target_compile_definitions(test_oe_dtw PRIVATE HAVE_ROSSINI_SIM=1)
+    set(PERCEPTION_SIM_TEST LIBRARIES ${rossini_sim_LIBRARIES} SYSTEM_INCLUDES ${rossini_sim_INCLUDE_DIRS}
+      DEFINITIONS HAVE_ROSSINI_SIM=1)
   endif()
-
-  catkin_add_gtest(test_safety_shells test/test_safety_shells.cpp)
-  target_link_libraries(test_safety_shells rossini_perception_core gtest_main)
-  target_compile_definitions(test_safety_shells PRIVATE ${PERCEPTION_TEST_DEFINITIONS})
-  if(rossini_sim_FOUND)
-    target_include_directories(test_safety_shells SYSTEM PRIVATE ${rossini_sim_INCLUDE_DIRS})
-    target_link_libraries(test_safety_shells ${rossini_sim_LIBRARIES})
-    target_compile_definitions(test_safety_shells PRIVATE HAVE_ROSSINI_SIM=1)
-  endif()
-
-  catkin_add_gtest(test_human_monitor test/test_human_monitor.cpp)
-  target_link_libraries(test_human_monitor rossini_perception_core gtest_main)
-  target_compile_definitions(test_human_monitor PRIVATE ${PERCEPTION_TEST_DEFINITIONS})
-
-  catkin_add_gtest(test_scene_map test/test_scene_map.cpp)
-  target_link_libraries(test_scene_map rossini_perception_core gtest_main)
-  target_compile_definitions(test_scene_map PRIVATE ${PERCEPTION_TEST_DEFINITIONS})
+  foreach(t oe_dtw safety_shells)
+    rossini_add_gtest(test_${t} test/test_${t}.cpp LIBRARIES rossini_perception_core
+      DEFINITIONS ${PERCEPTION_TEST_DEFINITIONS} ${PERCEPTION_SIM_TEST})
+  endforeach()
+  foreach(t human_monitor scene_map)
+    rossini_add_gtest(test_${t} test/test_${t}.cpp LIBRARIES rossini_perception_core DEFINITIONS ${PERCEPTION_TEST_DEFINITIONS})
+  endforeach()
 
   add_rostest(test/perception_sim.test)
   add_rostest(test/perception_inputs.test)

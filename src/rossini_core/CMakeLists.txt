@@ -25,6 +25,7 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES rossini_core
   DEPENDS EIGEN3 orocos_kdl urdfdom
+  CFG_EXTRAS rossini_core-extras.cmake  # rossini_add_gtest()
 )
 
 add_library(rossini_core
@@ -48,16 +49,8 @@ install(TARGETS rossini_core ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATIO
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  catkin_add_gtest(test_geometry test/test_geometry.cpp)
-  target_link_libraries(test_geometry rossini_core gtest_main)
-  catkin_add_gtest(test_ssm test/test_ssm.cpp)
-  target_link_libraries(test_ssm rossini_core gtest_main)
-  catkin_add_gtest(test_kinematics test/test_kinematics.cpp)
-  target_link_libraries(test_kinematics rossini_core gtest_main)
-  catkin_add_gtest(test_path test/test_path.cpp)
-  target_link_libraries(test_path rossini_core gtest_main)
-  catkin_add_gtest(test_solvers test/test_solvers.cpp)
-  target_link_libraries(test_solvers rossini_core gtest_main)
-  catkin_add_gtest(test_description_loaders test/test_description_loaders.cpp)
-  target_link_libraries(test_description_loaders rossini_core gtest_main)
+  include(cmake/rossini_core-extras.cmake)
+  foreach(t geometry ssm kinematics path solvers description_loaders)
+    rossini_add_gtest(test_${t} test/test_${t}.cpp LIBRARIES rossini_core)
+  endforeach()
 endif()

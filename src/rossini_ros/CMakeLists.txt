@@ -22,6 +22,5 @@ install(TARGETS rossini_ros ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  catkin_add_gtest(test_rossini_ros test/test_conversions.cpp)
-  target_link_libraries(test_rossini_ros rossini_ros gtest_main)
+  rossini_add_gtest(test_rossini_ros test/test_conversions.cpp LIBRARIES rossini_ros)
 endif()

@@ -71,17 +71,9 @@ if(CATKIN_ENABLE_TESTING)
     ROSSINI_DESCRIPTION_DIR="${rossini_description_SOURCE_PREFIX}"
     SIM_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test")
 
-  catkin_add_gtest(test_robot_simulator test/test_robot_simulator.cpp)
-  target_link_libraries(test_robot_simulator rossini_sim_core gtest_main)
-  target_compile_definitions(test_robot_simulator PRIVATE ${SIM_TEST_DEFINITIONS})
-
-  catkin_add_gtest(test_depth_camera_simulator test/test_depth_camera_simulator.cpp)
-  target_link_libraries(test_depth_camera_simulator rossini_sim_core gtest_main)
-  target_compile_definitions(test_depth_camera_simulator PRIVATE ${SIM_TEST_DEFINITIONS})
-
-  catkin_add_gtest(test_human_simulator test/test_human_simulator.cpp)
-  target_link_libraries(test_human_simulator rossini_sim_core gtest_main)
-  target_compile_definitions(test_human_simulator PRIVATE ${SIM_TEST_DEFINITIONS})
+  foreach(t robot_simulator depth_camera_simulator human_simulator)
+    rossini_add_gtest(test_${t} test/test_${t}.cpp LIBRARIES rossini_sim_core DEFINITIONS ${SIM_TEST_DEFINITIONS})
+  endforeach()
 
   add_rostest_gtest(test_robot_sim_watchdog test/robot_sim_watchdog.test test/test_robot_sim_watchdog.cpp)
   target_link_libraries(test_robot_sim_watchdog ${catkin_LIBRARIES})

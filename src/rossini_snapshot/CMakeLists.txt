@@ -65,11 +65,9 @@ if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   find_package(roslaunch REQUIRED)
   roslaunch_add_file_check(launch/snapshot.launch)
-  catkin_add_gtest(test_overlay_markers test/test_overlay_markers.cpp)
-  target_include_directories(test_overlay_markers SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
-  target_link_libraries(test_overlay_markers rossini_snapshot_overlay rossini_snapshot_markers ${catkin_LIBRARIES})
-  target_compile_definitions(test_overlay_markers PRIVATE
-    TEST_CELL="${CMAKE_CURRENT_SOURCE_DIR}/test/cells/snapshot_test_cell.yaml")
+  rossini_add_gtest(test_overlay_markers test/test_overlay_markers.cpp
+    LIBRARIES rossini_snapshot_overlay rossini_snapshot_markers ${catkin_LIBRARIES} SYSTEM_INCLUDES ${catkin_INCLUDE_DIRS}
+    DEFINITIONS TEST_CELL="${CMAKE_CURRENT_SOURCE_DIR}/test/cells/snapshot_test_cell.yaml")
 
   add_rostest(test/snapshot_service.test DEPENDENCIES snapshot_renderer_app cell_markers static_robot_tf)
   add_rostest(test/snapshot_robot_diff.test DEPENDENCIES snapshot_renderer_app static_robot_tf)
