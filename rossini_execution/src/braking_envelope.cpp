@@ -63,6 +63,79 @@ Eigen::VectorXd BrakingEnvelope::configurationAt(const Eigen::VectorXd& q, const
   return out;
 }
 
+double BrakingEnvelope::robotReach(const rossini_core::KinematicChain& chain, const Eigen::VectorXd& q,
+                                   const std::vector<rossini_core::Capsule>& now, const Eigen::VectorXd& velocity) const {
+  // With Theta the joints' total travel and rho0 the largest distance of a capsule end or a link origin from
+  // the root, no point moves farther than rho0 (exp(2 Theta) - 1) (|p_dot| <= sum_j |theta_dot_j| 2 rho,
+  // rho >= 1/2 also covers prismatic joints).
+  double rho = 0.5, travel = 0.0;
+  for (const auto& c : now) rho = std::max({rho, c.a.norm(), c.b.norm()});
+  for (const auto& pose : chain.linkPoses(q)) rho = std::max(rho, pose.translation().norm());
+  for (Eigen::Index j = 0; j < velocity.size(); ++j) {
+    const double v = std::abs(velocity[j]);
+    travel += v * performance_.reaction_time + v * v / (2.0 * performance_.deceleration[j]);
+  }
+  return rho * std::expm1(2.0 * travel);
+}
+
+std::vector<double> BrakingEnvelope::sampleTimes(const Eigen::VectorXd& velocity, double t_end, double joint_step) const {
+  // The reaction phase, then the braking phase, each split so that no joint moves more than joint_step between
+  // two samples; then at rest until t_end.
+  const double t_r = performance_.reaction_time, t_total = stoppingTime(velocity);
+  const double v_max = velocity.cwiseAbs().maxCoeff();
+  std::vector<double> times{0.0};
+  auto split = [&](double from, double to) {
+    if (to <= from) return;
+    const int k = std::clamp(static_cast<int>(std::ceil(v_max * (to - from) / joint_step)), 1, kMaxIntervals);
+    for (int i = 1; i <= k; ++i) times.push_back(from + (to - from) * i / k);
+  };
+  split(0.0, t_r);
+  split(t_r, t_total);
+  if (t_end > times.back()) times.push_back(t_end);
+  if (times.size() == 1) times.push_back(0.0);  // at rest, no reaction time: one interval [0, 0]
+  return times;
+}
+
+void BrakingEnvelope::sweep(const rossini_core::KinematicChain& chain, const Eigen::VectorXd& q, const Eigen::VectorXd& velocity,
+                            const std::vector<rossini_core::Capsule>& now, const std::vector<double>& times,
+                            const std::vector<rossini_core::Capsule>& human,
+                            const std::vector<rossini_core::Vec3>& human_velocities, double age, EnvelopeCheck* out) const {
+  std::vector<std::vector<rossini_core::Capsule>> robot;
+  robot.reserve(times.size());
+  robot.push_back(now);  // times[0] = 0
+  for (std::size_t i = 1; i < times.size(); ++i) robot.push_back(chain.capsules(configurationAt(q, velocity, times[i])));
+  out->samples = static_cast<int>(times.size());
+  out->clearance = std::numeric_limits<double>::infinity();
+  const double keep = ssm_.constantTerms();  // C + Z_d + Z_r
+  std::vector<rossini_core::Capsule> grown = human;
+  const auto& links = chain.linkCapsules();
+  for (std::size_t i = 0; i + 1 < times.size(); ++i) {
+    const std::size_t next = i + 1;
+    for (std::size_t h = 0; h < human.size(); ++h) grown[h].radius = human[h].radius + human_.reach(human_velocities[h].norm(), age + times[next]);
+    for (std::size_t l = 0; l < links.size(); ++l) {
+      if (links[l].segment == rossini_core::LinkCapsule::kRoot) continue;  // the base does not move
+      // Every point of the capsule travels at most `path` between the two samples, and its distance to the
+      // human changes no faster than it moves: over the interval the distance is at least
+      // max(d_i - x, d_next - (path - x)) >= (d_i + d_next - path) / 2 (a capsule moving straight away keeps d_i,
+      // one passing by loses path / 2).
+      const double chord = std::max((robot[next][l].a - robot[i][l].a).norm(), (robot[next][l].b - robot[i][l].b).norm());
+      const double path = 2.0 * kChordToPath * chord;
+      for (std::size_t h = 0; h < human.size(); ++h) {
+        const double d_i = rossini_core::capsuleDistance(robot[i][l], grown[h]).distance;
+        const double d_next = rossini_core::capsuleDistance(robot[next][l], grown[h]).distance;
+        const double margin = std::min({d_i, d_next, 0.5 * (d_i + d_next - path)}) - keep;
+        if (margin < out->clearance) {
+          out->clearance = margin;
+          out->link = l;
+          out->human = h;
+          out->time = d_i <= d_next ? times[i] : times[next];
+        }
+      }
+    }
+  }
+  out->stop = out->clearance < 0.0;
+}
+
 EnvelopeCheck BrakingEnvelope::check(const rossini_core::KinematicChain& chain, const Eigen::VectorXd& q, const Eigen::VectorXd& velocity,
                                      const std::vector<rossini_core::Capsule>& human,
                                      const std::vector<rossini_core::Vec3>& human_velocities, double human_age,
@@ -83,28 +156,15 @@ EnvelopeCheck BrakingEnvelope::check(const rossini_core::KinematicChain& chain, 
     human_speed = std::max(human_speed, human_velocities[h].norm());
   }
   const double age = std::max(0.0, human_age);
-  const double t_r = performance_.reaction_time;
-  const double t_total = stoppingTime(velocity), t_end = std::max(t_total, min_duration);
-  out.stopping_time = t_total;
-  out.duration = t_end;
-  const double keep = ssm_.constantTerms();  // C + Z_d + Z_r
+  out.stopping_time = stoppingTime(velocity);
+  out.duration = std::max(out.stopping_time, min_duration);
 
-  // A bound first: with Theta the joints' total travel and rho0 the largest distance of a capsule end or a
-  // link origin from the root, no point moves farther than rho0 (exp(2 Theta) - 1) (|p_dot| <= sum_j
-  // |theta_dot_j| 2 rho, rho >= 1/2 also covers prismatic joints), no human point farther than its reach over
+  // A bound first: no robot point moves farther than robotReach, no human point farther than its reach over
   // age + the envelope's duration.
   const std::vector<rossini_core::Capsule> now = chain.capsules(q);
-  double rho = 0.5, travel = 0.0;
-  for (const auto& c : now) rho = std::max({rho, c.a.norm(), c.b.norm()});
-  for (const auto& pose : chain.linkPoses(q)) rho = std::max(rho, pose.translation().norm());
-  for (Eigen::Index j = 0; j < n; ++j) {
-    const double v = std::abs(velocity[j]);
-    travel += v * t_r + v * v / (2.0 * performance_.deceleration[j]);
-  }
-  const double robot_reach = rho * std::expm1(2.0 * travel);
-  const double human_reach = human_.reach(human_speed, age + t_end);
   const rossini_core::CapsuleSetDistance d0 = rossini_core::minimumDistance(now, human);
-  const double bound = d0.closest.distance - robot_reach - human_reach - keep;
+  const double bound = d0.closest.distance - robotReach(chain, q, now, velocity) - human_.reach(human_speed, age + out.duration) -
+                       ssm_.constantTerms();
   if (bound > 0.0) {
     out.stop = false;
     out.clearance = bound;
@@ -112,56 +172,7 @@ EnvelopeCheck BrakingEnvelope::check(const rossini_core::KinematicChain& chain, 
     out.human = d0.second;
     return out;
   }
-
-  // Sample times: the reaction phase, then the braking phase, each split so that no joint moves more than
-  // joint_step between two samples.
-  const double v_max = velocity.cwiseAbs().maxCoeff();
-  std::vector<double> times{0.0};
-  auto split = [&](double from, double to) {
-    if (to <= from) return;
-    const int k = std::clamp(static_cast<int>(std::ceil(v_max * (to - from) / joint_step)), 1, kMaxIntervals);
-    for (int i = 1; i <= k; ++i) times.push_back(from + (to - from) * i / k);
-  };
-  split(0.0, t_r);
-  split(t_r, t_total);
-  if (t_end > times.back()) times.push_back(t_end);  // at rest until t_end
-  if (times.size() == 1) times.push_back(0.0);  // at rest, no reaction time: one interval [0, 0]
-
-  std::vector<std::vector<rossini_core::Capsule>> robot;
-  robot.reserve(times.size());
-  robot.push_back(now);
-  for (std::size_t i = 1; i < times.size(); ++i) robot.push_back(chain.capsules(configurationAt(q, velocity, times[i])));
-  out.samples = static_cast<int>(times.size());
-  out.stop = false;
-  out.clearance = std::numeric_limits<double>::infinity();
-  std::vector<rossini_core::Capsule> grown = human;
-  const auto& links = chain.linkCapsules();
-  for (std::size_t i = 0; i + 1 < times.size(); ++i) {
-    const std::size_t next = i + 1;
-    for (std::size_t h = 0; h < human.size(); ++h) grown[h].radius = human[h].radius + human_.reach(human_velocities[h].norm(), age + times[next]);
-    for (std::size_t l = 0; l < links.size(); ++l) {
-      if (links[l].segment == rossini_core::LinkCapsule::kRoot) continue;  // the base does not move
-      // Every point of the capsule travels at most `path` between the two samples, and its distance to the
-      // human changes no faster than it moves: over the interval the distance is at least
-      // max(d_i - x, d_next - (path - x)) >= (d_i + d_next - path) / 2 (a capsule moving straight away keeps d_i,
-      // one passing by loses path / 2).
-      const double chord = std::max((robot[next][l].a - robot[i][l].a).norm(), (robot[next][l].b - robot[i][l].b).norm());
-      const double path = 2.0 * kChordToPath * chord;
-      for (std::size_t h = 0; h < human.size(); ++h) {
-        const double d_i = rossini_core::capsuleDistance(robot[i][l], grown[h]).distance;
-        const double d_next = rossini_core::capsuleDistance(robot[next][l], grown[h]).distance;
-        const double lowest = std::min({d_i, d_next, 0.5 * (d_i + d_next - path)});
-        const double margin = lowest - keep;
-        if (margin < out.clearance) {
-          out.clearance = margin;
-          out.link = l;
-          out.human = h;
-          out.time = d_i <= d_next ? times[i] : times[next];
-        }
-      }
-    }
-  }
-  out.stop = out.clearance < 0.0;
+  sweep(chain, q, velocity, now, sampleTimes(velocity, out.duration, joint_step), human, human_velocities, age, &out);
   return out;
 }
 

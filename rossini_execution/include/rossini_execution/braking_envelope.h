@@ -108,6 +108,18 @@ class BrakingEnvelope {
   const HumanMotionBound& humanBound() const { return human_; }
 
  private:
+  /// [m] the farthest any point of the robot at q (capsules `now`) travels during the stop.
+  double robotReach(const rossini_core::KinematicChain& chain, const Eigen::VectorXd& q,
+                    const std::vector<rossini_core::Capsule>& now, const Eigen::VectorXd& velocity) const;
+  /// [s] the sample times of check(), from 0 to t_end.
+  std::vector<double> sampleTimes(const Eigen::VectorXd& velocity, double t_end, double joint_step) const;
+  /// The sampled envelope's worst place into `out` (clearance, link, human, time, samples, stop); `now` are
+  /// the capsules at q.
+  void sweep(const rossini_core::KinematicChain& chain, const Eigen::VectorXd& q, const Eigen::VectorXd& velocity,
+             const std::vector<rossini_core::Capsule>& now, const std::vector<double>& times,
+             const std::vector<rossini_core::Capsule>& human,
+             const std::vector<rossini_core::Vec3>& human_velocities, double age, EnvelopeCheck* out) const;
+
   StoppingPerformance performance_;
   HumanMotionBound human_;
   rossini_core::SsmParameters ssm_;
