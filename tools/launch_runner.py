@@ -75,7 +75,7 @@ def write_json(path, value):
     os.replace(tmp, path)
 
 
-def main():
+def parse_args():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--port", type=int, required=True)
     ap.add_argument("--log", required=True)
@@ -90,25 +90,16 @@ def main():
     ap.add_argument("launch")
     ap.add_argument("args", nargs="*")
     a = ap.parse_args()
-    expect_exit = [n for n in a.expect_exit.split(",") if n]
-    ignore_death = [n for n in a.ignore_death.split(",") if n]
-    if not os.path.isfile(a.launch):
-        print("launch_runner: no launch file %s" % a.launch, file=sys.stderr)
-        return 2
-    if port_taken(a.port):
-        print("launch_runner: something already listens on 127.0.0.1:%d (a ROS master of another run?); "
-              "choose another port" % a.port, file=sys.stderr)
-        return 2
-    os.environ.update(ROS_MASTER_URI="http://127.0.0.1:%d" % a.port, ROS_IP="127.0.0.1")
-    os.environ.pop("ROS_HOSTNAME", None)
-    say = os.fdopen(os.dup(1), "w", buffering=1)  # the caller's stdout, for progress lines
-    log = open(a.log, "w")
-    os.dup2(log.fileno(), 1)
-    os.dup2(log.fileno(), 2)
+    a.expect_exit = {n for n in a.expect_exit.split(",") if n}
+    a.ignore_death = {n for n in a.ignore_death.split(",") if n}
+    return a
 
-    import roslaunch.parent  # noqa: E402 (after the environment is set)
-    import roslaunch.pmon  # noqa: E402
-    import roslaunch.rlutil  # noqa: E402
+
+def watch(a, say):
+    """Runs the launch until it ends; returns (how it ended, wall seconds, the processes that died)."""
+    import roslaunch.parent  # after the environment is set
+    import roslaunch.pmon
+    import roslaunch.rlutil
 
     died = []
 
@@ -136,33 +127,54 @@ def main():
             now = time.time()
             if stop["signal"]:
                 ended = "signal"
-                break
-            if a.until and os.path.exists(a.until):
+            elif a.until and os.path.exists(a.until):
                 ended = "until"
-                break
-            if now - t0 > a.timeout:
+            elif now - t0 > a.timeout:
                 ended = "timeout"
+            if ended != "shutdown":
                 break
             if now - last_report >= 5.0:
                 last_report = now
-                if a.progress:
-                    line = progress_line(a.progress)
-                    if line:
-                        say.write("[rossini] %s: %s (%d s wall)\n" % (a.label, line, now - t0))
-                if a.cpu:
-                    write_json(a.cpu, process_cpu(os.getpid()))
+                report_progress(a, say, now - t0)
             time.sleep(0.2)
     finally:
         parent.shutdown()
-    wall = time.time() - t0
+    return ended, time.time() - t0, died
 
-    def failed(d):
-        name = d["name"].rsplit("-", 1)[0]  # roslaunch's process name: <node name>-<counter>
-        if name in ignore_death:
-            return False
-        return not (d["exit_code"] == 0 and name in expect_exit)
 
-    bad = [d for d in died if failed(d)]
+def report_progress(a, say, wall):
+    if a.progress:
+        line = progress_line(a.progress)
+        if line:
+            say.write("[rossini] %s: %s (%d s wall)\n" % (a.label, line, wall))
+    if a.cpu:
+        write_json(a.cpu, process_cpu(os.getpid()))
+
+
+def failed(a, death):
+    name = death["name"].rsplit("-", 1)[0]  # roslaunch's process name: <node name>-<counter>
+    if name in a.ignore_death:
+        return False
+    return not (death["exit_code"] == 0 and name in a.expect_exit)
+
+
+def main():
+    a = parse_args()
+    if not os.path.isfile(a.launch):
+        print("launch_runner: no launch file %s" % a.launch, file=sys.stderr)
+        return 2
+    if port_taken(a.port):
+        print("launch_runner: something already listens on 127.0.0.1:%d (a ROS master of another run?); "
+              "choose another port" % a.port, file=sys.stderr)
+        return 2
+    os.environ.update(ROS_MASTER_URI="http://127.0.0.1:%d" % a.port, ROS_IP="127.0.0.1")
+    os.environ.pop("ROS_HOSTNAME", None)
+    say = os.fdopen(os.dup(1), "w", buffering=1)  # the caller's stdout, for progress lines
+    log = open(a.log, "w")
+    os.dup2(log.fileno(), 1)
+    os.dup2(log.fileno(), 2)
+    ended, wall, died = watch(a, say)
+    bad = [d for d in died if failed(a, d)]
     for d in bad:
         say.write("[rossini] %s: process %s died (exit code %s); see %s\n" % (a.label, d["name"], d["exit_code"], a.log))
     if ended == "timeout":

@@ -27,6 +27,7 @@ import threading
 import time
 
 import bisect
+import collections
 
 import actionlib
 import rospy
@@ -37,6 +38,8 @@ SCALING_TOPIC = "/execution/scaling_state"   # rossini_ros/topics.h kScalingStat
 JOINTS_TOPIC = "/joint_states"               # rossini_ros/topics.h kJointStates
 ACTION = "/execution/execute_task"           # rossini_ros/topics.h kExecuteTaskAction
 NEAR = 0.4   # [m] "near the human" for alpha_near_toward / alpha_near_away
+# One ScalingState: per = {control point: (distance, velocity toward the human, v_max)}.
+State = collections.namedtuple("State", "t alpha beta s protective_stop hold binding per detail")
 REPLAN_KINDS = {ExecuteTaskFeedback.REPLAN_HORIZON: "horizon", ExecuteTaskFeedback.REPLAN_BETA: "beta"}
 ERRORS = {0: "SUCCESS", 1: "NO_PLAN", 2: "INFEASIBLE_HORIZON", 3: "STOPPED", 4: "PREEMPTED", 5: "UNKNOWN_TASK",
           6: "INVALID_INPUT"}
@@ -69,7 +72,8 @@ class Recorder:
             per = {}
             for i, name in enumerate(m.control_points):
                 per[name] = (m.distances[i], m.velocities_toward_human[i], m.velocity_limits[i])
-            self.states.append((t, m.alpha, bool(m.beta), m.s, bool(m.protective_stop), m.hold_reason, m.binding, per, m.protective_stop_detail))
+            self.states.append(State(t, m.alpha, bool(m.beta), m.s, bool(m.protective_stop), m.hold_reason, m.binding, per,
+                                     m.protective_stop_detail))
 
     def on_feedback(self, f):
         kind = REPLAN_KINDS.get(f.replan)
@@ -145,7 +149,7 @@ def main():
 
 def write_outputs(out, rec, tasks, t_start, alpha_min, beta_enabled, script, duration):
     with rec.lock:
-        states = [s for s in rec.states if s[0] >= t_start]
+        states = [st._replace(t=st.t - t_start) for st in rec.states if st.t >= t_start]
         points = rec.points or []
         replans = [(t - t_start, k, m) for (t, k, m) in rec.replans if t >= t_start]
         joints = [(t - t_start, q) for (t, q) in rec.joints if t >= t_start]
@@ -153,19 +157,48 @@ def write_outputs(out, rec, tasks, t_start, alpha_min, beta_enabled, script, dur
     if not states:
         rospy.logfatal("experiment: no ScalingState recorded during the run")
         sys.exit(3)
+    write_scaling_csv(out, states, points)
+    write_tasks_csv(out, tasks, replans)
+    ts = [st.t for st in states]
+    # s at each joint state: that of the last control cycle at or before it
+    joint_s = [states[max(0, bisect.bisect_right(ts, t) - 1)].s for (t, _) in joints]
+    with open(os.path.join(out, "joints.csv"), "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["t", "s"] + joint_names)
+        for (t, q), s_ in zip(joints, joint_s):
+            w.writerow(["%.4f" % t, "%.4f" % s_] + ["%.5f" % x for x in q])
+    alpha = [st.alpha for st in states]
+    beta = [st.beta for st in states]
+    active = [not st.hold.startswith("idle") for st in states]
+    dmin = [min((v[0] for v in st.per.values()), default=float("inf")) for st in states]
+    ee = points[-1] if points else None
+    summary = summarize(states, tasks, replans, alpha_min, active)
+    summary.update(human_script=os.path.basename(script), beta_enabled=beta_enabled, requested_duration=duration,
+                   end_effector=ee)
+    summary = dict(sorted(summary.items()))
+    plots(out, rec, states, ts, alpha, beta, active, dmin, ee, replans, tasks, alpha_min, summary)
+    trajectory_plot(out, states, ts, joints, joint_s, joint_names, tasks, summary)
+    with open(os.path.join(out, "summary.json"), "w") as f:
+        json.dump(summary, f, indent=2)
 
+
+def write_scaling_csv(out, states, points):
     with open(os.path.join(out, "scaling_state.csv"), "w", newline="") as f:
         w = csv.writer(f)
         head = ["t", "alpha", "beta", "s", "protective_stop", "hold_reason", "binding", "protective_stop_detail"]
         for p in points:
             head += ["d_" + p, "v_" + p, "vmax_" + p]
         w.writerow(head)
-        for (t, a, b, s, ps, hold, binding, per, detail) in states:
-            row = ["%.4f" % (t - t_start), "%.5f" % a, int(b), "%.4f" % s, int(ps), hold, binding, detail]
+        for st in states:
+            row = ["%.4f" % st.t, "%.5f" % st.alpha, int(st.beta), "%.4f" % st.s, int(st.protective_stop), st.hold,
+                   st.binding, st.detail]
             for p in points:
-                d, v, vm = per.get(p, (float("nan"),) * 3)
+                d, v, vm = st.per.get(p, (float("nan"),) * 3)
                 row += ["%.4f" % d, "%.4f" % v, "%.4f" % vm]
             w.writerow(row)
+
+
+def write_tasks_csv(out, tasks, replans):
     with open(os.path.join(out, "tasks.csv"), "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(["task", "start", "end", "error", "reason", "duration", "replans"])
@@ -177,87 +210,89 @@ def write_outputs(out, rec, tasks, t_start, alpha_min, beta_enabled, script, dur
         for r in replans:
             w.writerow(["%.3f" % r[0], r[1], r[2]])
 
-    ts = [s[0] - t_start for s in states]
-    # s at each joint state: that of the last control cycle at or before it
-    joint_s = [states[max(0, bisect.bisect_right(ts, t) - 1)][3] for (t, _) in joints]
-    with open(os.path.join(out, "joints.csv"), "w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(["t", "s"] + joint_names)
-        for (t, q), s_ in zip(joints, joint_s):
-            w.writerow(["%.4f" % t, "%.4f" % s_] + ["%.5f" % x for x in q])
-    alpha = [s[1] for s in states]
-    beta = [s[2] for s in states]
-    active = [not s[5].startswith("idle") for s in states]
-    dmin = [min((v[0] for v in s[7].values()), default=float("inf")) for s in states]
-    ee = points[-1] if points else None
+
+def max_velocity_ratio(states):
+    """The largest commanded speed toward the human over v_max, and (t, control point) where it was."""
     ratio_max, ratio_at = 0.0, None
-    for s in states:
-        for p, (d, v, vm) in s[7].items():
+    for st in states:
+        for p, (d, v, vm) in st.per.items():
             if v > 1e-6:
                 r = v / vm if vm > 1e-9 else float("inf")
                 if r > ratio_max:
-                    ratio_max, ratio_at = r, (s[0] - t_start, p)
-    low_time = 0.0
-    beta_time = 0.0
-    stop_time = 0.0
-    for i in range(1, len(states)):
-        dt = ts[i] - ts[i - 1]
+                    ratio_max, ratio_at = r, (st.t, p)
+    return ratio_max, ratio_at
+
+
+def durations(states, active, alpha_min):
+    """[s] with alpha <= alpha_min while active, with beta = 1, in a protective stop (gaps > 0.5 s skipped)."""
+    low = beta = stop = 0.0
+    for prev, cur, act in zip(states, states[1:], active):
+        dt = cur.t - prev.t
         if dt <= 0 or dt > 0.5:
             continue
-        if active[i - 1] and alpha[i - 1] <= alpha_min:
-            low_time += dt
-        if beta[i - 1]:
-            beta_time += dt
-        if states[i - 1][4]:
-            stop_time += dt
-    finite_d = [d for d in dmin if math.isfinite(d)]
-    # Scaling while moving toward / away from the human (Fig. 3.7c): mean alpha over the moving cycles with the
-    # closest control point within NEAR of him, split by the sign of that point's commanded velocity toward him.
-    # Also the fraction of those cycles in which an ISO/TS 15066 row was the bound.
+        low += dt if act and prev.alpha <= alpha_min else 0.0
+        beta += dt if prev.beta else 0.0
+        stop += dt if prev.protective_stop else 0.0
+    return low, beta, stop
+
+
+def near_scaling(states):
+    """Scaling while moving toward / away from the human (Fig. 3.7c): alpha of the moving cycles with the closest
+    control point within NEAR of him, split by the sign of that point's commanded velocity toward him; the number
+    of those cycles in which an ISO/TS 15066 row was the bound; and the ISO-bound moving cycles."""
     toward, away = [], []
-    iso_toward, iso_away = 0, 0
-    iso_moving = 0
-    for s in states:
-        if s[5].startswith("idle") or not s[7] or s[1] <= 0.0:
+    iso_toward = iso_away = iso_moving = 0
+    for st in states:
+        if st.hold.startswith("idle") or not st.per or st.alpha <= 0.0:
             continue
-        iso = "iso:" in s[6]
+        iso = "iso:" in st.binding
         iso_moving += iso
-        d, v, _ = min(s[7].values())
+        d, v, _ = min(st.per.values())
         if d < NEAR and abs(v) > 1e-4:
             if v > 0:
-                toward.append(s[1])
+                toward.append(st.alpha)
                 iso_toward += iso
             else:
-                away.append(s[1])
+                away.append(st.alpha)
                 iso_away += iso
-    done = [t for t in tasks if t[3] == 0]
-    # A beta replan is "human" when the last beta = 1 cycle before it was bound by an ISO/TS 15066 row or in a
-    # protective stop; otherwise alpha was low for another reason (acceleration rows after a merge or at the end).
-    beta_human = 0
+    return toward, away, iso_toward, iso_away, iso_moving
+
+
+def human_beta_replans(states, replans):
+    """Beta replans whose last beta = 1 cycle before them was bound by an ISO/TS 15066 row or in a protective
+    stop; the others came from a low alpha for another reason (acceleration rows after a merge or at the end)."""
+    count = 0
     for (t, k, _) in replans:
         if k != "beta":
             continue
         last = None
-        for s in states:
-            if s[0] - t_start > t:
+        for st in states:
+            if st.t > t:
                 break
-            if s[2]:
-                last = s
-        if last is not None and (last[4] or last[6].startswith("iso:") or "iso:" in last[6]):
-            beta_human += 1
-    summary = {
-        "human_script": os.path.basename(script),
-        "beta_enabled": beta_enabled,
-        "duration": round(ts[-1], 2),
-        "requested_duration": duration,
+            if st.beta:
+                last = st
+        if last is not None and (last.protective_stop or "iso:" in last.binding):
+            count += 1
+    return count
+
+
+def summarize(states, tasks, replans, alpha_min, active):
+    done = [t for t in tasks if t[3] == 0]
+    dmin = [min((v[0] for v in st.per.values()), default=float("inf")) for st in states]
+    finite_d = [d for d in dmin if math.isfinite(d)]
+    ratio_max, ratio_at = max_velocity_ratio(states)
+    low_time, beta_time, stop_time = durations(states, active, alpha_min)
+    toward, away, iso_toward, iso_away, iso_moving = near_scaling(states)
+    return {
+        "duration": round(states[-1].t, 2),
         "scaling_states": len(states),
-        "tasks_done": sum(1 for t in tasks if t[3] == 0),
+        "tasks_done": len(done),
         "tasks_failed": sum(1 for t in tasks if t[3] != 0),
         "task_errors": sorted({ERRORS.get(t[3], "TIMEOUT") for t in tasks if t[3] != 0}),
         "replans": sum(t[6] for t in tasks),
         "replans_logged": len(replans),
         "beta_replans": sum(1 for r in replans if r[1] == "beta"),
-        "beta_replans_human": beta_human,
+        "beta_replans_human": human_beta_replans(states, replans),
         "horizon_replans": sum(1 for r in replans if r[1] == "horizon"),
         "min_distance": round(min(finite_d), 4) if finite_d else None,
         "max_velocity_ratio": round(ratio_max, 4),
@@ -265,8 +300,7 @@ def write_outputs(out, rec, tasks, t_start, alpha_min, beta_enabled, script, dur
         "time_alpha_le_alpha_min": round(low_time, 2),
         "time_beta_high": round(beta_time, 2),
         "time_protective_stop": round(stop_time, 2),
-        "min_alpha_active": round(min((a for a, ac in zip(alpha, active) if ac), default=-1.0), 4),
-        "end_effector": ee,
+        "min_alpha_active": round(min((st.alpha for st, ac in zip(states, active) if ac), default=-1.0), 4),
         "mean_task_duration": round(sum(t[5] for t in done) / max(1, len(done)), 3),
         "longest_task_duration": round(max((t[5] for t in done), default=0.0), 3),
         "iso_bound_moving_cycles": iso_moving,
@@ -278,10 +312,6 @@ def write_outputs(out, rec, tasks, t_start, alpha_min, beta_enabled, script, dur
         "iso_fraction_near_toward": round(iso_toward / len(toward), 4) if toward else None,
         "iso_fraction_near_away": round(iso_away / len(away), 4) if away else None,
     }
-    plots(out, rec, states, ts, alpha, beta, active, dmin, ee, replans, tasks, alpha_min, summary)
-    trajectory_plot(out, states, ts, joints, joint_s, joint_names, tasks, summary)
-    with open(os.path.join(out, "summary.json"), "w") as f:
-        json.dump(summary, f, indent=2)
 
 
 def plots(out, rec, states, ts, alpha, beta, active, dmin, ee, replans, tasks, alpha_min, summary):
