@@ -66,7 +66,6 @@
     <param name="job" value="$(arg job)"/>
     <param name="scheduler" value="$(arg scheduler)"/>
     <param name="output_dir" value="$(arg out)"/>
-    <param name="gantt" value="true"/>
     <param name="shutdown_when_done" value="true"/>
   </node>
   <node pkg="rossini_cognitive" type="human_agent" name="human_agent" output="screen">

@@ -11,22 +11,28 @@ include_directories(SYSTEM ${catkin_INCLUDE_DIRS})
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES rossini_cognitive_core
+  LIBRARIES rossini_cognitive_core rossini_cognitive_ros
   CATKIN_DEPENDS rossini_core rossini_msgs rossini_ros roscpp actionlib std_msgs
 )
 
-# ROS-free core: job model and task assignment.
-add_library(rossini_cognitive_core src/job.cpp src/task_assigner.cpp src/dynamic_scheduler.cpp src/job_simulation.cpp
-  src/run_record.cpp src/andor_graph.cpp src/andor_scheduler.cpp)
+# ROS-free core: job model, task assignment, the dynamic and AND/OR schedulers (links no ROS library).
+add_library(rossini_cognitive_core src/job.cpp src/task_assigner.cpp src/dynamic_scheduler.cpp
+  src/scheduling_strategies.cpp src/job_simulation.cpp src/run_record.cpp src/andor_graph.cpp src/andor_scheduler.cpp)
 target_include_directories(rossini_cognitive_core PUBLIC include)
-target_include_directories(rossini_cognitive_core SYSTEM PUBLIC ${catkin_INCLUDE_DIRS})
-target_link_libraries(rossini_cognitive_core ${catkin_LIBRARIES} yaml-cpp)
+target_include_directories(rossini_cognitive_core SYSTEM PUBLIC ${rossini_core_INCLUDE_DIRS})
+target_link_libraries(rossini_cognitive_core ${rossini_core_LIBRARIES} yaml-cpp)
 
-add_executable(assign src/assign_main.cpp)
+# The ROS side shared by the scheduler nodes: task events, the human's task, the ExecuteTask client.
+add_library(rossini_cognitive_ros src/ros_interface.cpp)
+target_include_directories(rossini_cognitive_ros PUBLIC include)
+target_link_libraries(rossini_cognitive_ros ${catkin_LIBRARIES})
+add_dependencies(rossini_cognitive_ros ${catkin_EXPORTED_TARGETS})
+
+add_executable(assign src/nodes/assign_main.cpp)
 target_link_libraries(assign rossini_cognitive_core)
-add_executable(simulate_job src/simulate_job_main.cpp)
+add_executable(simulate_job src/nodes/simulate_job_main.cpp)
 target_link_libraries(simulate_job rossini_cognitive_core)
-catkin_install_python(PROGRAMS scripts/gantt.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+catkin_install_python(PROGRAMS tools/gantt.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # Benchmark (run by ./rossini bench, not by the tests)
 add_executable(bench_cognitive bench/bench_cognitive.cpp)
@@ -34,21 +40,18 @@ target_link_libraries(bench_cognitive rossini_cognitive_core)
 target_compile_definitions(bench_cognitive PRIVATE ROSSINI_JOBS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/jobs")
 
 # ROS nodes (thin wrappers over the core)
-add_executable(scheduler_node src/scheduler_node.cpp)
-target_link_libraries(scheduler_node rossini_cognitive_core ${catkin_LIBRARIES})
-target_compile_definitions(scheduler_node PRIVATE ROSSINI_GANTT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/scripts/gantt.py")
-add_dependencies(scheduler_node ${catkin_EXPORTED_TARGETS})
-add_executable(human_agent src/human_agent_node.cpp)
+add_executable(scheduler_node src/nodes/scheduler_node.cpp)
+target_link_libraries(scheduler_node rossini_cognitive_core rossini_cognitive_ros)
+add_executable(andor_scheduler_node src/nodes/andor_scheduler_node.cpp)
+target_link_libraries(andor_scheduler_node rossini_cognitive_core rossini_cognitive_ros)
+add_executable(human_agent src/nodes/human_agent_node.cpp)
 target_link_libraries(human_agent rossini_cognitive_core ${catkin_LIBRARIES})
 add_dependencies(human_agent ${catkin_EXPORTED_TARGETS})
-add_executable(andor_scheduler_node src/andor_scheduler_node.cpp)
-target_link_libraries(andor_scheduler_node rossini_cognitive_core ${catkin_LIBRARIES})
-add_dependencies(andor_scheduler_node ${catkin_EXPORTED_TARGETS})
-add_executable(hmi src/hmi_main.cpp)
+add_executable(hmi src/nodes/hmi_main.cpp)
 target_link_libraries(hmi ${catkin_LIBRARIES})
 add_dependencies(hmi ${catkin_EXPORTED_TARGETS})
 
-install(TARGETS rossini_cognitive_core assign simulate_job scheduler_node andor_scheduler_node human_agent hmi
+install(TARGETS rossini_cognitive_core rossini_cognitive_ros assign simulate_job scheduler_node andor_scheduler_node human_agent hmi
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

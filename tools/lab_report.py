@@ -130,7 +130,7 @@ def main():
     os.makedirs(a.out, exist_ok=True)
     with open(os.path.join(a.out, "metrics.json"), "w") as f:
         json.dump(metrics, f, indent=2)
-    gantt = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "rossini_cognitive", "scripts", "gantt.py")
+    gantt = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "rossini_cognitive", "tools", "gantt.py")
     subprocess.run(["/usr/bin/python3", gantt, base["record_file"], prop["record_file"], "--out", os.path.join(a.out, "gantt.png"),
                     "--title", "Lab use case, slow human: nominal, baseline and proposed (cf. thesis Fig. 4.6)"], check=True)
     plot_signals([base, prop], os.path.join(a.out, "alpha_dmin.png"))

@@ -3,9 +3,10 @@
 
 Parameters (private): ~timeout wall seconds; ~max_makespan / ~min_makespan [s] (optional);
 ~min_robot_did_human_tasks (optional); ~job (job file, for the precedence check); ~expect_gantt (the
-scheduler drew the run's Gantt chart next to the record).
+Gantt tool, tools/gantt.py, draws the run record).
 """
 import os
+import subprocess
 import sys
 import time
 import unittest
@@ -68,6 +69,8 @@ class JobRun(unittest.TestCase):
             self.assertGreaterEqual(record["kpis"]["robot_did_human_tasks"], int(rospy.get_param("~min_robot_did_human_tasks")))
         if rospy.get_param("~expect_gantt", False):
             png = detail["record"][:-len(".yaml")] + "_gantt.png"
+            gantt = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools", "gantt.py")
+            subprocess.run(["/usr/bin/python3", gantt, detail["record"], "--out", png], check=True, stdout=subprocess.DEVNULL)
             self.assertTrue(os.path.isfile(png) and os.path.getsize(png) > 10000, "no Gantt chart at %s" % png)
         for agent_task in rospy.get_param("~expect_agent", []):
             task, agent = agent_task.split("=")

@@ -304,3 +304,60 @@ TEST(DynamicScheduler, UnknownVariantIsRefused) {
   EXPECT_THROW(schedulerVariantFromString("magic"), std::invalid_argument);
   EXPECT_EQ(schedulerVariantFromString("penalty"), SchedulerVariant::Penalty);
 }
+
+namespace {
+
+/// A strategy that is none of the three: the robot does its level's tasks last first, and a failure is
+/// left to the common rule. It shows what the SchedulingStrategy interface decides and what it does not.
+class LastFirstStrategy : public SchedulingStrategy {
+ public:
+  SchedulerVariant variant() const override { return SchedulerVariant::Baseline; }
+  std::optional<std::string> pickRobotTask(ScheduleState& s, double) const override {
+    auto& own = s.levels[s.level].robot;
+    if (own.empty()) return std::nullopt;
+    std::string t = own.back();
+    own.pop_back();
+    return t;
+  }
+  bool robotFailed(ScheduleState&, const std::string&, int, const std::string&, double) const override { return false; }
+};
+
+}  // namespace
+
+TEST(DynamicScheduler, AStrategyChoosesTheRobotsNextTaskAndTheCommonRulesStay) {
+  Job job = load("j1");
+  const Assignment a = TaskAssigner().assign(job);
+  ASSERT_TRUE(a.ok());
+  std::size_t l = 0;
+  while (l < a.levels.size() && a.levels[l].robot.size() < 2) ++l;
+  ASSERT_LT(l, a.levels.size()) << "j1 has no level with two robot tasks";
+  DynamicScheduler s(job, a, std::make_unique<LastFirstStrategy>(), DynamicScheduler::Params{});
+  // Run the levels before l nominally, then look at the robot's first task of level l.
+  double now = 0.0;
+  std::optional<std::string> first_in_level;
+  for (int guard = 0; guard < 100 && !first_in_level; ++guard) {
+    const auto act = s.step(now);
+    if (act.robot_start && s.level() == l) first_in_level = act.robot_start;
+    now += 1.0;
+    if (s.humanTask()) s.humanFinished(now);
+    if (s.robotTask() && !first_in_level) s.robotFinished(true, now);
+  }
+  ASSERT_TRUE(first_in_level.has_value());
+  EXPECT_EQ(*first_in_level, a.levels[l].robot.back());
+  // A failure is left to the common rule: the task goes to the back of the robot's queue (where this
+  // strategy takes it again at once), and after max_robot_attempts the job is stuck.
+  const std::string failing = *first_in_level;
+  const int attempts = DynamicScheduler::Params{}.max_robot_attempts;
+  for (int k = 1; k <= attempts; ++k) {
+    ASSERT_TRUE(s.robotTask() && *s.robotTask() == failing);
+    s.robotFinished(false, now, "planner failed");
+    if (k < attempts) {
+      EXPECT_FALSE(s.stuck());
+      const auto act = s.step(now);
+      ASSERT_TRUE(act.robot_start.has_value());
+      EXPECT_EQ(*act.robot_start, failing);
+    }
+  }
+  EXPECT_TRUE(s.stuck());
+  EXPECT_NE(s.stuckReason().find(failing), std::string::npos);
+}

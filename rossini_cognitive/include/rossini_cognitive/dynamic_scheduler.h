@@ -19,6 +19,7 @@
 
 #include <deque>
 #include <map>
+#include <memory>
 #include <optional>
 #include <set>
 #include <string>
@@ -62,15 +63,86 @@ struct SchedulerEvent {
 };
 const char* toString(SchedulerEvent::Kind kind);
 
+/// Tunables of the dynamic schedulers.
+struct SchedulerParams {
+  double homing_time = 5.0;     ///< [s] nominal duration of T_home (for projections)
+  double big_m = 1000.0;        ///< M of eq. 4.2
+  double small_m = 0.01;        ///< m of eq. 4.2
+  int max_robot_attempts = 3;   ///< attempts of one robot task before it is handed to the human (or the job fails)
+  double switch_margin = 0.05;  ///< the Penalty robot leaves its own next task only for one with gamma lower by this
+};
+
+/// What a dynamic scheduler knows: the remaining plan per level, what each agent is doing, what is done,
+/// the human monitoring, and the record of executions and decisions. Shared by DynamicScheduler (the
+/// event handling common to all variants) and the SchedulingStrategy (the decisions that differ).
+struct ScheduleState {
+  struct Level {
+    std::deque<std::string> human, robot;
+  };
+
+  ScheduleState(Job job, const Assignment& assignment, SchedulerParams params);
+
+  Job job;
+  SchedulerParams params;
+  std::vector<Level> levels;
+  std::size_t level = 0;  ///< the current level (0-based)
+  std::optional<std::string> human_task, robot_task;
+  double human_started = 0.0, robot_started = 0.0;  ///< [s]
+  std::size_t human_record = 0, robot_record = 0;   ///< open entries of record
+  std::optional<double> human_remaining;            ///< [s] t_res from monitoring, if any
+  std::vector<std::string> occupied_areas;          ///< isHA of Alg. 6
+  std::set<std::string> failed_areas;               ///< isFA of Alg. 6
+  std::map<std::string, int> attempts;              ///< failed attempts per robot task
+  std::set<std::string> done;
+  std::vector<ExecutedTask> record;
+  std::vector<SchedulerEvent> events;
+
+  bool isDone(const std::string& task) const { return done.count(task) > 0; }
+  bool exRobot(const std::string& task) const;
+  bool exHuman(const std::string& task) const;
+  /// [s] nominal time of the task for the agent (T_home: params.homing_time for the robot).
+  double nominal(const std::string& task, Agent a) const;
+  int unfinishedPredecessors(const std::string& task) const;
+  int unfinishedSuccessors(const std::string& task) const;
+  /// [s] t_res of the human's task: monitored, else max(0, t_H - elapsed).
+  double humanRemaining(double now) const;
+  /// updateG(t_real): the human's real / nominal time so far.
+  double humanSpeedRatio(double now) const;
+  /// [s] time until both agents are done with `plan` (levels not barriers, the human at its observed pace).
+  double projectedMakespan(const std::vector<Level>& plan, double now) const;
+  /// Removes the task from the plan; tells who had it and in which level.
+  bool removeFromPlan(const std::string& task, Agent* owner, std::size_t* level);
+  /// True when the task waits in the agent's queues of the current or later levels.
+  bool queued(const std::string& task, Agent agent) const;
+  void log(double now, SchedulerEvent::Kind kind, std::vector<std::string> tasks, Agent agent, std::string what);
+};
+
+/// The decisions in which Baseline, Rescheduling and Penalty differ: whether levels are barriers, whether
+/// the human may swap tasks, which task the robot takes next, and what a robot failure does.
+class SchedulingStrategy {
+ public:
+  virtual ~SchedulingStrategy() = default;
+  virtual SchedulerVariant variant() const = 0;
+  /// True (Alg. 1): an agent starts the next level only when both finished the current one.
+  virtual bool levelsAreBarriers() const { return true; }
+  /// True when the human's reassign / delegate (Alg. 3) is accepted.
+  virtual bool acceptsSwaps() const { return true; }
+  /// The robot's next task, taken out of the plan (nullopt: nothing to start now). Called only when the
+  /// robot is idle and its queue does not start with T_home.
+  virtual std::optional<std::string> pickRobotTask(ScheduleState& s, double now) const = 0;
+  /// A robot task (not T_home) failed for the `attempts`-th time. Returns true when the strategy put the
+  /// task somewhere; false leaves it to the common rule (retry later, or stuck after max_robot_attempts).
+  virtual bool robotFailed(ScheduleState& s, const std::string& task, int attempts, const std::string& detail,
+                           double now) const = 0;
+  /// gamma_i of eq. 4.2 for every task the robot could take now; empty unless the strategy uses it.
+  virtual std::map<std::string, double> penaltyCosts(const ScheduleState&, double) const { return {}; }
+};
+
+std::unique_ptr<SchedulingStrategy> makeSchedulingStrategy(SchedulerVariant variant);
+
 class DynamicScheduler {
  public:
-  struct Params {
-    double homing_time = 5.0;     ///< [s] nominal duration of T_home (for projections)
-    double big_m = 1000.0;        ///< M of eq. 4.2
-    double small_m = 0.01;        ///< m of eq. 4.2
-    int max_robot_attempts = 3;   ///< attempts of one robot task before it is handed to the human (or the job fails)
-    double switch_margin = 0.05;  ///< the Penalty robot leaves its own next task only for one with gamma lower by this
-  };
+  using Params = SchedulerParams;
 
   /// What the caller must start now (at most one task per agent).
   struct Actions {
@@ -82,7 +154,9 @@ class DynamicScheduler {
   /// The human's message M_H (Alg. 3). Returns an empty string when accepted, else the reason.
   enum class HumanMessage { Done, Reassign, Delegate };
 
-  DynamicScheduler(Job job, const Assignment& assignment, SchedulerVariant variant, Params params);
+  DynamicScheduler(Job job, const Assignment& assignment, std::unique_ptr<SchedulingStrategy> strategy, Params params);
+  DynamicScheduler(Job job, const Assignment& assignment, SchedulerVariant variant, Params params)
+      : DynamicScheduler(std::move(job), assignment, makeSchedulingStrategy(variant), params) {}
   DynamicScheduler(Job job, const Assignment& assignment, SchedulerVariant variant)
       : DynamicScheduler(std::move(job), assignment, variant, Params{}) {}
 
@@ -105,63 +179,39 @@ class DynamicScheduler {
   bool stuck() const { return !stuck_reason_.empty(); }
   const std::string& stuckReason() const { return stuck_reason_; }
 
-  const std::optional<std::string>& humanTask() const { return human_task_; }
-  const std::optional<std::string>& robotTask() const { return robot_task_; }
-  std::size_t level() const { return level_; }
-  std::size_t levelCount() const { return levels_.size(); }
+  const std::optional<std::string>& humanTask() const { return s_.human_task; }
+  const std::optional<std::string>& robotTask() const { return s_.robot_task; }
+  std::size_t level() const { return s_.level; }
+  std::size_t levelCount() const { return s_.levels.size(); }
   /// The current schedule: what each agent still has to do, per level (the active tasks first).
   std::vector<AssignmentLevel> remainingSchedule() const;
-  const std::vector<ExecutedTask>& record() const { return record_; }
-  const std::vector<SchedulerEvent>& events() const { return events_; }
-  const Job& job() const { return job_; }
-  SchedulerVariant variant() const { return variant_; }
+  const std::vector<ExecutedTask>& record() const { return s_.record; }
+  const std::vector<SchedulerEvent>& events() const { return s_.events; }
+  const Job& job() const { return s_.job; }
+  SchedulerVariant variant() const { return strategy_->variant(); }
 
   /// gamma_i of eq. 4.2 for every task the robot could take now (for logs and tests); empty unless the
   /// variant is Penalty.
-  std::map<std::string, double> penaltyCosts(double now) const;
+  std::map<std::string, double> penaltyCosts(double now) const { return strategy_->penaltyCosts(s_, now); }
 
  private:
-  struct Level {
-    std::deque<std::string> human, robot;
-  };
-
-  bool isDone(const std::string& task) const { return done_.count(task) > 0; }
-  int unfinishedPredecessors(const std::string& task) const;
-  int unfinishedSuccessors(const std::string& task) const;
-  double nominal(const std::string& task, Agent a) const;
-  double humanRemaining(double now) const;
-  double humanSpeedRatio(double now) const;
-  double projectedMakespan(const std::vector<Level>& plan, double now) const;
-  bool removeFromPlan(const std::string& task, Agent* owner, std::size_t* level);
-  /// True when the task waits in the agent's queues of the current or later levels.
-  bool queued(const std::string& task, Agent agent) const;
   /// Closes an executing record as unsuccessful (aborted or handed over).
   void interrupt(std::size_t record, double now, const std::string& why);
-  std::optional<std::string> pickRobotTask(double now);
-  void reschedule(double now);
+  std::optional<std::string> nextRobotTask(double now);
   void startRobot(const std::string& task, double now);
   void startHuman(const std::string& task, double now);
-  void log(double now, SchedulerEvent::Kind kind, std::vector<std::string> tasks, Agent agent, std::string what);
-  bool exRobot(const std::string& task) const;
-  bool exHuman(const std::string& task) const;
+  void startRobotIfIdle(double now, Actions& actions);
+  /// Alg. 1: levels are barriers.
+  void stepByLevels(double now, Actions& actions);
+  /// Alg. 6: each agent takes its next task once its precedences are done.
+  void stepByPrecedences(double now, Actions& actions);
+  std::string reassignToHuman(const std::string& task, double now);
+  std::string delegateToRobot(const std::string& task, double now);
 
-  Job job_;
-  SchedulerVariant variant_;
-  Params params_;
-  std::vector<Level> levels_;
-  std::size_t level_ = 0;
-  std::optional<std::string> human_task_, robot_task_;
-  double human_started_ = 0.0, robot_started_ = 0.0;
-  std::size_t human_record_ = 0, robot_record_ = 0;  ///< open entries of record_
-  std::optional<double> human_remaining_;
-  std::vector<std::string> occupied_areas_;
-  std::set<std::string> failed_areas_;  ///< FA of Alg. 6
-  std::map<std::string, int> attempts_;
-  std::set<std::string> done_;
+  ScheduleState s_;
+  std::unique_ptr<SchedulingStrategy> strategy_;
   bool abort_pending_ = false;
   std::string stuck_reason_;
-  std::vector<ExecutedTask> record_;
-  std::vector<SchedulerEvent> events_;
 };
 
 }  // namespace rossini_cognitive

@@ -1,6 +1,6 @@
 /// @file run_record.h
 /// The record of one executed job: the nominal schedule as a timeline, what was executed, the scheduler's
-/// decisions and the KPIs. Written as YAML for scripts/gantt.py and reports.
+/// decisions and the KPIs. Written as YAML for tools/gantt.py and reports.
 #pragma once
 
 #include "rossini_cognitive/dynamic_scheduler.h"

@@ -1,22 +1,19 @@
 // scheduler_node: the cognitive layer's ROS interface. Assigns each job of a work shift (MILP 2.3), runs
 // the chosen dynamic scheduler, sends robot tasks to the execution layer (ExecuteTask action), tells the
 // human what to do (latched std_msgs/String), takes HumanCommand messages and HumanState monitoring, and
-// writes a run record (and a Gantt chart) per job. Job quality is carried from job to job (updateJQ).
+// writes a run record per job (drawn by `rosrun rossini_cognitive gantt.py`). Job quality is carried from
+// job to job (updateJQ).
+#include "rossini_cognitive/ros_interface.h"
 #include "rossini_cognitive/run_record.h"
 
-#include <actionlib/client/simple_action_client.h>
 #include <ros/ros.h>
 #include <rossini_msgs/AssignJob.h>
-#include <rossini_msgs/ExecuteTaskAction.h>
 #include <rossini_msgs/HumanCommand.h>
 #include <rossini_msgs/HumanState.h>
 #include <rossini_msgs/Schedule.h>
 #include <rossini_msgs/TaskEvent.h>
 #include <rossini_ros/topics.h>
-#include <std_msgs/String.h>
 
-#include <cstdlib>
-#include <filesystem>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -25,7 +22,7 @@ namespace rossini_cognitive {
 namespace {
 
 namespace topics = rossini_ros::topics;
-using ExecuteTaskClient = actionlib::SimpleActionClient<rossini_msgs::ExecuteTaskAction>;
+using Event = rossini_msgs::TaskEvent;
 
 struct Params {
   std::vector<std::string> job_files;  ///< the work shift, in order
@@ -35,8 +32,7 @@ struct Params {
   double tick_rate = 20.0;             ///< [Hz] scheduling decisions
   double human_state_timeout = 1.0;    ///< [s] older HumanState is ignored (t_res falls back to nominal)
   double homing_time = 5.0;            ///< [s]
-  std::string output_dir;              ///< run records (and Gantt charts) go here; empty = none
-  bool gantt = true;
+  std::string output_dir;              ///< run records go here; empty = none
   bool shutdown_when_done = false;
 };
 
@@ -57,7 +53,8 @@ Params readParameters(const ros::NodeHandle& pnh) {
   pnh.param("human_state_timeout", p.human_state_timeout, p.human_state_timeout);
   pnh.param("homing_time", p.homing_time, p.homing_time);
   pnh.param("output_dir", p.output_dir, p.output_dir);
-  pnh.param("gantt", p.gantt, p.gantt);
+  if (pnh.hasParam("gantt"))
+    ROS_WARN("scheduler: ~gantt is not read any more; draw a run record with `rosrun rossini_cognitive gantt.py`");
   pnh.param("shutdown_when_done", p.shutdown_when_done, p.shutdown_when_done);
   if (p.levels < 0) throw std::runtime_error("parameter ~levels must be >= 0");
   if (!(p.tick_rate > 0.0)) throw std::runtime_error("parameter ~tick_rate must be > 0");
@@ -68,15 +65,16 @@ Params readParameters(const ros::NodeHandle& pnh) {
 class SchedulerNode {
  public:
   SchedulerNode(ros::NodeHandle nh, ros::NodeHandle pnh)
-      : nh_(nh), params_(readParameters(pnh)), variant_(schedulerVariantFromString(params_.scheduler)) {
+      : nh_(nh),
+        params_(readParameters(pnh)),
+        variant_(schedulerVariantFromString(params_.scheduler)),
+        events_(nh_),
+        human_task_(nh_),
+        robot_(nh_, "scheduler") {
     schedule_pub_ = nh_.advertise<rossini_msgs::Schedule>(topics::kSchedule, 1, true);
-    events_pub_ = nh_.advertise<rossini_msgs::TaskEvent>(topics::kTaskEvents, 50);
-    human_task_pub_ = nh_.advertise<std_msgs::String>(topics::kHumanTask, 1, true);
     command_sub_ = nh_.subscribe(topics::kHumanCommand, 10, &SchedulerNode::onHumanCommand, this);
     state_sub_ = nh_.subscribe(topics::kHumanState, 10, &SchedulerNode::onHumanState, this);
     assign_srv_ = nh_.advertiseService(topics::kAssignJobService, &SchedulerNode::onAssignJob, this);
-    // spin_thread = false: the result callbacks run in ros::spin() with the tick, never concurrently with it
-    client_ = std::make_unique<ExecuteTaskClient>(nh_, topics::kExecuteTaskAction, false);
     for (const auto& f : params_.job_files) jobs_.push_back(loadJob(f));  // fail loudly on a bad job file
     if (!jobs_.empty()) shift_ = jobs_.front().shift;
     timer_ = nh_.createTimer(ros::Duration(1.0 / params_.tick_rate), &SchedulerNode::tick, this);
@@ -110,20 +108,7 @@ class SchedulerNode {
 
   void tick(const ros::TimerEvent&) {
     if (done_) return;
-    if (!client_->isServerConnected()) {
-      // A goal sent before the server is discovered is lost: never start (or continue) without it.
-      ROS_WARN_THROTTLE(5.0, "scheduler: waiting for the execution layer's action server %s",
-                        topics::kExecuteTaskAction.c_str());
-      if (goal_active_) lost_server_ = true;
-      return;
-    }
-    if (lost_server_) {
-      ROS_ERROR("scheduler: the execution layer went away during a robot task; counting the task as failed");
-      lost_server_ = false;
-      goal_active_ = false;
-      ++goal_generation_;
-      if (scheduler_) scheduler_->robotFinished(false, now(), "the execution layer disconnected");
-    }
+    if (!robot_.ready()) return;  // never start (or continue) a job without the execution layer
     if (!scheduler_) {
       if (ros::Time::now().isZero()) return;  // waiting for /clock
       if (!startJob()) {
@@ -132,35 +117,23 @@ class SchedulerNode {
       }
     }
     const double t = now();
-    std::optional<double> remaining;
-    std::vector<std::string> areas;
-    if (last_state_ && (ros::Time::now() - last_state_->header.stamp).toSec() <= params_.human_state_timeout &&
-        last_state_->valid) {
-      areas = last_state_->occupied_areas;
-      for (const auto& p : last_state_->tasks)
-        if (p.active && scheduler_->humanTask() && p.task_id == *scheduler_->humanTask()) remaining = p.remaining_time;
-    }
-    scheduler_->setHumanMonitoring(remaining, areas);
+    passHumanMonitoring();
     const std::size_t events_before = scheduler_->events().size();
     const auto actions = scheduler_->step(t);
     for (std::size_t k = events_before; k < scheduler_->events().size(); ++k) {
       const auto& e = scheduler_->events()[k];
       ROS_INFO("scheduler: %s", e.what.c_str());
       if (e.kind == rossini_cognitive::SchedulerEvent::Kind::Reassigned)
-        publishEvent(e.tasks.size() == 1 ? e.tasks.front() : "", e.agent, rossini_msgs::TaskEvent::REASSIGNED, 0, e.what);
+        publishEvent(e.tasks.size() == 1 ? e.tasks.front() : "", e.agent, Event::REASSIGNED, 0, e.what);
     }
-    if (actions.abort_robot && goal_active_) {
+    if (actions.abort_robot && robot_.active()) {
       ROS_WARN("scheduler: aborting the robot's task (reassigned to the human)");
-      aborting_ = true;
-      client_->cancelGoal();
-      goal_active_ = false;
+      robot_.cancel();
     }
     if (actions.robot_start) sendRobotTask(*actions.robot_start);
     if (actions.human_start) {
-      std_msgs::String m;
-      m.data = *actions.human_start;
-      human_task_pub_.publish(m);
-      publishEvent(m.data, Agent::Human, rossini_msgs::TaskEvent::STARTED, 0, "");
+      human_task_.publish(*actions.human_start);
+      publishEvent(*actions.human_start, Agent::Human, Event::STARTED, 0, "");
     }
     if (actions.robot_start || actions.human_start) publishSchedule();
     if (scheduler_->stuck()) {
@@ -171,33 +144,36 @@ class SchedulerNode {
     }
   }
 
+  /// monitorH: t_res of the human's current task and the areas it occupies, from a fresh, valid HumanState.
+  void passHumanMonitoring() {
+    std::optional<double> remaining;
+    std::vector<std::string> areas;
+    if (last_state_ && (ros::Time::now() - last_state_->header.stamp).toSec() <= params_.human_state_timeout &&
+        last_state_->valid) {
+      areas = last_state_->occupied_areas;
+      for (const auto& p : last_state_->tasks)
+        if (p.active && scheduler_->humanTask() && p.task_id == *scheduler_->humanTask()) remaining = p.remaining_time;
+    }
+    scheduler_->setHumanMonitoring(remaining, areas);
+  }
+
   void sendRobotTask(const std::string& task) {
-    rossini_msgs::ExecuteTaskGoal goal;
-    goal.task_id = task;
-    if (last_state_) goal.avoid_areas = last_state_->occupied_areas;
-    goal_active_ = true;
-    const std::uint64_t generation = ++goal_generation_;
-    client_->sendGoal(goal, [this, generation, task](const actionlib::SimpleClientGoalState& state,
-                                                     const rossini_msgs::ExecuteTaskResultConstPtr& result) {
-      if (generation != goal_generation_ || aborting_) {  // a cancelled goal's late result
-        aborting_ = false;
-        return;
-      }
-      goal_active_ = false;
-      const bool ok = state == actionlib::SimpleClientGoalState::SUCCEEDED && result &&
-                      result->error == rossini_msgs::ExecuteTaskResult::SUCCESS;
-      const std::string reason = result ? result->reason : state.toString();
-      publishEvent(task, Agent::Robot, ok ? rossini_msgs::TaskEvent::SUCCEEDED : rossini_msgs::TaskEvent::FAILED,
-                   result ? result->error : 0, reason);
-      if (!ok) ROS_WARN("scheduler: robot task %s failed: %s", task.c_str(), reason.c_str());
-      scheduler_->robotFinished(ok, now(), reason);
+    const std::vector<std::string> areas = last_state_ ? last_state_->occupied_areas : std::vector<std::string>{};
+    const bool sent = robot_.send(task, areas, [this](const std::string& t, const RobotTaskClient::Result& r) {
+      publishEvent(t, Agent::Robot, r.success ? Event::SUCCEEDED : Event::FAILED, r.error, r.reason);
+      if (!r.success) ROS_WARN("scheduler: robot task %s failed: %s", t.c_str(), r.reason.c_str());
+      if (scheduler_) scheduler_->robotFinished(r.success, now(), r.reason);
     });
-    publishEvent(task, Agent::Robot, rossini_msgs::TaskEvent::STARTED, 0, "");
+    if (!sent) {
+      scheduler_->robotFinished(false, now(), "the robot task could not be sent to the execution layer");
+      return;
+    }
+    publishEvent(task, Agent::Robot, Event::STARTED, 0, "");
   }
 
   void onHumanCommand(const rossini_msgs::HumanCommand& cmd) {
     if (!scheduler_ || done_) {
-      publishEvent(cmd.task_id, Agent::Human, rossini_msgs::TaskEvent::REFUSED, 0, "no job is running");
+      publishEvent(cmd.task_id, Agent::Human, Event::REFUSED, 0, "no job is running");
       return;
     }
     std::string refusal;
@@ -208,20 +184,17 @@ class SchedulerNode {
           refusal = "task '" + cmd.task_id + "' is not the human's current task" + (current ? " ('" + *current + "')" : "");
         else
           refusal = scheduler_->humanFinished(now());
-        if (refusal.empty()) publishEvent(*current, Agent::Human, rossini_msgs::TaskEvent::SUCCEEDED, 0, "");
+        if (refusal.empty()) publishEvent(*current, Agent::Human, Event::SUCCEEDED, 0, "");
         break;
       case rossini_msgs::HumanCommand::REASSIGN:
         refusal = scheduler_->humanMessage(DynamicScheduler::HumanMessage::Reassign, cmd.task_id, now());
-        if (refusal.empty()) publishEvent(cmd.task_id, Agent::Human, rossini_msgs::TaskEvent::REASSIGNED, 0, "reassign: the human takes it");
+        if (refusal.empty()) publishEvent(cmd.task_id, Agent::Human, Event::REASSIGNED, 0, "reassign: the human takes it");
         break;
       case rossini_msgs::HumanCommand::DELEGATE:
         refusal = scheduler_->humanMessage(DynamicScheduler::HumanMessage::Delegate, cmd.task_id, now());
         if (refusal.empty()) {
-          publishEvent(cmd.task_id, Agent::Robot, rossini_msgs::TaskEvent::REASSIGNED, 0, "delegate: the robot takes it");
-          if (current && *current == cmd.task_id) {
-            std_msgs::String m;  // the human stops its delegated task
-            human_task_pub_.publish(m);
-          }
+          publishEvent(cmd.task_id, Agent::Robot, Event::REASSIGNED, 0, "delegate: the robot takes it");
+          if (current && *current == cmd.task_id) human_task_.clear();  // the human stops its delegated task
         }
         break;
       default:
@@ -229,7 +202,7 @@ class SchedulerNode {
     }
     if (!refusal.empty()) {
       ROS_WARN("scheduler: human command refused: %s", refusal.c_str());
-      publishEvent(cmd.task_id, Agent::Human, rossini_msgs::TaskEvent::REFUSED, 0, refusal);
+      publishEvent(cmd.task_id, Agent::Human, Event::REFUSED, 0, refusal);
     }
     publishSchedule();
   }
@@ -284,15 +257,7 @@ class SchedulerNode {
   }
 
   void publishEvent(const std::string& task, Agent agent, std::uint8_t event, std::uint8_t error, const std::string& detail) {
-    auto e = boost::make_shared<rossini_msgs::TaskEvent>();
-    e->header.stamp = ros::Time::now();
-    e->job = scheduler_ ? scheduler_->job().name : "";
-    e->task_id = task;
-    e->agent = agent == Agent::Human ? rossini_msgs::TaskEvent::AGENT_HUMAN : rossini_msgs::TaskEvent::AGENT_ROBOT;
-    e->event = event;
-    e->error = error;
-    e->detail = detail;
-    events_pub_.publish(e);
+    events_.publish(scheduler_ ? scheduler_->job().name : "", task, agent == Agent::Human, event, error, detail);
   }
 
   void finishJob(bool completed) {
@@ -310,33 +275,24 @@ class SchedulerNode {
       record_path = params_.output_dir + "/" + job.name + "_" + params_.scheduler + ".yaml";
       try {
         writeRunRecord(record_path, job, assignment_, params_.scheduler, scheduler_->record(), scheduler_->events(), quality);
-        if (params_.gantt) {
-          const std::string png = params_.output_dir + "/" + job.name + "_" + params_.scheduler + "_gantt.png";
-          const std::string cmd = "/usr/bin/python3 " + gantt_script_ + " '" + record_path + "' --out '" + png + "' > /dev/null";
-          if (std::system(cmd.c_str()) != 0) ROS_WARN("scheduler: the Gantt chart could not be drawn (%s)", cmd.c_str());
-        }
       } catch (const std::exception& e) {
         ROS_ERROR("scheduler: %s", e.what());
+        record_path.clear();
       }
     }
     std::ostringstream detail;
     detail << (completed ? "completed" : "aborted") << " makespan=" << k.makespan << " record=" << record_path;
-    publishEvent("", Agent::Robot, rossini_msgs::TaskEvent::JOB_FINISHED, 0, detail.str());
+    publishEvent("", Agent::Robot, Event::JOB_FINISHED, 0, detail.str());
     ROS_INFO("scheduler: job '%s' %s: makespan %.1f s (nominal %.1f s), idle human %.1f s robot %.1f s", job.name.c_str(),
              completed ? "done" : "aborted", k.makespan, assignment_.cycle_time, k.human_idle, k.robot_idle);
     scheduler_.reset();
-    std_msgs::String none;
-    human_task_pub_.publish(none);
+    human_task_.clear();
     if (!completed || ++job_index_ >= jobs_.size()) {
       done_ = true;
       if (params_.shutdown_when_done) ros::shutdown();
     }
   }
 
- public:
-  std::string gantt_script_;
-
- private:
   ros::NodeHandle nh_;
   Params params_;
   SchedulerVariant variant_;
@@ -346,13 +302,14 @@ class SchedulerNode {
   Assignment assignment_;
   std::unique_ptr<DynamicScheduler> scheduler_;
   ros::Time t0_;
-  bool done_ = false, goal_active_ = false, aborting_ = false, lost_server_ = false;
-  std::uint64_t goal_generation_ = 0;
+  bool done_ = false;
   rossini_msgs::HumanState::ConstPtr last_state_;
-  ros::Publisher schedule_pub_, events_pub_, human_task_pub_;
+  TaskEventPublisher events_;
+  HumanTaskPublisher human_task_;
+  RobotTaskClient robot_;
+  ros::Publisher schedule_pub_;
   ros::Subscriber command_sub_, state_sub_;
   ros::ServiceServer assign_srv_;
-  std::unique_ptr<ExecuteTaskClient> client_;
   ros::Timer timer_;
 };
 
@@ -364,7 +321,6 @@ int main(int argc, char** argv) {
   ros::NodeHandle nh, pnh("~");
   try {
     rossini_cognitive::SchedulerNode node(nh, pnh);
-    node.gantt_script_ = std::string(ROSSINI_GANTT_SCRIPT);
     ros::spin();
   } catch (const std::exception& e) {
     ROS_FATAL("scheduler: %s", e.what());

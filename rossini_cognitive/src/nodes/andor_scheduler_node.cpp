@@ -4,10 +4,9 @@
 // HumanCommand DONE, events go to /cognitive/task_events. Actors can be removed or added at run time on
 // /cognitive/actor_command; the operator's expertise level is read from and saved to ~skills_file.
 #include "rossini_cognitive/andor_scheduler.h"
+#include "rossini_cognitive/ros_interface.h"
 
-#include <actionlib/client/simple_action_client.h>
 #include <ros/ros.h>
-#include <rossini_msgs/ExecuteTaskAction.h>
 #include <rossini_msgs/HumanCommand.h>
 #include <rossini_msgs/TaskEvent.h>
 #include <rossini_ros/topics.h>
@@ -20,7 +19,7 @@ namespace rossini_cognitive {
 namespace {
 
 namespace topics = rossini_ros::topics;
-using ExecuteTaskClient = actionlib::SimpleActionClient<rossini_msgs::ExecuteTaskAction>;
+using Event = rossini_msgs::TaskEvent;
 
 struct Params {
   std::string job;
@@ -53,7 +52,13 @@ Params readParameters(const ros::NodeHandle& pnh) {
 
 class AndOrSchedulerNode {
  public:
-  AndOrSchedulerNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), params_(readParameters(pnh)), skills_(params_.successes_per_level) {
+  AndOrSchedulerNode(ros::NodeHandle nh, ros::NodeHandle pnh)
+      : nh_(nh),
+        params_(readParameters(pnh)),
+        skills_(params_.successes_per_level),
+        events_(nh_),
+        human_task_pub_(nh_),
+        robot_client_(nh_, "andor_scheduler") {
     int level = params_.operator_level;
     if (!params_.skills_file.empty()) {
       skills_.load(params_.skills_file);
@@ -62,12 +67,8 @@ class AndOrSchedulerNode {
     std::vector<Actor> actors{{params_.operator_name, ActorKind::Human, level}};
     if (params_.robot) actors.push_back({params_.robot_name, ActorKind::Robot, 0});
     scheduler_ = std::make_unique<AndOrScheduler>(loadAndOrJob(params_.job), actors);
-    events_pub_ = nh_.advertise<rossini_msgs::TaskEvent>(topics::kTaskEvents, 50);
-    human_task_pub_ = nh_.advertise<std_msgs::String>(topics::kHumanTask, 1, true);
     command_sub_ = nh_.subscribe(topics::kHumanCommand, 10, &AndOrSchedulerNode::onHumanCommand, this);
     actor_sub_ = nh_.subscribe(topics::kActorCommand, 10, &AndOrSchedulerNode::onActorCommand, this);
-    // spin_thread = false: the result callbacks run in ros::spin() with the tick, never concurrently with it
-    client_ = std::make_unique<ExecuteTaskClient>(nh_, topics::kExecuteTaskAction, false);
     timer_ = nh_.createTimer(ros::Duration(1.0 / params_.tick_rate), &AndOrSchedulerNode::tick, this);
     ROS_INFO("andor_scheduler: job '%s', operator %s at level %d, robot %s", scheduler_->graph().name.c_str(),
              params_.operator_name.c_str(), level, params_.robot ? "present" : "absent");
@@ -76,19 +77,15 @@ class AndOrSchedulerNode {
  private:
   void tick(const ros::TimerEvent&) {
     if (done_ || ros::Time::now().isZero()) return;
-    if (hasRobot() && !client_->isServerConnected()) {
-      ROS_WARN_THROTTLE(5.0, "andor_scheduler: waiting for the execution layer's action server %s", topics::kExecuteTaskAction.c_str());
-      return;
-    }
+    if (hasRobot() && !robot_client_.ready()) return;
     const std::size_t logged = scheduler_->log().size();
     for (const auto& a : scheduler_->step()) {
       const AndOrTask& t = scheduler_->graph().task(a.task);
-      publishEvent(a.task, t.actor, rossini_msgs::TaskEvent::STARTED, "assigned to " + a.actor);
-      if (t.actor == ActorKind::Robot) sendRobotTask(a.task);
-      else {
-        std_msgs::String m;
-        m.data = a.task;
-        human_task_pub_.publish(m);
+      publishEvent(a.task, t.actor, Event::STARTED, "assigned to " + a.actor);
+      if (t.actor == ActorKind::Robot) {
+        sendRobotTask(a.task);
+      } else {
+        human_task_pub_.publish(a.task);
         human_task_ = a.task;
       }
     }
@@ -100,31 +97,29 @@ class AndOrSchedulerNode {
   bool hasRobot() const { return robot_present_; }
 
   void sendRobotTask(const std::string& task) {
-    rossini_msgs::ExecuteTaskGoal goal;
-    goal.task_id = task;
-    client_->sendGoal(goal, [this, task](const actionlib::SimpleClientGoalState& state, const rossini_msgs::ExecuteTaskResultConstPtr& r) {
-      if (!scheduler_->running().count(task)) return;  // the robot was removed meanwhile
-      const bool ok = state == actionlib::SimpleClientGoalState::SUCCEEDED && r && r->error == rossini_msgs::ExecuteTaskResult::SUCCESS;
-      publishEvent(task, ActorKind::Robot, ok ? rossini_msgs::TaskEvent::SUCCEEDED : rossini_msgs::TaskEvent::FAILED,
-                   r ? r->reason : state.toString());
-      scheduler_->taskResult(task, ok ? AndOrScheduler::Result::Executed : AndOrScheduler::Result::Failed);
-    });
+    const auto done = [this](const std::string& t, const RobotTaskClient::Result& r) {
+      if (!scheduler_->running().count(t)) return;  // the robot was removed meanwhile
+      publishEvent(t, ActorKind::Robot, r.success ? Event::SUCCEEDED : Event::FAILED, r.reason, r.error);
+      scheduler_->taskResult(t, r.success ? AndOrScheduler::Result::Executed : AndOrScheduler::Result::Failed);
+    };
+    if (!robot_client_.send(task, {}, done))
+      done(task, {false, 0, "the robot task could not be sent to the execution layer"});
   }
 
   void onHumanCommand(const rossini_msgs::HumanCommand& c) {
     if (c.command != rossini_msgs::HumanCommand::DONE) {
-      publishEvent(c.task_id, ActorKind::Human, rossini_msgs::TaskEvent::REFUSED,
+      publishEvent(c.task_id, ActorKind::Human, Event::REFUSED,
                    "the AND/OR scheduler chooses paths itself; only 'done' is accepted");
       return;
     }
     const std::string task = c.task_id.empty() ? human_task_ : c.task_id;
     if (task.empty() || !scheduler_->running().count(task) || scheduler_->graph().task(task).actor != ActorKind::Human) {
-      publishEvent(c.task_id, ActorKind::Human, rossini_msgs::TaskEvent::REFUSED, "task '" + task + "' is not the human's current task");
+      publishEvent(c.task_id, ActorKind::Human, Event::REFUSED, "task '" + task + "' is not the human's current task");
       return;
     }
     scheduler_->taskResult(task, AndOrScheduler::Result::Executed);
     human_executed_.push_back(task);
-    publishEvent(task, ActorKind::Human, rossini_msgs::TaskEvent::SUCCEEDED, "");
+    publishEvent(task, ActorKind::Human, Event::SUCCEEDED, "");
     if (task == human_task_) human_task_.clear();
   }
 
@@ -137,10 +132,13 @@ class AndOrSchedulerNode {
       if (verb == "remove") {
         const auto task = scheduler_->removeActor(name);
         if (name == params_.robot_name) robot_present_ = false;
-        if (task && name == params_.robot_name) client_->cancelGoal();
+        if (task && name == params_.robot_name) robot_client_.cancel();
         ROS_WARN("andor_scheduler: actor %s removed%s", name.c_str(), task ? (", task " + *task + " returned").c_str() : "");
       } else if (verb == "add") {
         const ActorKind k = actorKindFromString(kind);
+        if (k == ActorKind::Robot && robot_present_)
+          throw std::invalid_argument("actor command '" + m.data + "' refused: the execution layer drives one robot, and " +
+                                      params_.robot_name + " is present");
         scheduler_->addActor({name, k, k == ActorKind::Human ? level : 0});
         if (k == ActorKind::Robot) robot_present_ = true;
       } else {
@@ -148,7 +146,7 @@ class AndOrSchedulerNode {
       }
     } catch (const std::exception& e) {
       ROS_ERROR("andor_scheduler: %s", e.what());
-      publishEvent("", ActorKind::Human, rossini_msgs::TaskEvent::REFUSED, e.what());
+      publishEvent("", ActorKind::Human, Event::REFUSED, e.what());
     }
   }
 
@@ -166,23 +164,16 @@ class AndOrSchedulerNode {
     }
     std::ostringstream executed;
     for (const auto& t : scheduler_->done()) executed << t << ",";
-    publishEvent("", ActorKind::Robot, rossini_msgs::TaskEvent::JOB_FINISHED,
+    publishEvent("", ActorKind::Robot, Event::JOB_FINISHED,
                  std::string(completed ? "completed" : "stuck") + " executed=" + executed.str());
     ROS_INFO("andor_scheduler: job %s", completed ? "completed" : "cannot progress (no actor can take any remaining task)");
-    std_msgs::String none;
-    human_task_pub_.publish(none);
+    human_task_pub_.clear();
     if (params_.shutdown_when_done) ros::shutdown();
   }
 
-  void publishEvent(const std::string& task, ActorKind actor, std::uint8_t event, const std::string& detail) {
-    auto e = boost::make_shared<rossini_msgs::TaskEvent>();
-    e->header.stamp = ros::Time::now();
-    e->job = scheduler_->graph().name;
-    e->task_id = task;
-    e->agent = actor == ActorKind::Human ? rossini_msgs::TaskEvent::AGENT_HUMAN : rossini_msgs::TaskEvent::AGENT_ROBOT;
-    e->event = event;
-    e->detail = detail;
-    events_pub_.publish(e);
+  void publishEvent(const std::string& task, ActorKind actor, std::uint8_t event, const std::string& detail,
+                    std::uint8_t error = 0) {
+    events_.publish(scheduler_->graph().name, task, actor == ActorKind::Human, event, error, detail);
   }
 
   ros::NodeHandle nh_;
@@ -193,9 +184,10 @@ class AndOrSchedulerNode {
   bool done_ = false;
   std::string human_task_;
   std::vector<std::string> human_executed_;
-  ros::Publisher events_pub_, human_task_pub_;
+  TaskEventPublisher events_;
+  HumanTaskPublisher human_task_pub_;
+  RobotTaskClient robot_client_;
   ros::Subscriber command_sub_, actor_sub_;
-  std::unique_ptr<ExecuteTaskClient> client_;
   ros::Timer timer_;
 };
 

@@ -1,7 +1,7 @@
 // simulate_job <job.yaml> [--scheduler baseline|rescheduling|penalty] [--human-slowdown F]
 //              [--late TASK=SECONDS ...] [--robot-fails-in-human-area] [--out FILE.yaml]
 // Assigns the job (MILP 2.3), executes it in the discrete-event job simulation and writes a run record
-// (for scripts/gantt.py); prints the KPIs.
+// (for tools/gantt.py); prints the KPIs.
 #include "rossini_cognitive/job_simulation.h"
 #include "rossini_cognitive/run_record.h"
 

@@ -1,0 +1,82 @@
+/// @file ros_interface.h
+/// The ROS side shared by the cognitive layer's scheduler nodes (scheduler_node, andor_scheduler_node):
+/// task events, the human's current task, and robot tasks sent to the execution layer with the guards a
+/// scheduler needs. Topic and action names come from rossini_ros/topics.h.
+#pragma once
+
+#include <actionlib/client/simple_action_client.h>
+#include <ros/ros.h>
+#include <rossini_msgs/ExecuteTaskAction.h>
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace rossini_cognitive {
+
+/// /cognitive/task_events (rossini_msgs/TaskEvent), stamped with ros::Time::now().
+class TaskEventPublisher {
+ public:
+  explicit TaskEventPublisher(ros::NodeHandle& nh);
+  /// `event` and `error` are TaskEvent / ExecuteTaskResult codes; `human` selects AGENT_HUMAN.
+  void publish(const std::string& job, const std::string& task, bool human, std::uint8_t event, std::uint8_t error = 0,
+               const std::string& detail = {}) const;
+
+ private:
+  ros::Publisher pub_;
+};
+
+/// /cognitive/human_task (latched std_msgs/String): the task the human must do now; "" for none.
+class HumanTaskPublisher {
+ public:
+  explicit HumanTaskPublisher(ros::NodeHandle& nh);
+  void publish(const std::string& task) const;
+  void clear() const { publish(""); }
+
+ private:
+  ros::Publisher pub_;
+};
+
+/// The execution layer's ExecuteTask action, one robot task at a time, with three guards:
+///  - ready() is false until the action server is connected (a goal sent before discovery is lost);
+///  - a server that disconnects during a goal ends that goal as failed (reported by ready(), once);
+///  - the result of a cancelled (or superseded) goal is dropped: only the current goal reports.
+/// Results arrive through ros::spin (no spin thread), never concurrently with the node's timers.
+class RobotTaskClient {
+ public:
+  struct Result {
+    bool success = false;
+    std::uint8_t error = 0;  ///< ExecuteTaskResult code (0 when the server sent none)
+    std::string reason;
+  };
+  using Callback = std::function<void(const std::string& task, const Result& result)>;
+
+  /// `who` prefixes the log lines (the node's name).
+  RobotTaskClient(ros::NodeHandle& nh, std::string who);
+
+  /// True when the action server is connected. A goal whose server went away is reported failed here.
+  bool ready();
+  /// Sends the task; `done` is called once with its result. Refused (returns false, logs) while a goal is
+  /// active or the server is not connected.
+  bool send(const std::string& task, const std::vector<std::string>& avoid_areas, Callback done);
+  /// Cancels the current goal (the execution layer brings the robot to a safe stop); it will not report.
+  void cancel();
+  bool active() const { return active_; }
+  const std::string& task() const { return task_; }
+
+ private:
+  void finish(const Result& result);
+
+  using Client = actionlib::SimpleActionClient<rossini_msgs::ExecuteTaskAction>;
+  std::string who_;
+  std::unique_ptr<Client> client_;
+  bool active_ = false;
+  bool server_lost_ = false;
+  std::uint64_t generation_ = 0;  ///< of the current goal; results of older goals are dropped
+  std::string task_;
+  Callback done_;
+};
+
+}  // namespace rossini_cognitive
