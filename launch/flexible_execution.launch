@@ -12,7 +12,7 @@
   <arg name="cell" default="prbt_bench"/>
   <arg name="robot" default="arm"/>
   <arg name="model" default="prbt" doc="robot model of the cell's robot (for robot_description)"/>
-  <arg name="human_script" default="$(find rossini_sim)/scripts/prbt_approach.yaml"/>
+  <arg name="human_script" default="$(find rossini_sim)/humans/prbt_approach.yaml"/>
   <arg name="beta_enabled" default="true" doc="false: alpha &lt;= alpha_min does not replan (the robot waits)"/>
   <arg name="real_time_factor" default="1.0"/>
   <arg name="duration" default="40.0" doc="[s] sim time the driver keeps sending tasks"/>

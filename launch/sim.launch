@@ -5,7 +5,7 @@
   <arg name="cell" default="lab"/>
   <arg name="robot" default="arm"/>
   <arg name="model" default="ur10e" doc="robot model of the cell's robot (for robot_description)"/>
-  <arg name="human_script" default="$(find rossini_sim)/scripts/lab_walk_in.yaml"/>
+  <arg name="human_script" default="$(find rossini_sim)/humans/lab_walk_in.yaml"/>
   <arg name="real_time_factor" default="1.0"/>
   <arg name="out" default="$(env PWD)/out/sim"/>
   <arg name="times" default="[2.0, 6.0, 12.0, 20.0, 28.0]"/>

@@ -32,7 +32,6 @@
   <test_depend>gtest</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>roslaunch</test_depend>
-  <build_depend>rossini_sim</build_depend>  <!-- tests and the benchmark integrate commands with the simulated robot -->
   <test_depend>rossini_sim</test_depend>
 
   <export>

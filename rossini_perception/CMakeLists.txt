@@ -21,10 +21,9 @@ catkin_package(
 include_directories(include)
 include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
 
-# ROS-free core (gtested without a master).
+# ROS-free core (gtested without a master; links no ROS library).
 add_library(rossini_perception_core src/oe_dtw.cpp src/human_monitor.cpp src/safety_shells.cpp src/scene_map.cpp)
-target_link_libraries(rossini_perception_core ${catkin_LIBRARIES})
-add_dependencies(rossini_perception_core ${catkin_EXPORTED_TARGETS})
+target_link_libraries(rossini_perception_core ${rossini_core_LIBRARIES})
 
 # ROS wrappers.
 add_library(rossini_perception_nodelets src/nodelets/safety_shells_nodelet.cpp)

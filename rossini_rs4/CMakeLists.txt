@@ -23,10 +23,9 @@ catkin_package(
 include_directories(include)
 include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS} ${OCTOMAP_INCLUDE_DIRS} ${PCL_INCLUDE_DIRS})
 
-# ROS-free core (gtested without a master); the PointCloud2 conversion needs sensor_msgs only.
-add_library(rossini_rs4_core src/separation_monitor.cpp src/cloud_conversion.cpp)
-target_link_libraries(rossini_rs4_core ${catkin_LIBRARIES} ${OCTOMAP_LIBRARIES} ${PCL_LIBRARIES})
-add_dependencies(rossini_rs4_core ${catkin_EXPORTED_TARGETS})
+# ROS-free core (gtested without a master; links no ROS library).
+add_library(rossini_rs4_core src/separation_monitor.cpp)
+target_link_libraries(rossini_rs4_core ${rossini_core_LIBRARIES} ${OCTOMAP_LIBRARIES} ${PCL_LIBRARIES})
 
 add_library(rossini_rs4_nodelets src/nodelets/separation_monitor_nodelet.cpp)
 target_link_libraries(rossini_rs4_nodelets rossini_rs4_core ${catkin_LIBRARIES})
@@ -36,22 +35,27 @@ add_executable(separation_monitor src/nodes/separation_monitor_node.cpp)
 target_link_libraries(separation_monitor ${catkin_LIBRARIES})
 add_dependencies(separation_monitor rossini_rs4_nodelets)
 
-# Benchmark (built, not run by the tests).
-add_executable(bench_rs4 src/bench_rs4.cpp)
-find_package(rossini_sim REQUIRED)  # the simulated depth cameras render the bench's clouds
-target_include_directories(bench_rs4 SYSTEM PRIVATE ${rossini_sim_INCLUDE_DIRS})
-target_link_libraries(bench_rs4 rossini_rs4_core ${rossini_sim_LIBRARIES} ${catkin_LIBRARIES} ${OCTOMAP_LIBRARIES})
-target_compile_definitions(bench_rs4 PRIVATE ROSSINI_DESCRIPTION_DIR="${rossini_description_SOURCE_PREFIX}")
+# Benchmark (run by ./rossini bench, not by the tests). The simulated depth cameras render its clouds, so
+# it is built only where rossini_sim is (a test_depend: RS4 itself does not need the simulator).
+find_package(rossini_sim QUIET)
+if(rossini_sim_FOUND)
+  add_executable(bench_rs4 bench/bench_rs4.cpp)
+  target_include_directories(bench_rs4 SYSTEM PRIVATE ${rossini_sim_INCLUDE_DIRS})
+  target_link_libraries(bench_rs4 rossini_rs4_core ${rossini_sim_LIBRARIES} ${catkin_LIBRARIES} ${OCTOMAP_LIBRARIES})
+  target_compile_definitions(bench_rs4 PRIVATE ROSSINI_DESCRIPTION_DIR="${rossini_description_SOURCE_PREFIX}")
+  install(TARGETS bench_rs4 RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+endif()
 
 install(TARGETS rossini_rs4_core rossini_rs4_nodelets
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
-install(TARGETS separation_monitor bench_rs4 RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS separation_monitor RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
+  find_package(rossini_sim REQUIRED)  # test_rs4_inputs plays the simulated cameras
   find_package(rostest REQUIRED)
   find_package(roslaunch REQUIRED)
   roslaunch_add_file_check(launch/rs4.launch)

@@ -33,7 +33,6 @@
   <test_depend>rostest</test_depend>
   <test_depend>roslaunch</test_depend>
   <test_depend>rospy</test_depend>
-  <build_depend>rossini_sim</build_depend>  <!-- bench_rs4 renders its clouds with the simulated cameras -->
   <test_depend>rossini_sim</test_depend>
 
   <export>

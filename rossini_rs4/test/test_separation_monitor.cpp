@@ -1,9 +1,6 @@
 // gtests of the RS4 core on synthetic clouds: a sphere-traced depth camera renders boxes (floor, human) and
 // the robot's capsules; everything is deterministic (no noise, fixed poses).
-#include "rossini_rs4/cloud_conversion.h"
 #include "rossini_rs4/separation_monitor.h"
-
-#include <sensor_msgs/point_cloud2_iterator.h>
 
 #include <gtest/gtest.h>
 
@@ -276,55 +273,4 @@ TEST(SeparationMonitor, InvalidParametersAreRejected) {
   p = params();
   p.bounds.max.x() = p.bounds.min.x();
   EXPECT_THROW(SeparationMonitor{p}, std::invalid_argument);
-}
-
-namespace {
-sensor_msgs::PointCloud2 xyzCloud(std::size_t n) {
-  sensor_msgs::PointCloud2 c;
-  c.header.frame_id = "cam_a_optical_frame";
-  sensor_msgs::PointCloud2Modifier mod(c);
-  mod.setPointCloud2FieldsByString(1, "xyz");
-  mod.resize(n);
-  sensor_msgs::PointCloud2Iterator<float> it(c, "x");
-  for (std::size_t i = 0; i < n; ++i, ++it) {
-    it[0] = static_cast<float>(i);
-    it[1] = 0.0f;
-    it[2] = 1.0f;
-  }
-  return c;
-}
-}  // namespace
-
-TEST(CloudConversion, TransformsThePoints) {
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.translation() = Vec3(1.0, 2.0, 3.0);
-  const auto pts = rossini_rs4::toWorldPoints(xyzCloud(3), T, "cam_a");
-  ASSERT_EQ(pts.size(), 3u);
-  EXPECT_FLOAT_EQ(pts[2].x(), 3.0f);
-  EXPECT_FLOAT_EQ(pts[2].y(), 2.0f);
-  EXPECT_FLOAT_EQ(pts[2].z(), 4.0f);
-}
-
-TEST(CloudConversion, EmptyCloudAndWrongFieldsAreErrorsNamingCameraAndFrame) {
-  const auto expectError = [](const sensor_msgs::PointCloud2& c, const std::string& what) {
-    try {
-      rossini_rs4::toWorldPoints(c, Eigen::Isometry3d::Identity(), "cam_a");
-      ADD_FAILURE() << "no error for " << what;
-    } catch (const rossini_rs4::CloudError& e) {
-      const std::string msg = e.what();
-      EXPECT_NE(msg.find("camera cam_a"), std::string::npos) << msg;
-      EXPECT_NE(msg.find("cam_a_optical_frame"), std::string::npos) << msg;
-      EXPECT_NE(msg.find(what), std::string::npos) << msg;
-    }
-  };
-  expectError(xyzCloud(0), "empty");
-  sensor_msgs::PointCloud2 no_z = xyzCloud(4);
-  no_z.fields.pop_back();
-  expectError(no_z, "no field 'z'");
-  sensor_msgs::PointCloud2 wrong = xyzCloud(4);
-  wrong.fields[0].datatype = sensor_msgs::PointField::FLOAT64;
-  expectError(wrong, "not one FLOAT32");
-  sensor_msgs::PointCloud2 short_data = xyzCloud(4);
-  short_data.data.resize(10);
-  expectError(short_data, "data size");
 }

@@ -51,7 +51,7 @@ target_link_libraries(rossini_sim_nodelets rossini_sim_core ${catkin_LIBRARIES})
 add_dependencies(rossini_sim_nodelets ${catkin_EXPORTED_TARGETS})
 
 # Benchmark (built, not run by the tests).
-add_executable(bench_sim src/bench_sim.cpp)
+add_executable(bench_sim bench/bench_sim.cpp)
 target_link_libraries(bench_sim rossini_sim_core ${catkin_LIBRARIES})
 target_compile_definitions(bench_sim PRIVATE ROSSINI_DESCRIPTION_DIR="${rossini_description_SOURCE_PREFIX}")
 
@@ -60,7 +60,7 @@ install(TARGETS rossini_sim_core rossini_sim_nodelets
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(TARGETS robot_sim sim_clock human_sim goal_cycler bench_sim RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
-install(DIRECTORY launch config scripts DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY launch config humans DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)

@@ -3,13 +3,13 @@
 /// every camera has delivered a new cloud the map is rebuilt and rossini_msgs/Separation published. A timer
 /// publishes the fail-safe state (valid = false, stop = true) while a camera is silent longer than the
 /// watchdog time, a cloud was rejected, or no joint state has arrived.
-#include "rossini_rs4/cloud_conversion.h"
 #include "rossini_rs4/separation_monitor.h"
 
 #include <rossini_core/description.h>
 #include <rossini_msgs/Separation.h>
 #include <rossini_ros/joint_state.h>
 #include <rossini_ros/params.h>
+#include <rossini_ros/point_cloud.h>
 #include <rossini_ros/topics.h>
 
 #include <diagnostic_updater/diagnostic_updater.h>
@@ -42,6 +42,8 @@ namespace rossini_rs4 {
 
 namespace {
 
+using rossini_ros::CloudError;
+using rossini_ros::toWorldPoints;
 using rossini_ros::optionalParam;
 using rossini_ros::requiredParam;
 

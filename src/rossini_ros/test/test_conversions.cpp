@@ -1,7 +1,10 @@
 // rossini_ros conversions, without a master: the one JointState rule, capsule messages to and from core
-// capsules, capsule markers.
+// capsules, capsule markers, PointCloud2 to world points.
 #include "rossini_ros/capsules.h"
 #include "rossini_ros/joint_state.h"
+#include "rossini_ros/point_cloud.h"
+
+#include <sensor_msgs/point_cloud2_iterator.h>
 
 #include <gtest/gtest.h>
 
@@ -119,4 +122,55 @@ TEST(CapsuleMarkers, ACylinderBetweenTwoSpheresColouredByOwner) {
   array.valid = false;
   markers = rossini_ros::capsuleMarkers(array, "shells", rossini_ros::Rgba{1.0f, 0.5f, 0.1f, 0.4f}).markers;
   EXPECT_FLOAT_EQ(markers[1].color.r, markers[1].color.g);  // invalid: grey
+}
+
+namespace {
+sensor_msgs::PointCloud2 xyzCloud(std::size_t n) {
+  sensor_msgs::PointCloud2 c;
+  c.header.frame_id = "cam_a_optical_frame";
+  sensor_msgs::PointCloud2Modifier mod(c);
+  mod.setPointCloud2FieldsByString(1, "xyz");
+  mod.resize(n);
+  sensor_msgs::PointCloud2Iterator<float> it(c, "x");
+  for (std::size_t i = 0; i < n; ++i, ++it) {
+    it[0] = static_cast<float>(i);
+    it[1] = 0.0f;
+    it[2] = 1.0f;
+  }
+  return c;
+}
+}  // namespace
+
+TEST(CloudConversion, TransformsThePoints) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() = Eigen::Vector3d(1.0, 2.0, 3.0);
+  const auto pts = rossini_ros::toWorldPoints(xyzCloud(3), T, "cam_a");
+  ASSERT_EQ(pts.size(), 3u);
+  EXPECT_FLOAT_EQ(pts[2].x(), 3.0f);
+  EXPECT_FLOAT_EQ(pts[2].y(), 2.0f);
+  EXPECT_FLOAT_EQ(pts[2].z(), 4.0f);
+}
+
+TEST(CloudConversion, EmptyCloudAndWrongFieldsAreErrorsNamingCameraAndFrame) {
+  const auto expectError = [](const sensor_msgs::PointCloud2& c, const std::string& what) {
+    try {
+      rossini_ros::toWorldPoints(c, Eigen::Isometry3d::Identity(), "cam_a");
+      ADD_FAILURE() << "no error for " << what;
+    } catch (const rossini_ros::CloudError& e) {
+      const std::string msg = e.what();
+      EXPECT_NE(msg.find("camera cam_a"), std::string::npos) << msg;
+      EXPECT_NE(msg.find("cam_a_optical_frame"), std::string::npos) << msg;
+      EXPECT_NE(msg.find(what), std::string::npos) << msg;
+    }
+  };
+  expectError(xyzCloud(0), "empty");
+  sensor_msgs::PointCloud2 no_z = xyzCloud(4);
+  no_z.fields.pop_back();
+  expectError(no_z, "no field 'z'");
+  sensor_msgs::PointCloud2 wrong = xyzCloud(4);
+  wrong.fields[0].datatype = sensor_msgs::PointField::FLOAT64;
+  expectError(wrong, "not one FLOAT32");
+  sensor_msgs::PointCloud2 short_data = xyzCloud(4);
+  short_data.data.resize(10);
+  expectError(short_data, "data size");
 }

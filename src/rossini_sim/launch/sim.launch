@@ -3,7 +3,7 @@
        manager, so that RS4/perception nodelets can join it and take the clouds zero-copy). -->
   <arg name="cell" default="lab"/>
   <arg name="robot" default="arm"/>
-  <arg name="human_script" default="$(find rossini_sim)/scripts/lab_walk_in.yaml"/>
+  <arg name="human_script" default="$(find rossini_sim)/humans/lab_walk_in.yaml"/>
   <arg name="real_time_factor" default="1.0"/>
   <arg name="manager" default="sim_sensing_manager"/>
   <arg name="start_manager" default="true"/>

@@ -98,7 +98,7 @@ TEST(HumanScript, SampleLabScriptIsValidForTheLabCell) {
   const std::string lab = std::string(ROSSINI_DESCRIPTION_DIR) + "/cells/lab.yaml";
   ASSERT_TRUE(std::ifstream(lab).good()) << lab << " is missing";
   const auto cell = rossini_core::loadCell(lab, ROSSINI_DESCRIPTION_DIR);
-  const HumanScript s = HumanScript::load(std::string(SIM_TEST_DIR) + "/../scripts/lab_walk_in.yaml",
+  const HumanScript s = HumanScript::load(std::string(SIM_TEST_DIR) + "/../humans/lab_walk_in.yaml",
                                           HumanScriptContext::fromCell(cell, ROSSINI_DESCRIPTION_DIR));
   EXPECT_GE(s.segments.size(), 3u);
 }

@@ -1,8 +1,8 @@
-#include "rossini_rs4/cloud_conversion.h"
+#include "rossini_ros/point_cloud.h"
 
 #include <cstring>
 
-namespace rossini_rs4 {
+namespace rossini_ros {
 
 std::vector<Eigen::Vector3f> toWorldPoints(const sensor_msgs::PointCloud2& cloud, const Eigen::Isometry3d& world_from_cloud,
                                            const std::string& camera) {
@@ -42,4 +42,4 @@ std::vector<Eigen::Vector3f> toWorldPoints(const sensor_msgs::PointCloud2& cloud
   return out;
 }
 
-}  // namespace rossini_rs4
+}  // namespace rossini_ros

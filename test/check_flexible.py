@@ -20,30 +20,24 @@ human scripts), ~out, ~duration (sim s per run), ~timeout (wall s per run), ~por
 """
 import json
 import os
-import subprocess
 import sys
 import unittest
 
 import rospy
 import rostest
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from system_run import run_launch  # noqa: E402
+
 
 def run_experiment(runner, launch, script, beta, out, duration, port, timeout):
-    """One roslaunch of the experiment through tools/launch_runner.py; returns (summary dict or None, the
-    processes that died other than the driver's clean exit)."""
-    os.makedirs(out, exist_ok=True)
-    summary, status = os.path.join(out, "summary.json"), os.path.join(out, "status.json")
-    for f in (summary, status):
-        if os.path.exists(f):
-            os.remove(f)
-    subprocess.call(["/usr/bin/python3", runner, "--port", str(port), "--log", os.path.join(out, "launch.log"),
-                     "--timeout", str(timeout), "--status", status, "--expect-exit", "flexible_execution_experiment",
-                     "--label", os.path.basename(out), launch, "human_script:=" + script, "beta_enabled:=" + beta,
-                     "out:=" + out, "duration:=%s" % duration, "snapshots:=false"])
-    failed = ["runner wrote no status"]
-    if os.path.exists(status):
-        with open(status) as f:
-            failed = json.load(f)["failed"]
+    """One roslaunch of the experiment; returns (summary dict or None, the processes that died other than the
+    driver's clean exit)."""
+    args = ["human_script:=" + script, "beta_enabled:=" + beta, "out:=" + out, "duration:=%s" % duration,
+            "snapshots:=false"]
+    _, failed = run_launch(runner, launch, out, port, timeout, "flexible_execution_experiment", args,
+                           outputs=("summary.json",))
+    summary = os.path.join(out, "summary.json")
     if not os.path.exists(summary):
         return None, failed
     with open(summary) as f:

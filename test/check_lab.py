@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""rostest checker of the lab use case (test/lab.test at the repository root): runs launch/lab.launch three times,
+"""rostest checker of the lab use case (test/lab.test): runs launch/lab.launch three times,
 each with a roslaunch of its own on its own loopback port: the slow human with the baseline scheduler, then with
 the proposed one (penalty), then the human who hinders the robot (~hinder_script) with the proposed one. It asserts
 on their run records and run_recorder summaries:
@@ -18,39 +18,30 @@ Parameters (private): ~lab_launch (path of launch/lab.launch), ~runner (tools/la
 """
 import json
 import os
-import subprocess
 import sys
 import time
 import unittest
 
+import rospkg
 import rospy
 import rostest
 import yaml
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(rospkg.RosPack().get_path("rossini_cognitive"), "test"))
 from check_job_run import check_record  # noqa: E402
+from system_run import run_launch  # noqa: E402
 
 
 def run_lab(runner, launch, scheduler, out, rtf, port, timeout, human_script=None):
-    """One lab run through tools/launch_runner.py (the scheduler is required: the launch ends with the job);
-    returns (the run record's path or None, the processes that died other than the scheduler's clean exit)."""
-    os.makedirs(out, exist_ok=True)
-    status = os.path.join(out, "status.json")
-    if os.path.exists(status):
-        os.remove(status)
-    args = ["/usr/bin/python3", runner, "--port", str(port), "--log", os.path.join(out, "launch.log"), "--timeout",
-            str(timeout), "--status", status, "--expect-exit", "scheduler", "--label", os.path.basename(out), launch,
-            "scheduler:=" + scheduler, "out:=" + out, "real_time_factor:=%s" % rtf, "snapshots:=false"]
+    """One lab run (the scheduler is required: the launch ends with the job); returns (the run record's path or
+    None, the processes that died other than the scheduler's clean exit)."""
+    args = ["scheduler:=" + scheduler, "out:=" + out, "real_time_factor:=%s" % rtf, "snapshots:=false"]
     if human_script:
         args.append("human_script:=" + human_script)
-    subprocess.call(args)
-    failed = ["runner wrote no status"]
-    if os.path.exists(status):
-        with open(status) as f:
-            st = json.load(f)
-        if st["ended"] == "timeout":
-            return None, st["failed"]
-        failed = st["failed"]
+    ended, failed = run_launch(runner, launch, out, port, timeout, "scheduler", args)
+    if ended == "timeout":
+        return None, failed
     records = [f for f in os.listdir(out) if f.startswith("lab_") and f.endswith(".yaml")]
     return (os.path.join(out, records[0]) if records else None), failed
 

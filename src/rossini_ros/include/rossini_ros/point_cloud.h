@@ -1,5 +1,5 @@
-/// @file cloud_conversion.h
-/// sensor_msgs/PointCloud2 -> points in `world` for the RS4 core (needs sensor_msgs, not roscpp).
+/// @file point_cloud.h
+/// sensor_msgs/PointCloud2 -> points in the world frame, with the checks RS4 needs.
 #pragma once
 
 #include <sensor_msgs/PointCloud2.h>
@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-namespace rossini_rs4 {
+namespace rossini_ros {
 
 /// A cloud the monitor cannot use; what() names the camera, the frame and the problem.
 class CloudError : public std::runtime_error {
@@ -25,4 +25,4 @@ class CloudError : public std::runtime_error {
 std::vector<Eigen::Vector3f> toWorldPoints(const sensor_msgs::PointCloud2& cloud, const Eigen::Isometry3d& world_from_cloud,
                                            const std::string& camera);
 
-}  // namespace rossini_rs4
+}  // namespace rossini_ros
