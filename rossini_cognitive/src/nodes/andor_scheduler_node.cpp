@@ -9,6 +9,7 @@
 #include <ros/ros.h>
 #include <rossini_msgs/HumanCommand.h>
 #include <rossini_msgs/TaskEvent.h>
+#include <rossini_ros/node_main.h>
 #include <rossini_ros/topics.h>
 #include <std_msgs/String.h>
 
@@ -24,9 +25,9 @@ using Event = rossini_msgs::TaskEvent;
 struct Params {
   std::string job;
   std::string operator_name = "operator";
-  bool robot = true;              ///< a robot actor is present at the start
+  bool robot = true;  ///< a robot actor is present at the start
   std::string robot_name = "robot";
-  std::string skills_file;        ///< empty: the operator's level is ~operator_level
+  std::string skills_file;  ///< empty: the operator's level is ~operator_level
   int operator_level = 1;
   int successes_per_level = 10;
   double tick_rate = 20.0;
@@ -89,9 +90,12 @@ class AndOrSchedulerNode {
         human_task_ = a.task;
       }
     }
-    for (std::size_t k = logged; k < scheduler_->log().size(); ++k) ROS_INFO("andor_scheduler: %s", scheduler_->log()[k].c_str());
-    if (scheduler_->finished()) finish(true);
-    else if (scheduler_->stuck()) finish(false);
+    for (std::size_t k = logged; k < scheduler_->log().size(); ++k)
+      ROS_INFO("andor_scheduler: %s", scheduler_->log()[k].c_str());
+    if (scheduler_->finished())
+      finish(true);
+    else if (scheduler_->stuck())
+      finish(false);
   }
 
   bool hasRobot() const { return robot_present_; }
@@ -113,7 +117,8 @@ class AndOrSchedulerNode {
       return;
     }
     const std::string task = c.task_id.empty() ? human_task_ : c.task_id;
-    if (task.empty() || !scheduler_->running().count(task) || scheduler_->graph().task(task).actor != ActorKind::Human) {
+    if (task.empty() || !scheduler_->running().count(task) ||
+        scheduler_->graph().task(task).actor != ActorKind::Human) {
       publishEvent(c.task_id, ActorKind::Human, Event::REFUSED, "task '" + task + "' is not the human's current task");
       return;
     }
@@ -133,16 +138,19 @@ class AndOrSchedulerNode {
         const auto task = scheduler_->removeActor(name);
         if (name == params_.robot_name) robot_present_ = false;
         if (task && name == params_.robot_name) robot_client_.cancel();
-        ROS_WARN("andor_scheduler: actor %s removed%s", name.c_str(), task ? (", task " + *task + " returned").c_str() : "");
+        ROS_WARN("andor_scheduler: actor %s removed%s", name.c_str(),
+                 task ? (", task " + *task + " returned").c_str() : "");
       } else if (verb == "add") {
         const ActorKind k = actorKindFromString(kind);
         if (k == ActorKind::Robot && robot_present_)
-          throw std::invalid_argument("actor command '" + m.data + "' refused: the execution layer drives one robot, and " +
-                                      params_.robot_name + " is present");
+          throw std::invalid_argument("actor command '" + m.data +
+                                      "' refused: the execution layer drives one robot, and " + params_.robot_name +
+                                      " is present");
         scheduler_->addActor({name, k, k == ActorKind::Human ? level : 0});
         if (k == ActorKind::Robot) robot_present_ = true;
       } else {
-        throw std::invalid_argument("unknown actor command '" + m.data + "' (remove NAME | add NAME human|robot [LEVEL])");
+        throw std::invalid_argument("unknown actor command '" + m.data +
+                                    "' (remove NAME | add NAME human|robot [LEVEL])");
       }
     } catch (const std::exception& e) {
       ROS_ERROR("andor_scheduler: %s", e.what());
@@ -154,19 +162,23 @@ class AndOrSchedulerNode {
     done_ = true;
     if (completed && !params_.skills_file.empty()) {
       bool rose = false;
-      for (const auto& t : human_executed_) rose |= skills_.recordSuccess(params_.operator_name, scheduler_->graph().task(t).level);
+      for (const auto& t : human_executed_)
+        rose |= skills_.recordSuccess(params_.operator_name, scheduler_->graph().task(t).level);
       try {
         skills_.save(params_.skills_file);
       } catch (const std::exception& e) {
         ROS_ERROR("andor_scheduler: %s", e.what());
       }
-      if (rose) ROS_INFO("andor_scheduler: %s is now at level %d", params_.operator_name.c_str(), skills_.level(params_.operator_name));
+      if (rose)
+        ROS_INFO("andor_scheduler: %s is now at level %d", params_.operator_name.c_str(),
+                 skills_.level(params_.operator_name));
     }
     std::ostringstream executed;
     for (const auto& t : scheduler_->done()) executed << t << ",";
     publishEvent("", ActorKind::Robot, Event::JOB_FINISHED,
                  std::string(completed ? "completed" : "stuck") + " executed=" + executed.str());
-    ROS_INFO("andor_scheduler: job %s", completed ? "completed" : "cannot progress (no actor can take any remaining task)");
+    ROS_INFO("andor_scheduler: job %s",
+             completed ? "completed" : "cannot progress (no actor can take any remaining task)");
     human_task_pub_.clear();
     if (params_.shutdown_when_done) ros::shutdown();
   }
@@ -195,14 +207,5 @@ class AndOrSchedulerNode {
 }  // namespace rossini_cognitive
 
 int main(int argc, char** argv) {
-  ros::init(argc, argv, "andor_scheduler");
-  ros::NodeHandle nh, pnh("~");
-  try {
-    rossini_cognitive::AndOrSchedulerNode node(nh, pnh);
-    ros::spin();
-  } catch (const std::exception& e) {
-    ROS_FATAL("andor_scheduler: %s", e.what());
-    return 1;
-  }
-  return 0;
+  return rossini_ros::spinNode<rossini_cognitive::AndOrSchedulerNode>(argc, argv, "andor_scheduler");
 }

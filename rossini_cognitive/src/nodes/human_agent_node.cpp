@@ -8,6 +8,7 @@
 #include <ros/ros.h>
 #include <rossini_msgs/HumanCommand.h>
 #include <rossini_msgs/HumanState.h>
+#include <rossini_ros/node_main.h>
 #include <rossini_ros/topics.h>
 #include <std_msgs/String.h>
 
@@ -25,8 +26,8 @@ struct ScriptedMessage {
 };
 
 struct Params {
-  std::string job_file;            ///< optional: nominal times and areas of the tasks
-  double default_duration = 5.0;   ///< [s] for tasks not in a job file (e.g. AND/OR jobs)
+  std::string job_file;           ///< optional: nominal times and areas of the tasks
+  double default_duration = 5.0;  ///< [s] for tasks not in a job file (e.g. AND/OR jobs)
   double slowdown = 1.0;
   std::map<std::string, double> durations;  ///< [s] per-task overrides
   std::vector<ScriptedMessage> messages;
@@ -43,7 +44,8 @@ Params readParameters(const ros::NodeHandle& pnh) {
   if (!(p.slowdown > 0.0)) throw std::runtime_error("parameter ~slowdown must be > 0");
   XmlRpc::XmlRpcValue v;
   if (pnh.getParam("durations", v)) {
-    if (v.getType() != XmlRpc::XmlRpcValue::TypeStruct) throw std::runtime_error("parameter ~durations must be a map task -> seconds");
+    if (v.getType() != XmlRpc::XmlRpcValue::TypeStruct)
+      throw std::runtime_error("parameter ~durations must be a map task -> seconds");
     for (auto& kv : v) {
       const double d = kv.second.getType() == XmlRpc::XmlRpcValue::TypeInt ? double(int(kv.second)) : double(kv.second);
       if (!(d > 0.0)) throw std::runtime_error("parameter ~durations/" + kv.first + " must be > 0");
@@ -57,11 +59,15 @@ Params readParameters(const ros::NodeHandle& pnh) {
       const std::string where = "parameter ~messages[" + std::to_string(i) + "]";
       if (!v[i].hasMember("time") || !v[i].hasMember("command") || !v[i].hasMember("task"))
         throw std::runtime_error(where + " needs time, command and task");
-      m.time = v[i]["time"].getType() == XmlRpc::XmlRpcValue::TypeInt ? double(int(v[i]["time"])) : double(v[i]["time"]);
+      m.time =
+          v[i]["time"].getType() == XmlRpc::XmlRpcValue::TypeInt ? double(int(v[i]["time"])) : double(v[i]["time"]);
       const std::string c = v[i]["command"];
-      if (c == "reassign") m.command = rossini_msgs::HumanCommand::REASSIGN;
-      else if (c == "delegate") m.command = rossini_msgs::HumanCommand::DELEGATE;
-      else throw std::runtime_error(where + ".command must be reassign or delegate, got '" + c + "'");
+      if (c == "reassign")
+        m.command = rossini_msgs::HumanCommand::REASSIGN;
+      else if (c == "delegate")
+        m.command = rossini_msgs::HumanCommand::DELEGATE;
+      else
+        throw std::runtime_error(where + ".command must be reassign or delegate, got '" + c + "'");
       m.task = static_cast<std::string>(v[i]["task"]);
       p.messages.push_back(m);
     }
@@ -118,7 +124,8 @@ class HumanAgent {
         c.command = m.command;
         c.task_id = m.task;
         command_pub_.publish(c);
-        ROS_INFO("human_agent: sends %s %s", m.command == rossini_msgs::HumanCommand::REASSIGN ? "reassign" : "delegate", m.task.c_str());
+        ROS_INFO("human_agent: sends %s %s",
+                 m.command == rossini_msgs::HumanCommand::REASSIGN ? "reassign" : "delegate", m.task.c_str());
       }
     }
     const double elapsed = task_.empty() ? 0.0 : (now - started_).toSec();
@@ -163,15 +170,4 @@ class HumanAgent {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  ros::init(argc, argv, "human_agent");
-  ros::NodeHandle nh, pnh("~");
-  try {
-    HumanAgent agent(nh, pnh);
-    ros::spin();
-  } catch (const std::exception& e) {
-    ROS_FATAL("human_agent: %s", e.what());
-    return 1;
-  }
-  return 0;
-}
+int main(int argc, char** argv) { return rossini_ros::spinNode<HumanAgent>(argc, argv, "human_agent"); }

@@ -12,6 +12,7 @@
 #include <rossini_msgs/HumanState.h>
 #include <rossini_msgs/Schedule.h>
 #include <rossini_msgs/TaskEvent.h>
+#include <rossini_ros/node_main.h>
 #include <rossini_ros/topics.h>
 
 #include <memory>
@@ -28,11 +29,11 @@ struct Params {
   std::vector<std::string> job_files;  ///< the work shift, in order
   std::string scheduler = "penalty";
   int levels = 0;
-  double time_limit = 10.0;            ///< [s] MILP time limit
-  double tick_rate = 20.0;             ///< [Hz] scheduling decisions
-  double human_state_timeout = 1.0;    ///< [s] older HumanState is ignored (t_res falls back to nominal)
-  double homing_time = 5.0;            ///< [s]
-  std::string output_dir;              ///< run records go here; empty = none
+  double time_limit = 10.0;          ///< [s] MILP time limit
+  double tick_rate = 20.0;           ///< [Hz] scheduling decisions
+  double human_state_timeout = 1.0;  ///< [s] older HumanState is ignored (t_res falls back to nominal)
+  double homing_time = 5.0;          ///< [s]
+  std::string output_dir;            ///< run records go here; empty = none
   bool shutdown_when_done = false;
 };
 
@@ -181,14 +182,16 @@ class SchedulerNode {
     switch (cmd.command) {
       case rossini_msgs::HumanCommand::DONE:
         if (!cmd.task_id.empty() && (!current || *current != cmd.task_id))
-          refusal = "task '" + cmd.task_id + "' is not the human's current task" + (current ? " ('" + *current + "')" : "");
+          refusal =
+              "task '" + cmd.task_id + "' is not the human's current task" + (current ? " ('" + *current + "')" : "");
         else
           refusal = scheduler_->humanFinished(now());
         if (refusal.empty()) publishEvent(*current, Agent::Human, Event::SUCCEEDED, 0, "");
         break;
       case rossini_msgs::HumanCommand::REASSIGN:
         refusal = scheduler_->humanMessage(DynamicScheduler::HumanMessage::Reassign, cmd.task_id, now());
-        if (refusal.empty()) publishEvent(cmd.task_id, Agent::Human, Event::REASSIGNED, 0, "reassign: the human takes it");
+        if (refusal.empty())
+          publishEvent(cmd.task_id, Agent::Human, Event::REASSIGNED, 0, "reassign: the human takes it");
         break;
       case rossini_msgs::HumanCommand::DELEGATE:
         refusal = scheduler_->humanMessage(DynamicScheduler::HumanMessage::Delegate, cmd.task_id, now());
@@ -197,8 +200,7 @@ class SchedulerNode {
           if (current && *current == cmd.task_id) human_task_.clear();  // the human stops its delegated task
         }
         break;
-      default:
-        refusal = "unknown command " + std::to_string(cmd.command);
+      default: refusal = "unknown command " + std::to_string(cmd.command);
     }
     if (!refusal.empty()) {
       ROS_WARN("scheduler: human command refused: %s", refusal.c_str());
@@ -256,7 +258,8 @@ class SchedulerNode {
     schedule_pub_.publish(msg);
   }
 
-  void publishEvent(const std::string& task, Agent agent, std::uint8_t event, std::uint8_t error, const std::string& detail) {
+  void publishEvent(const std::string& task, Agent agent, std::uint8_t event, std::uint8_t error,
+                    const std::string& detail) {
     events_.publish(scheduler_ ? scheduler_->job().name : "", task, agent == Agent::Human, event, error, detail);
   }
 
@@ -274,7 +277,8 @@ class SchedulerNode {
     if (!params_.output_dir.empty()) {
       record_path = params_.output_dir + "/" + job.name + "_" + params_.scheduler + ".yaml";
       try {
-        writeRunRecord(record_path, job, assignment_, params_.scheduler, scheduler_->record(), scheduler_->events(), quality);
+        writeRunRecord(record_path, job, assignment_, params_.scheduler, scheduler_->record(), scheduler_->events(),
+                       quality);
       } catch (const std::exception& e) {
         ROS_ERROR("scheduler: %s", e.what());
         record_path.clear();
@@ -283,8 +287,9 @@ class SchedulerNode {
     std::ostringstream detail;
     detail << (completed ? "completed" : "aborted") << " makespan=" << k.makespan << " record=" << record_path;
     publishEvent("", Agent::Robot, Event::JOB_FINISHED, 0, detail.str());
-    ROS_INFO("scheduler: job '%s' %s: makespan %.1f s (nominal %.1f s), idle human %.1f s robot %.1f s", job.name.c_str(),
-             completed ? "done" : "aborted", k.makespan, assignment_.cycle_time, k.human_idle, k.robot_idle);
+    ROS_INFO("scheduler: job '%s' %s: makespan %.1f s (nominal %.1f s), idle human %.1f s robot %.1f s",
+             job.name.c_str(), completed ? "done" : "aborted", k.makespan, assignment_.cycle_time, k.human_idle,
+             k.robot_idle);
     scheduler_.reset();
     human_task_.clear();
     if (!completed || ++job_index_ >= jobs_.size()) {
@@ -317,14 +322,5 @@ class SchedulerNode {
 }  // namespace rossini_cognitive
 
 int main(int argc, char** argv) {
-  ros::init(argc, argv, "scheduler");
-  ros::NodeHandle nh, pnh("~");
-  try {
-    rossini_cognitive::SchedulerNode node(nh, pnh);
-    ros::spin();
-  } catch (const std::exception& e) {
-    ROS_FATAL("scheduler: %s", e.what());
-    return 1;
-  }
-  return 0;
+  return rossini_ros::spinNode<rossini_cognitive::SchedulerNode>(argc, argv, "scheduler");
 }

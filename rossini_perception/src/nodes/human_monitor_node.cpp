@@ -6,6 +6,7 @@
 #include <ros/ros.h>
 #include <rossini_msgs/HumanSkeleton.h>
 #include <rossini_msgs/HumanState.h>
+#include <rossini_ros/node_main.h>
 #include <rossini_ros/topics.h>
 #include <std_msgs/String.h>
 
@@ -102,13 +103,5 @@ class HumanMonitorNode {
 }  // namespace rossini_perception
 
 int main(int argc, char** argv) {
-  ros::init(argc, argv, "human_monitor");
-  try {
-    rossini_perception::HumanMonitorNode node{ros::NodeHandle(), ros::NodeHandle("~")};
-    ros::spin();
-  } catch (const std::exception& e) {
-    ROS_FATAL("human_monitor: %s", e.what());
-    return 1;
-  }
-  return 0;
+  return rossini_ros::spinNode<rossini_perception::HumanMonitorNode>(argc, argv, "human_monitor");
 }

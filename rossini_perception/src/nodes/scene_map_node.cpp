@@ -7,6 +7,7 @@
 
 #include <ros/ros.h>
 #include <rossini_msgs/SceneObjects.h>
+#include <rossini_ros/node_main.h>
 #include <rossini_ros/topics.h>
 #include <std_msgs/String.h>
 
@@ -41,7 +42,8 @@ class SceneMapNode {
     for (const auto& o : msg->objects) {
       ObjectObservation ob;
       ob.id = o.id;
-      const Eigen::Quaterniond q(o.pose.orientation.w, o.pose.orientation.x, o.pose.orientation.y, o.pose.orientation.z);
+      const Eigen::Quaterniond q(o.pose.orientation.w, o.pose.orientation.x, o.pose.orientation.y,
+                                 o.pose.orientation.z);
       ob.pose = Eigen::Isometry3d::Identity();
       ob.pose.translation() = Vec3(o.pose.position.x, o.pose.position.y, o.pose.position.z);
       ob.pose.linear() = q.norm() > 1e-9 ? q.normalized().toRotationMatrix() : Eigen::Matrix3d::Identity();
@@ -70,11 +72,17 @@ class SceneMapNode {
       m.id = o.id;
       m.type = o.type;
       m.area = o.area;
-      m.size.x = o.size.x(); m.size.y = o.size.y(); m.size.z = o.size.z();
+      m.size.x = o.size.x();
+      m.size.y = o.size.y();
+      m.size.z = o.size.z();
       const Eigen::Quaterniond q(o.pose.linear());
-      m.pose.position.x = o.pose.translation().x(); m.pose.position.y = o.pose.translation().y();
+      m.pose.position.x = o.pose.translation().x();
+      m.pose.position.y = o.pose.translation().y();
       m.pose.position.z = o.pose.translation().z();
-      m.pose.orientation.x = q.x(); m.pose.orientation.y = q.y(); m.pose.orientation.z = q.z(); m.pose.orientation.w = q.w();
+      m.pose.orientation.x = q.x();
+      m.pose.orientation.y = q.y();
+      m.pose.orientation.z = q.z();
+      m.pose.orientation.w = q.w();
       m.status = static_cast<std::uint8_t>(o.status);
       out->objects.push_back(m);
     }
@@ -91,13 +99,5 @@ class SceneMapNode {
 }  // namespace rossini_perception
 
 int main(int argc, char** argv) {
-  ros::init(argc, argv, "scene_map");
-  try {
-    rossini_perception::SceneMapNode node{ros::NodeHandle(), ros::NodeHandle("~")};
-    ros::spin();
-  } catch (const std::exception& e) {
-    ROS_FATAL("scene_map: %s", e.what());
-    return 1;
-  }
-  return 0;
+  return rossini_ros::spinNode<rossini_perception::SceneMapNode>(argc, argv, "scene_map");
 }

@@ -7,6 +7,7 @@
 
 #include <ros/package.h>
 #include <ros/ros.h>
+#include <rossini_ros/node_main.h>
 #include <rossini_ros/topics.h>
 #include <sensor_msgs/JointState.h>
 #include <std_msgs/Float64MultiArray.h>
@@ -36,7 +37,8 @@ Params readParameters(const ros::NodeHandle& pnh) {
   const rossini_core::CellDescription cell = rossini_core::loadCell(p.cell_file, p.description_dir);
   XmlRpc::XmlRpcValue v;
   if (pnh.getParam("goals", v)) {
-    if (v.getType() != XmlRpc::XmlRpcValue::TypeArray) throw std::runtime_error("parameter ~goals must be a list of lists");
+    if (v.getType() != XmlRpc::XmlRpcValue::TypeArray)
+      throw std::runtime_error("parameter ~goals must be a list of lists");
     for (int i = 0; i < v.size(); ++i) {
       std::vector<double> g;
       for (int j = 0; j < v[i].size(); ++j)
@@ -57,7 +59,8 @@ Params readParameters(const ros::NodeHandle& pnh) {
   for (std::size_t i = 0; i < p.goals.size(); ++i) {
     const Eigen::VectorXd q = Eigen::Map<const Eigen::VectorXd>(p.goals[i].data(), Eigen::Index(p.goals[i].size()));
     if (!chain.withinLimits(q))
-      throw std::runtime_error("goal " + std::to_string(i) + " has the wrong length or is outside the joint limits of " + p.robot);
+      throw std::runtime_error("goal " + std::to_string(i) +
+                               " has the wrong length or is outside the joint limits of " + p.robot);
   }
   return p;
 }
@@ -65,8 +68,9 @@ Params readParameters(const ros::NodeHandle& pnh) {
 class GoalCycler {
  public:
   GoalCycler(ros::NodeHandle nh, ros::NodeHandle pnh) : params_(readParameters(pnh)) {
-    const auto model = rossini_core::loadRobotModel(params_.description_dir,
-                                                    rossini_core::loadCell(params_.cell_file, params_.description_dir).robot(params_.robot).model);
+    const auto model = rossini_core::loadRobotModel(
+        params_.description_dir,
+        rossini_core::loadCell(params_.cell_file, params_.description_dir).robot(params_.robot).model);
     joint_names_ = model.chain().jointNames();
     pub_ = nh.advertise<std_msgs::Float64MultiArray>(rossini_ros::topics::positionCommand(params_.robot), 1);
     sub_ = nh.subscribe(rossini_ros::topics::kJointStates, 10, &GoalCycler::onJointStates, this);
@@ -84,8 +88,10 @@ class GoalCycler {
     bool known = true;
     for (std::size_t j = 0; j < joint_names_.size(); ++j) {
       auto it = position_.find(joint_names_[j]);
-      if (it == position_.end()) known = false;
-      else error = std::max(error, std::abs(it->second - goal[j]));
+      if (it == position_.end())
+        known = false;
+      else
+        error = std::max(error, std::abs(it->second - goal[j]));
     }
     if (known && error <= params_.tolerance) {
       if (reached_.isZero()) reached_ = ros::Time::now();
@@ -114,15 +120,4 @@ class GoalCycler {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  ros::init(argc, argv, "goal_cycler");
-  ros::NodeHandle nh, pnh("~");
-  try {
-    GoalCycler node(nh, pnh);
-    ros::spin();
-  } catch (const std::exception& e) {
-    ROS_FATAL("goal_cycler: %s", e.what());
-    return 1;
-  }
-  return 0;
-}
+int main(int argc, char** argv) { return rossini_ros::spinNode<GoalCycler>(argc, argv, "goal_cycler"); }

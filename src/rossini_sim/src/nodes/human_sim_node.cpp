@@ -20,6 +20,7 @@
 #include <rossini_ros/topics.h>
 
 #include <ros/ros.h>
+#include <rossini_ros/node_main.h>
 #include <std_msgs/String.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
@@ -38,22 +39,24 @@ namespace rossini_sim {
 class HumanSimNode {
  public:
   struct Params {
-    std::string cell_file;         ///< required: cells/<cell>.yaml (areas, robot links, frame)
-    std::string description_dir;   ///< rossini_description directory
-    std::string human_model;       ///< human/human.yaml (default: in description_dir)
-    std::string script;            ///< required: the human script
-    double rate = 240.0;           ///< [Hz] simulation and tracking rate
-    double noise_stddev = 0.005;   ///< [m] Gaussian noise on each tracked joint coordinate
-    double latency = 0.02;         ///< [s] delay between measurement and delivery of the skeleton
-    int noise_seed = 1;            ///< seed of the tracking noise
-    std::optional<int> seed;       ///< overrides the script's seed
+    std::string cell_file;            ///< required: cells/<cell>.yaml (areas, robot links, frame)
+    std::string description_dir;      ///< rossini_description directory
+    std::string human_model;          ///< human/human.yaml (default: in description_dir)
+    std::string script;               ///< required: the human script
+    double rate = 240.0;              ///< [Hz] simulation and tracking rate
+    double noise_stddev = 0.005;      ///< [m] Gaussian noise on each tracked joint coordinate
+    double latency = 0.02;            ///< [s] delay between measurement and delivery of the skeleton
+    int noise_seed = 1;               ///< seed of the tracking noise
+    std::optional<int> seed;          ///< overrides the script's seed
     std::optional<double> variation;  ///< overrides the script's variation
-    bool follow_tasks = false;     ///< walk to and work at the scheduler's current human task
-    double walk_speed = 1.0;       ///< [m/s] follow_tasks: walking speed
+    bool follow_tasks = false;        ///< walk to and work at the scheduler's current human task
+    double walk_speed = 1.0;          ///< [m/s] follow_tasks: walking speed
   };
 
   HumanSimNode(ros::NodeHandle nh, const ros::NodeHandle& pnh)
-      : params_(readParameters(pnh)), tf_listener_(tf_buffer_), noise_engine_(static_cast<std::uint32_t>(params_.noise_seed)) {
+      : params_(readParameters(pnh)),
+        tf_listener_(tf_buffer_),
+        noise_engine_(static_cast<std::uint32_t>(params_.noise_seed)) {
     const rossini_core::CellDescription cell = rossini_core::loadCell(params_.cell_file, params_.description_dir);
     frame_ = cell.frame;
     const HumanScriptContext context = HumanScriptContext::fromCell(cell, params_.description_dir);
@@ -62,21 +65,23 @@ class HumanSimNode {
     if (params_.variation) script.variation = *params_.variation;
     const std::size_t segments = script.segments.size();
     if (!script.interrupts.empty() && !params_.follow_tasks)
-      throw std::runtime_error("human script " + params_.script + " has interrupts, which fire on the scheduler's task events: set " +
+      throw std::runtime_error("human script " + params_.script +
+                               " has interrupts, which fire on the scheduler's task events: set " +
                                pnh.resolveName("follow_tasks") + " true");
     for (const auto& in : script.interrupts) {
       bool known = false;
       for (const auto& t : cell.tasks) known = known || t.task == in.when_robot_starts;
       if (!known)
-        throw std::runtime_error("human script " + params_.script + ": interrupt when_robot_starts '" + in.when_robot_starts +
-                                 "' is not a task of cell " + params_.cell_file);
+        throw std::runtime_error("human script " + params_.script + ": interrupt when_robot_starts '" +
+                                 in.when_robot_starts + "' is not a task of cell " + params_.cell_file);
     }
     interrupts_ = script.interrupts;
     sim_.emplace(rossini_core::loadHumanModel(params_.human_model), script.varied(), context.areas);
     if (params_.follow_tasks) {
       cell_ = cell;
       task_sub_ = nh.subscribe(rossini_ros::topics::kHumanTask, 10, &HumanSimNode::onHumanTask, this);
-      if (!interrupts_.empty()) event_sub_ = nh.subscribe(rossini_ros::topics::kTaskEvents, 50, &HumanSimNode::onTaskEvent, this);
+      if (!interrupts_.empty())
+        event_sub_ = nh.subscribe(rossini_ros::topics::kTaskEvents, 50, &HumanSimNode::onTaskEvent, this);
     }
     skeleton_pub_ = nh.advertise<rossini_msgs::HumanSkeleton>(rossini_ros::topics::kHumanSkeleton, 10);
     truth_pub_ = nh.advertise<rossini_msgs::CapsuleArray>(rossini_ros::topics::kGroundTruthHuman, 10);
@@ -106,9 +111,11 @@ class HumanSimNode {
     if (pnh.hasParam("variation")) p.variation = requiredParam<double>(pnh, "variation");
     p.follow_tasks = optionalParam(pnh, "follow_tasks", p.follow_tasks);
     p.walk_speed = optionalParam(pnh, "walk_speed", p.walk_speed);
-    if (!(p.walk_speed > 0.0)) throw std::runtime_error("parameter " + pnh.resolveName("walk_speed") + " must be > 0 m/s");
+    if (!(p.walk_speed > 0.0))
+      throw std::runtime_error("parameter " + pnh.resolveName("walk_speed") + " must be > 0 m/s");
     if (!(p.rate > 0.0)) throw std::runtime_error("parameter " + pnh.resolveName("rate") + " must be > 0 Hz");
-    if (!(p.noise_stddev >= 0.0)) throw std::runtime_error("parameter " + pnh.resolveName("noise_stddev") + " must be >= 0 m");
+    if (!(p.noise_stddev >= 0.0))
+      throw std::runtime_error("parameter " + pnh.resolveName("noise_stddev") + " must be >= 0 m");
     if (!(p.latency >= 0.0)) throw std::runtime_error("parameter " + pnh.resolveName("latency") + " must be >= 0 s");
     if (p.seed && *p.seed < 0) throw std::runtime_error("parameter " + pnh.resolveName("seed") + " must be >= 0");
     if (p.variation && !(*p.variation >= 0.0 && *p.variation < 1.0))
@@ -163,7 +170,8 @@ class HumanSimNode {
     // A new task during an interrupt: the interrupt is played to its end first.
     std::vector<HumanSegment> rest;
     if (sim_->segmentIndex() < interrupt_segments_.size())
-      rest = std::vector<HumanSegment>(interrupt_segments_.begin() + static_cast<long>(sim_->segmentIndex()), interrupt_segments_.end());
+      rest = std::vector<HumanSegment>(interrupt_segments_.begin() + static_cast<long>(sim_->segmentIndex()),
+                                       interrupt_segments_.end());
     interrupt_segments_ = rest;
     rest.insert(rest.end(), segments->begin(), segments->end());
     sim_->replaceSegments(rest);
@@ -179,8 +187,8 @@ class HumanSimNode {
       const auto resume = taskSegments(task_);
       if (resume) segments.insert(segments.end(), resume->begin(), resume->end());
       sim_->replaceSegments(segments);
-      ROS_INFO("human_sim: the robot started task %s: interrupting task '%s' for %zu scripted segment(s)", e->task_id.c_str(),
-               task_.c_str(), interrupt_segments_.size());
+      ROS_INFO("human_sim: the robot started task %s: interrupting task '%s' for %zu scripted segment(s)",
+               e->task_id.c_str(), task_.c_str(), interrupt_segments_.size());
       interrupts_.erase(it);
       return;
     }
@@ -224,9 +232,10 @@ class HumanSimNode {
     msg->valid = true;
     for (const auto& spec : model.capsules) {
       const std::size_t a = model.jointIndex(spec.a), b = model.jointIndex(spec.b);
-      const rossini_core::Vec3& v = m.velocities[a].norm() >= m.velocities[b].norm() ? m.velocities[a] : m.velocities[b];
-      msg->capsules.push_back(
-          rossini_ros::toMsg({m.positions[a], m.positions[b], spec.radius}, v, spec.name, rossini_msgs::Capsule::OWNER_HUMAN));
+      const rossini_core::Vec3& v =
+          m.velocities[a].norm() >= m.velocities[b].norm() ? m.velocities[a] : m.velocities[b];
+      msg->capsules.push_back(rossini_ros::toMsg({m.positions[a], m.positions[b], spec.radius}, v, spec.name,
+                                                 rossini_msgs::Capsule::OWNER_HUMAN));
     }
     truth_pub_.publish(msg);
   }
@@ -270,14 +279,4 @@ class HumanSimNode {
 
 }  // namespace rossini_sim
 
-int main(int argc, char** argv) {
-  ros::init(argc, argv, "human_sim");
-  try {
-    rossini_sim::HumanSimNode node(ros::NodeHandle(), ros::NodeHandle("~"));
-    ros::spin();
-  } catch (const std::exception& e) {
-    ROS_FATAL("human_sim: %s", e.what());
-    return 1;
-  }
-  return 0;
-}
+int main(int argc, char** argv) { return rossini_ros::spinNode<rossini_sim::HumanSimNode>(argc, argv, "human_sim"); }

@@ -11,6 +11,7 @@
 #include <geometry_msgs/TransformStamped.h>
 #include <geometry_msgs/Twist.h>
 #include <ros/ros.h>
+#include <rossini_ros/node_main.h>
 #include <sensor_msgs/JointState.h>
 #include <std_msgs/Float64MultiArray.h>
 #include <tf2_eigen/tf2_eigen.h>
@@ -56,13 +57,13 @@ class RobotSimNode {
     static_tf_.sendTransform(base);
 
     joint_states_pub_ = nh_.advertise<sensor_msgs::JointState>(rossini_ros::topics::kJointStates, 10);
-    velocity_sub_ = nh_.subscribe(rossini_ros::topics::velocityCommand(params_.robot), 1, &RobotSimNode::onVelocity, this,
-                                  ros::TransportHints().tcpNoDelay());
-    position_sub_ = nh_.subscribe(rossini_ros::topics::positionCommand(params_.robot), 1, &RobotSimNode::onPosition, this,
-                                  ros::TransportHints().tcpNoDelay());
+    velocity_sub_ = nh_.subscribe(rossini_ros::topics::velocityCommand(params_.robot), 1, &RobotSimNode::onVelocity,
+                                  this, ros::TransportHints().tcpNoDelay());
+    position_sub_ = nh_.subscribe(rossini_ros::topics::positionCommand(params_.robot), 1, &RobotSimNode::onPosition,
+                                  this, ros::TransportHints().tcpNoDelay());
     if (sim_->isMobile())
-      base_sub_ = nh_.subscribe(rossini_ros::topics::baseVelocityCommand(params_.robot), 1, &RobotSimNode::onTwist, this,
-                                ros::TransportHints().tcpNoDelay());
+      base_sub_ = nh_.subscribe(rossini_ros::topics::baseVelocityCommand(params_.robot), 1, &RobotSimNode::onTwist,
+                                this, ros::TransportHints().tcpNoDelay());
     timer_ = nh_.createTimer(ros::Duration(1.0 / rate), &RobotSimNode::onTimer, this);
     ROS_INFO("robot_sim %s: %s (%zu joints) at %.1f Hz, watchdog %d cycles, cell %s", params_.robot.c_str(),
              model_.model.c_str(), sim_->dof(), rate, params_.watchdog_cycles, cell.name.c_str());
@@ -77,7 +78,8 @@ class RobotSimNode {
     p.rate = optionalParam(pnh, "rate", p.rate);
     p.watchdog_cycles = optionalParam(pnh, "watchdog_cycles", p.watchdog_cycles);
     p.tf_rate = optionalParam(pnh, "tf_rate", p.tf_rate);
-    if (p.watchdog_cycles < 1) throw std::runtime_error("parameter " + pnh.resolveName("watchdog_cycles") + " must be >= 1");
+    if (p.watchdog_cycles < 1)
+      throw std::runtime_error("parameter " + pnh.resolveName("watchdog_cycles") + " must be >= 1");
     if (!(p.tf_rate > 0.0)) throw std::runtime_error("parameter " + pnh.resolveName("tf_rate") + " must be > 0");
     return p;
   }
@@ -161,14 +163,4 @@ class RobotSimNode {
 
 }  // namespace rossini_sim
 
-int main(int argc, char** argv) {
-  ros::init(argc, argv, "robot_sim");
-  try {
-    rossini_sim::RobotSimNode node(ros::NodeHandle(), ros::NodeHandle("~"));
-    ros::spin();
-  } catch (const std::exception& e) {
-    ROS_FATAL("robot_sim: %s", e.what());
-    return 1;
-  }
-  return 0;
-}
+int main(int argc, char** argv) { return rossini_ros::spinNode<rossini_sim::RobotSimNode>(argc, argv, "robot_sim"); }
