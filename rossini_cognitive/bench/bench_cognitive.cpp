@@ -52,7 +52,9 @@ int main(int argc, char** argv) {
   const std::string jobs_dir = argc > 1 ? argv[1] : ROSSINI_JOBS_DIR;
   const TaskAssigner assigner;
   std::printf("\n## Task assignment (MILP 2.3, GLPK), %s\n\n", "ms per solve");
-  std::printf("| job | tasks | levels | binaries | status | median [ms] | p90 [ms] | max [ms] |\n|---|---|---|---|---|---|---|---|\n");
+  std::printf(
+      "| job | tasks | levels | binaries | status | median [ms] | p90 [ms] | max [ms] "
+      "|\n|---|---|---|---|---|---|---|---|\n");
   for (const char* name : {"j1", "j2", "lab", "datalogic", "whirlpool", "schindler", "ima"}) {
     const Job job = loadJob(jobs_dir + "/" + name + ".yaml");
     std::vector<double> ms;
@@ -81,8 +83,8 @@ int main(int argc, char** argv) {
       optimal += a.status == Assignment::Status::Optimal;
     }
     const Stats s = stats(ms);
-    std::printf("| random DAG (%d samples) | %zu | <= %zu | <= %zu | %zu/%d optimal | %.2f | %.2f | %.2f |\n", samples, n,
-                levels, binaries, optimal, samples, s.median, s.p90, s.max);
+    std::printf("| random DAG (%d samples) | %zu | <= %zu | <= %zu | %zu/%d optimal | %.2f | %.2f | %.2f |\n", samples,
+                n, levels, binaries, optimal, samples, s.median, s.p90, s.max);
   }
 
   std::printf("\n## Rescheduling decision (DynamicScheduler::step, penalty variant, eq. 4.2 over all open tasks)\n\n");
@@ -105,8 +107,9 @@ int main(int argc, char** argv) {
   for (std::size_t n : {10, 20, 30}) decision(randomDag(n, rng), "random DAG");
 
   std::printf("\n## Resilient AND/OR scheduler (chapter 5): one scheduling step (Alg. 7 lines 8-16)\n\n");
-  std::printf("| graph | tasks | OR nodes | load + equivalences [ms] | step median [us] | step p90 [us] | step max [us] |\n"
-              "|---|---|---|---|---|---|---|\n");
+  std::printf(
+      "| graph | tasks | OR nodes | load + equivalences [ms] | step median [us] | step p90 [us] | step max [us] |\n"
+      "|---|---|---|---|---|---|---|\n");
   for (int n : {20, 100, 500}) {
     const auto t0 = Clock::now();
     const AndOrGraph g = randomAndOrGraph(7 + static_cast<unsigned>(n), n);
@@ -122,8 +125,8 @@ int main(int argc, char** argv) {
       for (const auto& x : assigned) s.taskResult(x.task, AndOrScheduler::Result::Executed);
     }
     const Stats st = stats(us);
-    std::printf("| random well-formed | %zu | %d | %.1f | %.1f | %.1f | %.1f |\n", g.tasks().size(), ors, load_ms, st.median,
-                st.p90, st.max);
+    std::printf("| random well-formed | %zu | %d | %.1f | %.1f | %.1f | %.1f |\n", g.tasks().size(), ors, load_ms,
+                st.median, st.p90, st.max);
   }
   return 0;
 }

@@ -100,8 +100,8 @@ class PrecedenceParser {
       return d;
     }
     const std::size_t start = pos_;
-    while (pos_ < s_.size() && (std::isalnum(static_cast<unsigned char>(s_[pos_])) || s_[pos_] == '_' || s_[pos_] == '.' ||
-                                s_[pos_] == '-' || s_[pos_] == '#'))
+    while (pos_ < s_.size() && (std::isalnum(static_cast<unsigned char>(s_[pos_])) || s_[pos_] == '_' ||
+                                s_[pos_] == '.' || s_[pos_] == '-' || s_[pos_] == '#'))
       ++pos_;
     if (pos_ == start) fail("a task id is expected");
     return {{s_.substr(start, pos_ - start)}};
@@ -252,8 +252,10 @@ std::string AndOrGraph::addChain(const std::string& failed, const std::vector<Re
     t.id = r.id + suffix;
     t.description = r.description;
     t.actor = r.actor;
-    if (previous.empty()) t.precedence = before;
-    else t.precedence.alternatives = {{previous}};
+    if (previous.empty())
+      t.precedence = before;
+    else
+      t.precedence.alternatives = {{previous}};
     previous = t.id;
     addTask(t);
   }
@@ -313,7 +315,7 @@ class RandomAndOr {
           out.alternatives.push_back(u);
         }
       if (out.alternatives.size() > 8) out.alternatives.resize(8);  // keep the DNF small
-    } else {  // OR
+    } else {                                                        // OR
       out = a;
       out.alternatives.insert(out.alternatives.end(), b.alternatives.begin(), b.alternatives.end());
     }

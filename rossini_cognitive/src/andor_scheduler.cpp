@@ -50,8 +50,8 @@ void HumanSkills::save(const std::string& path) const {
   YAML::Emitter y;
   y << YAML::BeginMap;
   for (const auto& [op, e] : entries_)
-    y << YAML::Key << op << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "level" << YAML::Value << e.level
-      << YAML::Key << "successes" << YAML::Value << e.successes << YAML::EndMap;
+    y << YAML::Key << op << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "level" << YAML::Value
+      << e.level << YAML::Key << "successes" << YAML::Value << e.successes << YAML::EndMap;
   y << YAML::EndMap;
   const auto parent = std::filesystem::path(path).parent_path();
   if (!parent.empty()) std::filesystem::create_directories(parent);

@@ -23,7 +23,8 @@ const char* toString(SchedulerVariant v) {
 
 ScheduleState::ScheduleState(Job job_in, const Assignment& assignment, SchedulerParams params_in)
     : job(std::move(job_in)), params(params_in) {
-  if (!assignment.ok()) throw std::invalid_argument("the dynamic scheduler needs a feasible assignment: " + assignment.message);
+  if (!assignment.ok())
+    throw std::invalid_argument("the dynamic scheduler needs a feasible assignment: " + assignment.message);
   for (const auto& l : assignment.levels) {
     Level lv;
     lv.human.assign(l.human.begin(), l.human.end());
@@ -42,7 +43,8 @@ const char* toString(SchedulerEvent::Kind kind) {
   return "?";
 }
 
-void ScheduleState::log(double now, SchedulerEvent::Kind kind, std::vector<std::string> tasks, Agent agent, std::string what) {
+void ScheduleState::log(double now, SchedulerEvent::Kind kind, std::vector<std::string> tasks, Agent agent,
+                        std::string what) {
   events.push_back({now, kind, std::move(tasks), agent, std::move(what)});
 }
 
@@ -137,7 +139,8 @@ DynamicScheduler::DynamicScheduler(Job job, const Assignment& assignment, std::u
   if (!strategy_) throw std::invalid_argument("the dynamic scheduler needs a scheduling strategy");
 }
 
-void DynamicScheduler::setHumanMonitoring(std::optional<double> remaining_time, std::vector<std::string> occupied_areas) {
+void DynamicScheduler::setHumanMonitoring(std::optional<double> remaining_time,
+                                          std::vector<std::string> occupied_areas) {
   s_.human_remaining = remaining_time;
   s_.occupied_areas = std::move(occupied_areas);
 }
@@ -218,7 +221,8 @@ void DynamicScheduler::stepByPrecedences(double now, Actions& actions) {
   startRobotIfIdle(now, actions);
   while (s_.level + 1 < s_.levels.size() && s_.levels[s_.level].human.empty() && s_.levels[s_.level].robot.empty()) {
     ++s_.level;
-    s_.log(now, SchedulerEvent::Kind::LevelStarted, {}, Agent::Robot, "level " + std::to_string(s_.level + 1) + " starts");
+    s_.log(now, SchedulerEvent::Kind::LevelStarted, {}, Agent::Robot,
+           "level " + std::to_string(s_.level + 1) + " starts");
   }
 }
 
@@ -232,12 +236,13 @@ void DynamicScheduler::stepByLevels(double now, Actions& actions) {
       actions.human_start = t;
     }
     startRobotIfIdle(now, actions);
-    const bool level_done = !s_.human_task && !s_.robot_task && s_.levels[s_.level].human.empty() &&
-                            s_.levels[s_.level].robot.empty();
+    const bool level_done =
+        !s_.human_task && !s_.robot_task && s_.levels[s_.level].human.empty() && s_.levels[s_.level].robot.empty();
     if (!level_done) break;
     ++s_.level;
     if (s_.level < s_.levels.size())
-      s_.log(now, SchedulerEvent::Kind::LevelStarted, {}, Agent::Robot, "level " + std::to_string(s_.level + 1) + " starts");
+      s_.log(now, SchedulerEvent::Kind::LevelStarted, {}, Agent::Robot,
+             "level " + std::to_string(s_.level + 1) + " starts");
   }
 }
 
@@ -287,7 +292,8 @@ std::string DynamicScheduler::reassignToHuman(const std::string& task, double no
     s_.removeFromPlan(task, nullptr, &level);
   }
   s_.levels[std::max(level, s_.level)].human.push_front(task);
-  s_.log(now, SchedulerEvent::Kind::Reassigned, {task}, Agent::Human, "reassign: the human takes " + task + " from the robot");
+  s_.log(now, SchedulerEvent::Kind::Reassigned, {task}, Agent::Human,
+         "reassign: the human takes " + task + " from the robot");
   return {};
 }
 
@@ -303,7 +309,8 @@ std::string DynamicScheduler::delegateToRobot(const std::string& task, double no
     s_.removeFromPlan(task, nullptr, &level);
   }
   s_.levels[std::max(level, s_.level)].robot.push_front(task);
-  s_.log(now, SchedulerEvent::Kind::Reassigned, {task}, Agent::Robot, "delegate: the robot takes " + task + " from the human");
+  s_.log(now, SchedulerEvent::Kind::Reassigned, {task}, Agent::Robot,
+         "delegate: the robot takes " + task + " from the human");
   return {};
 }
 

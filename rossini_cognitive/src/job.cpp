@@ -23,7 +23,8 @@ AgentTaskData readAgent(const Field& f) {
   d.capable = f.has("capable") ? f["capable"].boolean() : true;
   d.cost = f["cost"].positive();
   if (d.capable) {
-    if (!f.has("time")) f.fail("a capable agent needs a nominal time (key 'time'); write 'capable: false' if it cannot do the task");
+    if (!f.has("time"))
+      f.fail("a capable agent needs a nominal time (key 'time'); write 'capable: false' if it cannot do the task");
     d.time = f["time"].positive();
   } else if (f.has("time")) {
     f["time"].fail("an incapable agent has no time; remove it or set capable: true");
@@ -119,9 +120,12 @@ Job loadJob(const std::string& path) {
       Metric metric;
       metric.name = m["name"].str();
       const std::string type = m["type"].str();
-      if (type == "summed") metric.type = Metric::Type::Summed;
-      else if (type == "average") metric.type = Metric::Type::Average;
-      else m["type"].fail("must be summed (eq. 2.1) or average (eq. 2.2), got '" + type + "'");
+      if (type == "summed")
+        metric.type = Metric::Type::Summed;
+      else if (type == "average")
+        metric.type = Metric::Type::Average;
+      else
+        m["type"].fail("must be summed (eq. 2.1) or average (eq. 2.2), got '" + type + "'");
       metric.max = m["max"].positive();
       if (std::any_of(job.metrics.begin(), job.metrics.end(), [&](const Metric& o) { return o.name == metric.name; }))
         m["name"].fail("duplicate metric '" + metric.name + "'");

@@ -29,9 +29,8 @@ SimulationResult simulateJob(const Job& job, const Assignment& assignment, Sched
   };
 
   for (int guard = 0; guard < 100000; ++guard) {
-    scheduler.setHumanMonitoring(human.monitored && scheduler.humanTask() ? std::optional<double>(human_end - now)
-                                                                          : std::nullopt,
-                                 humanArea());
+    scheduler.setHumanMonitoring(
+        human.monitored && scheduler.humanTask() ? std::optional<double>(human_end - now) : std::nullopt, humanArea());
     const auto actions = scheduler.step(now);
     if (actions.abort_robot) robot_end = kNever;
     if (actions.human_start) human_end = now + realHuman(*actions.human_start);
@@ -42,7 +41,8 @@ SimulationResult simulateJob(const Job& job, const Assignment& assignment, Sched
       if (t != kHomeTask) {
         const std::string& area = job.tasks[job.taskIndex(t)].area;
         const auto occupied = humanArea();
-        if (robot.fails_in_human_area && !area.empty() && std::count(occupied.begin(), occupied.end(), area)) robot_will_fail = true;
+        if (robot.fails_in_human_area && !area.empty() && std::count(occupied.begin(), occupied.end(), area))
+          robot_will_fail = true;
         if (failures_left[t] > 0) {
           --failures_left[t];
           robot_will_fail = true;
@@ -72,7 +72,8 @@ SimulationResult simulateJob(const Job& job, const Assignment& assignment, Sched
       const bool was_human_task = scheduler.humanTask() && *scheduler.humanTask() == m.task;
       const std::string refusal = scheduler.humanMessage(m.message, m.task, now);
       if (!refusal.empty()) result.error += (result.error.empty() ? "" : "; ") + std::string("refused: ") + refusal;
-      if (refusal.empty() && m.message == DynamicScheduler::HumanMessage::Delegate && was_human_task) human_end = kNever;
+      if (refusal.empty() && m.message == DynamicScheduler::HumanMessage::Delegate && was_human_task)
+        human_end = kNever;
     }
   }
   result.completed = scheduler.finished();

@@ -98,9 +98,9 @@ void writeRunRecord(const std::string& path, const Job& job, const Assignment& a
   emitTimeline(y, record);
   y << YAML::Key << "events" << YAML::Value << YAML::BeginSeq;
   for (const auto& e : events) {
-    y << YAML::Flow << YAML::BeginMap << YAML::Key << "time" << YAML::Value << e.time << YAML::Key << "kind" << YAML::Value
-      << toString(e.kind) << YAML::Key << "tasks" << YAML::Value << YAML::Flow << e.tasks << YAML::Key << "agent" << YAML::Value
-      << toString(e.agent) << YAML::Key << "what" << YAML::Value << e.what << YAML::EndMap;
+    y << YAML::Flow << YAML::BeginMap << YAML::Key << "time" << YAML::Value << e.time << YAML::Key << "kind"
+      << YAML::Value << toString(e.kind) << YAML::Key << "tasks" << YAML::Value << YAML::Flow << e.tasks << YAML::Key
+      << "agent" << YAML::Value << toString(e.agent) << YAML::Key << "what" << YAML::Value << e.what << YAML::EndMap;
   }
   y << YAML::EndSeq << YAML::EndMap;
   const auto parent = std::filesystem::path(path).parent_path();

@@ -26,7 +26,8 @@ class BaselineStrategy : public SchedulingStrategy {
   SchedulerVariant variant() const override { return SchedulerVariant::Baseline; }
   bool acceptsSwaps() const override { return false; }
   std::optional<std::string> pickRobotTask(ScheduleState& s, double) const override { return popOwnTask(s); }
-  bool robotFailed(ScheduleState& s, const std::string& task, int, const std::string& detail, double now) const override {
+  bool robotFailed(ScheduleState& s, const std::string& task, int, const std::string& detail,
+                   double now) const override {
     // The planner keeps searching: the same task again.
     s.levels[s.level].robot.push_front(task);
     s.log(now, Kind::Retry, {task}, Agent::Robot, "baseline: robot retries " + task + " (" + detail + ")");
@@ -45,12 +46,14 @@ class ReschedulingStrategy : public SchedulingStrategy {
     return popOwnTask(s);
   }
 
-  bool robotFailed(ScheduleState& s, const std::string& task, int, const std::string& detail, double now) const override {
+  bool robotFailed(ScheduleState& s, const std::string& task, int, const std::string& detail,
+                   double now) const override {
     // Alg. 3 lines 15-19: M_R = delegate(T_R) when the human can do it; a homing task first.
     if (!s.exHuman(task)) return false;
     s.levels[s.level].human.push_front(task);
     s.levels[s.level].robot.push_front(kHomeTask);
-    s.log(now, Kind::Reassigned, {task}, Agent::Human, "delegate: robot failed " + task + " (" + detail + "), the human takes it");
+    s.log(now, Kind::Reassigned, {task}, Agent::Human,
+          "delegate: robot failed " + task + " (" + detail + "), the human takes it");
     return true;
   }
 
@@ -79,7 +82,8 @@ class ReschedulingStrategy : public SchedulingStrategy {
     if (moved.empty()) return;
     std::string list;
     for (const auto& t : moved) list += (list.empty() ? "" : ", ") + t;
-    s.log(now, Kind::Reassigned, moved, Agent::Robot, "reschedule: robot anticipates " + list + " into level " + std::to_string(s.level + 1));
+    s.log(now, Kind::Reassigned, moved, Agent::Robot,
+          "reschedule: robot anticipates " + list + " into level " + std::to_string(s.level + 1));
   }
 };
 
@@ -107,7 +111,8 @@ class PenaltyStrategy : public SchedulingStrategy {
           const Task& task = s.job.tasks[s.job.taskIndex(t)];
           const double dw = owner == Agent::Human ? task.robot.cost - task.human.cost : 0.0;
           const double dG = dw + (s.projectedMakespan(plan, now) - before) * inv_tmax;
-          const bool isHA = !task.area.empty() && std::count(s.occupied_areas.begin(), s.occupied_areas.end(), task.area);
+          const bool isHA =
+              !task.area.empty() && std::count(s.occupied_areas.begin(), s.occupied_areas.end(), task.area);
           const bool isFA = !task.area.empty() && s.failed_areas.count(task.area);
           gamma[t] = dG + (isHA ? 1.0 : 0.0) + (isFA ? 1.0 : 0.0) + s.params.big_m * s.unfinishedPredecessors(t) -
                      s.params.small_m * s.unfinishedSuccessors(t);  // eq. 4.2
@@ -173,7 +178,8 @@ class PenaltyStrategy : public SchedulingStrategy {
       return true;
     }
     s.levels[s.level].robot.push_back(task);
-    s.log(now, Kind::Retry, {task}, Agent::Robot, "penalty: robot failed " + task + " (" + detail + "), area " + area + " marked failed (isFA)");
+    s.log(now, Kind::Retry, {task}, Agent::Robot,
+          "penalty: robot failed " + task + " (" + detail + "), area " + area + " marked failed (isFA)");
     return true;
   }
 };

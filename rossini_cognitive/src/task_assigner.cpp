@@ -77,12 +77,13 @@ Model build(const Job& job, std::size_t L, unsigned families, int only_metric = 
     for (std::size_t i = 0; i < N; ++i) {
       const AgentTaskData& d = job.tasks[i].agent(a);
       for (std::size_t l = 0; l < L; ++l)
-        m.x[static_cast<int>(a)][i][l] = m.lp.addVariable(0, d.capable && l >= window[i].first && l <= window[i].second ? 1 : 0,
-                                                          d.cost, true,
-                                                          "x_" + std::string(toString(a)) + "_" + job.tasks[i].id + "_" + std::to_string(l + 1));
+        m.x[static_cast<int>(a)][i][l] =
+            m.lp.addVariable(0, d.capable && l >= window[i].first && l <= window[i].second ? 1 : 0, d.cost, true,
+                             "x_" + std::string(toString(a)) + "_" + job.tasks[i].id + "_" + std::to_string(l + 1));
     }
   }
-  for (std::size_t l = 0; l < L; ++l) m.c.push_back(m.lp.addVariable(0, LinearProgram::kInf, inv_tmax, false, "c_" + std::to_string(l + 1)));
+  for (std::size_t l = 0; l < L; ++l)
+    m.c.push_back(m.lp.addVariable(0, LinearProgram::kInf, inv_tmax, false, "c_" + std::to_string(l + 1)));
 
   for (std::size_t i = 0; i < N; ++i) {
     std::vector<std::pair<std::size_t, double>> t;
@@ -96,7 +97,8 @@ Model build(const Job& job, std::size_t L, unsigned families, int only_metric = 
       for (std::size_t i = 0; i < N; ++i)
         if (job.tasks[i].agent(a).capable) t.emplace_back(m.x[static_cast<int>(a)][i][l], job.tasks[i].agent(a).time);
       t.emplace_back(m.c[l], -1.0);
-      m.lp.addConstraint(t, -LinearProgram::kInf, 0, "cycle time of level " + std::to_string(l + 1) + " (" + toString(a) + ")");
+      m.lp.addConstraint(t, -LinearProgram::kInf, 0,
+                         "cycle time of level " + std::to_string(l + 1) + " (" + toString(a) + ")");
     }
   }
   if (families & kPrecedence) {
@@ -121,7 +123,8 @@ Model build(const Job& job, std::size_t L, unsigned families, int only_metric = 
         for (std::size_t i = 0; i < N; ++i)
           for (std::size_t l = 0; l < L; ++l)
             if (job.tasks[i].human.capable) t.emplace_back(m.x[h][i][l], job.tasks[i].quality_weights[k]);
-        m.lp.addConstraint(t, -LinearProgram::kInf, metric.max - s.K0, "job-quality bound of metric '" + metric.name + "' (eq. 2.1)");
+        m.lp.addConstraint(t, -LinearProgram::kInf, metric.max - s.K0,
+                           "job-quality bound of metric '" + metric.name + "' (eq. 2.1)");
       } else {
         for (std::size_t i = 0; i < N; ++i)
           for (std::size_t l = 0; l < L; ++l)
@@ -168,7 +171,8 @@ Assignment TaskAssigner::assign(const Job& job, const Options& options) const {
     std::string c;
     for (const auto& id : ids) c += (c.empty() ? "" : " -> ") + id;
     out.status = Assignment::Status::Infeasible;
-    out.message = "precedence: the chain " + c + " needs " + std::to_string(chain) + " levels, the model has " + std::to_string(L);
+    out.message = "precedence: the chain " + c + " needs " + std::to_string(chain) + " levels, the model has " +
+                  std::to_string(L);
     return out;
   }
 
@@ -176,7 +180,8 @@ Assignment TaskAssigner::assign(const Job& job, const Options& options) const {
   const auto r = model.lp.solve(options.time_limit);
   out.solve_ms = r.solve_seconds * 1000.0;
   if (r.status == LinearProgram::Status::Infeasible || r.status == LinearProgram::Status::NoSolution) {
-    out.status = r.status == LinearProgram::Status::Infeasible ? Assignment::Status::Infeasible : Assignment::Status::Error;
+    out.status =
+        r.status == LinearProgram::Status::Infeasible ? Assignment::Status::Infeasible : Assignment::Status::Error;
     out.message = r.message;
     if (r.status == LinearProgram::Status::Infeasible) {
       // Find the family that makes it so: every metric bound alone, then the precedences.
@@ -184,8 +189,8 @@ Assignment TaskAssigner::assign(const Job& job, const Options& options) const {
       for (std::size_t k = 0; k < job.metrics.size(); ++k) {
         const auto without = build(job, L, kPrecedence | kQuality, static_cast<int>(k)).lp.solve(options.time_limit);
         if (without.status == LinearProgram::Status::Infeasible)
-          culprits += (culprits.empty() ? "" : "; ") + std::string("job-quality bound of metric '") + job.metrics[k].name +
-                      "' (max " + std::to_string(job.metrics[k].max) + ")";
+          culprits += (culprits.empty() ? "" : "; ") + std::string("job-quality bound of metric '") +
+                      job.metrics[k].name + "' (max " + std::to_string(job.metrics[k].max) + ")";
       }
       if (culprits.empty()) {
         const auto no_quality = build(job, L, kPrecedence).lp.solve(options.time_limit);

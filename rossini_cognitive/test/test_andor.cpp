@@ -95,7 +95,8 @@ TEST(AndOrScheduler, DifferentSkills) {
   AndOrScheduler novice(loadAndOrJob(kJobs + "/andor_table51.yaml"), team(1));
   const JobRun n = execute(novice);
   ASSERT_TRUE(n.finished);
-  for (const char* t : {"T1", "T2", "T3", "T4", "T5", "T6", "T10", "T11", "T12", "T13", "T15"}) EXPECT_TRUE(ran(n, t)) << t;
+  for (const char* t : {"T1", "T2", "T3", "T4", "T5", "T6", "T10", "T11", "T12", "T13", "T15"})
+    EXPECT_TRUE(ran(n, t)) << t;
   for (const char* t : {"T7", "T8", "T9", "T14"}) EXPECT_FALSE(ran(n, t)) << t;
 
   AndOrScheduler expert(loadAndOrJob(kJobs + "/andor_table51.yaml"), team(2));
@@ -113,7 +114,8 @@ TEST(AndOrScheduler, TheOperatorLevelRisesAndIsPersisted) {
   EXPECT_EQ(skills.level("anna"), 1);
   std::vector<bool> used_expert_path;
   for (int job = 0; job < 3; ++job) {
-    AndOrScheduler s(loadAndOrJob(kJobs + "/andor_table51.yaml"), {{"anna", ActorKind::Human, skills.level("anna")}, {"panda", ActorKind::Robot, 0}});
+    AndOrScheduler s(loadAndOrJob(kJobs + "/andor_table51.yaml"),
+                     {{"anna", ActorKind::Human, skills.level("anna")}, {"panda", ActorKind::Robot, 0}});
     const JobRun r = execute(s);
     ASSERT_TRUE(r.finished);
     used_expert_path.push_back(ran(r, "T14"));
@@ -170,7 +172,9 @@ TEST(AndOrScheduler, ErrorHandlingEscalatesFromRestorableToNonRestorable) {
   EXPECT_TRUE(s.discarded().count("T4"));
   EXPECT_TRUE(ran(r, "T5") && ran(r, "T6"));
   // Order: restoring path before the retry, recovery before T5.
-  auto at = [&](const std::string& t) { return std::find(r.executed.begin(), r.executed.end(), t) - r.executed.begin(); };
+  auto at = [&](const std::string& t) {
+    return std::find(r.executed.begin(), r.executed.end(), t) - r.executed.begin();
+  };
   EXPECT_LT(at("R_home#1"), at("N_safe#2"));
   EXPECT_LT(at("N_place#2"), at("T5"));
 
@@ -201,12 +205,16 @@ TEST(AndOrJobFiles, ValidationNamesTheProblem) {
     }
     return std::string("loaded");
   };
-  EXPECT_NE(errorOf("  - {id: A, actor: human}\n  - {id: B, actor: human, precedence: \"A | Z\", final: true}\n").find("unknown task 'Z'"),
+  EXPECT_NE(errorOf("  - {id: A, actor: human}\n  - {id: B, actor: human, precedence: \"A | Z\", final: true}\n")
+                .find("unknown task 'Z'"),
             std::string::npos);
-  EXPECT_NE(errorOf("  - {id: A, actor: human, precedence: \"B\"}\n  - {id: B, actor: human, precedence: \"A\", final: true}\n")
-                .find("can never be satisfied"),
-            std::string::npos);
-  EXPECT_NE(errorOf("  - {id: A, actor: human}\n  - {id: B, actor: human, precedence: \"(A &\", final: true}\n").find("tasks[1].precedence"),
+  EXPECT_NE(
+      errorOf(
+          "  - {id: A, actor: human, precedence: \"B\"}\n  - {id: B, actor: human, precedence: \"A\", final: true}\n")
+          .find("can never be satisfied"),
+      std::string::npos);
+  EXPECT_NE(errorOf("  - {id: A, actor: human}\n  - {id: B, actor: human, precedence: \"(A &\", final: true}\n")
+                .find("tasks[1].precedence"),
             std::string::npos);
   EXPECT_NE(errorOf("  - {id: A, actor: dog}\n").find("unknown actor 'dog'"), std::string::npos);
   EXPECT_NE(errorOf("  - {id: A, actor: human}\n  - {id: B, actor: human}\n").find("final"), std::string::npos);
@@ -227,7 +235,8 @@ TEST(AndOrScheduler, PropertiesOnRandomAndOrGraphs) {
     EXPECT_TRUE(r.finished) << "trial " << trial;
     finished += r.finished;
     for (const auto& t : r.executed)
-      for (const auto& e : s.graph().equivalents(t)) EXPECT_FALSE(ran(r, e)) << t << " and its equivalent " << e << " both ran";
+      for (const auto& e : s.graph().equivalents(t))
+        EXPECT_FALSE(ran(r, e)) << t << " and its equivalent " << e << " both ran";
   }
   EXPECT_EQ(finished, 300);
   EXPECT_GT(with_or, 100);  // the generator does produce OR constraints

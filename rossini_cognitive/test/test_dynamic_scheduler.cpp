@@ -81,7 +81,8 @@ TEST(DynamicScheduler, SlowHumanInTheLabJob) {
   // The robot helps with a human task (thesis: T8 is rescheduled to the robot).
   int robot_did_human_task = 0;
   for (const auto& e : penalty.record)
-    if (e.agent == Agent::Robot && e.success && e.task != kHomeTask && a.placement(e.task).first == Agent::Human) ++robot_did_human_task;
+    if (e.agent == Agent::Robot && e.success && e.task != kHomeTask && a.placement(e.task).first == Agent::Human)
+      ++robot_did_human_task;
   EXPECT_GE(robot_did_human_task, 1);
   RecordProperty("baseline_makespan", std::to_string(base.makespan));
   RecordProperty("penalty_makespan", std::to_string(penalty.makespan));
@@ -127,7 +128,8 @@ TEST(DynamicScheduler, RescheduleFillsTheHumansRemainingTime) {
   expectValidExecution(job, base);
   bool anticipated = false;
   for (const auto& e : r.events)
-    anticipated |= e.kind == SchedulerEvent::Kind::Reassigned && e.tasks == std::vector<std::string>{"C"} && e.agent == Agent::Robot;
+    anticipated |= e.kind == SchedulerEvent::Kind::Reassigned && e.tasks == std::vector<std::string>{"C"} &&
+                   e.agent == Agent::Robot;
   EXPECT_TRUE(anticipated);
   EXPECT_NEAR(base.makespan, 55.0, 1e-9);
   EXPECT_NEAR(r.makespan, 45.0, 1e-9);
@@ -209,7 +211,8 @@ TEST(DynamicScheduler, RobotFailureIsDelegatedToTheHumanWithHoming) {
   EXPECT_EQ(agentOf(r, victim), "human");
   EXPECT_EQ(agentOf(r, kHomeTask), "robot");
   EXPECT_TRUE(std::any_of(r.events.begin(), r.events.end(), [&](const SchedulerEvent& e) {
-    return e.kind == SchedulerEvent::Kind::Reassigned && e.tasks == std::vector<std::string>{victim} && e.agent == Agent::Human;
+    return e.kind == SchedulerEvent::Kind::Reassigned && e.tasks == std::vector<std::string>{victim} &&
+           e.agent == Agent::Human;
   }));
 }
 
@@ -292,7 +295,8 @@ TEST(DynamicScheduler, EveryVariantExecutesRandomJobsCorrectly) {
     for (auto v : {SchedulerVariant::Baseline, SchedulerVariant::Rescheduling, SchedulerVariant::Penalty}) {
       const auto result = simulateJob(job, a, v, h, r);
       SCOPED_TRACE(std::string(toString(v)) + " trial " + std::to_string(trial));
-      if (!result.completed && result.error.find("robot-only task") != std::string::npos) continue;  // legitimately stuck
+      if (!result.completed && result.error.find("robot-only task") != std::string::npos)
+        continue;  // legitimately stuck
       expectValidExecution(job, result);
       ++runs;
     }

@@ -56,7 +56,7 @@ TEST(JobFiles, ThesisJobsLoadWithTheirPrecedenceReadings) {
   const auto datalogic = loadJob(kJobs + "/datalogic.yaml");
   EXPECT_EQ(datalogic.predecessors(datalogic.taskIndex("8")).size(), 4u);  // Table 4.5 read as predecessors
   const auto whirlpool = loadJob(kJobs + "/whirlpool.yaml");
-  EXPECT_EQ(whirlpool.longestChain(), 6u);  // rows 5 and 6 read as "4" and "5": a chain 1..6
+  EXPECT_EQ(whirlpool.longestChain(), 6u);                           // rows 5 and 6 read as "4" and "5": a chain 1..6
   EXPECT_EQ(loadJob(kJobs + "/schindler.yaml").longestChain(), 7u);  // 1-2-3-4-5-6-8
   EXPECT_EQ(loadJob(kJobs + "/ima.yaml").longestChain(), 3u);
   EXPECT_EQ(loadJob(kJobs + "/j2.yaml").tasks.size(), 6u);
@@ -64,12 +64,15 @@ TEST(JobFiles, ThesisJobsLoadWithTheirPrecedenceReadings) {
 
 TEST(JobFiles, ValidationErrorsNameTaskAndField) {
   const std::string ok = "  - {id: 1, robot: {cost: 1, time: 2}, human: {cost: 1, time: 2}}\n";
-  struct Case { std::string tasks, key, reason; };
+  struct Case {
+    std::string tasks, key, reason;
+  };
   const std::vector<Case> cases = {
-      {ok + "  - {id: 2, robot: {cost: 1, time: 2}, human: {cost: 1, time: 2}, successors: [7]}\n", "tasks[1].successors",
-       "unknown task id '7'"},
+      {ok + "  - {id: 2, robot: {cost: 1, time: 2}, human: {cost: 1, time: 2}, successors: [7]}\n",
+       "tasks[1].successors", "unknown task id '7'"},
       {ok + "  - {id: 2, robot: {cost: 1, time: 2}, human: {cost: 1}}\n", "tasks[1].human", "needs a nominal time"},
-      {ok + "  - {id: 2, robot: {cost: -1, time: 2}, human: {cost: 1, time: 2}}\n", "tasks[1].robot.cost", "must be > 0"},
+      {ok + "  - {id: 2, robot: {cost: -1, time: 2}, human: {cost: 1, time: 2}}\n", "tasks[1].robot.cost",
+       "must be > 0"},
       {ok + "  - {id: 2, robot: {cost: 1, time: 2}, human: {cost: 1, time: 2}, quality: {noise: 1}}\n",
        "tasks[1].quality.noise", "is not a metric"},
       {ok + "  - {id: 1, robot: {cost: 1, time: 2}, human: {cost: 1, time: 2}}\n", "tasks[1].id", "duplicate task id"},
@@ -79,7 +82,8 @@ TEST(JobFiles, ValidationErrorsNameTaskAndField) {
        "tasks[1].predecessors", "names itself"},
       {ok + "  - {id: 2, robot: {cost: 1, time: 2}, human: {cost: 1, time: 2}, colour: red}\n", "tasks[1].colour",
        "unknown key"},
-      {ok + "  - {id: 2, robot: {cost: 1, time: .nan}, human: {cost: 1, time: 2}}\n", "tasks[1].robot.time", "must be finite"},
+      {ok + "  - {id: 2, robot: {cost: 1, time: .nan}, human: {cost: 1, time: 2}}\n", "tasks[1].robot.time",
+       "must be finite"},
   };
   for (const auto& c : cases) {
     const auto e = errorOf(c.tasks);

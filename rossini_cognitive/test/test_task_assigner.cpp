@@ -144,7 +144,8 @@ TEST(TaskAssigner, OptimalAgainstEnumerationOnRandomSmallJobs) {
       for (std::size_t j = i + 1; j < n; ++j)
         if (rng() % 4 == 0) job.precedences.emplace_back(i, j);
     if (trial % 3 == 0) {  // a summed and an average metric
-      job.metrics = {{"lift", rossini_cognitive::Metric::Type::Summed, 2.0}, {"noise", rossini_cognitive::Metric::Type::Average, 0.5}};
+      job.metrics = {{"lift", rossini_cognitive::Metric::Type::Summed, 2.0},
+                     {"noise", rossini_cognitive::Metric::Type::Average, 0.5}};
       job.shift.assign(2, {});
       for (auto& t : job.tasks) t.quality_weights = {double(rng() % 2), double(rng() % 3) * 0.5};
     } else {

@@ -23,8 +23,8 @@ namespace {
 double us(Clock::time_point a) { return std::chrono::duration<double, std::micro>(Clock::now() - a).count(); }
 void row(const char* what, std::vector<double> v, const char* unit, double scale) {
   std::sort(v.begin(), v.end());
-  std::printf("| %s | %zu | %.2f | %.2f | %.2f |\n", what, v.size(), v[v.size() / 2] / scale, v[v.size() * 9 / 10] / scale,
-              v.back() / scale);
+  std::printf("| %s | %zu | %.2f | %.2f | %.2f |\n", what, v.size(), v[v.size() / 2] / scale,
+              v[v.size() * 9 / 10] / scale, v.back() / scale);
   (void)unit;
 }
 }  // namespace
@@ -37,10 +37,13 @@ int main(int argc, char** argv) {
   CollisionChecker checker(model.chain(), arm.base_pose.isometry(), cell.static_geometry, 0.01);
   const Eigen::VectorXd a = cell.task("4").goals.back(), b = cell.task("8").goals.back();
   const rossini_core::Vec3 p = arm.base_pose.isometry() * checker.chain().tipPose((a + b) / 2).translation();
-  const std::vector<rossini_core::Capsule> hand{{p - rossini_core::Vec3(0.25, 0, 0), p + rossini_core::Vec3(0.25, 0, 0), 0.06}};
+  const std::vector<rossini_core::Capsule> hand{
+      {p - rossini_core::Vec3(0.25, 0, 0), p + rossini_core::Vec3(0.25, 0, 0), 0.06}};
   seedPlanner(1);
 
-  std::printf("\n## Execution layer cores (lab cell, UR10e-class arm)\n\n| measurement | runs | median | p90 | max |\n|---|---|---|---|---|\n");
+  std::printf(
+      "\n## Execution layer cores (lab cell, UR10e-class arm)\n\n| measurement | runs | median | p90 | max "
+      "|\n|---|---|---|---|---|\n");
   // Scaling: control points against 12 human capsules + the closed-form solve.
   std::vector<rossini_core::Capsule> body;
   std::vector<rossini_core::Vec3> vel;
@@ -112,7 +115,8 @@ int main(int argc, char** argv) {
     const auto u = d.update(0.1 * T, false);
     if (u.replanned) merge.push_back(us(t0));
   }
-  if (!merge.empty()) row("replan and merge: horizon hit, RRT-Connect, blend, TOPP-RA (Alg. 5) [ms]", merge, "ms", 1000.0);
+  if (!merge.empty())
+    row("replan and merge: horizon hit, RRT-Connect, blend, TOPP-RA (Alg. 5) [ms]", merge, "ms", 1000.0);
 
   // Section 3.5 scene: the PRBT from q_i to q_f with the operator's arm in the sweep.
   {
@@ -134,7 +138,8 @@ int main(int argc, char** argv) {
       else
         ++failed;
     }
-    if (!pt.empty()) row("RRT-Connect plan, section 3.5 scene (PRBT q_i -> q_f, arm in the sweep) [ms]", pt, "ms", 1000.0);
+    if (!pt.empty())
+      row("RRT-Connect plan, section 3.5 scene (PRBT q_i -> q_f, arm in the sweep) [ms]", pt, "ms", 1000.0);
     if (failed) std::printf("(section 3.5 scene: %d of 20 plans failed)\n", failed);
   }
 
@@ -156,7 +161,9 @@ int main(int argc, char** argv) {
       samples = r.samples;
     }
     char what[128];
-    std::snprintf(what, sizeof what, "BrakingEnvelope check, 2 rad/s on 3 joints beside 12 capsules, %d samples (worst case) [us]", samples);
+    std::snprintf(what, sizeof what,
+                  "BrakingEnvelope check, 2 rad/s on 3 joints beside 12 capsules, %d samples (worst case) [us]",
+                  samples);
     row(what, check, "us", 1.0);
   }
 

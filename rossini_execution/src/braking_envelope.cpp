@@ -9,18 +9,20 @@ namespace rossini_execution {
 
 namespace {
 
-constexpr int kMaxIntervals = 64;    ///< per phase (reaction, braking)
-constexpr double kChordToPath = 0.55;  ///< see the header: half of L per unit of chord (L <= 1.1 chord for arcs up to 1 rad)
+constexpr int kMaxIntervals = 64;  ///< per phase (reaction, braking)
+constexpr double kChordToPath =
+    0.55;  ///< see the header: half of L per unit of chord (L <= 1.1 chord for arcs up to 1 rad)
 
 }  // namespace
 
 void StoppingPerformance::validate(std::size_t dof) const {
   if (static_cast<std::size_t>(deceleration.size()) != dof)
-    throw std::invalid_argument("StoppingPerformance: deceleration has " + std::to_string(deceleration.size()) + " entries, the chain has " +
-                                std::to_string(dof) + " joints");
+    throw std::invalid_argument("StoppingPerformance: deceleration has " + std::to_string(deceleration.size()) +
+                                " entries, the chain has " + std::to_string(dof) + " joints");
   for (Eigen::Index j = 0; j < deceleration.size(); ++j)
     if (!std::isfinite(deceleration[j]) || !(deceleration[j] > 0.0))
-      throw std::invalid_argument("StoppingPerformance: deceleration[" + std::to_string(j) + "] must be finite and > 0");
+      throw std::invalid_argument("StoppingPerformance: deceleration[" + std::to_string(j) +
+                                  "] must be finite and > 0");
   if (!std::isfinite(reaction_time) || reaction_time < 0.0)
     throw std::invalid_argument("StoppingPerformance: reaction_time must be finite and >= 0 s");
 }
@@ -33,12 +35,14 @@ double HumanMotionBound::reach(double speed, double t) const {
 }
 
 void HumanMotionBound::validate() const {
-  if (!std::isfinite(max_speed) || !(max_speed > 0.0)) throw std::invalid_argument("HumanMotionBound: max_speed must be finite and > 0 m/s");
+  if (!std::isfinite(max_speed) || !(max_speed > 0.0))
+    throw std::invalid_argument("HumanMotionBound: max_speed must be finite and > 0 m/s");
   if (!std::isfinite(max_acceleration) || !(max_acceleration >= 0.0))
     throw std::invalid_argument("HumanMotionBound: max_acceleration must be finite and >= 0 m/s^2");
 }
 
-BrakingEnvelope::BrakingEnvelope(StoppingPerformance performance, HumanMotionBound human, rossini_core::SsmParameters ssm, std::size_t dof)
+BrakingEnvelope::BrakingEnvelope(StoppingPerformance performance, HumanMotionBound human,
+                                 rossini_core::SsmParameters ssm, std::size_t dof)
     : performance_(std::move(performance)), human_(human), ssm_(ssm) {
   performance_.validate(dof);
   human_.validate();
@@ -47,11 +51,13 @@ BrakingEnvelope::BrakingEnvelope(StoppingPerformance performance, HumanMotionBou
 
 double BrakingEnvelope::stoppingTime(const Eigen::VectorXd& velocity) const {
   double t_s = 0.0;
-  for (Eigen::Index j = 0; j < velocity.size(); ++j) t_s = std::max(t_s, std::abs(velocity[j]) / performance_.deceleration[j]);
+  for (Eigen::Index j = 0; j < velocity.size(); ++j)
+    t_s = std::max(t_s, std::abs(velocity[j]) / performance_.deceleration[j]);
   return performance_.reaction_time + t_s;
 }
 
-Eigen::VectorXd BrakingEnvelope::configurationAt(const Eigen::VectorXd& q, const Eigen::VectorXd& velocity, double t) const {
+Eigen::VectorXd BrakingEnvelope::configurationAt(const Eigen::VectorXd& q, const Eigen::VectorXd& velocity,
+                                                 double t) const {
   const double t_r = performance_.reaction_time;
   Eigen::VectorXd out = q + velocity * std::min(t, t_r);
   const double tb = std::max(0.0, t - t_r);
@@ -64,7 +70,8 @@ Eigen::VectorXd BrakingEnvelope::configurationAt(const Eigen::VectorXd& q, const
 }
 
 double BrakingEnvelope::robotReach(const rossini_core::KinematicChain& chain, const Eigen::VectorXd& q,
-                                   const std::vector<rossini_core::Capsule>& now, const Eigen::VectorXd& velocity) const {
+                                   const std::vector<rossini_core::Capsule>& now,
+                                   const Eigen::VectorXd& velocity) const {
   // With Theta the joints' total travel and rho0 the largest distance of a capsule end or a link origin from
   // the root, no point moves farther than rho0 (exp(2 Theta) - 1) (|p_dot| <= sum_j |theta_dot_j| 2 rho,
   // rho >= 1/2 also covers prismatic joints).
@@ -78,7 +85,8 @@ double BrakingEnvelope::robotReach(const rossini_core::KinematicChain& chain, co
   return rho * std::expm1(2.0 * travel);
 }
 
-std::vector<double> BrakingEnvelope::sampleTimes(const Eigen::VectorXd& velocity, double t_end, double joint_step) const {
+std::vector<double> BrakingEnvelope::sampleTimes(const Eigen::VectorXd& velocity, double t_end,
+                                                 double joint_step) const {
   // The reaction phase, then the braking phase, each split so that no joint moves more than joint_step between
   // two samples; then at rest until t_end.
   const double t_r = performance_.reaction_time, t_total = stoppingTime(velocity);
@@ -96,14 +104,16 @@ std::vector<double> BrakingEnvelope::sampleTimes(const Eigen::VectorXd& velocity
   return times;
 }
 
-void BrakingEnvelope::sweep(const rossini_core::KinematicChain& chain, const Eigen::VectorXd& q, const Eigen::VectorXd& velocity,
-                            const std::vector<rossini_core::Capsule>& now, const std::vector<double>& times,
-                            const std::vector<rossini_core::Capsule>& human,
-                            const std::vector<rossini_core::Vec3>& human_velocities, double age, EnvelopeCheck* out) const {
+void BrakingEnvelope::sweep(const rossini_core::KinematicChain& chain, const Eigen::VectorXd& q,
+                            const Eigen::VectorXd& velocity, const std::vector<rossini_core::Capsule>& now,
+                            const std::vector<double>& times, const std::vector<rossini_core::Capsule>& human,
+                            const std::vector<rossini_core::Vec3>& human_velocities, double age,
+                            EnvelopeCheck* out) const {
   std::vector<std::vector<rossini_core::Capsule>> robot;
   robot.reserve(times.size());
   robot.push_back(now);  // times[0] = 0
-  for (std::size_t i = 1; i < times.size(); ++i) robot.push_back(chain.capsules(configurationAt(q, velocity, times[i])));
+  for (std::size_t i = 1; i < times.size(); ++i)
+    robot.push_back(chain.capsules(configurationAt(q, velocity, times[i])));
   out->samples = static_cast<int>(times.size());
   out->clearance = std::numeric_limits<double>::infinity();
   const double keep = ssm_.constantTerms();  // C + Z_d + Z_r
@@ -111,14 +121,16 @@ void BrakingEnvelope::sweep(const rossini_core::KinematicChain& chain, const Eig
   const auto& links = chain.linkCapsules();
   for (std::size_t i = 0; i + 1 < times.size(); ++i) {
     const std::size_t next = i + 1;
-    for (std::size_t h = 0; h < human.size(); ++h) grown[h].radius = human[h].radius + human_.reach(human_velocities[h].norm(), age + times[next]);
+    for (std::size_t h = 0; h < human.size(); ++h)
+      grown[h].radius = human[h].radius + human_.reach(human_velocities[h].norm(), age + times[next]);
     for (std::size_t l = 0; l < links.size(); ++l) {
       if (links[l].segment == rossini_core::LinkCapsule::kRoot) continue;  // the base does not move
       // Every point of the capsule travels at most `path` between the two samples, and its distance to the
       // human changes no faster than it moves: over the interval the distance is at least
       // max(d_i - x, d_next - (path - x)) >= (d_i + d_next - path) / 2 (a capsule moving straight away keeps d_i,
       // one passing by loses path / 2).
-      const double chord = std::max((robot[next][l].a - robot[i][l].a).norm(), (robot[next][l].b - robot[i][l].b).norm());
+      const double chord =
+          std::max((robot[next][l].a - robot[i][l].a).norm(), (robot[next][l].b - robot[i][l].b).norm());
       const double path = 2.0 * kChordToPath * chord;
       for (std::size_t h = 0; h < human.size(); ++h) {
         const double d_i = rossini_core::capsuleDistance(robot[i][l], grown[h]).distance;
@@ -136,8 +148,8 @@ void BrakingEnvelope::sweep(const rossini_core::KinematicChain& chain, const Eig
   out->stop = out->clearance < 0.0;
 }
 
-EnvelopeCheck BrakingEnvelope::check(const rossini_core::KinematicChain& chain, const Eigen::VectorXd& q, const Eigen::VectorXd& velocity,
-                                     const std::vector<rossini_core::Capsule>& human,
+EnvelopeCheck BrakingEnvelope::check(const rossini_core::KinematicChain& chain, const Eigen::VectorXd& q,
+                                     const Eigen::VectorXd& velocity, const std::vector<rossini_core::Capsule>& human,
                                      const std::vector<rossini_core::Vec3>& human_velocities, double human_age,
                                      double min_duration, double joint_step) const {
   EnvelopeCheck out;
@@ -147,12 +159,17 @@ EnvelopeCheck BrakingEnvelope::check(const rossini_core::KinematicChain& chain, 
   // Fail safe: what cannot be evaluated stops the robot.
   out.stop = true;
   out.clearance = -std::numeric_limits<double>::infinity();
-  if (q.size() != n || velocity.size() != n || performance_.deceleration.size() != n || human_velocities.size() != human.size()) return out;
-  if (!q.allFinite() || !velocity.allFinite() || !std::isfinite(human_age) || !std::isfinite(min_duration) || !(joint_step > 0.0))
+  if (q.size() != n || velocity.size() != n || performance_.deceleration.size() != n ||
+      human_velocities.size() != human.size())
+    return out;
+  if (!q.allFinite() || !velocity.allFinite() || !std::isfinite(human_age) || !std::isfinite(min_duration) ||
+      !(joint_step > 0.0))
     return out;
   double human_speed = 0.0;
   for (std::size_t h = 0; h < human.size(); ++h) {
-    if (!human[h].a.allFinite() || !human[h].b.allFinite() || !human_velocities[h].allFinite() || !std::isfinite(human[h].radius)) return out;
+    if (!human[h].a.allFinite() || !human[h].b.allFinite() || !human_velocities[h].allFinite() ||
+        !std::isfinite(human[h].radius))
+      return out;
     human_speed = std::max(human_speed, human_velocities[h].norm());
   }
   const double age = std::max(0.0, human_age);
@@ -163,8 +180,8 @@ EnvelopeCheck BrakingEnvelope::check(const rossini_core::KinematicChain& chain, 
   // age + the envelope's duration.
   const std::vector<rossini_core::Capsule> now = chain.capsules(q);
   const rossini_core::CapsuleSetDistance d0 = rossini_core::minimumDistance(now, human);
-  const double bound = d0.closest.distance - robotReach(chain, q, now, velocity) - human_.reach(human_speed, age + out.duration) -
-                       ssm_.constantTerms();
+  const double bound = d0.closest.distance - robotReach(chain, q, now, velocity) -
+                       human_.reach(human_speed, age + out.duration) - ssm_.constantTerms();
   if (bound > 0.0) {
     out.stop = false;
     out.clearance = bound;

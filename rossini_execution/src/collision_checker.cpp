@@ -21,7 +21,8 @@ std::shared_ptr<fcl::CollisionObjectd> capsuleObject(const rossini_core::Capsule
   auto shape = std::make_shared<fcl::Capsuled>(c.radius + padding, std::max(length, 1e-9));
   fcl::Transform3d t = fcl::Transform3d::Identity();
   t.translation() = (c.a + c.b) / 2.0;
-  if (length > 1e-9) t.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis / length).toRotationMatrix();
+  if (length > 1e-9)
+    t.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis / length).toRotationMatrix();
   return std::make_shared<fcl::CollisionObjectd>(shape, t);
 }
 
@@ -52,8 +53,10 @@ CollisionChecker::CollisionChecker(rossini_core::KinematicChain chain, const Eig
     : chain_(std::move(chain)), base_(base), padding_(clearance), impl_(std::make_unique<Impl>()) {
   for (const auto& g : static_geometry) {
     std::shared_ptr<fcl::CollisionGeometryd> shape;
-    if (g.type == rossini_core::GeometrySpec::Type::Box) shape = std::make_shared<fcl::Boxd>(g.size.x(), g.size.y(), g.size.z());
-    else shape = std::make_shared<fcl::Cylinderd>(g.radius, g.length);
+    if (g.type == rossini_core::GeometrySpec::Type::Box)
+      shape = std::make_shared<fcl::Boxd>(g.size.x(), g.size.y(), g.size.z());
+    else
+      shape = std::make_shared<fcl::Cylinderd>(g.radius, g.length);
     const Eigen::Isometry3d p = g.pose.isometry();
     fcl::Transform3d t = fcl::Transform3d::Identity();
     t.linear() = p.linear();
@@ -73,7 +76,9 @@ bool mountedOnSurface(const rossini_core::KinematicChain& chain, const rossini_c
 }
 }  // namespace
 
-void CollisionChecker::setHumanCapsules(const std::vector<rossini_core::Capsule>& capsules) { impl_->humans = capsules; }
+void CollisionChecker::setHumanCapsules(const std::vector<rossini_core::Capsule>& capsules) {
+  impl_->humans = capsules;
+}
 
 void CollisionChecker::setKeepOut(std::vector<KeepOutBox> boxes) {
   impl_->keep_out.clear();
@@ -84,9 +89,11 @@ std::vector<std::string> CollisionChecker::keepOutViolations(const Eigen::Vector
   std::vector<std::string> names;
   if (impl_->keep_out.empty() || !chain_.withinLimits(q)) return names;
   std::vector<std::shared_ptr<fcl::CollisionObjectd>> links;
-  for (const auto& cap : chain_.capsules(q)) links.push_back(capsuleObject({base_ * cap.a, base_ * cap.b, cap.radius}, padding_));
+  for (const auto& cap : chain_.capsules(q))
+    links.push_back(capsuleObject({base_ * cap.a, base_ * cap.b, cap.radius}, padding_));
   for (const auto& [name, box] : impl_->keep_out)
-    if (std::any_of(links.begin(), links.end(), [&](const auto& link) { return collide(*link, *box); })) names.push_back(name);
+    if (std::any_of(links.begin(), links.end(), [&](const auto& link) { return collide(*link, *box); }))
+      names.push_back(name);
   return names;
 }
 

@@ -6,10 +6,11 @@
 
 namespace rossini_execution {
 
-DynamicPlanner::DynamicPlanner(const CollisionChecker& checker, const JointSpacePlanner& planner, DynamicPlannerOptions options,
-                               std::vector<const JointSpacePlanner*> fallbacks)
+DynamicPlanner::DynamicPlanner(const CollisionChecker& checker, const JointSpacePlanner& planner,
+                               DynamicPlannerOptions options, std::vector<const JointSpacePlanner*> fallbacks)
     : checker_(checker), planner_(planner), options_(std::move(options)), fallbacks_(std::move(fallbacks)) {
-  if (options_.horizon < 1 || !(options_.horizon_step > 0.0)) throw std::invalid_argument("DynamicPlanner: horizon must be >= 1 and its step > 0");
+  if (options_.horizon < 1 || !(options_.horizon_step > 0.0))
+    throw std::invalid_argument("DynamicPlanner: horizon must be >= 1 and its step > 0");
 }
 
 PlanResult DynamicPlanner::plan(const Eigen::VectorXd& from, const Eigen::VectorXd& to) const {
@@ -32,8 +33,8 @@ std::string DynamicPlanner::start(const Eigen::VectorXd& q_i, const Eigen::Vecto
   if (!r.success) return r.reason;
   const auto path = blend(r.waypoints);
   if (!path) return "the planned path collides once its corners are blended";
-  trajectory_.mergeAt(0.0, std::make_shared<const TimedPath>(TimedPath::compute(*path, options_.qd_max, options_.qdd_max,
-                                                                                options_.grid_step)));
+  trajectory_.mergeAt(0.0, std::make_shared<const TimedPath>(
+                               TimedPath::compute(*path, options_.qd_max, options_.qdd_max, options_.grid_step)));
   return {};
 }
 
@@ -84,7 +85,8 @@ std::optional<rossini_core::BlendedPath> DynamicPlanner::blend(const std::vector
   return std::nullopt;
 }
 
-std::string DynamicPlanner::replan(double t_now, double t_rp, bool at_rest, const std::vector<Eigen::VectorXd>& lead_in) {
+std::string DynamicPlanner::replan(double t_now, double t_rp, bool at_rest,
+                                   const std::vector<Eigen::VectorXd>& lead_in) {
   // Alg. 5 with the merge described in the header.
   const bool from_lead_in = at_rest && !lead_in.empty() && t_rp <= t_now;
   const Eigen::VectorXd q_now = from_lead_in ? lead_in.front() : position(t_now);
@@ -121,7 +123,8 @@ std::string DynamicPlanner::replan(double t_now, double t_rp, bool at_rest, cons
   return {};
 }
 
-DynamicPlanner::Update DynamicPlanner::update(double t, bool beta, bool at_rest, const std::vector<Eigen::VectorXd>& lead_in) {
+DynamicPlanner::Update DynamicPlanner::update(double t, bool beta, bool at_rest,
+                                              const std::vector<Eigen::VectorXd>& lead_in) {
   Update u;
   if (trajectory_.empty()) {
     u.failed = true;

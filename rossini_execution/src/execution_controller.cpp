@@ -47,7 +47,8 @@ void ExecutionControllerOptions::validate(std::size_t dof) const {
   if (!(input_timeout > 0.0)) throw std::invalid_argument("input_timeout must be > 0 s");
   if (!(tracking_gain >= 0.0)) throw std::invalid_argument("tracking_gain must be >= 0 1/s");
   if (!(goal_tolerance > 0.0)) throw std::invalid_argument("goal_tolerance must be > 0");
-  if (!(speed_limit_margin >= 0.0 && speed_limit_margin < 0.1)) throw std::invalid_argument("speed_limit_margin must be in [0, 0.1) m");
+  if (!(speed_limit_margin >= 0.0 && speed_limit_margin < 0.1))
+    throw std::invalid_argument("speed_limit_margin must be in [0, 0.1) m");
   try {
     human_bound.validate();
   } catch (const std::invalid_argument& e) {
@@ -69,8 +70,12 @@ HumanShells toRootFrame(const HumanShells& world, const Eigen::Isometry3d& root_
 
 ExecutionController::ExecutionController(rossini_core::KinematicChain chain, const Eigen::Isometry3d& base,
                                          ExecutionControllerOptions options)
-    : chain_(std::move(chain)), base_(base), base_inverse_(base.inverse()), options_(validated(std::move(options), chain_.dof())),
-      scaler_(options_.limits), envelope_(stoppingPerformance(options_), options_.human_bound, options_.ssm, chain_.dof()) {}
+    : chain_(std::move(chain)),
+      base_(base),
+      base_inverse_(base.inverse()),
+      options_(validated(std::move(options), chain_.dof())),
+      scaler_(options_.limits),
+      envelope_(stoppingPerformance(options_), options_.human_bound, options_.ssm, chain_.dof()) {}
 
 void ExecutionController::follow(const JointTrajectory& trajectory) {
   trajectory_ = trajectory;
@@ -114,7 +119,8 @@ std::string ExecutionController::checkInputs(const ControlInputs& in, double* de
     if (sh.velocities.size() != sh.capsules.size()) return "human shells: one velocity per capsule is required";
     for (std::size_t i = 0; i < sh.capsules.size(); ++i) {
       const auto& c = sh.capsules[i];
-      if (!c.a.allFinite() || !c.b.allFinite() || !std::isfinite(c.radius) || c.radius < 0.0 || !sh.velocities[i].allFinite())
+      if (!c.a.allFinite() || !c.b.allFinite() || !std::isfinite(c.radius) || c.radius < 0.0 ||
+          !sh.velocities[i].allFinite())
         return "human shells: capsule " + std::to_string(i) + " is not finite or has a negative radius";
     }
   }
@@ -127,10 +133,13 @@ Eigen::VectorXd ExecutionController::nextVelocity(const Eigen::VectorXd& q_dot, 
   return command.cwiseMax(q_dot + l.T_r * l.qdd_min).cwiseMin(q_dot + l.T_r * l.qdd_max);
 }
 
-void ExecutionController::protectiveStop(const ControlInputs& in, const HumanShells& root, ScalingInput si, ControlOutput* out) const {
+void ExecutionController::protectiveStop(const ControlInputs& in, const HumanShells& root, ScalingInput si,
+                                         ControlOutput* out) const {
   const double age = std::max(0.0, in.time - in.shells->stamp);
-  auto envelope = [&](const ScalingResult& r, double min_duration = 0.0, double step = BrakingEnvelope::kDefaultJointStep) {
-    return envelope_.check(chain_, in.q, nextVelocity(in.q_dot, r.q_dot_cmd), root.capsules, root.velocities, age, min_duration, step);
+  auto envelope = [&](const ScalingResult& r, double min_duration = 0.0,
+                      double step = BrakingEnvelope::kDefaultJointStep) {
+    return envelope_.check(chain_, in.q, nextVelocity(in.q_dot, r.q_dot_cmd), root.capsules, root.velocities, age,
+                           min_duration, step);
   };
   auto where = [&](const EnvelopeCheck& e) {
     const auto& caps = chain_.linkCapsules();
@@ -179,7 +188,8 @@ void ExecutionController::protectiveStop(const ControlInputs& in, const HumanShe
     out->protective_detail += "; retreats on the rows of (3.16)";
     return;
   }
-  out->protective_detail += "; holds (no point toward the human: " + away_refused + "; rows of (3.16): " + rows_refused + ")";
+  out->protective_detail +=
+      "; holds (no point toward the human: " + away_refused + "; rows of (3.16): " + rows_refused + ")";
 }
 
 ControlOutput ExecutionController::step(const ControlInputs& in) {
@@ -189,8 +199,8 @@ ControlOutput ExecutionController::step(const ControlInputs& in) {
   out.s = s_;
   out.scaling.q_dot_cmd = out.q_dot_cmd;
   if (in.q.size() != n || in.q_dot.size() != n) {
-    out.hold_reason = "joint state has " + std::to_string(in.q.size()) + " positions and " + std::to_string(in.q_dot.size()) +
-                      " velocities, the chain has " + std::to_string(n) + " joints";
+    out.hold_reason = "joint state has " + std::to_string(in.q.size()) + " positions and " +
+                      std::to_string(in.q_dot.size()) + " velocities, the chain has " + std::to_string(n) + " joints";
     out.hold_cause = HoldCause::JointState;
     last_beta_ = false;
     return out;
@@ -210,7 +220,8 @@ ControlOutput ExecutionController::step(const ControlInputs& in) {
     root = toRootFrame(*in.shells, base_);
     out.points = controlPoints(chain_, in.q, root->capsules, root->velocities, options_.ssm);
     if (options_.speed_limit_margin > 0.0)
-      for (auto& p : out.points) p.v_max = rossini_core::maxRobotSpeed(p.distance - options_.speed_limit_margin, p.human_speed, options_.ssm);
+      for (auto& p : out.points)
+        p.v_max = rossini_core::maxRobotSpeed(p.distance - options_.speed_limit_margin, p.human_speed, options_.ssm);
   }
   if (why.empty() && trajectory_.empty()) {
     why = "idle: no trajectory";

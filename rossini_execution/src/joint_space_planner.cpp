@@ -76,7 +76,8 @@ PlanResult JointSpacePlanner::plan(const Eigen::VectorXd& start, const Eigen::Ve
   const ob::PlannerStatus status = ss.solve(options_.time_limit);
   result.planning_time = ss.getLastPlanComputationTime();
   if (status != ob::PlannerStatus::EXACT_SOLUTION) {
-    result.reason = "no collision-free path found within " + std::to_string(options_.time_limit) + " s (" + status.asString() + ")";
+    result.reason =
+        "no collision-free path found within " + std::to_string(options_.time_limit) + " s (" + status.asString() + ")";
     return result;
   }
   if (options_.simplify) ss.simplifySolution(std::max(0.05, options_.time_limit / 4));

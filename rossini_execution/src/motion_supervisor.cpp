@@ -18,7 +18,8 @@ void MotionSupervisorOptions::validate() const {
 }
 
 MotionSupervisor::MotionSupervisor(const rossini_core::KinematicChain& chain, const Eigen::Isometry3d& base,
-                                   const std::vector<rossini_core::GeometrySpec>& static_geometry, MotionSupervisorOptions options)
+                                   const std::vector<rossini_core::GeometrySpec>& static_geometry,
+                                   MotionSupervisorOptions options)
     : options_(std::move(options)) {
   try {
     options_.validate();
@@ -64,7 +65,8 @@ void MotionSupervisor::keepDistanceFrom(const Eigen::VectorXd& q) {
   keep_distance_checker_->setHumanCapsules(padded(humans_, pad));
 }
 
-std::vector<std::string> MotionSupervisor::setKeepOutAreas(const std::vector<KeepOutBox>& boxes, const Eigen::VectorXd& q) {
+std::vector<std::string> MotionSupervisor::setKeepOutAreas(const std::vector<KeepOutBox>& boxes,
+                                                           const Eigen::VectorXd& q) {
   const std::vector<std::string> inside = [&] {
     horizon_checker_->setKeepOut(boxes);
     return horizon_checker_->keepOutViolations(q);
@@ -81,7 +83,8 @@ std::vector<std::string> MotionSupervisor::setKeepOutAreas(const std::vector<Kee
 std::string MotionSupervisor::checkGoal(const Eigen::VectorXd& goal) const {
   const auto& chain = static_checker_->chain();
   if (goal.size() != static_cast<Eigen::Index>(chain.dof()))
-    return "the goal has " + std::to_string(goal.size()) + " values, the robot has " + std::to_string(chain.dof()) + " joints";
+    return "the goal has " + std::to_string(goal.size()) + " values, the robot has " + std::to_string(chain.dof()) +
+           " joints";
   if (!goal.allFinite()) return "the goal is not finite";
   if (!chain.withinLimits(goal)) return "the goal is outside the joint limits";
   std::string why;
@@ -128,7 +131,8 @@ std::vector<Eigen::VectorXd> MotionSupervisor::retreatFrom(const Eigen::VectorXd
 MotionSupervisor::Tick MotionSupervisor::tick(double now, double s, bool beta, const Eigen::VectorXd* held_at) {
   Tick t;
   const bool beta_allowed = options_.beta_enabled && beta && now - last_beta_replan_ >= options_.beta_replan_period;
-  const bool at_rest = held_at && held_at->size() == static_cast<Eigen::Index>(static_checker_->chain().dof()) && held_at->allFinite();
+  const bool at_rest =
+      held_at && held_at->size() == static_cast<Eigen::Index>(static_checker_->chain().dof()) && held_at->allFinite();
   std::vector<Eigen::VectorXd> lead_in;
   if (dynamic_->hasTrajectory()) {
     if (beta_allowed && at_rest) {

@@ -57,7 +57,8 @@ TaskStep TaskExecution::end(TaskOutcome outcome, const std::string& reason) {
   return step;
 }
 
-TaskStep TaskExecution::start(const std::string& task_id, const std::vector<std::string>& avoid_areas, const TaskInputs& in) {
+TaskStep TaskExecution::start(const std::string& task_id, const std::vector<std::string>& avoid_areas,
+                              const TaskInputs& in) {
   if (phase_ != Phase::Idle) throw std::logic_error("TaskExecution::start: a task is still running");
   start_time_ = now();
   replans_ = 0;
@@ -70,7 +71,8 @@ TaskStep TaskExecution::start(const std::string& task_id, const std::vector<std:
     try {
       const rossini_core::TaskGoalsSpec& t = cell_.task(task_id);
       if (t.robot != robot_) return end(TaskOutcome::UnknownTask, "task " + task_id + " belongs to robot " + t.robot);
-      if (!t.robot_capable || t.goals.empty()) return end(TaskOutcome::UnknownTask, "task " + task_id + " is not robot-capable in " + cell_.name);
+      if (!t.robot_capable || t.goals.empty())
+        return end(TaskOutcome::UnknownTask, "task " + task_id + " is not robot-capable in " + cell_.name);
       goals_ = t.goals;
     } catch (const std::out_of_range& e) {
       return end(TaskOutcome::UnknownTask, std::string("unknown task: ") + e.what());
@@ -85,7 +87,8 @@ TaskStep TaskExecution::start(const std::string& task_id, const std::vector<std:
   for (const auto& id : avoid_areas) {
     const auto area = std::find_if(cell_.areas.begin(), cell_.areas.end(), [&](const auto& a) { return a.id == id; });
     if (area == cell_.areas.end())
-      return end(TaskOutcome::InvalidInput, "avoid_areas names area '" + id + "', which cell " + cell_.name + " does not have");
+      return end(TaskOutcome::InvalidInput,
+                 "avoid_areas names area '" + id + "', which cell " + cell_.name + " does not have");
     keep_out.push_back({area->id, area->box});
   }
   TaskStep step;
@@ -97,8 +100,8 @@ TaskStep TaskExecution::start(const std::string& task_id, const std::vector<std:
     for (std::size_t i = 0; i < goals_.size(); ++i) {
       const auto inside = supervisor_.keepOutViolations(goals_[i]);
       if (!inside.empty())
-        return end(TaskOutcome::NoPlan, "goal " + std::to_string(i) + " of task " + task_id + " is in area " + inside.front() +
-                                            ", which the human occupies (avoid_areas)");
+        return end(TaskOutcome::NoPlan, "goal " + std::to_string(i) + " of task " + task_id + " is in area " +
+                                            inside.front() + ", which the human occupies (avoid_areas)");
     }
   }
   plan_start_ = now();
@@ -160,7 +163,8 @@ TaskStep TaskExecution::plan(const TaskInputs& in) {
     }
   }
   if (now() - plan_start_ > options_.give_up_timeout)
-    return end(have_q ? TaskOutcome::NoPlan : TaskOutcome::InvalidInput, "goal " + std::to_string(goal_) + ": " + plan_failure_);
+    return end(have_q ? TaskOutcome::NoPlan : TaskOutcome::InvalidInput,
+               "goal " + std::to_string(goal_) + ": " + plan_failure_);
   TaskStep step;
   step.goal_index = goal_;
   step.goal_count = goals_.size();
@@ -199,7 +203,8 @@ TaskStep TaskExecution::follow(const TaskInputs& in) {
     TaskOutcome outcome = TaskOutcome::Stopped;
     if (c.hold_cause == HoldCause::Held)
       outcome = TaskOutcome::InfeasibleHorizon;
-    else if (c.hold_cause == HoldCause::JointState || c.hold_cause == HoldCause::Separation || c.hold_cause == HoldCause::Shells)
+    else if (c.hold_cause == HoldCause::JointState || c.hold_cause == HoldCause::Separation ||
+             c.hold_cause == HoldCause::Shells)
       outcome = TaskOutcome::InvalidInput;
     return end(outcome, goal + "no progress for " + std::to_string(options_.give_up_timeout) + " s: " + why);
   }

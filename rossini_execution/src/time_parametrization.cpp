@@ -45,8 +45,10 @@ bool maximize2(const std::vector<Row>& rows, double wu, double wx, double* u_out
 TimedPath TimedPath::compute(const rossini_core::BlendedPath& path, const Eigen::VectorXd& qd_max,
                              const Eigen::VectorXd& qdd_max, double ds, double initial_s_dot) {
   const auto n = static_cast<Eigen::Index>(path.dimension());
-  if (qd_max.size() != n || qdd_max.size() != n) throw std::invalid_argument("TimedPath: one limit per joint is required");
-  if (!((qd_max.array() > 0).all() && (qdd_max.array() > 0).all())) throw std::invalid_argument("TimedPath: limits must be > 0");
+  if (qd_max.size() != n || qdd_max.size() != n)
+    throw std::invalid_argument("TimedPath: one limit per joint is required");
+  if (!((qd_max.array() > 0).all() && (qdd_max.array() > 0).all()))
+    throw std::invalid_argument("TimedPath: limits must be > 0");
   if (!(ds > 0.0)) throw std::invalid_argument("TimedPath: the grid step must be > 0");
   // Grid: uniform, plus the junctions of the path's pieces (where the curvature jumps), so that every
   // interval lies inside one piece.
@@ -102,7 +104,8 @@ TimedPath TimedPath::compute(const rossini_core::BlendedPath& path, const Eigen:
   }
   // Forward pass from the initial speed: the largest u that keeps x_{k+1} controllable.
   TimedPath out(path);
-  if (!std::isfinite(initial_s_dot) || initial_s_dot < 0.0) throw std::invalid_argument("TimedPath: initial speed must be >= 0");
+  if (!std::isfinite(initial_s_dot) || initial_s_dot < 0.0)
+    throw std::invalid_argument("TimedPath: initial speed must be >= 0");
   double x = initial_s_dot * initial_s_dot, t = 0.0;
   if (x > K[0] + 1e-12) {
     x = K[0];
@@ -114,14 +117,17 @@ TimedPath TimedPath::compute(const rossini_core::BlendedPath& path, const Eigen:
     for (const Row& r : rowsAt(k)) {
       if (std::abs(r.a) < 1e-12) continue;
       const double bound = (r.c - r.b * x) / r.a;  // r.a u <= r.c - r.b x
-      if (r.a > 0) hi = std::min(hi, bound);
-      else lo = std::max(lo, bound);
+      if (r.a > 0)
+        hi = std::min(hi, bound);
+      else
+        lo = std::max(lo, bound);
     }
     const double u = hi >= lo ? hi : lo;  // the largest feasible u (lo if rounding crossed them)
     const double x_next = std::max(0.0, x + 2 * h * u);
     out.samples_.push_back({t, grid[k], std::sqrt(x), u});
     const double v = std::sqrt(x) + std::sqrt(x_next);
-    if (v < 1e-12) throw std::runtime_error("TimedPath: the path cannot be traversed at s = " + std::to_string(grid[k]));
+    if (v < 1e-12)
+      throw std::runtime_error("TimedPath: the path cannot be traversed at s = " + std::to_string(grid[k]));
     t += 2 * h / v;
     x = x_next;
   }
@@ -152,7 +158,10 @@ double TimedPath::sDot(double t) const {
 double TimedPath::sDotAtS(double s) const {
   s = std::clamp(s, 0.0, path_.length());
   auto it = std::upper_bound(samples_.begin(), samples_.end(), s, [](double v, const Sample& x) { return v < x.s; });
-  const std::size_t k = it == samples_.begin() ? 0 : std::min<std::size_t>(static_cast<std::size_t>(it - samples_.begin()) - 1, samples_.size() - 2);
+  const std::size_t k =
+      it == samples_.begin()
+          ? 0
+          : std::min<std::size_t>(static_cast<std::size_t>(it - samples_.begin()) - 1, samples_.size() - 2);
   const Sample& a = samples_[k];
   return std::sqrt(std::max(0.0, a.s_dot * a.s_dot + 2 * a.u * (s - a.s)));
 }

@@ -40,12 +40,12 @@ using Client = actionlib::SimpleActionClient<rossini_msgs::ExecuteTaskAction>;
 
 /// What one cycle publishes besides the robot's joint state.
 struct CycleInputs {
-  std::vector<Capsule> shells;                 ///< human shells in world (padded)
-  std::vector<Vec3> velocities;                ///< one per shell [m/s]
+  std::vector<Capsule> shells;   ///< human shells in world (padded)
+  std::vector<Vec3> velocities;  ///< one per shell [m/s]
   bool shells_valid = true;
-  bool publish_shells = true;                  ///< false: the perception layer is silent this cycle
-  bool stop = false;                           ///< RS4 stop
-  bool publish_separation = true;              ///< false: RS4 is silent this cycle
+  bool publish_shells = true;                     ///< false: the perception layer is silent this cycle
+  bool stop = false;                              ///< RS4 stop
+  bool publish_separation = true;                 ///< false: RS4 is silent this cycle
   std::optional<Eigen::VectorXd> joint_override;  ///< published instead of the simulated joint positions
 };
 
@@ -89,7 +89,8 @@ class LockstepCell {
       clock_pub_.publish(c);
       ros::WallDuration(0.01).sleep();
     }
-    if (ros::Time::now().isZero()) throw std::runtime_error("this node does not receive its own " + rossini_ros::topics::kClock);
+    if (ros::Time::now().isZero())
+      throw std::runtime_error("this node does not receive its own " + rossini_ros::topics::kClock);
     client = std::make_unique<Client>(rossini_ros::topics::kExecuteTaskAction, false);
     reset(cell.robot(robot).home);
   }
@@ -131,8 +132,8 @@ class LockstepCell {
       arr.valid = in.shells_valid;
       arr.reason = in.shells_valid ? "" : "scripted invalid shells";
       for (std::size_t i = 0; i < in.shells.size(); ++i)
-        arr.capsules.push_back(
-            rossini_ros::toMsg(in.shells[i], in.velocities[i], "limb" + std::to_string(i), rossini_msgs::Capsule::OWNER_HUMAN));
+        arr.capsules.push_back(rossini_ros::toMsg(in.shells[i], in.velocities[i], "limb" + std::to_string(i),
+                                                  rossini_msgs::Capsule::OWNER_HUMAN));
       shells_pub_.publish(arr);
     }
     int commands_before;
@@ -171,8 +172,8 @@ class LockstepCell {
   std::optional<rossini_sim::RobotSimulator> sim;
   std::unique_ptr<Client> client;
   // the last cycle's exchange
-  Eigen::VectorXd q_sent;                       ///< joint positions published
-  std::vector<double> command;                  ///< the nodelet's command
+  Eigen::VectorXd q_sent;                        ///< joint positions published
+  std::vector<double> command;                   ///< the nodelet's command
   rossini_msgs::ScalingState::ConstPtr scaling;  ///< the nodelet's ScalingState
 
  private:

@@ -50,7 +50,8 @@ struct Envelope {
     }
     return tool(c) + 0.5 * (lo + hi) * u;
   }
-  EnvelopeCheck check(const BrakingEnvelope& e, const Vec3& c, const Vec3& velocity = Vec3::Zero(), double age = 0.0) const {
+  EnvelopeCheck check(const BrakingEnvelope& e, const Vec3& c, const Vec3& velocity = Vec3::Zero(),
+                      double age = 0.0) const {
     return e.check(chain, q, v, {{c, c, 0.02}}, {velocity}, age);
   }
 };
@@ -135,8 +136,8 @@ TEST(BrakingEnvelope, HumanAtRestMaySpeedUpWithinTheBound) {
   const double t = e.stoppingTime(f.v), reach = 0.5 * 20.0 * t * t, keep = f.ssm.constantTerms();
   EXPECT_NEAR(e.humanBound().reach(0.0, t), reach, 1e-12);
   EXPECT_NEAR(e.humanBound().reach(0.0, 1.0), 2.0 * 1.0 - 0.5 * 2.0 * 0.1, 1e-12);  // 2 m/s from t = 0.1 s
-  EXPECT_NEAR(e.humanBound().reach(3.0, 1.0), 3.0, 1e-12);                          // faster than the bound: as measured
-  EXPECT_NEAR((HumanMotionBound{2.0, 0.0}.reach(0.5, 1.0)), 0.5, 1e-12);            // 0: the measured speed holds
+  EXPECT_NEAR(e.humanBound().reach(3.0, 1.0), 3.0, 1e-12);                // faster than the bound: as measured
+  EXPECT_NEAR((HumanMotionBound{2.0, 0.0}.reach(0.5, 1.0)), 0.5, 1e-12);  // 0: the measured speed holds
   EXPECT_TRUE(f.check(e, f.sphereAt(Vec3::UnitZ(), keep + 0.9 * reach)).stop);
   EXPECT_FALSE(f.check(e, f.sphereAt(Vec3::UnitZ(), keep + 1.1 * reach)).stop);
 }
@@ -147,7 +148,8 @@ struct AheadOfTheTool {
   double travel = 0.0;
   Vec3 near, far;
 };
-AheadOfTheTool aheadOfTheTool(Envelope& f, const BrakingEnvelope& e, double speed, double from, double near, double far) {
+AheadOfTheTool aheadOfTheTool(Envelope& f, const BrakingEnvelope& e, double speed, double from, double near,
+                              double far) {
   f.v[0] = speed;
   Eigen::VectorXd q2 = f.q;
   q2[0] += 1e-4;
@@ -224,7 +226,8 @@ TEST(BrakingEnvelope, ACapsuleMovingAwayLosesLessThanHalfItsPath) {
   ASSERT_EQ(r.time, 0.0) << "the closest place is where the link starts";
   // The largest end-point chord of that link over the first interval (all intervals of the reaction are equal).
   const int reaction_intervals = static_cast<int>(std::ceil(1.5 * 0.05 / 0.02));
-  const auto at0 = f.chain.capsules(f.q), at1 = f.chain.capsules(e.configurationAt(f.q, f.v, 0.05 / reaction_intervals));
+  const auto at0 = f.chain.capsules(f.q),
+             at1 = f.chain.capsules(e.configurationAt(f.q, f.v, 0.05 / reaction_intervals));
   const double chord = std::max((at1[r.link].a - at0[r.link].a).norm(), (at1[r.link].b - at0[r.link].b).norm());
   ASSERT_GT(0.55 * chord, 0.005) << "L / 2 would be more than 5 mm";
   EXPECT_FALSE(r.stop);

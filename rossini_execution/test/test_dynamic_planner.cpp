@@ -1,6 +1,6 @@
 // Alg. 4-5 on the lab cell: a human stepping into the planned motion triggers a replan from the last
-// feasible horizon configuration; the merged trajectory is continuous in position, velocity and acceleration, avoids the
-// human, and reaches the goal. MotionSupervisor: the horizon and planning paddings (horizon_clearance).
+// feasible horizon configuration; the merged trajectory is continuous in position, velocity and acceleration, avoids
+// the human, and reaches the goal. MotionSupervisor: the horizon and planning paddings (horizon_clearance).
 #include "rossini_execution/dynamic_planner.h"
 #include "rossini_execution/motion_supervisor.h"
 
@@ -37,9 +37,11 @@ TEST(DynamicPlanner, ReplansWhenTheHumanStepsIntoTheHorizon) {
   // At t = 0.1 T a human hand appears at the tool position the trajectory reaches at 0.6 T: the horizon
   // sees it early enough for the robot to slow down along the free part of its old path.
   const double t_now = 0.1 * T;
-  const rossini_core::Vec3 p = lab.arm.base_pose.isometry() * lab.checker.chain().tipPose(dp.position(0.6 * T)).translation();
+  const rossini_core::Vec3 p =
+      lab.arm.base_pose.isometry() * lab.checker.chain().tipPose(dp.position(0.6 * T)).translation();
   lab.checker.setHumanCapsules({{p - rossini_core::Vec3(0.08, 0, 0), p + rossini_core::Vec3(0.08, 0, 0), 0.04}});
-  ASSERT_TRUE(lab.checker.isValid(b) && lab.checker.isValid(dp.position(t_now))) << "test setup: the hand must block the middle only";
+  ASSERT_TRUE(lab.checker.isValid(b) && lab.checker.isValid(dp.position(t_now)))
+      << "test setup: the hand must block the middle only";
   DynamicPlanner::Update u;
   for (double t = t_now; t < T && !u.replanned && !u.failed; t += 0.02) u = dp.update(t, false);
   ASSERT_TRUE(u.replanned) << u.reason;
@@ -60,7 +62,8 @@ TEST(DynamicPlanner, ReplansWhenTheHumanStepsIntoTheHorizon) {
   const double blend = limits().merge_blend;
   for (double t = t_rp + 0.005; t < t_rp + blend; t += 0.01) {
     const double h = 1e-5;
-    EXPECT_NEAR(((dp.position(t + h) - dp.position(t - h)) / (2 * h) - dp.velocity(t)).norm(), 0.0, 1e-4) << "t - t_rp = " << t - t_rp;
+    EXPECT_NEAR(((dp.position(t + h) - dp.position(t - h)) / (2 * h) - dp.velocity(t)).norm(), 0.0, 1e-4)
+        << "t - t_rp = " << t - t_rp;
     EXPECT_NEAR(((traj.velocity(t + h) - traj.velocity(t - h)) / (2 * h) - traj.acceleration(t)).norm(), 0.0, 0.5)
         << "t - t_rp = " << t - t_rp;
   }
@@ -111,7 +114,7 @@ TEST(DynamicPlanner, AtRestABetaReplanStartsFromRestWithoutBlend) {
   const auto u = dp.update(t, /*beta=*/true, /*at_rest=*/true);
   ASSERT_TRUE(u.replanned) << u.reason;
   EXPECT_NEAR((dp.position(t) - q).norm(), 0.0, 1e-9);
-  EXPECT_NEAR(dp.velocity(t).norm(), 0.0, 1e-9);          // from rest, not along the old path
+  EXPECT_NEAR(dp.velocity(t).norm(), 0.0, 1e-9);  // from rest, not along the old path
   EXPECT_NEAR((dp.position(t + 1e-3) - q).norm(), 0.0, 1e-4);
 }
 
@@ -124,7 +127,8 @@ std::unique_ptr<MotionSupervisor> supervisor(const Lab& lab, double horizon_clea
   o.dynamic = limits();
   o.human_clearance = 0.21;
   o.horizon_clearance = horizon_clearance;
-  return std::make_unique<MotionSupervisor>(lab.model.chain(), lab.arm.base_pose.isometry(), lab.cell.static_geometry, o);
+  return std::make_unique<MotionSupervisor>(lab.model.chain(), lab.arm.base_pose.isometry(), lab.cell.static_geometry,
+                                            o);
 }
 
 /// Smallest human distance of the padded link capsules along a trajectory (every 10 ms).
@@ -150,8 +154,9 @@ TEST(MotionSupervisor, HorizonClearanceLeavesNearPathsToTheScalingWhilePlansKeep
   const Eigen::Isometry3d base = lab.arm.base_pose.isometry();
   const rossini_core::Vec3 mid = base * lab.checker.chain().tipPose(nominal.position(0.5 * T)).translation();
   std::vector<rossini_core::Capsule> hand;
-  for (const rossini_core::Vec3& dir : {rossini_core::Vec3(0, 0, 1), rossini_core::Vec3(0, -1, 0), rossini_core::Vec3(0, 1, 0),
-                                       rossini_core::Vec3(1, 0, 0), rossini_core::Vec3(-1, 0, 0)}) {
+  for (const rossini_core::Vec3& dir :
+       {rossini_core::Vec3(0, 0, 1), rossini_core::Vec3(0, -1, 0), rossini_core::Vec3(0, 1, 0),
+        rossini_core::Vec3(1, 0, 0), rossini_core::Vec3(-1, 0, 0)}) {
     for (double offset = 0.15; offset <= 0.3 && hand.empty(); offset += 0.01) {
       const rossini_core::Vec3 c = mid + offset * dir;
       lab.checker.setHumanCapsules({{c, c, 0.04}});
@@ -199,7 +204,8 @@ TEST(MotionSupervisor, HorizonClearanceLeavesNearPathsToTheScalingWhilePlansKeep
   ASSERT_EQ(held->plan(a, b), "");
   held->setHumanCapsules(hand);
   const double s_held = held->trajectory().endTime() * t_close / T;
-  const Eigen::VectorXd q_held = held->trajectory().position(s_held) + Eigen::VectorXd::Constant(6, 0.002);  // tracking error
+  const Eigen::VectorXd q_held =
+      held->trajectory().position(s_held) + Eigen::VectorXd::Constant(6, 0.002);  // tracking error
   const auto r = held->tick(10.0, s_held, true, &q_held);
   ASSERT_TRUE(r.replanned) << r.reason;
   const JointTrajectory& after = held->trajectory();

@@ -2,8 +2,8 @@
 // lab cell (rossini_sim::RobotSimulator at 500 Hz): it follows a planned trajectory to its goal, stops on
 // every bad input in the same cycle, never exceeds v_max toward an approaching human, and stops inside
 // the protective separation distance.
-#include "rossini_execution/execution_controller.h"
 #include "rossini_execution/dynamic_planner.h"
+#include "rossini_execution/execution_controller.h"
 
 #include "lab_fixture.h"
 
@@ -14,8 +14,8 @@
 #include <cmath>
 
 using namespace rossini_execution;
-using rossini_execution_test::Lab;
 using rossini_core::Vec3;
+using rossini_execution_test::Lab;
 
 namespace {
 
@@ -29,12 +29,14 @@ struct Loop {
   Eigen::VectorXd a = lab.cell.task("4").goals.back(), b = lab.cell.task("8").goals.back();
   ExecutionControllerOptions options;
   ExecutionController controller;
-  rossini_sim::RobotSimulator robot{rossini_sim::RobotSimulatorConfig::fromModel(lab.model, lab.checker.chain(), 1.0 / kPeriod, 25), a};
+  rossini_sim::RobotSimulator robot{
+      rossini_sim::RobotSimulatorConfig::fromModel(lab.model, lab.checker.chain(), 1.0 / kPeriod, 25), a};
   double t = 0.0;
   SeparationInput separation{0.0, true, false, 1.0, ""};
   HumanShells shells{0.0, true, "", {}, {}};
 
-  static ExecutionControllerOptions makeOptions(const Lab& lab, bool retreat_in_protective_stop, double speed_limit_margin) {
+  static ExecutionControllerOptions makeOptions(const Lab& lab, bool retreat_in_protective_stop,
+                                                double speed_limit_margin) {
     ExecutionControllerOptions o;
     o.retreat_in_protective_stop = retreat_in_protective_stop;
     o.speed_limit_margin = speed_limit_margin;
@@ -89,7 +91,8 @@ TEST(ExecutionController, FollowsThePlannedTrajectoryToTheGoal) {
     // Nothing but the robot's own limits may slow it down: the time-optimal law rides the acceleration
     // limits, which the measured velocity exceeds by a hair at some cycles.
     if (out.s < traj.endTime() - 0.01) {  // at the very end the nominal speed drops faster than one period can follow
-      ASSERT_GT(out.scaling.alpha, 0.98) << out.scaling.binding << " at cycle " << cycles << ", s = " << out.s << " of " << traj.endTime();
+      ASSERT_GT(out.scaling.alpha, 0.98) << out.scaling.binding << " at cycle " << cycles << ", s = " << out.s << " of "
+                                         << traj.endTime();
     }
     ASSERT_EQ(out.scaling.binding.find("iso:"), std::string::npos) << out.scaling.binding;
   }
@@ -160,7 +163,8 @@ TEST(ExecutionController, ApproachingHumanNeverSeesTheRobotFasterThanVmax) {
   // A forearm-sized capsule moves at 1.0 m/s from 1 m in front of the tool's mid-way position toward it and
   // stops 0.3 m short of it, when the nominal trajectory would be there.
   const double T = traj.endTime();
-  const rossini_core::Vec3 target = loop.lab.arm.base_pose.isometry() * loop.lab.checker.chain().tipPose(traj.position(0.5 * T)).translation();
+  const rossini_core::Vec3 target =
+      loop.lab.arm.base_pose.isometry() * loop.lab.checker.chain().tipPose(traj.position(0.5 * T)).translation();
   const rossini_core::Vec3 start = target + rossini_core::Vec3(0.0, -1.0, 0.0);
   const rossini_core::Vec3 v(0.0, 1.0, 0.0);
   const double depart = std::max(0.0, 0.5 * T - 1.0);
@@ -174,7 +178,8 @@ TEST(ExecutionController, ApproachingHumanNeverSeesTheRobotFasterThanVmax) {
     const ControlOutput out = loop.cycle();
     ASSERT_EQ(out.points.size(), out.scaling.velocity_toward_human.size());
     for (std::size_t k = 0; k < out.points.size(); ++k) {
-      ASSERT_LE(out.scaling.velocity_toward_human[k], out.points[k].v_max + 1e-9) << out.points[k].name << " at t=" << loop.t;
+      ASSERT_LE(out.scaling.velocity_toward_human[k], out.points[k].v_max + 1e-9)
+          << out.points[k].name << " at t=" << loop.t;
       closest = std::min(closest, out.points[k].distance);
     }
     if (out.scaling.binding.find("iso:") != std::string::npos) ++limited;
@@ -216,7 +221,8 @@ TEST(ExecutionController, InsideTheProtectiveDistanceTheRobotHoldsOrOnlyRetreats
       ControlOutput out = loop.cycle();
       bool inside = false;
       double closest = 1e9;
-      for (const auto& p : out.points) inside |= p.distance < loop.options.ssm.constantTerms(), closest = std::min(closest, p.distance);
+      for (const auto& p : out.points)
+        inside |= p.distance < loop.options.ssm.constantTerms(), closest = std::min(closest, p.distance);
       if (!inside) continue;
       ASSERT_TRUE(out.protective_stop);
       if (!retreat) {
@@ -266,7 +272,8 @@ TEST(ExecutionController, AHandShootingOutAtAPassingLinkFindsItAtRest) {
   for (const double side : {0.30, 0.45}) {
     for (const double trigger : {side + 0.05, side + 0.3}) {
       for (int k = 0; k < 4; ++k) {
-        SCOPED_TRACE("side " + std::to_string(side) + " m, trigger " + std::to_string(trigger) + " m, direction " + std::to_string(k));
+        SCOPED_TRACE("side " + std::to_string(side) + " m, trigger " + std::to_string(trigger) + " m, direction " +
+                     std::to_string(k));
         seedPlanner(3);
         Loop loop;
         const JointTrajectory trajectory = loop.plan();
@@ -340,7 +347,8 @@ TEST(ExecutionController, SpeedLimitMarginShiftsTheIsoRowsOutward) {
     placed = true;
     for (std::size_t k = 0; k < out.points.size(); ++k) {
       const auto& p = out.points[k];
-      EXPECT_NEAR(p.v_max, rossini_core::maxRobotSpeed(p.distance - margin, p.human_speed, loop.options.ssm), 1e-12) << p.name;
+      EXPECT_NEAR(p.v_max, rossini_core::maxRobotSpeed(p.distance - margin, p.human_speed, loop.options.ssm), 1e-12)
+          << p.name;
       EXPECT_LE(out.scaling.velocity_toward_human[k], p.v_max + 1e-9) << p.name;
       if (p.distance == closest) {
         EXPECT_EQ(p.v_max, 0.0) << p.name;

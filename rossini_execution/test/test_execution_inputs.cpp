@@ -20,14 +20,15 @@ using rossini_execution_test::LockstepCell;
 using Result = rossini_msgs::ExecuteTaskResult;
 using State = actionlib::SimpleClientGoalState;
 
-constexpr double kGiveUp = 1.0;        ///< [s] ~give_up_timeout in execution_inputs.test
-constexpr double kInputTimeout = 0.1;  ///< [s] ~input_timeout (config/execution.yaml)
+constexpr double kGiveUp = 1.0;          ///< [s] ~give_up_timeout in execution_inputs.test
+constexpr double kInputTimeout = 0.1;    ///< [s] ~input_timeout (config/execution.yaml)
 constexpr double kHorizonPeriod = 0.05;  ///< [s] 1 / ~horizon_rate: the action thread's tick
 
 class ExecutionInputs : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    cell_ = std::make_unique<LockstepCell>(ros::package::getPath("rossini_execution") + "/test/cells/bench_bad_goal.yaml", "arm", 1.0);
+    cell_ = std::make_unique<LockstepCell>(
+        ros::package::getPath("rossini_execution") + "/test/cells/bench_bad_goal.yaml", "arm", 1.0);
     ASSERT_TRUE(cell_->waitForNodelet()) << "the execution nodelet does not answer";
   }
   static void TearDownTestSuite() { cell_.reset(); }
@@ -97,7 +98,8 @@ TEST_F(ExecutionInputs, GoalInCollisionIsAbortedWithTheReason) {
   EXPECT_EQ(cell_->client->getState(), State::ABORTED);
   EXPECT_EQ(r->error, Result::NO_PLAN);
   EXPECT_NE(r->reason.find("collision"), std::string::npos) << r->reason;
-  EXPECT_NE(r->reason.find("upper_arm_link"), std::string::npos) << "the reason should name the colliding link: " << r->reason;
+  EXPECT_NE(r->reason.find("upper_arm_link"), std::string::npos)
+      << "the reason should name the colliding link: " << r->reason;
   EXPECT_LT(speed(), 1e-9);
 }
 
@@ -118,7 +120,8 @@ TEST_F(ExecutionInputs, AvoidAreasRefuseAGoalInTheHumansAreaAndAnUnknownArea) {
 TEST_F(ExecutionInputs, NanJointStatesStopAtOnceAndAbortTheTask) {
   restAtHome();
   send("free");
-  ASSERT_TRUE(cycleUntil([] { return speed() > 0.2 && cell_->scaling->s > 0.15; }, 2.0)) << "the robot did not start moving";
+  ASSERT_TRUE(cycleUntil([] { return speed() > 0.2 && cell_->scaling->s > 0.15; }, 2.0))
+      << "the robot did not start moving";
   CycleInputs nan;
   Eigen::VectorXd q = cell_->sim->position();
   q[1] = std::nan("");
@@ -174,7 +177,8 @@ TEST_F(ExecutionInputs, PersistentRs4StopAbortsTheTask) {
   ASSERT_TRUE(cycleUntil([] { return cell_->client->getState().isDone(); }, kGiveUp + 1.0, stop));
   EXPECT_EQ(cell_->client->getState(), State::ABORTED);
   EXPECT_EQ(cell_->client->getResult()->error, Result::STOPPED) << cell_->client->getResult()->reason;
-  EXPECT_NE(cell_->client->getResult()->reason.find("scripted stop"), std::string::npos) << cell_->client->getResult()->reason;
+  EXPECT_NE(cell_->client->getResult()->reason.find("scripted stop"), std::string::npos)
+      << cell_->client->getResult()->reason;
 }
 
 TEST_F(ExecutionInputs, PreemptionBringsTheRobotToASafeStop) {

@@ -39,10 +39,10 @@
 
 namespace {
 
-using rossini_execution_test::CycleInputs;
-using rossini_execution_test::LockstepCell;
 using rossini_core::Capsule;
 using rossini_core::Vec3;
+using rossini_execution_test::CycleInputs;
+using rossini_execution_test::LockstepCell;
 
 constexpr double kPeriod = LockstepCell::kPeriod;
 constexpr double kShellPadding = 0.05;  ///< [m] added to the true capsules, like the perception layer
@@ -62,8 +62,8 @@ struct HumanScript {
     pose.translate(Vec3(pos.x(), pos.y(), 0.0));
     pose.rotate(Eigen::AngleAxisd(M_PI / 2, Vec3::UnitZ()));  // facing +y
     std::vector<Vec3> p = model.neutralPositions(pose);
-    const std::size_t sh = model.jointIndex("r_shoulder"), el = model.jointIndex("r_elbow"), wr = model.jointIndex("r_wrist"),
-                      ha = model.jointIndex("r_hand");
+    const std::size_t sh = model.jointIndex("r_shoulder"), el = model.jointIndex("r_elbow"),
+                      wr = model.jointIndex("r_wrist"), ha = model.jointIndex("r_hand");
     // Reach: the hand goes along a straight line from its hanging position to `reach` and back.
     const Vec3 hand0 = p[ha];
     const double reach_len = (reach - hand0).norm();
@@ -71,7 +71,10 @@ struct HumanScript {
     const double tr = t - delay - walk_time;
     if (tr <= 0.0 || reach_len < 1e-6) return p;
     double phase = std::fmod(tr, cycle) * hand_speed;  // [m] along out-and-back
-    double f = phase < reach_len ? phase / reach_len : (phase < reach_len + 0.4 * hand_speed ? 1.0 : std::max(0.0, 2.0 - (phase - 0.4 * hand_speed) / reach_len));
+    double f = phase < reach_len ? phase / reach_len
+                                 : (phase < reach_len + 0.4 * hand_speed
+                                        ? 1.0
+                                        : std::max(0.0, 2.0 - (phase - 0.4 * hand_speed) / reach_len));
     const Vec3 hand = hand0 + f * (reach - hand0);
     const Vec3 shoulder = p[sh];
     // A straight arm from the shoulder toward the hand, with the limb lengths kept approximately.
@@ -96,8 +99,8 @@ struct HumanScript {
 ///    on the robot's way (the link at a configuration between the start and the goal), hand down, until the
 ///    target comes within the arm's reach + 0-0.65 m of the shoulder: then the hand shoots out (a measured
 ///    speed of zero says nothing about the next tenth of a second).
-/// For the other two, once the moving target is within reach + 0.3 m of the shoulder, the right hand goes for it, predicted
-/// along its current motion (lead at most 0.3 s), inside the arm's reach; the arm is straight from the
+/// For the other two, once the moving target is within reach + 0.3 m of the shoulder, the right hand goes for it,
+/// predicted along its current motion (lead at most 0.3 s), inside the arm's reach; the arm is straight from the
 /// shoulder to the hand. One call advances one period.
 class AdversarialOperator {
  public:
@@ -109,7 +112,8 @@ class AdversarialOperator {
     std::uniform_real_distribution<double> u(0.0, 1.0);
     const double azimuth = 2.0 * M_PI * u(rng);
     const Vec3 base = lab.base.translation();
-    pelvis_xy_ = Eigen::Vector2d(base.x(), base.y()) + (1.6 + 0.5 * u(rng)) * Eigen::Vector2d(std::cos(azimuth), std::sin(azimuth));
+    pelvis_xy_ = Eigen::Vector2d(base.x(), base.y()) +
+                 (1.6 + 0.5 * u(rng)) * Eigen::Vector2d(std::cos(azimuth), std::sin(azimuth));
     heading_ = azimuth + M_PI;  // facing the base
     walk_speed_ = 1.0 + 0.6 * u(rng);
     hand_speed_ = 1.5 + 0.5 * u(rng);
@@ -124,16 +128,19 @@ class AdversarialOperator {
     ambush_ = targetAt(on_the_way);
     trigger_ = 0.25 + 0.65 * u(rng);
     stand_ = 0.6 + 0.4 * u(rng);
-    if (kind_ == Kind::Ambush) pelvis_xy_ = ambush_.head<2>() + stand_ * Eigen::Vector2d(std::cos(azimuth), std::sin(azimuth));
-    sh_ = model.jointIndex("r_shoulder"), el_ = model.jointIndex("r_elbow"), wr_ = model.jointIndex("r_wrist"), ha_ = model.jointIndex("r_hand");
+    if (kind_ == Kind::Ambush)
+      pelvis_xy_ = ambush_.head<2>() + stand_ * Eigen::Vector2d(std::cos(azimuth), std::sin(azimuth));
+    sh_ = model.jointIndex("r_shoulder"), el_ = model.jointIndex("r_elbow"), wr_ = model.jointIndex("r_wrist"),
+    ha_ = model.jointIndex("r_hand");
     const std::vector<Vec3> p = model.neutralPositions();
     upper_ = (p[el_] - p[sh_]).norm(), fore_ = (p[wr_] - p[el_]).norm(), palm_ = (p[ha_] - p[wr_]).norm();
   }
 
   std::string describe() const {
     static const char* kinds[] = {"walks in", "stops at reach", "waits on the way, reaches within "};
-    return "[link " + lab_.chain->linkCapsules()[link_].link + " at " + std::to_string(along_) + ", walk " + std::to_string(walk_speed_) +
-           " m/s, hand " + std::to_string(hand_speed_) + " m/s, " + kinds[static_cast<int>(kind_)] + (kind_ == Kind::Ambush ? std::to_string(trigger_) + " m" : "") + "]";
+    return "[link " + lab_.chain->linkCapsules()[link_].link + " at " + std::to_string(along_) + ", walk " +
+           std::to_string(walk_speed_) + " m/s, hand " + std::to_string(hand_speed_) + " m/s, " +
+           kinds[static_cast<int>(kind_)] + (kind_ == Kind::Ambush ? std::to_string(trigger_) + " m" : "") + "]";
   }
 
   std::vector<Vec3> joints(double te, const Eigen::VectorXd& q) {
@@ -148,14 +155,17 @@ class AdversarialOperator {
     const Vec3 shoulder = p[sh_];
     const double span = upper_ + fore_ + palm_;
     if (!hand_) {
-      const bool go = kind_ == Kind::Ambush ? (target - shoulder).norm() < span + trigger_ - 0.25 : te >= delay_ && (target - shoulder).norm() < span + 0.3;
+      const bool go = kind_ == Kind::Ambush ? (target - shoulder).norm() < span + trigger_ - 0.25
+                                            : te >= delay_ && (target - shoulder).norm() < span + 0.3;
       if (!go) return p;
       hand_ = p[ha_];
       hand_velocity_ = body_velocity_;
     }
     const double lead = std::min(0.3, (target - *hand_).norm() / hand_speed_);
     const Vec3 to_aim = target + lead * target_velocity - *hand_;
-    const Vec3 wanted = to_aim.norm() > 1e-9 ? Vec3(to_aim.normalized() * std::min(hand_speed_, to_aim.norm() / kPeriod)) : Vec3::Zero();
+    const Vec3 wanted = to_aim.norm() > 1e-9
+                            ? Vec3(to_aim.normalized() * std::min(hand_speed_, to_aim.norm() / kPeriod))
+                            : Vec3::Zero();
     hand_velocity_ = accelerate(hand_velocity_, wanted);
     Vec3 next = *hand_ + hand_velocity_ * kPeriod;
     if ((next - shoulder).norm() > span) next = shoulder + (next - shoulder).normalized() * span;
@@ -170,8 +180,9 @@ class AdversarialOperator {
   }
 
  private:
-  static constexpr double kReachStop = 0.45;    ///< [m] pelvis-to-target floor distance where the body stops (Reach, Ambush)
-  static constexpr double kAcceleration = 18.0; ///< [m/s^2] the operator's largest acceleration
+  static constexpr double kReachStop =
+      0.45;  ///< [m] pelvis-to-target floor distance where the body stops (Reach, Ambush)
+  static constexpr double kAcceleration = 18.0;  ///< [m/s^2] the operator's largest acceleration
 
   Vec3 targetAt(const Eigen::VectorXd& q) const {
     const rossini_core::Capsule c = lab_.chain->capsules(q)[link_];
@@ -213,7 +224,8 @@ using HumanMotion = std::function<std::vector<Vec3>(double te, const Eigen::Vect
 /// The counts of one family of episodes.
 struct Tally {
   long cycles = 0, moving_cycles = 0, rows = 0, iso_bound = 0, protective = 0, holds = 0;
-  long row_violations = 0, independent_violations = 0, contacts_moving = 0, contacts_still = 0, stop_violations = 0, stops = 0;
+  long row_violations = 0, independent_violations = 0, contacts_moving = 0, contacts_still = 0, stop_violations = 0,
+       stops = 0;
   long stop_lag = 0, stops_missed = 0;
   long command_mismatches = 0, older_shells = 0, unknown_shells = 0;
   int succeeded = 0, preempted = 0, aborted = 0, episodes = 0, episodes_with_contact = 0;
@@ -251,8 +263,8 @@ class SafetyInvariant : public ::testing::Test {
     HumanScript s;
     s.stand = Vec3(-0.7 + 1.4 * u(rng), -0.95 + 0.35 * u(rng), 0.0);
     s.start = Vec3(s.stand.x() + (u(rng) - 0.5) * 1.5, -1.55, 0.0);
-    s.walk_speed = 0.3 + 1.3 * u(rng);   // up to 1.6 m/s (ISO 13855 walking speed)
-    s.hand_speed = 0.3 + 1.7 * u(rng);   // up to 2.0 m/s (ISO 13855 hand speed)
+    s.walk_speed = 0.3 + 1.3 * u(rng);  // up to 1.6 m/s (ISO 13855 walking speed)
+    s.hand_speed = 0.3 + 1.7 * u(rng);  // up to 2.0 m/s (ISO 13855 hand speed)
     s.reach = Vec3(-0.6 + 1.2 * u(rng), -0.4 + 0.6 * u(rng), 0.95 + 0.4 * u(rng));
     s.delay = 0.5 * u(rng);
     return s;
@@ -349,11 +361,13 @@ void SafetyInvariant::runEpisode(int seed, const Episode& episode, Tally& T) {
     for (std::size_t i = 0; i < st->velocity_limits.size(); ++i) {
       ++T.rows;
       if (st->velocities_toward_human[i] > st->velocity_limits[i] + 1e-9) ++T.row_violations;
-      if (st->velocity_limits[i] > 1e-6) T.worst_ratio = std::max(T.worst_ratio, st->velocities_toward_human[i] / st->velocity_limits[i]);
+      if (st->velocity_limits[i] > 1e-6)
+        T.worst_ratio = std::max(T.worst_ratio, st->velocities_toward_human[i] / st->velocity_limits[i]);
     }
     // (1) recomputed: each link capsule against its nearest padded human shell.
     if (cmd != st->command) ++T.command_mismatches;
-    const Eigen::VectorXd u = Eigen::Map<const Eigen::VectorXd>(st->command.data(), static_cast<Eigen::Index>(st->command.size()));
+    const Eigen::VectorXd u =
+        Eigen::Map<const Eigen::VectorXd>(st->command.data(), static_cast<Eigen::Index>(st->command.size()));
     const auto poses = chain.linkPoses(q);
     const auto links = chain.capsules(q);
     // Shells this node did not send this episode (the previous episode's, or none yet) are fine only if
@@ -378,8 +392,8 @@ void SafetyInvariant::runEpisode(int seed, const Episode& episode, Tally& T) {
       const double v_max = rossini_core::maxRobotSpeed(std::max(0.0, best.closest.distance), v_h, ssm_);
       if (v_point.dot(n) > v_max + 1e-6) {
         ++T.independent_violations;
-        ADD_FAILURE() << "seed " << seed << " t=" << te << " link " << lc.link << ": " << v_point.dot(n) << " m/s toward the human > v_max "
-                      << v_max;
+        ADD_FAILURE() << "seed " << seed << " t=" << te << " link " << lc.link << ": " << v_point.dot(n)
+                      << " m/s toward the human > v_max " << v_max;
       }
     }
     // (2) contact of the true human with the robot, in world
@@ -392,8 +406,8 @@ void SafetyInvariant::runEpisode(int seed, const Episode& episode, Tally& T) {
         ++T.contacts_moving;
         if (!contact)
           ADD_FAILURE() << "seed " << seed << " t=" << te << ": contact while the robot moves (max joint speed "
-                        << lab.sim->velocity().cwiseAbs().maxCoeff() << " rad/s, protective stop " << st->protective_stop
-                        << ", binding " << st->binding << ") " << episode.description;
+                        << lab.sim->velocity().cwiseAbs().maxCoeff() << " rad/s, protective stop "
+                        << st->protective_stop << ", binding " << st->binding << ") " << episode.description;
         contact = true;
       } else {
         ++T.contacts_still;
@@ -420,22 +434,30 @@ void SafetyInvariant::runEpisode(int seed, const Episode& episode, Tally& T) {
     ADD_FAILURE() << "seed " << seed << ": the RS4 stop at " << episode.stop_at << " s was never applied";
   }
   const auto final_state = lab.client->getState();
-  if (final_state == actionlib::SimpleClientGoalState::SUCCEEDED) ++T.succeeded;
-  else if (final_state == actionlib::SimpleClientGoalState::PREEMPTED) ++T.preempted;
-  else ++T.aborted;
+  if (final_state == actionlib::SimpleClientGoalState::SUCCEEDED)
+    ++T.succeeded;
+  else if (final_state == actionlib::SimpleClientGoalState::PREEMPTED)
+    ++T.preempted;
+  else
+    ++T.aborted;
   ++T.episodes;
   if (contact) ++T.episodes_with_contact;
 }
 
 void SafetyInvariant::report(const std::string& family, int seeds, const Tally& T) {
   std::printf(
-      "[safety_invariant:%s] seeds %d, cycles %ld (robot moving in %ld), ISO rows checked %ld, cycles bound by an ISO row %ld, "
+      "[safety_invariant:%s] seeds %d, cycles %ld (robot moving in %ld), ISO rows checked %ld, cycles bound by an ISO "
+      "row %ld, "
       "protective stops %ld, held cycles %ld, RS4 stop cycles %ld\n"
-      "[safety_invariant:%s] violations: rows as reported %ld, rows recomputed %ld, contacts while moving %ld in %d episodes (contacts at rest %ld), "
-      "non-zero command in a cycle using an RS4 stop %ld, stops never applied %ld (worst delivery lag %ld cycles); command topic != ScalingState.command in %ld cycles; shells of an earlier cycle used in %ld cycles, unknown shells in %ld; worst v/v_max %.4f; min true distance %.3f m; tasks succeeded %d, preempted %d, aborted %d\n",
-      family.c_str(), seeds, T.cycles, T.moving_cycles, T.rows, T.iso_bound, T.protective, T.holds, T.stops, family.c_str(), T.row_violations,
-      T.independent_violations, T.contacts_moving, T.episodes_with_contact, T.contacts_still, T.stop_violations, T.stops_missed, T.stop_lag,
-      T.command_mismatches, T.older_shells, T.unknown_shells, T.worst_ratio, T.min_distance, T.succeeded, T.preempted, T.aborted);
+      "[safety_invariant:%s] violations: rows as reported %ld, rows recomputed %ld, contacts while moving %ld in %d "
+      "episodes (contacts at rest %ld), "
+      "non-zero command in a cycle using an RS4 stop %ld, stops never applied %ld (worst delivery lag %ld cycles); "
+      "command topic != ScalingState.command in %ld cycles; shells of an earlier cycle used in %ld cycles, unknown "
+      "shells in %ld; worst v/v_max %.4f; min true distance %.3f m; tasks succeeded %d, preempted %d, aborted %d\n",
+      family.c_str(), seeds, T.cycles, T.moving_cycles, T.rows, T.iso_bound, T.protective, T.holds, T.stops,
+      family.c_str(), T.row_violations, T.independent_violations, T.contacts_moving, T.episodes_with_contact,
+      T.contacts_still, T.stop_violations, T.stops_missed, T.stop_lag, T.command_mismatches, T.older_shells,
+      T.unknown_shells, T.worst_ratio, T.min_distance, T.succeeded, T.preempted, T.aborted);
   std::fflush(stdout);
   RecordProperty(family + "_seeds", seeds);
   RecordProperty(family + "_cycles", static_cast<int>(T.cycles));
@@ -457,13 +479,14 @@ void SafetyInvariant::report(const std::string& family, int seeds, const Tally& 
 
 void progress(const std::string& family, int done, int seeds, const Tally& T) {
   if (done % 20 == 0)
-    std::printf("[safety_invariant:%s] %d/%d seeds, %ld cycles, violations %ld/%ld/%ld/%ld\n", family.c_str(), done, seeds, T.cycles,
-                T.row_violations, T.independent_violations, T.contacts_moving, T.stop_violations),
+    std::printf("[safety_invariant:%s] %d/%d seeds, %ld cycles, violations %ld/%ld/%ld/%ld\n", family.c_str(), done,
+                seeds, T.cycles, T.row_violations, T.independent_violations, T.contacts_moving, T.stop_violations),
         std::fflush(stdout);
 }
 
 TEST_F(SafetyInvariant, HoldsOnRandomizedHumanScripts) {
-  ASSERT_TRUE(lab_->waitForNodelet()) << "the execution nodelet does not answer on " << rossini_ros::topics::kScalingState << " and "
+  ASSERT_TRUE(lab_->waitForNodelet()) << "the execution nodelet does not answer on "
+                                      << rossini_ros::topics::kScalingState << " and "
                                       << rossini_ros::topics::kExecuteTaskAction;
   Tally tally;
   for (int seed = first_seed_; seed < first_seed_ + seeds_; ++seed) {
@@ -486,7 +509,8 @@ TEST_F(SafetyInvariant, HoldsOnRandomizedHumanScripts) {
 }
 
 TEST_F(SafetyInvariant, HoldsOnAdversarialOperators) {
-  ASSERT_TRUE(lab_->waitForNodelet()) << "the execution nodelet does not answer on " << rossini_ros::topics::kScalingState << " and "
+  ASSERT_TRUE(lab_->waitForNodelet()) << "the execution nodelet does not answer on "
+                                      << rossini_ros::topics::kScalingState << " and "
                                       << rossini_ros::topics::kExecuteTaskAction;
   Tally tally;
   for (int seed = first_seed_; seed < first_seed_ + adversarial_seeds_; ++seed) {

@@ -21,7 +21,8 @@ constexpr double kTimeout = 2.0;  // [s] give_up_timeout of these tests
 struct Fixture {
   /// `human_clearance`: the planner's and the horizon's padding of the human [m]
   explicit Fixture(double human_clearance = 0.21)
-      : supervisor(lab.model.chain(), lab.arm.base_pose.isometry(), lab.cell.static_geometry, supervisorOptions(lab, human_clearance)),
+      : supervisor(lab.model.chain(), lab.arm.base_pose.isometry(), lab.cell.static_geometry,
+                   supervisorOptions(lab, human_clearance)),
         task(lab.cell, "arm", lab.arm.home, supervisor, {kTimeout, kMinTaskProgress}, [this] { return time; }) {}
   Lab lab;
   MotionSupervisor supervisor;
@@ -44,7 +45,8 @@ struct Fixture {
     return in;
   }
   /// start(), then ticks with `in` every 0.05 s until the task ends or `limit` s have passed.
-  TaskStep run(const std::string& id, const std::vector<std::string>& avoid, const TaskInputs& in, double limit = 3.0 * kTimeout) {
+  TaskStep run(const std::string& id, const std::vector<std::string>& avoid, const TaskInputs& in,
+               double limit = 3.0 * kTimeout) {
     TaskStep step = task.start(id, avoid, in);
     const double end = time + limit;
     while (step.outcome == TaskOutcome::Running && time < end) {
@@ -240,8 +242,8 @@ TEST(TaskExecution, CarriesOutATaskInClosedLoop) {
   o.use_separation = false;
   o.use_shells = false;
   ExecutionController controller(f.lab.model.chain(), f.lab.arm.base_pose.isometry(), o);
-  rossini_sim::RobotSimulator robot{rossini_sim::RobotSimulatorConfig::fromModel(f.lab.model, f.lab.checker.chain(), 500.0, 25),
-                                    f.lab.arm.home};
+  rossini_sim::RobotSimulator robot{
+      rossini_sim::RobotSimulatorConfig::fromModel(f.lab.model, f.lab.checker.chain(), 500.0, 25), f.lab.arm.home};
   ControlOutput out;
   auto inputs = [&] {
     TaskInputs in;
@@ -311,7 +313,8 @@ TEST(TaskExecution, ReplansSayWhyTheyHappened) {
   const rossini_core::Vec3 start_tool = base * f.lab.model.chain().tipPose(planned.position(0.0)).translation();
   // A hand on the path ahead, within the horizon (N = 20 steps of 0.05 s), away from where the robot stands
   // and from the goal (so that a way around exists).
-  const rossini_core::Vec3 goal_tool = base * f.lab.model.chain().tipPose(planned.position(planned.endTime())).translation();
+  const rossini_core::Vec3 goal_tool =
+      base * f.lab.model.chain().tipPose(planned.position(planned.endTime())).translation();
   std::optional<rossini_core::Vec3> ahead;
   for (double t = 0.05; t < planned.endTime() && !ahead; t += 0.01) {
     const rossini_core::Vec3 tool = base * f.lab.model.chain().tipPose(planned.position(t)).translation();

@@ -95,7 +95,8 @@ TEST(TrajectoryScaler, NeverExceedsTheSpeedLimitTowardTheHuman) {
     for (std::size_t i = 0; i < in.points.size(); ++i)
       ASSERT_LE(r.velocity_toward_human[i], in.points[i].v_max + 1e-9) << "case " << k << " point " << i;
     ASSERT_TRUE(((r.q_dot_cmd.array() <= scaler.limits().qd_max.array() + 1e-9) &&
-                 (r.q_dot_cmd.array() >= scaler.limits().qd_min.array() - 1e-9)).all());
+                 (r.q_dot_cmd.array() >= scaler.limits().qd_min.array() - 1e-9))
+                    .all());
   }
 }
 
@@ -104,7 +105,7 @@ TEST(TrajectoryScaler, ScalesOnlyTowardTheHumanAndStopsOnDeltaS) {
   ScalingInput in;
   in.q_prime = Eigen::Vector2d(1.0, 0.0);
   in.s_dot = 1.0;
-  in.q_dot = Eigen::Vector2d(0.5, 0.0);  // moving at alpha 0.5
+  in.q_dot = Eigen::Vector2d(0.5, 0.0);                                // moving at alpha 0.5
   ControlPoint toward{"ee", Eigen::RowVector2d(0.5, 0.0), 0.25, 1.0};  // 0.5 m/s toward the human at alpha 1
   in.points = {toward};
   auto r = scaler.solve(in);
@@ -167,10 +168,12 @@ TEST(ControlPoints, FromTheUr10eAndAHumanInFront) {
   // The tool's position in the base frame; a standing human 0.6 m away along the base x axis from it.
   const rossini_core::Vec3 tool = chain.tipPose(q).translation();
   const rossini_core::Vec3 h = tool + rossini_core::Vec3(0.6, 0.0, 0.0);
-  const std::vector<rossini_core::Capsule> human{{h - rossini_core::Vec3(0, 0, 0.3), h + rossini_core::Vec3(0, 0, 0.3), 0.1}};
+  const std::vector<rossini_core::Capsule> human{
+      {h - rossini_core::Vec3(0, 0, 0.3), h + rossini_core::Vec3(0, 0, 0.3), 0.1}};
   const auto ssm = rossini_core::ssmPreset("table4_3");
   auto still = rossini_execution::controlPoints(chain, q, human, {rossini_core::Vec3::Zero()}, ssm);
-  auto coming = rossini_execution::controlPoints(chain, q, human, {rossini_core::Vec3(-1.0, 0, 0)}, ssm);  // walking toward the tool
+  auto coming = rossini_execution::controlPoints(chain, q, human, {rossini_core::Vec3(-1.0, 0, 0)},
+                                                 ssm);  // walking toward the tool
   ASSERT_FALSE(still.empty());
   double d_min = 1e9;
   for (std::size_t i = 0; i < still.size(); ++i) {

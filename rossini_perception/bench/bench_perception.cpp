@@ -72,16 +72,16 @@ int main(int argc, char** argv) {
     human.fuseVoxels(voxels, p0, v0);
     sink += human.enlargement()[0];
   }));
-  rows.push_back(timeIt("stale envelope of 420 voxels", 2000, 0.0, [&](int) { sink += human.staleEnvelope(voxels, 0.1).size(); }));
+  rows.push_back(
+      timeIt("stale envelope of 420 voxels", 2000, 0.0, [&](int) { sink += human.staleEnvelope(voxels, 0.1).size(); }));
 
   const auto cell = rossini_core::loadCell(dir + "/cells/lab.yaml", dir);
   const auto& inst = cell.robot("arm");
   const auto robot_model = rossini_core::loadRobotModel(dir, inst.model);
   RobotShells robot("arm", robot_model.chain(), inst.base_pose.isometry(), RobotShells::Params{});
   Eigen::VectorXd qd = Eigen::VectorXd::Constant(inst.home.size(), 0.5);
-  rows.push_back(timeIt("robot shell update (UR10e, jacobian padding)", 5000, 0.0, [&](int) {
-    sink += robot.update(inst.home, qd)[0].capsule.radius;
-  }));
+  rows.push_back(timeIt("robot shell update (UR10e, jacobian padding)", 5000, 0.0,
+                        [&](int) { sink += robot.update(inst.home, qd)[0].capsule.radius; }));
 
   Trajectory ref;
   ref.period = 0.02;
@@ -90,17 +90,20 @@ int main(int argc, char** argv) {
     for (int f = 0; f < 6; ++f) ref.samples(f, j) = 0.1 * std::sin(0.05 * j * (f + 1) + f);
   OpenEndDtw dtw(ref);
   Eigen::VectorXd x(6);
-  rows.push_back(timeIt("one OE-DTW step (10 s reference at 50 Hz = 500 samples, 6 features)", 20000, 500.0, [&](int i) {
-    if (i % 1000 == 0) dtw.reset();
-    for (int f = 0; f < 6; ++f) x[f] = ref.samples(f, (i % 1000) / 2) + noise(rng) * 0.1;
-    dtw.step(x);
-    sink += dtw.completion();
-  }));
+  rows.push_back(
+      timeIt("one OE-DTW step (10 s reference at 50 Hz = 500 samples, 6 features)", 20000, 500.0, [&](int i) {
+        if (i % 1000 == 0) dtw.reset();
+        for (int f = 0; f < 6; ++f) x[f] = ref.samples(f, (i % 1000) / 2) + noise(rng) * 0.1;
+        dtw.step(x);
+        sink += dtw.completion();
+      }));
 
   std::printf("\n### bench_perception\n\n| operation | median [us] | p99 [us] | target [us] |\n|---|---:|---:|---:|\n");
   for (const auto& r : rows) {
-    if (r.target_us > 0) std::printf("| %s | %.2f | %.2f | <= %.0f |\n", r.name.c_str(), r.median_us, r.p99_us, r.target_us);
-    else std::printf("| %s | %.2f | %.2f | - |\n", r.name.c_str(), r.median_us, r.p99_us);
+    if (r.target_us > 0)
+      std::printf("| %s | %.2f | %.2f | <= %.0f |\n", r.name.c_str(), r.median_us, r.p99_us, r.target_us);
+    else
+      std::printf("| %s | %.2f | %.2f | - |\n", r.name.c_str(), r.median_us, r.p99_us);
   }
   std::printf("\n(checksum %.3f)\n", sink);
   return 0;

@@ -55,8 +55,10 @@ std::vector<std::string> AreaMonitor::update(const JointMap& joints) {
         break;
       }
     }
-    if (inside) occupied_.insert(area.id);
-    else occupied_.erase(area.id);
+    if (inside)
+      occupied_.insert(area.id);
+    else
+      occupied_.erase(area.id);
   }
   return occupied();
 }
@@ -79,7 +81,9 @@ TaskReference loadTaskReference(const std::string& path) {
   bool data = false;
   std::vector<std::vector<double>> rows;
   std::size_t features = 0;
-  const auto fail = [&](const std::string& why) { throw std::runtime_error(path + ":" + std::to_string(line_no) + ": " + why); };
+  const auto fail = [&](const std::string& why) {
+    throw std::runtime_error(path + ":" + std::to_string(line_no) + ": " + why);
+  };
   while (std::getline(in, line)) {
     ++line_no;
     if (line.empty() || line[0] == '#') continue;
@@ -90,14 +94,22 @@ TaskReference loadTaskReference(const std::string& path) {
       std::string value = line.substr(colon + 1);
       value.erase(0, value.find_first_not_of(' '));
       try {
-        if (key == "task") ref.task = value;
-        else if (key == "area") ref.area = value;
-        else if (key == "nominal_duration") ref.nominal_duration = std::stod(value);
-        else if (key == "period") ref.trajectory.period = std::stod(value);
-        else if (key == "source") ref.source = value;
-        else if (key == "features") features = static_cast<std::size_t>(std::stoul(value));
-        else if (key == "data") data = true;
-        else fail("unknown key '" + key + "'");
+        if (key == "task")
+          ref.task = value;
+        else if (key == "area")
+          ref.area = value;
+        else if (key == "nominal_duration")
+          ref.nominal_duration = std::stod(value);
+        else if (key == "period")
+          ref.trajectory.period = std::stod(value);
+        else if (key == "source")
+          ref.source = value;
+        else if (key == "features")
+          features = static_cast<std::size_t>(std::stoul(value));
+        else if (key == "data")
+          data = true;
+        else
+          fail("unknown key '" + key + "'");
       } catch (const std::logic_error&) {
         fail("bad number for '" + key + "'");
       }
@@ -108,7 +120,8 @@ TaskReference loadTaskReference(const std::string& path) {
     double v;
     while (ss >> v) row.push_back(v);
     if (!ss.eof()) fail("not a number");
-    if (row.size() != features) fail("expected " + std::to_string(features) + " values, got " + std::to_string(row.size()));
+    if (row.size() != features)
+      fail("expected " + std::to_string(features) + " values, got " + std::to_string(row.size()));
     for (double x : row)
       if (!std::isfinite(x)) fail("non-finite value");
     rows.push_back(std::move(row));
@@ -134,7 +147,8 @@ void saveTaskReference(const TaskReference& ref, const std::string& path) {
       << "\nfeatures: " << ref.trajectory.samples.rows() << "\ndata:\n";
   out << std::fixed << std::setprecision(5);
   for (Eigen::Index c = 0; c < ref.trajectory.samples.cols(); ++c) {
-    for (Eigen::Index r = 0; r < ref.trajectory.samples.rows(); ++r) out << (r ? " " : "") << ref.trajectory.samples(r, c);
+    for (Eigen::Index r = 0; r < ref.trajectory.samples.rows(); ++r)
+      out << (r ? " " : "") << ref.trajectory.samples(r, c);
     out << "\n";
   }
 }
@@ -166,8 +180,10 @@ void TaskProgressEstimator::setActiveTask(const std::string& task, double now) {
   if (run_) {
     finished_ = run_->estimate;
     finished_->active = false;
-    if (!finished_->started) finished_->elapsed = 0.0;
-    else finished_->elapsed = std::max(0.0, now - run_->start);
+    if (!finished_->started)
+      finished_->elapsed = 0.0;
+    else
+      finished_->elapsed = std::max(0.0, now - run_->start);
   }
   run_.reset();
   active_ = task;

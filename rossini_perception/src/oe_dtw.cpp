@@ -23,8 +23,8 @@ void OpenEndDtw::reset() {
 void OpenEndDtw::step(const Eigen::VectorXd& x) {
   const Eigen::MatrixXd& y = reference_.samples;
   if (x.size() != y.rows())
-    throw std::invalid_argument("OpenEndDtw::step: sample has " + std::to_string(x.size()) + " features, the reference " +
-                                std::to_string(y.rows()));
+    throw std::invalid_argument("OpenEndDtw::step: sample has " + std::to_string(x.size()) +
+                                " features, the reference " + std::to_string(y.rows()));
   const std::size_t m = column_.size();
   double best = std::numeric_limits<double>::infinity();
   std::size_t best_j = 0;

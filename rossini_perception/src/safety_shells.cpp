@@ -43,7 +43,8 @@ std::vector<Shell> voxelEnvelope(const std::vector<Vec3>& points, double link_di
   std::unordered_map<CellKey, std::vector<std::size_t>, CellHash> grid;
   grid.reserve(points.size());
   const auto key = [&](const Vec3& p) {
-    return CellKey{static_cast<long>(std::floor(p.x() / link_distance)), static_cast<long>(std::floor(p.y() / link_distance)),
+    return CellKey{static_cast<long>(std::floor(p.x() / link_distance)),
+                   static_cast<long>(std::floor(p.y() / link_distance)),
                    static_cast<long>(std::floor(p.z() / link_distance))};
   };
   for (std::size_t i = 0; i < points.size(); ++i) grid[key(points[i])].push_back(i);
@@ -125,8 +126,10 @@ void HumanShells::baseShells(const std::vector<Vec3>& p, const std::vector<Vec3>
     s.id = model_.capsules[i].name;
     s.capsule.a = p[ia_[i]];
     s.capsule.b = p[ib_[i]];
-    if (have_v) s.velocity = v[ia_[i]].squaredNorm() >= v[ib_[i]].squaredNorm() ? v[ia_[i]] : v[ib_[i]];
-    else s.velocity.setZero();
+    if (have_v)
+      s.velocity = v[ia_[i]].squaredNorm() >= v[ib_[i]].squaredNorm() ? v[ia_[i]] : v[ib_[i]];
+    else
+      s.velocity.setZero();
     s.capsule.radius = model_.capsules[i].radius + s.velocity.norm() * horizon + params_.padding;
   }
 }
@@ -193,8 +196,7 @@ std::vector<Shell> RobotShells::update(const Eigen::VectorXd& q, const Eigen::Ve
   std::vector<Shell> out;
   out.reserve(chain_.linkCapsules().size());
   for (const auto& lc : chain_.linkCapsules()) {
-    const Eigen::Isometry3d link =
-        lc.segment == rossini_core::LinkCapsule::kRoot ? base_ : base_ * poses[lc.segment];
+    const Eigen::Isometry3d link = lc.segment == rossini_core::LinkCapsule::kRoot ? base_ : base_ * poses[lc.segment];
     Shell s;
     s.id = name_ + "/" + lc.link;
     s.capsule.a = link * lc.a;

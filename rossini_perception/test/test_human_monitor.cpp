@@ -16,7 +16,9 @@ rossini_core::CellDescription labCell() {
   return rossini_core::loadCell(dir + "/cells/lab.yaml", dir);
 }
 JointMap at(const std::string& joint, const Vec3& p) {
-  JointMap j{{"pelvis", Vec3(0, -1.5, 1.0)}, {"neck", Vec3(0, -1.5, 1.5)}, {"l_wrist", Vec3(0, -1.5, 0.8)},
+  JointMap j{{"pelvis", Vec3(0, -1.5, 1.0)},
+             {"neck", Vec3(0, -1.5, 1.5)},
+             {"l_wrist", Vec3(0, -1.5, 0.8)},
              {"r_wrist", Vec3(0, -1.5, 0.8)}};
   j[joint] = p;
   return j;
@@ -81,8 +83,11 @@ TEST(AreaMonitor, HysteresisOnExit) {
 }
 
 TEST(WristFeatures, BodyFrameInvariant) {
-  JointMap j{{"pelvis", Vec3(1, 2, 1)}, {"l_shoulder", Vec3(1, 2.2, 1.4)}, {"r_shoulder", Vec3(1, 1.8, 1.4)},
-             {"l_wrist", Vec3(1.3, 2.1, 1.0)}, {"r_wrist", Vec3(1.3, 1.9, 1.1)}};
+  JointMap j{{"pelvis", Vec3(1, 2, 1)},
+             {"l_shoulder", Vec3(1, 2.2, 1.4)},
+             {"r_shoulder", Vec3(1, 1.8, 1.4)},
+             {"l_wrist", Vec3(1.3, 2.1, 1.0)},
+             {"r_wrist", Vec3(1.3, 1.9, 1.1)}};
   const auto f = wristFeatures(j);
   ASSERT_TRUE(f);
   EXPECT_TRUE(f->isApprox((Eigen::VectorXd(6) << 0.3, 0.1, 0.0, 0.3, -0.1, 0.1).finished(), 1e-12));
@@ -134,8 +139,11 @@ TEST(TaskProgressEstimator, StartsInTheAreaAndReportsRemainingTime) {
   EXPECT_DOUBLE_EQ(est.estimates()[0].remaining_time, 10.0);
   // Posture whose features are all equal to v: l_wrist = pelvis + (v, v, v), r_wrist the same.
   const auto posture = [](double v) {
-    return JointMap{{"pelvis", Vec3(0, 0, 1)}, {"l_shoulder", Vec3(0, 0.2, 1.4)}, {"r_shoulder", Vec3(0, -0.2, 1.4)},
-                    {"l_wrist", Vec3(v, v, 1 + v)}, {"r_wrist", Vec3(v, v, 1 + v)}};
+    return JointMap{{"pelvis", Vec3(0, 0, 1)},
+                    {"l_shoulder", Vec3(0, 0.2, 1.4)},
+                    {"r_shoulder", Vec3(0, -0.2, 1.4)},
+                    {"l_wrist", Vec3(v, v, 1 + v)},
+                    {"r_wrist", Vec3(v, v, 1 + v)}};
   };
   est.update(2.0, posture(0.0), {"1"});  // not in the task's area: not started
   EXPECT_FALSE(est.estimates()[0].started);

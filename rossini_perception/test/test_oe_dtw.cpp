@@ -23,7 +23,8 @@ namespace {
 Eigen::VectorXd curve(double tau) {
   Eigen::VectorXd v(6);
   for (int f = 0; f < 6; ++f)
-    v[f] = 0.08 * std::sin(2.0 * M_PI * (0.11 + 0.07 * f) * tau + f) + 0.04 * std::sin(2.0 * M_PI * (0.37 + 0.05 * f) * tau);
+    v[f] = 0.08 * std::sin(2.0 * M_PI * (0.11 + 0.07 * f) * tau + f) +
+           0.04 * std::sin(2.0 * M_PI * (0.37 + 0.05 * f) * tau);
   return v;
 }
 
@@ -35,8 +36,8 @@ struct ErrorStats {
     return e.empty() ? 0.0 : e[static_cast<std::size_t>(q * (e.size() - 1))];
   }
   void print(const char* what) {
-    std::printf("[ OE-DTW   ] %s: %zu estimates, error median %.4f, p95 %.4f, max %.4f\n", what, e.size(), quantile(0.5),
-                quantile(0.95), quantile(1.0));
+    std::printf("[ OE-DTW   ] %s: %zu estimates, error median %.4f, p95 %.4f, max %.4f\n", what, e.size(),
+                quantile(0.5), quantile(0.95), quantile(1.0));
   }
 };
 
@@ -72,7 +73,8 @@ TEST(OpenEndDtw, TimeWarpedAndSlowedWithin5Percent) {
     for (double a : {0.0, 0.4, -0.4})
       for (unsigned seed : {1u, 2u, 3u}) {
         std::mt19937 rng(seed);
-        std::normal_distribution<double> noise(0.0, 0.005 / std::sqrt(4.8));  // human_sim noise averaged over a 50 Hz bin
+        std::normal_distribution<double> noise(0.0,
+                                               0.005 / std::sqrt(4.8));  // human_sim noise averaged over a 50 Hz bin
         OpenEndDtw dtw(ref);
         ErrorStats one;
         for (int i = 0;; ++i) {

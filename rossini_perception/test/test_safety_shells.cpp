@@ -5,11 +5,11 @@
 
 #include <gtest/gtest.h>
 
-#include <cmath>
-#include <random>
 #include <array>
+#include <cmath>
 #include <cstring>
 #include <map>
+#include <random>
 #include <set>
 
 using namespace rossini_perception;
@@ -186,7 +186,8 @@ TEST(RobotShells, SpeedPaddingFromJacobians) {
 // Frames recorded from the simulated lab cell: the human of a walk-in + work_at script seen by the four
 // depth cameras (depth noise 2 mm + 2.5 mm/m^2 z^2). RS4's human voxels are stood in for by the 5 cm
 // voxel centres of the returns within 3 cm of the true human capsules; the tracked skeleton is the true
-// one with 5 mm noise. Every voxel centre must be inside the fused shells, and inside the stale envelope, in every frame.
+// one with 5 mm noise. Every voxel centre must be inside the fused shells, and inside the stale envelope, in every
+// frame.
 TEST(HumanShells, RecordedSimFramesContainEveryVoxel) {
   const auto cell = rossini_core::loadCell(kDir + "/cells/lab.yaml", kDir);
   const auto model = rossini_core::loadHumanModel(kDir + "/human/human.yaml");
@@ -257,6 +258,7 @@ TEST(HumanShells, RecordedSimFramesContainEveryVoxel) {
   }
   EXPECT_GE(frames, 30);
   EXPECT_GT(total, 30u * 50u);
-  std::printf("[ shells   ] %d simulated 4-camera frames, %zu human voxels, every voxel inside a shell\n", frames, total);
+  std::printf("[ shells   ] %d simulated 4-camera frames, %zu human voxels, every voxel inside a shell\n", frames,
+              total);
 }
 #endif

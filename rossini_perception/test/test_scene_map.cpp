@@ -51,8 +51,10 @@ TEST(SceneMap, StatusChangesAreEvents) {
   ASSERT_EQ(ev.size(), 2u);
   EXPECT_EQ(unknown, std::vector<std::string>{"stranger"});
   for (const auto& e : ev) {
-    if (e.id == "shape_circle") EXPECT_EQ(e.to, ObjectStatus::Missing);
-    else EXPECT_EQ(e.to, ObjectStatus::Damaged);
+    if (e.id == "shape_circle")
+      EXPECT_EQ(e.to, ObjectStatus::Missing);
+    else
+      EXPECT_EQ(e.to, ObjectStatus::Damaged);
   }
   EXPECT_EQ(statusName(ObjectStatus::Damaged), "damaged");
 }

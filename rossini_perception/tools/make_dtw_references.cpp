@@ -23,7 +23,8 @@ using rossini_perception::JointMap;
 
 int main(int argc, char** argv) {
   if (argc < 5) {
-    std::cerr << "usage: make_dtw_references <job.yaml> <cell.yaml> <description_dir> <out_dir> [amplitude] [period] [rate]\n";
+    std::cerr << "usage: make_dtw_references <job.yaml> <cell.yaml> <description_dir> <out_dir> [amplitude] [period] "
+                 "[rate]\n";
     return 2;
   }
   try {
@@ -101,7 +102,8 @@ int main(int argc, char** argv) {
       }
       if (count > 0) samples.push_back(sum / count);
       ref.trajectory.samples.resize(6, static_cast<Eigen::Index>(samples.size()));
-      for (std::size_t c = 0; c < samples.size(); ++c) ref.trajectory.samples.col(static_cast<Eigen::Index>(c)) = samples[c];
+      for (std::size_t c = 0; c < samples.size(); ++c)
+        ref.trajectory.samples.col(static_cast<Eigen::Index>(c)) = samples[c];
       const std::string path = out_dir + "/task_" + id + ".txt";
       rossini_perception::saveTaskReference(ref, path);
       std::cout << path << ": " << samples.size() << " samples (" << t_h << " s)\n";

@@ -127,25 +127,28 @@ int main(int argc, char** argv) {
     for (const auto& c : data.front())
       for (const auto& q : c.points) valid_points += q.allFinite();
     const Eigen::Vector3i g = monitor.gridSize();
-    std::printf("lab cell, cameras %s + %s (320x240, %zu valid points per pair), %.2f m voxels (%dx%dx%d grid), "
-                "%d frames (%d for the baselines)\n",
-                cell.cameras[0].name.c_str(), cell.cameras[1].name.c_str(), valid_points, p.resolution, g.x(), g.y(),
-                g.z(), frames, reps);
-    std::printf("last update: valid %d, stop %d, d_min %.3f m, voxels occupied %u occluded %u human %u robot %u; "
-                "memory: OcTree %.3f MB + dense grids %.3f MB\n\n",
-                last.valid, last.stop, last.min_distance, last.occupied_voxels, last.occluded_voxels, last.human_voxels,
-                last.robot_voxels, monitor.octree().memoryUsage() / 1e6,
-                (monitor.memoryUsage() - monitor.octree().memoryUsage()) / 1e6);
+    std::printf(
+        "lab cell, cameras %s + %s (320x240, %zu valid points per pair), %.2f m voxels (%dx%dx%d grid), "
+        "%d frames (%d for the baselines)\n",
+        cell.cameras[0].name.c_str(), cell.cameras[1].name.c_str(), valid_points, p.resolution, g.x(), g.y(), g.z(),
+        frames, reps);
+    std::printf(
+        "last update: valid %d, stop %d, d_min %.3f m, voxels occupied %u occluded %u human %u robot %u; "
+        "memory: OcTree %.3f MB + dense grids %.3f MB\n\n",
+        last.valid, last.stop, last.min_distance, last.occupied_voxels, last.occluded_voxels, last.human_voxels,
+        last.robot_voxels, monitor.octree().memoryUsage() / 1e6,
+        (monitor.memoryUsage() - monitor.octree().memoryUsage()) / 1e6);
     std::printf("| %-58s | %10s | %10s | %12s |\n", "two clouds, 5 cm voxels", "median ms", "p99 ms", "memory");
-    std::printf("|%s|%s|%s|%s|\n", std::string(60, '-').c_str(), std::string(12, '-').c_str(), std::string(12, '-').c_str(),
-                std::string(14, '-').c_str());
+    std::printf("|%s|%s|%s|%s|\n", std::string(60, '-').c_str(), std::string(12, '-').c_str(),
+                std::string(12, '-').c_str(), std::string(14, '-').c_str());
     std::printf("| %-58s | %10.2f | %10.2f | %9.2f MB |\n", "SeparationMonitor::update (fuse, label, cluster, d_min)",
                 percentile(update_ms, 0.5), percentile(update_ms, 0.99), monitor.memoryUsage() / 1e6);
     std::printf("| %-58s | %10.2f | %10.2f | %9.2f MB |\n", "baseline: OcTree::insertPointCloud (plain)",
                 percentile(plain, 0.5), percentile(plain, 0.99), plain_mem / 1e6);
     std::printf("| %-58s | %10.2f | %10.2f | %9.2f MB |\n", "reference: OcTree::insertPointCloud (discretize=true)",
                 percentile(disc, 0.5), percentile(disc, 0.99), disc_mem / 1e6);
-    std::printf("\nspeed-up over the plain baseline (median): %.1fx\n", percentile(plain, 0.5) / percentile(update_ms, 0.5));
+    std::printf("\nspeed-up over the plain baseline (median): %.1fx\n",
+                percentile(plain, 0.5) / percentile(update_ms, 0.5));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_rs4: %s\n", e.what());
     return 1;

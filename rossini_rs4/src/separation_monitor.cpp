@@ -17,10 +17,10 @@ namespace rossini_rs4 {
 
 namespace {
 
-constexpr std::uint8_t kFree = 1;       // a ray of some camera crossed the voxel
-constexpr std::uint8_t kOccupied = 2;   // a point of some camera ended in it
-constexpr std::uint8_t kRobot = 4;      // inside a padded robot capsule
-constexpr std::uint8_t kShadow = 8;     // unobserved, behind a human cluster voxel for some camera
+constexpr std::uint8_t kFree = 1;      // a ray of some camera crossed the voxel
+constexpr std::uint8_t kOccupied = 2;  // a point of some camera ended in it
+constexpr std::uint8_t kRobot = 4;     // inside a padded robot capsule
+constexpr std::uint8_t kShadow = 8;    // unobserved, behind a human cluster voxel for some camera
 constexpr std::uint8_t kBgOccupied = 1;
 constexpr std::uint8_t kBgOccluded = 2;
 
@@ -302,7 +302,8 @@ void append(std::ostringstream& reason, const std::string& what) { reason << (re
 }  // namespace
 
 std::vector<const CameraCloud*> SeparationMonitor::freshClouds(const std::vector<CameraCloud>& clouds, double stamp,
-                                                               SeparationResult* res, std::ostringstream& reason) const {
+                                                               SeparationResult* res,
+                                                               std::ostringstream& reason) const {
   std::vector<const CameraCloud*> use;
   double newest = -std::numeric_limits<double>::infinity();
   for (const auto& c : clouds) {
@@ -316,8 +317,10 @@ std::vector<const CameraCloud*> SeparationMonitor::freshClouds(const std::vector
     use.push_back(&c);
     newest = std::max(newest, c.stamp);
   }
-  if (use.empty()) append(reason, "no cloud to fuse");
-  else res->stamp = newest;
+  if (use.empty())
+    append(reason, "no cloud to fuse");
+  else
+    res->stamp = newest;
   return use;
 }
 
@@ -330,8 +333,10 @@ void SeparationMonitor::labelVoxels(SeparationResult* res) {
     if (f & kRobot) {
       label_[i] = static_cast<std::uint8_t>(VoxelLabel::Robot);
       ++res->robot_voxels;
-      if (f & kOccupied) ++res->occupied_voxels;
-      else if (!observed) ++res->occluded_voxels;
+      if (f & kOccupied)
+        ++res->occupied_voxels;
+      else if (!observed)
+        ++res->occluded_voxels;
       continue;
     }
     if (f & kOccupied) {

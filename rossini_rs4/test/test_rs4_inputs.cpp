@@ -49,10 +49,11 @@ class Rs4Inputs : public ::testing::Test {
     joint_pub_ = nh_.advertise<sensor_msgs::JointState>(rossini_ros::topics::kJointStates, 10);
     cloud_pub_ = nh_.advertise<sensor_msgs::PointCloud2>(rossini_ros::topics::cameraPoints("cam_nw"), 10);
     sep_sub_ = nh_.subscribe(rossini_ros::topics::kSeparation, 100, &Rs4Inputs::onSeparation, this);
-    stop_sub_ = nh_.subscribe<std_msgs::Bool>(rossini_ros::topics::kSafeStop, 10, [this](const std_msgs::Bool::ConstPtr& m) {
-      std::lock_guard<std::mutex> lock(mutex_);
-      stop_ = m->data;
-    });
+    stop_sub_ =
+        nh_.subscribe<std_msgs::Bool>(rossini_ros::topics::kSafeStop, 10, [this](const std_msgs::Bool::ConstPtr& m) {
+          std::lock_guard<std::mutex> lock(mutex_);
+          stop_ = m->data;
+        });
     geometry_msgs::TransformStamped tf = tf2::eigenToTransform(spec_.opticalPose());
     tf.header.frame_id = "world";
     tf.child_frame_id = rossini_ros::topics::cameraFrame("cam_nw");
@@ -156,28 +157,38 @@ TEST_F(Rs4Inputs, FailSafeRulesAndRecovery) {
   EXPECT_EQ(ok->second.header.frame_id, "world");
 
   // Unknown frame.
-  auto bad = waitFor([](const rossini_msgs::Separation& m) { return !m.valid && m.stop && m.reason.find("no_such_frame") != std::string::npos; },
-                     20, [](sensor_msgs::PointCloud2& c) { c.header.frame_id = "no_such_frame"; });
+  auto bad = waitFor(
+      [](const rossini_msgs::Separation& m) {
+        return !m.valid && m.stop && m.reason.find("no_such_frame") != std::string::npos;
+      },
+      20, [](sensor_msgs::PointCloud2& c) { c.header.frame_id = "no_such_frame"; });
   ASSERT_TRUE(bad) << lastReason();
   EXPECT_NE(bad->second.reason.find("camera cam_nw"), std::string::npos) << bad->second.reason;
   EXPECT_EQ(bad->second.delta_s, 0.0);
   ASSERT_TRUE(waitFor(kValid, 20)) << "no recovery after the unknown frame: " << lastReason();
 
   // Wrong fields: no z.
-  bad = waitFor([](const rossini_msgs::Separation& m) { return !m.valid && m.stop && m.reason.find("no field 'z'") != std::string::npos; },
-                20, [](sensor_msgs::PointCloud2& c) { c.fields.pop_back(); });
+  bad = waitFor(
+      [](const rossini_msgs::Separation& m) {
+        return !m.valid && m.stop && m.reason.find("no field 'z'") != std::string::npos;
+      },
+      20, [](sensor_msgs::PointCloud2& c) { c.fields.pop_back(); });
   ASSERT_TRUE(bad) << lastReason();
   EXPECT_NE(bad->second.reason.find("camera cam_nw"), std::string::npos) << bad->second.reason;
   EXPECT_NE(bad->second.reason.find("cam_nw_optical_frame"), std::string::npos) << bad->second.reason;
   ASSERT_TRUE(waitFor(kValid, 20)) << "no recovery after the cloud without z: " << lastReason();
 
   // Empty cloud.
-  bad = waitFor([](const rossini_msgs::Separation& m) { return !m.valid && m.stop && m.reason.find("empty") != std::string::npos; },
-                20, [](sensor_msgs::PointCloud2& c) {
-                  c.width = 0;
-                  c.height = 0;
-                  c.data.clear();
-                });
+  bad = waitFor(
+      [](const rossini_msgs::Separation& m) {
+        return !m.valid && m.stop && m.reason.find("empty") != std::string::npos;
+      },
+      20,
+      [](sensor_msgs::PointCloud2& c) {
+        c.width = 0;
+        c.height = 0;
+        c.data.clear();
+      });
   ASSERT_TRUE(bad) << lastReason();
   ASSERT_TRUE(waitFor(kValid, 20)) << "no recovery after the empty cloud: " << lastReason();
   {
@@ -189,8 +200,11 @@ TEST_F(Rs4Inputs, FailSafeRulesAndRecovery) {
   // The camera falls silent: stop within the watchdog time (2 frame periods = 0.0833 s) plus one watchdog
   // check period (watchdog / 4) and one clock step of this test (1/24 s).
   const double last_cloud = now_;
-  bad = waitFor([](const rossini_msgs::Separation& m) { return !m.valid && m.stop && m.reason.find("silent") != std::string::npos; },
-                20, {}, false);
+  bad = waitFor(
+      [](const rossini_msgs::Separation& m) {
+        return !m.valid && m.stop && m.reason.find("silent") != std::string::npos;
+      },
+      20, {}, false);
   ASSERT_TRUE(bad) << lastReason();
   EXPECT_NE(bad->second.reason.find("camera cam_nw"), std::string::npos) << bad->second.reason;
   EXPECT_LE(bad->first - last_cloud, 2.0 / 24.0 + 2.0 / 24.0 / 4.0 + 1.0 / 24.0 + 1e-6);

@@ -30,7 +30,8 @@ struct Scene {
       const Vec3 q = (p - c).cwiseAbs() - h;
       d = std::min(d, q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0));
     }
-    for (const Capsule& c : capsules) d = std::min(d, rossini_core::closestPointOnSegment(p, c.a, c.b).distance - c.radius);
+    for (const Capsule& c : capsules)
+      d = std::min(d, rossini_core::closestPointOnSegment(p, c.a, c.b).distance - c.radius);
     return d;
   }
 };
@@ -67,8 +68,10 @@ CameraCloud render(const Scene& scene, const std::string& name, const Vec3& orig
 
 // The room: floor, four walls and a ceiling, so that every ray returns (a ray without a return tells nothing).
 const Box kFloor{{-2.0, -2.0, -0.05}, {2.0, 2.0, 0.0}};
-const std::vector<Box> kWalls = {{{-2.05, -2.0, 0.0}, {-2.0, 2.0, 3.0}}, {{2.0, -2.0, 0.0}, {2.05, 2.0, 3.0}},
-                                 {{-2.0, -2.05, 0.0}, {2.0, -2.0, 3.0}}, {{-2.0, 2.0, 0.0}, {2.0, 2.05, 3.0}},
+const std::vector<Box> kWalls = {{{-2.05, -2.0, 0.0}, {-2.0, 2.0, 3.0}},
+                                 {{2.0, -2.0, 0.0}, {2.05, 2.0, 3.0}},
+                                 {{-2.0, -2.05, 0.0}, {2.0, -2.0, 3.0}},
+                                 {{-2.0, 2.0, 0.0}, {2.0, 2.05, 3.0}},
                                  {{-2.0, -2.0, 3.0}, {2.0, 2.0, 3.05}}};
 const Capsule kRobot{{0.0, 0.0, 0.2}, {0.0, 0.0, 1.2}, 0.1};
 
@@ -148,7 +151,7 @@ TEST(SeparationMonitor, HumanBoxAtKnownDistance) {
     EXPECT_LE(r.min_distance, truth + kVoxelDiagonal) << "near_x " << near_x;
     EXPECT_GE(r.min_distance, truth - p.robot_padding - kVoxelDiagonal) << "near_x " << near_x;
     EXPECT_NEAR(r.direction.norm(), 1.0, 1e-6);  // voxel centres are float
-    EXPECT_GT(r.direction.x(), 0.8);  // robot -> human is +x
+    EXPECT_GT(r.direction.x(), 0.8);             // robot -> human is +x
     EXPECT_NEAR((r.closest_human - r.closest_robot).norm(), r.min_distance, 1e-6);
     EXPECT_NEAR(r.max_robot_speed, rossini_core::maxRobotSpeed(r.min_distance, r.human_speed, p.ssm), 1e-12);
   }

@@ -31,11 +31,14 @@ class HumanSkills {
   void setLevel(const std::string& op, int level);
   /// Records a success; returns true when the operator's level rose.
   bool recordSuccess(const std::string& op, int task_level);
-  void load(const std::string& path);   ///< a missing file = everybody at level 1; a bad file throws naming it
+  void load(const std::string& path);  ///< a missing file = everybody at level 1; a bad file throws naming it
   void save(const std::string& path) const;
 
  private:
-  struct Entry { int level = 1; int successes = 0; };
+  struct Entry {
+    int level = 1;
+    int successes = 0;
+  };
   std::map<std::string, Entry> entries_;
   int per_level_, max_level_;
 };

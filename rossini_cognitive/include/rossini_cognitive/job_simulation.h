@@ -14,10 +14,10 @@
 namespace rossini_cognitive {
 
 struct HumanBehaviour {
-  double slowdown = 1.0;                      ///< real time = nominal t_H * slowdown
-  std::map<std::string, double> durations;    ///< [s] real durations overriding the slowdown
+  double slowdown = 1.0;                    ///< real time = nominal t_H * slowdown
+  std::map<std::string, double> durations;  ///< [s] real durations overriding the slowdown
   struct Message {
-    double time = 0.0;                        ///< [s] the message is sent at the first decision point after this time
+    double time = 0.0;  ///< [s] the message is sent at the first decision point after this time
     DynamicScheduler::HumanMessage message = DynamicScheduler::HumanMessage::Done;
     std::string task;
   };
@@ -28,17 +28,17 @@ struct HumanBehaviour {
 };
 
 struct RobotBehaviour {
-  double slowdown = 1.0;                   ///< real time = nominal t_R * slowdown
+  double slowdown = 1.0;  ///< real time = nominal t_R * slowdown
   /// A robot task fails when the human works in its area when it starts (the planner finds no path).
   bool fails_in_human_area = false;
-  double failure_time = 3.0;               ///< [s] the planner's search before it reports a failure
-  std::map<std::string, int> failures;     ///< scripted: task -> number of failed attempts before success
+  double failure_time = 3.0;            ///< [s] the planner's search before it reports a failure
+  std::map<std::string, int> failures;  ///< scripted: task -> number of failed attempts before success
 };
 
 struct SimulationResult {
-  double makespan = 0.0;                   ///< [s]
-  double human_busy = 0.0, robot_busy = 0.0;   ///< [s] time spent on tasks (failed attempts included)
-  double human_idle = 0.0, robot_idle = 0.0;   ///< [s] makespan - busy
+  double makespan = 0.0;                      ///< [s]
+  double human_busy = 0.0, robot_busy = 0.0;  ///< [s] time spent on tasks (failed attempts included)
+  double human_idle = 0.0, robot_idle = 0.0;  ///< [s] makespan - busy
   int robot_failures = 0;
   bool completed = false;
   std::string error;

@@ -12,11 +12,11 @@ namespace rossini_cognitive {
 
 /// KPIs of an execution record.
 struct RunKpis {
-  double makespan = 0.0;      ///< [s] end of the last task minus start of the first
-  double human_busy = 0.0;    ///< [s]
-  double robot_busy = 0.0;    ///< [s] (failed attempts included)
-  double human_idle = 0.0;    ///< [s] makespan - busy
-  double robot_idle = 0.0;    ///< [s]
+  double makespan = 0.0;    ///< [s] end of the last task minus start of the first
+  double human_busy = 0.0;  ///< [s]
+  double robot_busy = 0.0;  ///< [s] (failed attempts included)
+  double human_idle = 0.0;  ///< [s] makespan - busy
+  double robot_idle = 0.0;  ///< [s]
   int robot_failures = 0;
   int robot_did_human_tasks = 0;  ///< tasks the assignment gave the human but the robot did
   int human_did_robot_tasks = 0;

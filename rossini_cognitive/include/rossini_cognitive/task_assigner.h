@@ -30,9 +30,9 @@ struct AssignmentLevel {
 struct Assignment {
   enum class Status { Optimal, Feasible, Infeasible, Error };
   Status status = Status::Error;
-  std::string message;          ///< for Infeasible: which constraint family (and which member) made it so
-  double objective = 0.0;       ///< G of eq. 2.3
-  double cycle_time = 0.0;      ///< [s] sum of c_l
+  std::string message;      ///< for Infeasible: which constraint family (and which member) made it so
+  double objective = 0.0;   ///< G of eq. 2.3
+  double cycle_time = 0.0;  ///< [s] sum of c_l
   std::vector<AssignmentLevel> levels;
   std::vector<double> job_quality;  ///< estimated K_m after the job (eq. 2.1 / 2.2 with nominal times)
   double solve_ms = 0.0;
@@ -47,8 +47,8 @@ const char* toString(Assignment::Status s);
 class TaskAssigner {
  public:
   struct Options {
-    std::size_t levels = 0;      ///< L; 0 = the longest precedence chain (never worse: merging levels cannot raise sum c_l)
-    double time_limit = 10.0;    ///< [s] GLPK time limit; the best incumbent is returned with status Feasible
+    std::size_t levels = 0;  ///< L; 0 = the longest precedence chain (never worse: merging levels cannot raise sum c_l)
+    double time_limit = 10.0;  ///< [s] GLPK time limit; the best incumbent is returned with status Feasible
   };
 
   Assignment assign(const Job& job) const { return assign(job, Options{}); }
@@ -56,8 +56,8 @@ class TaskAssigner {
 
   /// G of eq. 2.3 for a given placement (agent, level) per task, and whether it satisfies every
   /// constraint; `cycle_times` receives the smallest feasible c_l. Used to check optimality by enumeration.
-  static bool evaluate(const Job& job, const std::vector<std::pair<Agent, std::size_t>>& placement,
-                       std::size_t levels, double* objective, std::vector<double>* cycle_times);
+  static bool evaluate(const Job& job, const std::vector<std::pair<Agent, std::size_t>>& placement, std::size_t levels,
+                       double* objective, std::vector<double>* cycle_times);
 };
 
 }  // namespace rossini_cognitive

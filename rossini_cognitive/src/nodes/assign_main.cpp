@@ -87,7 +87,8 @@ int main(int argc, char** argv) {
     }
     y << YAML::EndSeq;
     y << YAML::Key << "job_quality" << YAML::Value << YAML::BeginMap;
-    for (std::size_t m = 0; m < job.metrics.size(); ++m) y << YAML::Key << job.metrics[m].name << YAML::Value << r.job_quality[m];
+    for (std::size_t m = 0; m < job.metrics.size(); ++m)
+      y << YAML::Key << job.metrics[m].name << YAML::Value << r.job_quality[m];
     y << YAML::EndMap;
   }
   y << YAML::Key << "level_count" << YAML::Value << r.level_count;

@@ -18,8 +18,10 @@ int main(int argc, char** argv) {
   double timeout = 3.0;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--timeout" && i + 1 < argc) timeout = std::atof(argv[++i]);
-    else args.push_back(a);
+    if (a == "--timeout" && i + 1 < argc)
+      timeout = std::atof(argv[++i]);
+    else
+      args.push_back(a);
   }
   auto usage = [] {
     std::cerr << "usage: hmi done [TASK] | delegate TASK | reassign TASK [--timeout SECONDS]\n";
@@ -39,18 +41,19 @@ int main(int argc, char** argv) {
   ros::NodeHandle nh;
   int answer = -1;
   std::string detail;
-  ros::Subscriber sub = nh.subscribe<rossini_msgs::TaskEvent>(topics::kTaskEvents, 20, [&](const rossini_msgs::TaskEvent::ConstPtr& e) {
-    if (answer >= 0 || e->header.stamp < cmd.header.stamp) return;
-    if (e->event == rossini_msgs::TaskEvent::REFUSED) {
-      answer = 1;
-      detail = e->detail;
-    } else if ((e->event == rossini_msgs::TaskEvent::REASSIGNED && e->task_id == cmd.task_id) ||
-               (cmd.command == rossini_msgs::HumanCommand::DONE && e->event == rossini_msgs::TaskEvent::SUCCEEDED &&
-                e->agent == rossini_msgs::TaskEvent::AGENT_HUMAN)) {
-      answer = 0;
-      detail = e->detail;
-    }
-  });
+  ros::Subscriber sub =
+      nh.subscribe<rossini_msgs::TaskEvent>(topics::kTaskEvents, 20, [&](const rossini_msgs::TaskEvent::ConstPtr& e) {
+        if (answer >= 0 || e->header.stamp < cmd.header.stamp) return;
+        if (e->event == rossini_msgs::TaskEvent::REFUSED) {
+          answer = 1;
+          detail = e->detail;
+        } else if ((e->event == rossini_msgs::TaskEvent::REASSIGNED && e->task_id == cmd.task_id) ||
+                   (cmd.command == rossini_msgs::HumanCommand::DONE && e->event == rossini_msgs::TaskEvent::SUCCEEDED &&
+                    e->agent == rossini_msgs::TaskEvent::AGENT_HUMAN)) {
+          answer = 0;
+          detail = e->detail;
+        }
+      });
   ros::Publisher pub = nh.advertise<rossini_msgs::HumanCommand>(topics::kHumanCommand, 1);
   const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout);
   while (ros::ok() && (pub.getNumSubscribers() == 0 || sub.getNumPublishers() == 0) && ros::WallTime::now() < deadline)

@@ -10,7 +10,8 @@
 
 namespace {
 int usage(const std::string& why) {
-  std::cerr << "simulate_job: " << why << "\nusage: simulate_job <job.yaml> [--scheduler baseline|rescheduling|penalty] "
+  std::cerr << "simulate_job: " << why
+            << "\nusage: simulate_job <job.yaml> [--scheduler baseline|rescheduling|penalty] "
                "[--human-slowdown F] [--late TASK=SECONDS]... [--robot-fails-in-human-area] [--out FILE.yaml]\n";
   return 2;
 }
@@ -28,17 +29,23 @@ int main(int argc, char** argv) {
       return argv[++i];
     };
     try {
-      if (a == "--scheduler") scheduler = value("--scheduler");
-      else if (a == "--human-slowdown") human.slowdown = std::stod(value("--human-slowdown"));
+      if (a == "--scheduler")
+        scheduler = value("--scheduler");
+      else if (a == "--human-slowdown")
+        human.slowdown = std::stod(value("--human-slowdown"));
       else if (a == "--late") {
         const std::string v = value("--late");
         const auto eq = v.find('=');
         if (eq == std::string::npos) return usage("--late takes TASK=SECONDS, got '" + v + "'");
         human.durations[v.substr(0, eq)] = std::stod(v.substr(eq + 1));
-      } else if (a == "--robot-fails-in-human-area") robot.fails_in_human_area = true;
-      else if (a == "--out") out = value("--out");
-      else if (!a.empty() && a[0] == '-') return usage("unknown option '" + a + "'");
-      else job_file = a;
+      } else if (a == "--robot-fails-in-human-area")
+        robot.fails_in_human_area = true;
+      else if (a == "--out")
+        out = value("--out");
+      else if (!a.empty() && a[0] == '-')
+        return usage("unknown option '" + a + "'");
+      else
+        job_file = a;
     } catch (const std::exception& e) {
       return usage(e.what());
     }
@@ -55,9 +62,10 @@ int main(int argc, char** argv) {
     }
     const SimulationResult r = simulateJob(job, a, variant, human, robot);
     const RunKpis k = computeKpis(a, r.record);
-    std::cout << "job: " << job.name << "\nscheduler: " << scheduler << "\ncompleted: " << (r.completed ? "true" : "false")
-              << "\nnominal_makespan: " << a.cycle_time << "\nmakespan: " << k.makespan << "\nhuman_idle: " << k.human_idle
-              << "\nrobot_idle: " << k.robot_idle << "\nrobot_failures: " << k.robot_failures << "\n";
+    std::cout << "job: " << job.name << "\nscheduler: " << scheduler
+              << "\ncompleted: " << (r.completed ? "true" : "false") << "\nnominal_makespan: " << a.cycle_time
+              << "\nmakespan: " << k.makespan << "\nhuman_idle: " << k.human_idle << "\nrobot_idle: " << k.robot_idle
+              << "\nrobot_failures: " << k.robot_failures << "\n";
     if (!r.error.empty()) std::cout << "error: \"" << r.error << "\"\n";
     if (!out.empty()) writeRunRecord(out, job, a, scheduler, r.record, r.events, a.job_quality);
     return r.completed ? 0 : 1;

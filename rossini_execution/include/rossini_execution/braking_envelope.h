@@ -57,7 +57,7 @@ struct StoppingPerformance {
 
 /// What the operator can do while the robot stops (the operator class the protective stop is safe for).
 struct HumanMotionBound {
-  double max_speed = 2.0;          ///< [m/s] ISO 13855's hand approach speed K; a faster measured speed is used as measured
+  double max_speed = 2.0;  ///< [m/s] ISO 13855's hand approach speed K; a faster measured speed is used as measured
   /// [m/s^2] how fast a body part can speed up. 20 m/s^2: a minimum-jerk reach (Flash & Hogan 1985) of 0.3 m
   /// in 0.3 s peaks at 1.9 m/s and 5.77 * 0.3 / 0.3^2 = 19 m/s^2. 0: the measured speed holds during the stop
   /// (the model behind the thesis' eq. 3.14, not safe against a hand that starts to move).
@@ -71,14 +71,14 @@ struct HumanMotionBound {
 
 /// The worst place of one braking envelope.
 struct EnvelopeCheck {
-  bool stop = false;              ///< some sample comes within C + Z_d + Z_r of the grown human
+  bool stop = false;  ///< some sample comes within C + Z_d + Z_r of the grown human
   double clearance = std::numeric_limits<double>::infinity();  ///< [m] min over samples of distance - (C + Z_d + Z_r)
-  std::size_t link = 0;           ///< index into KinematicChain::linkCapsules() of that place
-  std::size_t human = 0;          ///< index of the human capsule
-  double time = 0.0;              ///< [s] of that sample, from now
-  double stopping_time = 0.0;     ///< [s] T_r + T_s
-  double duration = 0.0;          ///< [s] of the envelope: stopping_time, or min_duration if longer
-  int samples = 0;                ///< configurations evaluated (0: the bound ruled a stop out)
+  std::size_t link = 0;        ///< index into KinematicChain::linkCapsules() of that place
+  std::size_t human = 0;       ///< index of the human capsule
+  double time = 0.0;           ///< [s] of that sample, from now
+  double stopping_time = 0.0;  ///< [s] T_r + T_s
+  double duration = 0.0;       ///< [s] of the envelope: stopping_time, or min_duration if longer
+  int samples = 0;             ///< configurations evaluated (0: the bound ruled a stop out)
 };
 
 class BrakingEnvelope {
@@ -86,7 +86,8 @@ class BrakingEnvelope {
   static constexpr double kDefaultJointStep = 0.02;  ///< [rad | m] see check()
 
   /// Throws std::invalid_argument for invalid performance or SSM parameters.
-  BrakingEnvelope(StoppingPerformance performance, HumanMotionBound human, rossini_core::SsmParameters ssm, std::size_t dof);
+  BrakingEnvelope(StoppingPerformance performance, HumanMotionBound human, rossini_core::SsmParameters ssm,
+                  std::size_t dof);
 
   /// The check for a robot at q whose joints move with `velocity` during the reaction time and then brake.
   /// `human` and `human_velocities` (one per capsule, the fastest point of the capsule) in the chain's root
@@ -94,9 +95,10 @@ class BrakingEnvelope {
   /// longer (the robot at rest meanwhile): two motions are compared over the same time. No joint moves more
   /// than `joint_step` [rad | m] between two samples (at most 64 per phase): a finer step loses less clearance
   /// in the sweep. Non-finite input, a step <= 0 or mismatched sizes give stop = true.
-  EnvelopeCheck check(const rossini_core::KinematicChain& chain, const Eigen::VectorXd& q, const Eigen::VectorXd& velocity,
-                      const std::vector<rossini_core::Capsule>& human, const std::vector<rossini_core::Vec3>& human_velocities,
-                      double human_age, double min_duration = 0.0, double joint_step = kDefaultJointStep) const;
+  EnvelopeCheck check(const rossini_core::KinematicChain& chain, const Eigen::VectorXd& q,
+                      const Eigen::VectorXd& velocity, const std::vector<rossini_core::Capsule>& human,
+                      const std::vector<rossini_core::Vec3>& human_velocities, double human_age,
+                      double min_duration = 0.0, double joint_step = kDefaultJointStep) const;
 
   /// The joint positions at time t >= 0 of the stop: q + velocity t during T_r, then each joint braking
   /// at its deceleration until it rests.
@@ -117,8 +119,8 @@ class BrakingEnvelope {
   /// the capsules at q.
   void sweep(const rossini_core::KinematicChain& chain, const Eigen::VectorXd& q, const Eigen::VectorXd& velocity,
              const std::vector<rossini_core::Capsule>& now, const std::vector<double>& times,
-             const std::vector<rossini_core::Capsule>& human,
-             const std::vector<rossini_core::Vec3>& human_velocities, double age, EnvelopeCheck* out) const;
+             const std::vector<rossini_core::Capsule>& human, const std::vector<rossini_core::Vec3>& human_velocities,
+             double age, EnvelopeCheck* out) const;
 
   StoppingPerformance performance_;
   HumanMotionBound human_;

@@ -18,8 +18,8 @@ namespace rossini_execution {
 
 /// A box no link capsule may enter: a work area of the cell that the human occupies.
 struct KeepOutBox {
-  std::string name;          ///< for messages (the area id)
-  rossini_core::Aabb box;    ///< [m] in `world`
+  std::string name;        ///< for messages (the area id)
+  rossini_core::Aabb box;  ///< [m] in `world`
 };
 
 class CollisionChecker {

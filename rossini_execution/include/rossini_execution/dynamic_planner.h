@@ -34,10 +34,10 @@ namespace rossini_execution {
 class JointTrajectory {
  public:
   struct Piece {
-    double t0;                               ///< [s] trajectory time where this law takes over
-    std::shared_ptr<const TimedPath> law;    ///< local time = t - t0
+    double t0;                                        ///< [s] trajectory time where this law takes over
+    std::shared_ptr<const TimedPath> law;             ///< local time = t - t0
     std::shared_ptr<const std::vector<Piece>> prior;  ///< the trajectory before this merge (blended from), or null
-    double blend = 0.0;                      ///< [s] window after t0 of the quintic blend from `prior` to `law`
+    double blend = 0.0;  ///< [s] window after t0 of the quintic blend from `prior` to `law`
   };
   bool empty() const { return pieces_.empty(); }
   /// Trajectory time at which the last piece starts (0 before any replanning).
@@ -84,7 +84,7 @@ class DynamicPlanner {
 
   struct Update {
     bool replanned = false;
-    bool failed = false;        ///< replanning was needed but found no path (the caller stops the robot)
+    bool failed = false;  ///< replanning was needed but found no path (the caller stops the robot)
     bool goal_reached = false;
     /// a horizon configuration collides: if replanning also failed, the old trajectory must not be followed on
     bool horizon_infeasible = false;

@@ -46,13 +46,13 @@
 namespace rossini_execution {
 
 struct ExecutionControllerOptions {
-  ScalingLimits limits;              ///< joint limits, T_r (control period) and alpha_min
-  rossini_core::SsmParameters ssm;   ///< eq. 3.14 parameters
-  double input_timeout = 0.1;        ///< [s] joint states, separation and shells older than this stop the robot
-  double tracking_gain = 20.0;       ///< [1/s] position feedback toward q(s), scaled with the command
-  double goal_tolerance = 1e-3;      ///< [rad | m] max joint error at the end of a trajectory
-  bool use_separation = true;        ///< require RS4's Separation (delta_s, stop)
-  bool use_shells = true;            ///< require the perception's human shells
+  ScalingLimits limits;             ///< joint limits, T_r (control period) and alpha_min
+  rossini_core::SsmParameters ssm;  ///< eq. 3.14 parameters
+  double input_timeout = 0.1;       ///< [s] joint states, separation and shells older than this stop the robot
+  double tracking_gain = 20.0;      ///< [1/s] position feedback toward q(s), scaled with the command
+  double goal_tolerance = 1e-3;     ///< [rad | m] max joint error at the end of a trajectory
+  bool use_separation = true;       ///< require RS4's Separation (delta_s, stop)
+  bool use_shells = true;           ///< require the perception's human shells
   /// false: the protective stop holds the robot (alpha = 0); true: in the protective stop the robot may
   /// still move if its braking envelope comes no closer to the human than holding (see the file comment)
   bool retreat_in_protective_stop = false;
@@ -70,9 +70,9 @@ struct ExecutionControllerOptions {
 
 /// The human shells at one instant, in `world`.
 struct HumanShells {
-  double stamp = 0.0;                         ///< [s]
+  double stamp = 0.0;  ///< [s]
   bool valid = false;
-  std::string reason;                         ///< why !valid
+  std::string reason;  ///< why !valid
   std::vector<rossini_core::Capsule> capsules;
   std::vector<rossini_core::Vec3> velocities;  ///< [m/s] one per capsule
 };
@@ -87,8 +87,8 @@ struct SeparationInput {
 };
 
 struct ControlInputs {
-  double time = 0.0;          ///< [s] cycle time (the joint state's stamp)
-  Eigen::VectorXd q, q_dot;   ///< measured joint state, chain order
+  double time = 0.0;         ///< [s] cycle time (the joint state's stamp)
+  Eigen::VectorXd q, q_dot;  ///< measured joint state, chain order
   std::optional<HumanShells> shells;
   std::optional<SeparationInput> separation;
 };
@@ -112,25 +112,26 @@ inline constexpr double kMinTaskProgress = 0.1;
 inline constexpr double kAtRestAlpha = 1e-3;
 
 struct ControlOutput {
-  Eigen::VectorXd q_dot_cmd;          ///< eq. 3.18 (+ scaled tracking feedback); zero on hold
-  ScalingResult scaling;              ///< alpha, beta, binding
-  std::vector<ControlPoint> points;   ///< the rows of (3.16)
-  double delta_s = 0.0;               ///< upper bound used for alpha
-  double s = 0.0;                     ///< trajectory time after the update (3.19)
-  double s_dot = 1.0;                 ///< nominal path speed
-  std::string hold_reason;            ///< non-empty when an input condition forced alpha = 0
+  Eigen::VectorXd q_dot_cmd;         ///< eq. 3.18 (+ scaled tracking feedback); zero on hold
+  ScalingResult scaling;             ///< alpha, beta, binding
+  std::vector<ControlPoint> points;  ///< the rows of (3.16)
+  double delta_s = 0.0;              ///< upper bound used for alpha
+  double s = 0.0;                    ///< trajectory time after the update (3.19)
+  double s_dot = 1.0;                ///< nominal path speed
+  std::string hold_reason;           ///< non-empty when an input condition forced alpha = 0
   HoldCause hold_cause = HoldCause::None;
-  bool protective_stop = false;       ///< the braking envelope of this cycle's command reached the human
-  EnvelopeCheck envelope;             ///< that check (clearance, link, time into the stop)
-  std::string protective_detail;      ///< why the stop, and whether the robot holds or retreats (and why not)
-  bool finished = false;              ///< the trajectory ended and the robot is at its goal
+  bool protective_stop = false;   ///< the braking envelope of this cycle's command reached the human
+  EnvelopeCheck envelope;         ///< that check (clearance, link, time into the stop)
+  std::string protective_detail;  ///< why the stop, and whether the robot holds or retreats (and why not)
+  bool finished = false;          ///< the trajectory ended and the robot is at its goal
 };
 
 class ExecutionController {
  public:
   /// `chain` is the robot's kinematic chain whose root sits at `base` in `world`. Throws
   /// std::invalid_argument for limits that do not match the chain.
-  ExecutionController(rossini_core::KinematicChain chain, const Eigen::Isometry3d& base, ExecutionControllerOptions options);
+  ExecutionController(rossini_core::KinematicChain chain, const Eigen::Isometry3d& base,
+                      ExecutionControllerOptions options);
 
   /// Starts following `trajectory` from its beginning.
   void follow(const JointTrajectory& trajectory);

@@ -13,16 +13,16 @@
 namespace rossini_execution {
 
 struct PlannerOptions {
-  double time_limit = 1.0;            ///< [s] planning time limit
-  double check_resolution = 0.005;    ///< motion checking step as a fraction of the state space extent
-  bool simplify = true;               ///< shortcut and smooth the path
+  double time_limit = 1.0;          ///< [s] planning time limit
+  double check_resolution = 0.005;  ///< motion checking step as a fraction of the state space extent
+  bool simplify = true;             ///< shortcut and smooth the path
 };
 
 struct PlanResult {
   bool success = false;
-  std::string reason;                    ///< why planning failed (start/goal invalid, no path in time)
+  std::string reason;                      ///< why planning failed (start/goal invalid, no path in time)
   std::vector<Eigen::VectorXd> waypoints;  ///< start ... goal
-  double planning_time = 0.0;            ///< [s]
+  double planning_time = 0.0;              ///< [s]
 };
 
 class JointSpacePlanner {

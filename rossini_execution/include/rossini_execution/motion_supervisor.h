@@ -24,9 +24,9 @@
 namespace rossini_execution {
 
 struct MotionSupervisorOptions {
-  PlannerOptions planner;              ///< RRT-Connect time limit, check resolution, simplification
-  DynamicPlannerOptions dynamic;       ///< horizon N and step, blending, TOPP-RA grid, joint limits
-  double clearance = 0.01;             ///< [m] padding of the robot's link capsules in the collision checks
+  PlannerOptions planner;         ///< RRT-Connect time limit, check resolution, simplification
+  DynamicPlannerOptions dynamic;  ///< horizon N and step, blending, TOPP-RA grid, joint limits
+  double clearance = 0.01;        ///< [m] padding of the robot's link capsules in the collision checks
   /// [m] extra padding of the human capsules for planning: paths keep this much farther from the human
   /// than from the cell, so that they do not run into the protective stop (C + Z_d + Z_r - clearance)
   double human_clearance = 0.21;
@@ -36,9 +36,9 @@ struct MotionSupervisorOptions {
   /// already inside human_clearance, plans fall back first to the padding that keeps the human as far as
   /// he is now (so that the new path does not approach him), then to this one.
   double horizon_clearance = 0.21;
-  double give_up_timeout = 5.0;        ///< [s] continuous replanning failure before giving up
-  double beta_replan_period = 0.5;     ///< [s] at most one beta replan per period
-  bool beta_enabled = true;            ///< false: alpha <= alpha_min does not replan (the robot waits)
+  double give_up_timeout = 5.0;     ///< [s] continuous replanning failure before giving up
+  double beta_replan_period = 0.5;  ///< [s] at most one beta replan per period
+  bool beta_enabled = true;         ///< false: alpha <= alpha_min does not replan (the robot waits)
   /// Throws std::invalid_argument whose message starts with the bad field's name as the nodelet's parameter
   /// (planning_time for planner.time_limit, horizon and horizon_step for dynamic.*).
   void validate() const;
@@ -58,7 +58,9 @@ class MotionSupervisor {
   /// are left out, so that the robot can leave them; their names are returned.
   std::vector<std::string> setKeepOutAreas(const std::vector<KeepOutBox>& boxes, const Eigen::VectorXd& q);
   /// Names of the keep-out areas that the configuration `q` enters.
-  std::vector<std::string> keepOutViolations(const Eigen::VectorXd& q) const { return horizon_checker_->keepOutViolations(q); }
+  std::vector<std::string> keepOutViolations(const Eigen::VectorXd& q) const {
+    return horizon_checker_->keepOutViolations(q);
+  }
 
   /// Why `goal` can never be reached whatever the human does (outside the joint limits, wrong size, in
   /// collision with the cell), or "".
@@ -69,9 +71,9 @@ class MotionSupervisor {
 
   struct Tick {
     bool replanned = false;
-    bool failing = false;   ///< the horizon is infeasible and replanning failed: hold the robot
-    bool gave_up = false;   ///< failing for longer than give_up_timeout
-    bool horizon = false;   ///< the replan (or its failure) was for a colliding horizon (Alg. 4), not for beta
+    bool failing = false;  ///< the horizon is infeasible and replanning failed: hold the robot
+    bool gave_up = false;  ///< failing for longer than give_up_timeout
+    bool horizon = false;  ///< the replan (or its failure) was for a colliding horizon (Alg. 4), not for beta
     std::string reason;
   };
   /// Alg. 4 lines 6-16 at controller time `s`; `beta` is the controller's latest request. `held_at`: the
@@ -93,12 +95,12 @@ class MotionSupervisor {
   MotionSupervisorOptions options_;
   std::unique_ptr<CollisionChecker> checker_;          ///< human padded by human_clearance: planning
   std::unique_ptr<CollisionChecker> horizon_checker_;  ///< human padded by horizon_clearance: feasibility
-  std::unique_ptr<CollisionChecker> static_checker_;  ///< cell geometry only, for checkGoal
+  std::unique_ptr<CollisionChecker> static_checker_;   ///< cell geometry only, for checkGoal
   std::unique_ptr<JointSpacePlanner> planner_;
-  std::unique_ptr<JointSpacePlanner> fallback_planner_;  ///< on horizon_checker_; null if the paddings are equal
+  std::unique_ptr<JointSpacePlanner> fallback_planner_;      ///< on horizon_checker_; null if the paddings are equal
   std::unique_ptr<CollisionChecker> keep_distance_checker_;  ///< human padded to the current distance (see tick)
   std::unique_ptr<JointSpacePlanner> keep_distance_planner_;
-  std::vector<rossini_core::Capsule> humans_;               ///< as given to setHumanCapsules
+  std::vector<rossini_core::Capsule> humans_;  ///< as given to setHumanCapsules
   std::unique_ptr<DynamicPlanner> dynamic_;
   std::optional<double> failing_since_;
   double last_beta_replan_ = -1e300;

@@ -90,8 +90,8 @@ struct TaskStep {
   ReplanKind replan = ReplanKind::None;         ///< the supervisor replanned in this tick, and why
   std::string replanned;                        ///< the reason of `replan`, for the log
   std::vector<std::string> warnings;            ///< for the log
-  bool again = false;     ///< tick again at once (the old loop did not wait here)
-  bool feedback = false;  ///< following a goal: the fields below are the action's feedback
+  bool again = false;                           ///< tick again at once (the old loop did not wait here)
+  bool feedback = false;                        ///< following a goal: the fields below are the action's feedback
   std::size_t goal_index = 0, goal_count = 0;
   double progress = 0.0;  ///< s / trajectory end time
   double alpha = 0.0;
@@ -102,8 +102,8 @@ struct TaskStep {
 class TaskExecution {
  public:
   /// `supervisor` is used by this object only while a task runs; `clock` returns the time [s].
-  TaskExecution(const rossini_core::CellDescription& cell, std::string robot, Eigen::VectorXd home, MotionSupervisor& supervisor,
-                TaskExecutionOptions options, std::function<double()> clock);
+  TaskExecution(const rossini_core::CellDescription& cell, std::string robot, Eigen::VectorXd home,
+                MotionSupervisor& supervisor, TaskExecutionOptions options, std::function<double()> clock);
   ~TaskExecution();
 
   /// Starts a task (a previous one must have ended); the step ends it at once if the task is refused.

@@ -28,11 +28,12 @@ namespace rossini_execution {
 
 /// One row of the ISO/TS 15066 constraint of (3.16).
 struct ControlPoint {
-  std::string name;                ///< e.g. the link name
-  Eigen::RowVectorXd jacobian;     ///< J_ri = n_i^T [J_i 0] (eq. 3.17), 1 x n: [m/s] toward the human per joint velocity unit
-  double v_max = 0.0;              ///< [m/s] v_max,i of eq. 3.14 for this point (>= 0)
-  double distance = 0.0;           ///< [m] to the nearest human capsule
-  double human_speed = 0.0;        ///< [m/s] v_h: that capsule's speed toward this point (>= 0)
+  std::string name;  ///< e.g. the link name
+  Eigen::RowVectorXd
+      jacobian;              ///< J_ri = n_i^T [J_i 0] (eq. 3.17), 1 x n: [m/s] toward the human per joint velocity unit
+  double v_max = 0.0;        ///< [m/s] v_max,i of eq. 3.14 for this point (>= 0)
+  double distance = 0.0;     ///< [m] to the nearest human capsule
+  double human_speed = 0.0;  ///< [m/s] v_h: that capsule's speed toward this point (>= 0)
 };
 
 struct ScalingLimits {
@@ -43,19 +44,19 @@ struct ScalingLimits {
 };
 
 struct ScalingInput {
-  Eigen::VectorXd q_prime;   ///< q'(s), the path tangent
-  double s_dot = 0.0;        ///< [1/s] nominal path speed of the timed trajectory at s
-  Eigen::VectorXd q_dot;     ///< current joint velocity
+  Eigen::VectorXd q_prime;  ///< q'(s), the path tangent
+  double s_dot = 0.0;       ///< [1/s] nominal path speed of the timed trajectory at s
+  Eigen::VectorXd q_dot;    ///< current joint velocity
   std::vector<ControlPoint> points;
-  double delta_s = 1.0;      ///< upper bound from the RS4 (0 = stop)
+  double delta_s = 1.0;  ///< upper bound from the RS4 (0 = stop)
 };
 
 struct ScalingResult {
   double alpha = 0.0;
-  bool beta = false;                    ///< replan request (3.21)
-  bool acceleration_relaxed = false;    ///< the acceleration rows conflicted with the hard rows
-  std::string binding;                  ///< which constraint set alpha ("delta_s", "iso:<point>", "velocity:<j>", ...)
-  Eigen::VectorXd q_dot_cmd;            ///< eq. 3.18
+  bool beta = false;                  ///< replan request (3.21)
+  bool acceleration_relaxed = false;  ///< the acceleration rows conflicted with the hard rows
+  std::string binding;                ///< which constraint set alpha ("delta_s", "iso:<point>", "velocity:<j>", ...)
+  Eigen::VectorXd q_dot_cmd;          ///< eq. 3.18
   std::vector<double> velocity_toward_human;  ///< J_ri q' s_dot alpha per control point [m/s]
 };
 

@@ -24,19 +24,19 @@
 
 #include <actionlib/server/simple_action_server.h>
 #include <nodelet/nodelet.h>
-#include <pluginlib/class_list_macros.hpp>
 #include <ros/ros.h>
 #include <sensor_msgs/JointState.h>
 #include <std_msgs/Float64MultiArray.h>
+#include <pluginlib/class_list_macros.hpp>
 
 #include <boost/make_shared.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <memory>
-#include <stdexcept>
 #include <mutex>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -48,7 +48,6 @@ using rossini_ros::optionalParam;
 using rossini_ros::requiredParam;
 using Result = rossini_msgs::ExecuteTaskResult;
 using Server = actionlib::SimpleActionServer<rossini_msgs::ExecuteTaskAction>;
-
 
 }  // namespace
 
@@ -63,8 +62,8 @@ class ExecutionNodelet : public nodelet::Nodelet {
     std::string control_interface;  ///< "velocity" | "position"; empty: the model's
     double rate = 0.0;              ///< [Hz] control rate, T_r = 1 / rate; <= 0: the model's control.rate
     std::string ssm_preset = "table4_3";
-    double horizon_rate = 20.0;     ///< [Hz] Alg. 4 horizon checks
-    double speed_scale = 1.0;       ///< nominal trajectories use this fraction of the joint velocity limits
+    double horizon_rate = 20.0;             ///< [Hz] Alg. 4 horizon checks
+    double speed_scale = 1.0;               ///< nominal trajectories use this fraction of the joint velocity limits
     ExecutionControllerOptions controller;  ///< limits and ssm are filled from the robot model and ssm_preset
     MotionSupervisorOptions supervisor;     ///< joint limits are filled from the robot model
     TaskExecutionOptions task;
@@ -80,10 +79,11 @@ class ExecutionNodelet : public nodelet::Nodelet {
       model_ = rossini_core::loadRobotModel(params_.description_dir, instance.model);
       if (params_.control_interface.empty()) params_.control_interface = model_.control_interface;
       if (params_.control_interface != "velocity" && params_.control_interface != "position")
-        throw std::runtime_error("parameter " + pnh.resolveName("control_interface") + " must be velocity or position, not '" +
-                                 params_.control_interface + "'");
+        throw std::runtime_error("parameter " + pnh.resolveName("control_interface") +
+                                 " must be velocity or position, not '" + params_.control_interface + "'");
       if (model_.kind != rossini_core::RobotKind::Arm)
-        throw std::runtime_error("robot " + params_.robot + " (" + instance.model + ") has a mobile base; this nodelet drives arms");
+        throw std::runtime_error("robot " + params_.robot + " (" + instance.model +
+                                 ") has a mobile base; this nodelet drives arms");
       const rossini_core::KinematicChain chain = model_.chain();
       const double rate = params_.rate > 0.0 ? params_.rate : model_.control_rate;
 
@@ -113,23 +113,30 @@ class ExecutionNodelet : public nodelet::Nodelet {
       throw;
     }
 
-    const std::string command_topic = params_.control_interface == "velocity" ? rossini_ros::topics::velocityCommand(params_.robot)
-                                                                             : rossini_ros::topics::positionCommand(params_.robot);
+    const std::string command_topic = params_.control_interface == "velocity"
+                                          ? rossini_ros::topics::velocityCommand(params_.robot)
+                                          : rossini_ros::topics::positionCommand(params_.robot);
     command_pub_ = nh.advertise<std_msgs::Float64MultiArray>(command_topic, 1);
     scaling_pub_ = nh.advertise<rossini_msgs::ScalingState>(rossini_ros::topics::kScalingState, 50);
-    joint_sub_ = nh.subscribe(rossini_ros::topics::kJointStates, 1, &ExecutionNodelet::onJointState, this, ros::TransportHints().tcpNoDelay());
-    shells_sub_ = nh.subscribe(rossini_ros::topics::kHumanShells, 1, &ExecutionNodelet::onShells, this, ros::TransportHints().tcpNoDelay());
+    joint_sub_ = nh.subscribe(rossini_ros::topics::kJointStates, 1, &ExecutionNodelet::onJointState, this,
+                              ros::TransportHints().tcpNoDelay());
+    shells_sub_ = nh.subscribe(rossini_ros::topics::kHumanShells, 1, &ExecutionNodelet::onShells, this,
+                               ros::TransportHints().tcpNoDelay());
     separation_sub_ = nh.subscribe(rossini_ros::topics::kSeparation, 1, &ExecutionNodelet::onSeparation, this,
                                    ros::TransportHints().tcpNoDelay());
-    watchdog_ = nh.createWallTimer(ros::WallDuration(params_.controller.input_timeout), &ExecutionNodelet::onWatchdog, this);
-    server_ = std::make_unique<Server>(nh, rossini_ros::topics::kExecuteTaskAction,
-                                       [this](const rossini_msgs::ExecuteTaskGoalConstPtr& goal) { execute(goal); }, false);
+    watchdog_ =
+        nh.createWallTimer(ros::WallDuration(params_.controller.input_timeout), &ExecutionNodelet::onWatchdog, this);
+    server_ = std::make_unique<Server>(
+        nh, rossini_ros::topics::kExecuteTaskAction,
+        [this](const rossini_msgs::ExecuteTaskGoalConstPtr& goal) { execute(goal); }, false);
     server_->start();
-    NODELET_INFO("execution %s: %s (%zu joints), %s commands on %s at %.0f Hz, SSM %s, alpha_min %.2f, beta %s, RS4 %s, shells %s",
-                 params_.robot.c_str(), model_.model.c_str(), joint_names_.size(), params_.control_interface.c_str(), command_topic.c_str(),
-                 1.0 / controller_->options().limits.T_r, params_.ssm_preset.c_str(), params_.controller.limits.alpha_min,
-                 params_.supervisor.beta_enabled ? "on" : "off", params_.controller.use_separation ? "required" : "off",
-                 params_.controller.use_shells ? "required" : "off");
+    NODELET_INFO(
+        "execution %s: %s (%zu joints), %s commands on %s at %.0f Hz, SSM %s, alpha_min %.2f, beta %s, RS4 %s, shells "
+        "%s",
+        params_.robot.c_str(), model_.model.c_str(), joint_names_.size(), params_.control_interface.c_str(),
+        command_topic.c_str(), 1.0 / controller_->options().limits.T_r, params_.ssm_preset.c_str(),
+        params_.controller.limits.alpha_min, params_.supervisor.beta_enabled ? "on" : "off",
+        params_.controller.use_separation ? "required" : "off", params_.controller.use_shells ? "required" : "off");
   }
 
  private:
@@ -145,8 +152,10 @@ class ExecutionNodelet : public nodelet::Nodelet {
     p.ssm_preset = optionalParam(pnh, "ssm_preset", p.ssm_preset);
     p.horizon_rate = optionalParam(pnh, "horizon_rate", p.horizon_rate);
     p.speed_scale = optionalParam(pnh, "speed_scale", p.speed_scale);
-    if (!(p.horizon_rate > 0.0)) throw std::runtime_error("parameter " + pnh.resolveName("horizon_rate") + " must be > 0");
-    if (!(p.speed_scale > 0.0 && p.speed_scale <= 1.0)) throw std::runtime_error("parameter " + pnh.resolveName("speed_scale") + " must be in (0, 1]");
+    if (!(p.horizon_rate > 0.0))
+      throw std::runtime_error("parameter " + pnh.resolveName("horizon_rate") + " must be > 0");
+    if (!(p.speed_scale > 0.0 && p.speed_scale <= 1.0))
+      throw std::runtime_error("parameter " + pnh.resolveName("speed_scale") + " must be in (0, 1]");
 
     ExecutionControllerOptions& c = p.controller;
     c.goal_tolerance = 2e-3;
@@ -270,7 +279,8 @@ class ExecutionNodelet : public nodelet::Nodelet {
     for (std::size_t i = 0; i < out.points.size(); ++i) {
       s->control_points.push_back(out.points[i].name);
       s->distances.push_back(out.points[i].distance);
-      s->velocities_toward_human.push_back(i < out.scaling.velocity_toward_human.size() ? out.scaling.velocity_toward_human[i] : 0.0);
+      s->velocities_toward_human.push_back(
+          i < out.scaling.velocity_toward_human.size() ? out.scaling.velocity_toward_human[i] : 0.0);
       s->velocity_limits.push_back(out.points[i].v_max);
     }
     scaling_pub_.publish(s);
@@ -279,10 +289,13 @@ class ExecutionNodelet : public nodelet::Nodelet {
   /// No joint state for longer than input_timeout (wall time: a stopped /clock must not hide it).
   void onWatchdog(const ros::WallTimerEvent&) {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (last_joint_wall_.isZero() || (ros::WallTime::now() - last_joint_wall_).toSec() < params_.controller.input_timeout) return;
+    if (last_joint_wall_.isZero() ||
+        (ros::WallTime::now() - last_joint_wall_).toSec() < params_.controller.input_timeout)
+      return;
     if (controller_->hasTrajectory())
-      NODELET_ERROR_THROTTLE(1.0, "execution %s: no joint state on %s for %.2f s: commanding zero velocity", params_.robot.c_str(),
-                             rossini_ros::topics::kJointStates.c_str(), (ros::WallTime::now() - last_joint_wall_).toSec());
+      NODELET_ERROR_THROTTLE(1.0, "execution %s: no joint state on %s for %.2f s: commanding zero velocity",
+                             params_.robot.c_str(), rossini_ros::topics::kJointStates.c_str(),
+                             (ros::WallTime::now() - last_joint_wall_).toSec());
     if (params_.control_interface == "velocity")
       publishCommand(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(joint_names_.size())), last_q_);
   }
@@ -351,7 +364,8 @@ class ExecutionNodelet : public nodelet::Nodelet {
       if (step.hold) controller_->hold(*step.hold);
     }
     for (const auto& w : step.warnings) NODELET_WARN("execution %s: %s", params_.robot.c_str(), w.c_str());
-    if (step.replan != ReplanKind::None) NODELET_INFO("execution %s: replanned (%s)", params_.robot.c_str(), step.replanned.c_str());
+    if (step.replan != ReplanKind::None)
+      NODELET_INFO("execution %s: replanned (%s)", params_.robot.c_str(), step.replanned.c_str());
     if (step.feedback) {
       rossini_msgs::ExecuteTaskFeedback f;
       f.goal_index = static_cast<uint32_t>(step.goal_index);
@@ -370,7 +384,8 @@ class ExecutionNodelet : public nodelet::Nodelet {
   void execute(const rossini_msgs::ExecuteTaskGoalConstPtr& goal) {
     TaskStep step = task_->start(goal->task_id, goal->avoid_areas, taskInputs());
     if (step.outcome == TaskOutcome::Running)
-      NODELET_INFO("execution %s: task %s, %zu goal configuration(s)", params_.robot.c_str(), goal->task_id.c_str(), task_->goals().size());
+      NODELET_INFO("execution %s: task %s, %zu goal configuration(s)", params_.robot.c_str(), goal->task_id.c_str(),
+                   task_->goals().size());
     while (true) {
       apply(step);
       if (step.outcome != TaskOutcome::Running) break;
@@ -385,7 +400,8 @@ class ExecutionNodelet : public nodelet::Nodelet {
     r.duration = step.duration;
     r.replans = static_cast<uint32_t>(step.replans);
     if (step.outcome == TaskOutcome::Success) {
-      NODELET_INFO("execution %s: task %s done in %.2f s (%d replans)", params_.robot.c_str(), goal->task_id.c_str(), r.duration, step.replans);
+      NODELET_INFO("execution %s: task %s done in %.2f s (%d replans)", params_.robot.c_str(), goal->task_id.c_str(),
+                   r.duration, step.replans);
       server_->setSucceeded(r);
       return;
     }

@@ -51,11 +51,11 @@ class AreaMonitor {
 
 /// An OE-DTW reference of one task, as stored in data/references/<job>/task_<id>.txt.
 struct TaskReference {
-  std::string task;                ///< task id of the job
-  std::string area;                ///< area id where the task is done
-  double nominal_duration = 0.0;   ///< [s] t_H of the job file
-  std::string source;              ///< how the reference was made
-  Trajectory trajectory;           ///< wristFeatures() samples
+  std::string task;               ///< task id of the job
+  std::string area;               ///< area id where the task is done
+  double nominal_duration = 0.0;  ///< [s] t_H of the job file
+  std::string source;             ///< how the reference was made
+  Trajectory trajectory;          ///< wristFeatures() samples
 };
 
 /// Reads a reference file; throws std::runtime_error naming the file, the line and the reason.
@@ -69,11 +69,11 @@ std::map<std::string, TaskReference> loadTaskReferences(const std::string& direc
 struct TaskProgressEstimate {
   std::string task;
   bool active = false;
-  bool started = false;            ///< the human has been seen in the task's area since it became active
-  double completion = 0.0;         ///< [-] in [0, 1]
-  double elapsed = 0.0;            ///< [s] since the human started working on it
-  double nominal_duration = 0.0;   ///< [s] t_H
-  double remaining_time = 0.0;     ///< [s] (1 - completion) t_H
+  bool started = false;           ///< the human has been seen in the task's area since it became active
+  double completion = 0.0;        ///< [-] in [0, 1]
+  double elapsed = 0.0;           ///< [s] since the human started working on it
+  double nominal_duration = 0.0;  ///< [s] t_H
+  double remaining_time = 0.0;    ///< [s] (1 - completion) t_H
 };
 
 /// Task progress by OE-DTW. The query is the wristFeatures() of the skeleton, averaged over bins of the

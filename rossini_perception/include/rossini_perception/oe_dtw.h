@@ -14,8 +14,8 @@ namespace rossini_perception {
 
 /// A multivariate trajectory sampled at a fixed period: one column per sample.
 struct Trajectory {
-  double period = 0.02;        ///< [s] sampling period
-  Eigen::MatrixXd samples;     ///< features x samples (units of the features, here [m])
+  double period = 0.02;     ///< [s] sampling period
+  Eigen::MatrixXd samples;  ///< features x samples (units of the features, here [m])
   std::size_t size() const { return static_cast<std::size_t>(samples.cols()); }
 };
 

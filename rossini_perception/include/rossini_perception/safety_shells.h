@@ -39,10 +39,11 @@ std::vector<Shell> voxelEnvelope(const std::vector<Vec3>& points, double link_di
 class HumanShells {
  public:
   struct Params {
-    double latency = 0.04;          ///< [s] tracking latency (measurement to use)
-    double reaction_time = 0.1;     ///< [s] time until the consumer reacts to the shells
-    double padding = 0.02;          ///< [m] constant padding (tracking noise)
-    double voxel_margin = 0.0;      ///< [m] added to the distance of a voxel centre to be covered (e.g. half a voxel diagonal)
+    double latency = 0.04;       ///< [s] tracking latency (measurement to use)
+    double reaction_time = 0.1;  ///< [s] time until the consumer reacts to the shells
+    double padding = 0.02;       ///< [m] constant padding (tracking noise)
+    double voxel_margin =
+        0.0;  ///< [m] added to the distance of a voxel centre to be covered (e.g. half a voxel diagonal)
     double fusion_distance = 0.25;  ///< [m] voxels this close to a limb's surface enlarge that limb
     double cluster_distance = 0.1;  ///< [m] link distance of the voxel clusters (orphans, stale envelope)
     double max_human_speed = 1.6;   ///< [m/s] ISO 13855 walking speed: growth of the stale envelope
@@ -58,7 +59,8 @@ class HumanShells {
   /// within fusion_distance of a limb's surface enlarges the nearest limb until it is covered; the
   /// other voxels ("orphans") become clusters (voxelEnvelope) kept as extra shells. The enlargement
   /// holds until the next fusion. An empty cloud clears them.
-  void fuseVoxels(const std::vector<Vec3>& voxels, const std::vector<Vec3>& positions, const std::vector<Vec3>& velocities);
+  void fuseVoxels(const std::vector<Vec3>& voxels, const std::vector<Vec3>& positions,
+                  const std::vector<Vec3>& velocities);
 
   /// Conservative shells without a skeleton: the envelope of the voxels grown by max_human_speed * age
   /// (age [s] of the voxel cloud) plus the reaction growth and padding.
@@ -71,7 +73,8 @@ class HumanShells {
 
  private:
   /// Skeleton capsules grown by speed and padding (without voxel enlargement) into `out`.
-  void baseShells(const std::vector<Vec3>& positions, const std::vector<Vec3>& velocities, std::vector<Shell>& out) const;
+  void baseShells(const std::vector<Vec3>& positions, const std::vector<Vec3>& velocities,
+                  std::vector<Shell>& out) const;
 
   rossini_core::HumanModel model_;
   Params params_;

@@ -21,7 +21,7 @@ std::string statusName(ObjectStatus s);
 
 struct SceneObjectState {
   std::string id, type, area;
-  rossini_core::Vec3 size = rossini_core::Vec3::Zero();  ///< [m]
+  rossini_core::Vec3 size = rossini_core::Vec3::Zero();        ///< [m]
   Eigen::Isometry3d expected = Eigen::Isometry3d::Identity();  ///< [m] pose in the cell file, `world`
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();      ///< [m] last observed pose (= expected until observed)
   ObjectStatus status = ObjectStatus::Ok;

@@ -5,13 +5,13 @@
 #include "rossini_perception/safety_shells.h"
 
 #include <nodelet/nodelet.h>
-#include <pluginlib/class_list_macros.hpp>
 #include <ros/ros.h>
 #include <rossini_msgs/HumanSkeleton.h>
 #include <rossini_ros/topics.h>
 #include <sensor_msgs/JointState.h>
 #include <sensor_msgs/PointCloud2.h>
 #include <sensor_msgs/point_cloud2_iterator.h>
+#include <pluginlib/class_list_macros.hpp>
 
 #include <boost/make_shared.hpp>
 
@@ -53,7 +53,8 @@ class SafetyShellsNodelet : public nodelet::Nodelet {
   void readParameters(ros::NodeHandle& pnh) {
     const std::string cell_file = requiredParam<std::string>(pnh, "cell_file");
     const std::string description_dir = packagePathParam(pnh, "description_dir", "rossini_description", "");
-    const std::string model_file = optionalParam<std::string>(pnh, "human_model", description_dir + "/human/human.yaml");
+    const std::string model_file =
+        optionalParam<std::string>(pnh, "human_model", description_dir + "/human/human.yaml");
     HumanShells::Params hp;
     hp.latency = optionalParam(pnh, "latency", hp.latency);
     hp.reaction_time = optionalParam(pnh, "reaction_time", hp.reaction_time);
@@ -151,8 +152,10 @@ class SafetyShellsNodelet : public nodelet::Nodelet {
     // Fuse with the skeleton measured closest to the cloud's time.
     const SkeletonSample* best = nullptr;
     for (const auto& s : history_)
-      if (!best || std::abs((s.stamp - voxel_stamp_).toSec()) < std::abs((best->stamp - voxel_stamp_).toSec())) best = &s;
-    if (best && std::abs((best->stamp - voxel_stamp_).toSec()) <= skeleton_timeout_) human_->fuseVoxels(pts, best->p, best->v);
+      if (!best || std::abs((s.stamp - voxel_stamp_).toSec()) < std::abs((best->stamp - voxel_stamp_).toSec()))
+        best = &s;
+    if (best && std::abs((best->stamp - voxel_stamp_).toSec()) <= skeleton_timeout_)
+      human_->fuseVoxels(pts, best->p, best->v);
   }
 
   /// rossini_ros::readJoints' rule: a malformed joint state of a robot makes this cycle's robot shells invalid,
@@ -213,8 +216,10 @@ class SafetyShellsNodelet : public nodelet::Nodelet {
     out->header.frame_id = "world";
     out->valid = false;
     char buf[160];
-    if (age < 0.0) std::snprintf(buf, sizeof buf, "no skeleton received on %s", topics::kHumanSkeleton.c_str());
-    else std::snprintf(buf, sizeof buf, "skeleton stale (%.3f s > %.3f s)", age, skeleton_timeout_);
+    if (age < 0.0)
+      std::snprintf(buf, sizeof buf, "no skeleton received on %s", topics::kHumanSkeleton.c_str());
+    else
+      std::snprintf(buf, sizeof buf, "skeleton stale (%.3f s > %.3f s)", age, skeleton_timeout_);
     out->reason = buf;
     const double voxel_age = voxel_stamp_.isZero() ? -1.0 : (now - voxel_stamp_).toSec();
     if (voxel_age >= 0.0 && voxel_age <= voxel_timeout_) {

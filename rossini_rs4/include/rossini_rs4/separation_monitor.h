@@ -38,20 +38,20 @@ enum class VoxelLabel : std::uint8_t {
 };
 
 struct MonitorParams {
-  double resolution = 0.05;      ///< [m] voxel edge
-  rossini_core::Aabb bounds;     ///< [m] monitored volume in `world` (the cell's bounds)
-  double max_range = 6.0;        ///< [m] a point farther than this from its sensor only clears space up to max_range
-  double min_range = 0.05;       ///< [m] points closer than this to the sensor are ignored
-  double decay_time = 0.5;       ///< [s] a cloud older than this (w.r.t. the update stamp) is not fused
-  double robot_padding = 0.08;   ///< [m] added to every robot link capsule radius
+  double resolution = 0.05;         ///< [m] voxel edge
+  rossini_core::Aabb bounds;        ///< [m] monitored volume in `world` (the cell's bounds)
+  double max_range = 6.0;           ///< [m] a point farther than this from its sensor only clears space up to max_range
+  double min_range = 0.05;          ///< [m] points closer than this to the sensor are ignored
+  double decay_time = 0.5;          ///< [s] a cloud older than this (w.r.t. the update stamp) is not fused
+  double robot_padding = 0.08;      ///< [m] added to every robot link capsule radius
   double cluster_tolerance = 0.09;  ///< [m] PCL Euclidean clustering distance between voxel centres
-  int min_cluster_size = 15;     ///< [voxels] smaller occupied clusters are noise
-  int background_frames = 10;    ///< updates of the empty cell learned as background (0: no background)
-  int background_dilation = 2;   ///< [voxels] the learned background occupancy is dilated by this (sensor noise)
-  double contact_distance = -1;  ///< [m] d_min <= this is contact; < 0: one voxel diagonal (sqrt(3) resolution)
-  double speed_time_constant = 0.2;  ///< [s] first-order filter of the human speed toward the robot
+  int min_cluster_size = 15;        ///< [voxels] smaller occupied clusters are noise
+  int background_frames = 10;       ///< updates of the empty cell learned as background (0: no background)
+  int background_dilation = 2;      ///< [voxels] the learned background occupancy is dilated by this (sensor noise)
+  double contact_distance = -1;     ///< [m] d_min <= this is contact; < 0: one voxel diagonal (sqrt(3) resolution)
+  double speed_time_constant = 0.2;    ///< [s] first-order filter of the human speed toward the robot
   double reference_robot_speed = 1.0;  ///< [m/s] delta_s = min(1, v_max / reference_robot_speed)
-  bool octree_free_space = false;  ///< also store the observed free voxels in the OcTree (slower)
+  bool octree_free_space = false;      ///< also store the observed free voxels in the OcTree (slower)
   rossini_core::SsmParameters ssm = rossini_core::ssmPreset("table4_3");
 
   /// Throws std::invalid_argument naming the offending field.
@@ -60,10 +60,10 @@ struct MonitorParams {
 
 /// One camera's cloud, already transformed to `world`.
 struct CameraCloud {
-  std::string camera;                    ///< camera name (for messages)
-  Vec3 origin = Vec3::Zero();            ///< [m] sensor origin in `world`
-  double stamp = 0.0;                    ///< [s] acquisition time
-  std::vector<Eigen::Vector3f> points;   ///< [m] in `world`; NaN/Inf points are ignored
+  std::string camera;                   ///< camera name (for messages)
+  Vec3 origin = Vec3::Zero();           ///< [m] sensor origin in `world`
+  double stamp = 0.0;                   ///< [s] acquisition time
+  std::vector<Eigen::Vector3f> points;  ///< [m] in `world`; NaN/Inf points are ignored
 };
 
 /// The result of one update (mirrors rossini_msgs/Separation).
@@ -71,14 +71,14 @@ struct SeparationResult {
   bool valid = false;
   bool stop = true;
   std::string reason;
-  double stamp = 0.0;               ///< [s] newest fused cloud
-  double min_distance = 0.0;        ///< [m] +inf when there is no human voxel
+  double stamp = 0.0;         ///< [s] newest fused cloud
+  double min_distance = 0.0;  ///< [m] +inf when there is no human voxel
   Vec3 closest_human = Vec3::Zero();
   Vec3 closest_robot = Vec3::Zero();
-  Vec3 direction = Vec3::Zero();    ///< n_RH (eq. 4.1), zero when undefined
-  double human_speed = 0.0;         ///< [m/s] filtered, >= 0
-  double max_robot_speed = 0.0;     ///< [m/s] eq. 3.14
-  double delta_s = 0.0;             ///< [-] in [0, 1]
+  Vec3 direction = Vec3::Zero();  ///< n_RH (eq. 4.1), zero when undefined
+  double human_speed = 0.0;       ///< [m/s] filtered, >= 0
+  double max_robot_speed = 0.0;   ///< [m/s] eq. 3.14
+  double delta_s = 0.0;           ///< [-] in [0, 1]
   bool contact = false;
   std::uint32_t occupied_voxels = 0, occluded_voxels = 0, human_voxels = 0, robot_voxels = 0;
   std::uint32_t background_voxels = 0, human_clusters = 0;
@@ -101,8 +101,8 @@ class SeparationMonitor {
   /// Fuses the clouds and computes the separation from `robot` (link capsules in `world`, unpadded) at
   /// time `stamp` [s]. Clouds older than decay_time are skipped (reported in reason, valid = false).
   /// While the background is being learned the result is valid = false, stop = true.
-  const SeparationResult& update(const std::vector<CameraCloud>& clouds, const std::vector<rossini_core::Capsule>& robot,
-                                 double stamp);
+  const SeparationResult& update(const std::vector<CameraCloud>& clouds,
+                                 const std::vector<rossini_core::Capsule>& robot, double stamp);
 
   /// Uses `frames` of the given (empty-cell) clouds as the background immediately.
   void learnBackground(const std::vector<CameraCloud>& clouds, const std::vector<rossini_core::Capsule>& robot);
@@ -130,8 +130,8 @@ class SeparationMonitor {
   void markRobot(const std::vector<rossini_core::Capsule>& robot);
   void accumulateBackground();
   // The steps of update(), in order; each fills its part of the result.
-  std::vector<const CameraCloud*> freshClouds(const std::vector<CameraCloud>& clouds, double stamp, SeparationResult* res,
-                                              std::ostringstream& reason) const;
+  std::vector<const CameraCloud*> freshClouds(const std::vector<CameraCloud>& clouds, double stamp,
+                                              SeparationResult* res, std::ostringstream& reason) const;
   void labelVoxels(SeparationResult* res);
   void clusterHumans(SeparationResult* res);
   void addShadowedVoxels(SeparationResult* res);
@@ -140,9 +140,7 @@ class SeparationMonitor {
   void estimateHumanSpeed(SeparationResult* res);
   void limitSpeed(SeparationResult* res);
   void decide(SeparationResult* res, bool all_fused, bool learning, std::ostringstream& reason) const;
-  std::size_t index(int x, int y, int z) const {
-    return (static_cast<std::size_t>(z) * ny_ + y) * nx_ + x;
-  }
+  std::size_t index(int x, int y, int z) const { return (static_cast<std::size_t>(z) * ny_ + y) * nx_ + x; }
   Eigen::Vector3f centre(std::size_t idx) const;
 
   MonitorParams params_;

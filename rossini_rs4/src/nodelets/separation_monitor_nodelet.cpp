@@ -14,7 +14,6 @@
 
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <nodelet/nodelet.h>
-#include <pluginlib/class_list_macros.hpp>
 #include <ros/package.h>
 #include <ros/ros.h>
 #include <sensor_msgs/JointState.h>
@@ -25,6 +24,7 @@
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 #include <visualization_msgs/MarkerArray.h>
+#include <pluginlib/class_list_macros.hpp>
 
 #include <boost/make_shared.hpp>
 
@@ -43,9 +43,9 @@ namespace rossini_rs4 {
 namespace {
 
 using rossini_ros::CloudError;
-using rossini_ros::toWorldPoints;
 using rossini_ros::optionalParam;
 using rossini_ros::requiredParam;
+using rossini_ros::toWorldPoints;
 
 geometry_msgs::Point toPoint(const Vec3& v) {
   geometry_msgs::Point p;
@@ -60,13 +60,13 @@ geometry_msgs::Point toPoint(const Vec3& v) {
 class SeparationMonitorNodelet : public nodelet::Nodelet {
  public:
   struct Params {
-    std::string cell_file;                 ///< required
-    std::string description_dir;           ///< default: the rossini_description package
-    std::string robot;                     ///< robot instance; default: the cell's first robot
-    std::vector<std::string> cameras;      ///< default: every camera of the cell
-    double watchdog_time = -1.0;           ///< [s] < 0: two frame periods of the slowest camera
-    std::string ssm_preset = "table4_3";   ///< rossini_core::ssmPreset name
-    MonitorParams monitor;                 ///< resolution, ranges, decay, padding, clusters, background, ...
+    std::string cell_file;                ///< required
+    std::string description_dir;          ///< default: the rossini_description package
+    std::string robot;                    ///< robot instance; default: the cell's first robot
+    std::vector<std::string> cameras;     ///< default: every camera of the cell
+    double watchdog_time = -1.0;          ///< [s] < 0: two frame periods of the slowest camera
+    std::string ssm_preset = "table4_3";  ///< rossini_core::ssmPreset name
+    MonitorParams monitor;                ///< resolution, ranges, decay, padding, clusters, background, ...
   };
 
  private:
@@ -83,8 +83,8 @@ class SeparationMonitorNodelet : public nodelet::Nodelet {
   void onInit() override {
     ros::NodeHandle& nh = getNodeHandle();
     const ros::NodeHandle& pnh = getPrivateNodeHandle();
-    const rossini_core::CellDescription cell = rossini_core::loadCell(requiredParam<std::string>(pnh, "cell_file"),
-                                                                      descriptionDir(pnh));
+    const rossini_core::CellDescription cell =
+        rossini_core::loadCell(requiredParam<std::string>(pnh, "cell_file"), descriptionDir(pnh));
     params_ = readParameters(pnh, cell);
     frame_ = cell.frame;
     const rossini_core::RobotInstance& instance = cell.robot(params_.robot);
@@ -111,8 +111,9 @@ class SeparationMonitorNodelet : public nodelet::Nodelet {
       c.frame = rossini_ros::topics::cameraFrame(c.name);
       c.cloud.camera = c.name;
       c.sub = nh.subscribe<sensor_msgs::PointCloud2>(
-          c.topic, 2, boost::function<void(const sensor_msgs::PointCloud2::ConstPtr&)>(
-                          [this, i](const sensor_msgs::PointCloud2::ConstPtr& msg) { onCloud(i, msg); }));
+          c.topic, 2,
+          boost::function<void(const sensor_msgs::PointCloud2::ConstPtr&)>(
+              [this, i](const sensor_msgs::PointCloud2::ConstPtr& msg) { onCloud(i, msg); }));
     }
     joint_sub_ = nh.subscribe(rossini_ros::topics::kJointStates, 20, &SeparationMonitorNodelet::onJointState, this);
 
@@ -120,12 +121,14 @@ class SeparationMonitorNodelet : public nodelet::Nodelet {
     updater_->setHardwareID("rs4");
     updater_->add("separation monitor", this, &SeparationMonitorNodelet::diagnose);
     start_ = ros::Time::now();
-    timer_ = nh.createTimer(ros::Duration(std::max(0.005, params_.watchdog_time / 4.0)), &SeparationMonitorNodelet::onTimer, this);
+    timer_ = nh.createTimer(ros::Duration(std::max(0.005, params_.watchdog_time / 4.0)),
+                            &SeparationMonitorNodelet::onTimer, this);
     const Eigen::Vector3i g = monitor_->gridSize();
-    NODELET_INFO("rs4: cell %s, robot %s, %zu cameras, %.3f m voxels (%dx%dx%d), watchdog %.3f s, decay %.3f s, "
-                 "background from the first %d frames of the empty cell",
-                 cell.name.c_str(), params_.robot.c_str(), cameras_.size(), params_.monitor.resolution, g.x(), g.y(),
-                 g.z(), params_.watchdog_time, params_.monitor.decay_time, params_.monitor.background_frames);
+    NODELET_INFO(
+        "rs4: cell %s, robot %s, %zu cameras, %.3f m voxels (%dx%dx%d), watchdog %.3f s, decay %.3f s, "
+        "background from the first %d frames of the empty cell",
+        cell.name.c_str(), params_.robot.c_str(), cameras_.size(), params_.monitor.resolution, g.x(), g.y(), g.z(),
+        params_.watchdog_time, params_.monitor.decay_time, params_.monitor.background_frames);
   }
 
   static std::string descriptionDir(const ros::NodeHandle& pnh) {
@@ -148,9 +151,11 @@ class SeparationMonitorNodelet : public nodelet::Nodelet {
     if (p.cameras.empty()) throw std::runtime_error("parameter " + pnh.resolveName("cameras") + " is empty");
     double slowest = std::numeric_limits<double>::infinity(), max_range = 0.0;
     for (const auto& name : p.cameras) {
-      const auto it = std::find_if(cell.cameras.begin(), cell.cameras.end(), [&](const auto& c) { return c.name == name; });
+      const auto it =
+          std::find_if(cell.cameras.begin(), cell.cameras.end(), [&](const auto& c) { return c.name == name; });
       if (it == cell.cameras.end())
-        throw std::runtime_error("parameter " + pnh.resolveName("cameras") + ": no camera '" + name + "' in " + p.cell_file);
+        throw std::runtime_error("parameter " + pnh.resolveName("cameras") + ": no camera '" + name + "' in " +
+                                 p.cell_file);
       slowest = std::min(slowest, it->rate);
       max_range = std::max(max_range, it->max_range);
     }
@@ -200,12 +205,15 @@ class SeparationMonitorNodelet : public nodelet::Nodelet {
     c.last_receipt = ros::Time::now();
     c.received = true;
     try {
-      if (msg->header.frame_id.empty()) throw CloudError("camera " + c.name + ": cloud on " + c.topic + " has no frame_id");
+      if (msg->header.frame_id.empty())
+        throw CloudError("camera " + c.name + ": cloud on " + c.topic + " has no frame_id");
       Eigen::Isometry3d world_from_cloud;
       try {
-        world_from_cloud = tf2::transformToEigen(tf_buffer_->lookupTransform(frame_, msg->header.frame_id, msg->header.stamp));
+        world_from_cloud =
+            tf2::transformToEigen(tf_buffer_->lookupTransform(frame_, msg->header.frame_id, msg->header.stamp));
       } catch (const tf2::TransformException& e) {
-        throw CloudError("camera " + c.name + ": no transform " + frame_ + " <- '" + msg->header.frame_id + "': " + e.what());
+        throw CloudError("camera " + c.name + ": no transform " + frame_ + " <- '" + msg->header.frame_id +
+                         "': " + e.what());
       }
       c.cloud.points = toWorldPoints(*msg, world_from_cloud, c.name);
       c.cloud.origin = world_from_cloud.translation();
@@ -229,8 +237,10 @@ class SeparationMonitorNodelet : public nodelet::Nodelet {
     const auto add = [&](const std::string& r) { reason += (reason.empty() ? "" : "; ") + r; };
     const ros::Time now = ros::Time::now();
     for (const Camera& c : cameras_) {
-      if (!c.error.empty()) add(c.error);
-      else if (!c.received) add("camera " + c.name + ": no cloud on " + c.topic + " yet");
+      if (!c.error.empty())
+        add(c.error);
+      else if (!c.received)
+        add("camera " + c.name + ": no cloud on " + c.topic + " yet");
       else if ((now - c.last_receipt).toSec() > params_.watchdog_time)
         add("camera " + c.name + ": silent for " + std::to_string((now - c.last_receipt).toSec()) + " s (watchdog " +
             std::to_string(params_.watchdog_time) + " s) on " + c.topic);
@@ -258,7 +268,8 @@ class SeparationMonitorNodelet : public nodelet::Nodelet {
     const SeparationResult& r = monitor_->update(clouds, robot, ros::Time::now().toSec());
     last_compute_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     update_times_.push_back(ros::Time::now());
-    while (update_times_.size() > 1 && (update_times_.back() - update_times_.front()).toSec() > 2.0) update_times_.pop_front();
+    while (update_times_.size() > 1 && (update_times_.back() - update_times_.front()).toSec() > 2.0)
+      update_times_.pop_front();
     last_latency_ = (ros::Time::now() - ros::Time(r.stamp)).toSec();
 
     auto msg = boost::make_shared<rossini_msgs::Separation>();
@@ -319,8 +330,8 @@ class SeparationMonitorNodelet : public nodelet::Nodelet {
         cloud->header.stamp = stamp;
         cloud->header.frame_id = frame_;
         sensor_msgs::PointCloud2Modifier mod(*cloud);
-        mod.setPointCloud2Fields(4, "x", 1, sensor_msgs::PointField::FLOAT32, "y", 1, sensor_msgs::PointField::FLOAT32, "z",
-                                 1, sensor_msgs::PointField::FLOAT32, "label", 1, sensor_msgs::PointField::UINT8);
+        mod.setPointCloud2Fields(4, "x", 1, sensor_msgs::PointField::FLOAT32, "y", 1, sensor_msgs::PointField::FLOAT32,
+                                 "z", 1, sensor_msgs::PointField::FLOAT32, "label", 1, sensor_msgs::PointField::UINT8);
         mod.resize(voxels.size());
         sensor_msgs::PointCloud2Iterator<float> x(*cloud, "x");
         sensor_msgs::PointCloud2Iterator<std::uint8_t> l(*cloud, "label");
@@ -357,9 +368,14 @@ class SeparationMonitorNodelet : public nodelet::Nodelet {
 
   void publishMarkers(const std::vector<LabelledVoxel>& voxels, const SeparationResult& r, const ros::Time& stamp) {
     auto array = boost::make_shared<visualization_msgs::MarkerArray>();
-    struct Style { const char* ns; float r, g, b, a; };
-    const Style styles[5] = {{"free", 0.8f, 0.8f, 0.8f, 0.1f}, {"background", 0.55f, 0.55f, 0.55f, 0.6f},
-                             {"occluded", 1.0f, 0.75f, 0.0f, 0.35f}, {"human", 0.9f, 0.1f, 0.1f, 0.9f},
+    struct Style {
+      const char* ns;
+      float r, g, b, a;
+    };
+    const Style styles[5] = {{"free", 0.8f, 0.8f, 0.8f, 0.1f},
+                             {"background", 0.55f, 0.55f, 0.55f, 0.6f},
+                             {"occluded", 1.0f, 0.75f, 0.0f, 0.35f},
+                             {"human", 0.9f, 0.1f, 0.1f, 0.9f},
                              {"robot", 0.1f, 0.3f, 0.95f, 0.3f}};
     for (int label = 1; label <= 4; ++label) {
       visualization_msgs::Marker m;
@@ -419,10 +435,14 @@ class SeparationMonitorNodelet : public nodelet::Nodelet {
     std::lock_guard<std::mutex> lock(mutex_);
     double rate = 0.0;
     if (update_times_.size() > 1)
-      rate = static_cast<double>(update_times_.size() - 1) / std::max(1e-9, (update_times_.back() - update_times_.front()).toSec());
-    if (!last_.valid) stat.summary(diagnostic_msgs::DiagnosticStatus::ERROR, last_.reason);
-    else if (last_.stop) stat.summary(diagnostic_msgs::DiagnosticStatus::WARN, last_.reason);
-    else stat.summary(diagnostic_msgs::DiagnosticStatus::OK, "monitoring");
+      rate = static_cast<double>(update_times_.size() - 1) /
+             std::max(1e-9, (update_times_.back() - update_times_.front()).toSec());
+    if (!last_.valid)
+      stat.summary(diagnostic_msgs::DiagnosticStatus::ERROR, last_.reason);
+    else if (last_.stop)
+      stat.summary(diagnostic_msgs::DiagnosticStatus::WARN, last_.reason);
+    else
+      stat.summary(diagnostic_msgs::DiagnosticStatus::OK, "monitoring");
     stat.add("update rate [Hz]", rate);
     stat.add("latency [s]", last_latency_);
     stat.add("compute time [ms]", last_compute_ms_);

@@ -80,20 +80,26 @@ RobotModel loadRobotModel(const std::string& description_dir, const std::string&
 
 RobotModel loadRobotModelFile(const std::string& path, const std::string& description_dir) {
   const Field root = loadYamlFile(path);
-  root.allowKeys({"model", "description", "urdf", "root_link", "tip_link", "kind", "control", "home", "joints", "base", "sources"});
+  root.allowKeys({"model", "description", "urdf", "root_link", "tip_link", "kind", "control", "home", "joints", "base",
+                  "sources"});
   RobotModel m;
   m.model = root["model"].str();
-  if (fs::path(path).stem() != m.model) root["model"].fail("must equal the file name stem '" + fs::path(path).stem().string() + "'");
+  if (fs::path(path).stem() != m.model)
+    root["model"].fail("must equal the file name stem '" + fs::path(path).stem().string() + "'");
   m.description = root["description"].str();
   m.urdf_path = (fs::path(description_dir) / root["urdf"].str()).string();
   if (!fs::exists(m.urdf_path)) root["urdf"].fail("URDF file " + m.urdf_path + " does not exist");
   m.root_link = root["root_link"].str();
   m.tip_link = root["tip_link"].str();
   const std::string kind = root["kind"].str();
-  if (kind == "arm") m.kind = RobotKind::Arm;
-  else if (kind == "diff_drive") m.kind = RobotKind::DiffDrive;
-  else if (kind == "omni") m.kind = RobotKind::Omni;
-  else root["kind"].fail("must be arm, diff_drive or omni (got '" + kind + "')");
+  if (kind == "arm")
+    m.kind = RobotKind::Arm;
+  else if (kind == "diff_drive")
+    m.kind = RobotKind::DiffDrive;
+  else if (kind == "omni")
+    m.kind = RobotKind::Omni;
+  else
+    root["kind"].fail("must be arm, diff_drive or omni (got '" + kind + "')");
   const Field control = root["control"];
   control.allowKeys({"rate", "interface"});
   m.control_rate = control["rate"].positive();
@@ -109,8 +115,10 @@ RobotModel loadRobotModelFile(const std::string& path, const std::string& descri
     const Field b = root["base"];
     b.allowKeys({"wheel_separation", "max_linear_velocity", "max_angular_velocity", "max_linear_acceleration"});
     BaseSpec base;
-    if (m.kind == RobotKind::DiffDrive) base.wheel_separation = b["wheel_separation"].positive();
-    else if (b.has("wheel_separation")) b["wheel_separation"].fail("only a diff_drive base has a wheel separation");
+    if (m.kind == RobotKind::DiffDrive)
+      base.wheel_separation = b["wheel_separation"].positive();
+    else if (b.has("wheel_separation"))
+      b["wheel_separation"].fail("only a diff_drive base has a wheel separation");
     base.max_linear_velocity = b["max_linear_velocity"].positive();
     base.max_angular_velocity = b["max_angular_velocity"].positive();
     base.max_linear_acceleration = b["max_linear_acceleration"].positive();
@@ -131,8 +139,8 @@ RobotModel loadRobotModelFile(const std::string& path, const std::string& descri
                         m.tip_link + " has " + std::to_string(chain.dof()));
   for (std::size_t i = 0; i < m.joints.size(); ++i)
     if (m.joints[i].name != chain.jointNames()[i])
-      root["joints"].list()[i]["name"].fail("is '" + m.joints[i].name + "', the URDF chain has '" + chain.jointNames()[i] +
-                                            "' at this position");
+      root["joints"].list()[i]["name"].fail("is '" + m.joints[i].name + "', the URDF chain has '" +
+                                            chain.jointNames()[i] + "' at this position");
   m.home = root["home"].vector();
   checkConfigurationField(root["home"], m.home, chain);
   return m;
@@ -152,7 +160,8 @@ std::vector<Capsule> HumanModel::capsulesAt(const std::vector<Vec3>& joint_posit
                                 std::to_string(joint_positions.size()));
   std::vector<Capsule> out;
   out.reserve(capsules.size());
-  for (const auto& c : capsules) out.push_back({joint_positions[jointIndex(c.a)], joint_positions[jointIndex(c.b)], c.radius});
+  for (const auto& c : capsules)
+    out.push_back({joint_positions[jointIndex(c.a)], joint_positions[jointIndex(c.b)], c.radius});
   return out;
 }
 
@@ -242,7 +251,8 @@ CellDescription loadCell(const std::string& path, const std::string& description
   const Field cell = root["cell"];
   cell.allowKeys({"name", "description", "frame", "bounds"});
   c.name = cell["name"].str();
-  if (fs::path(path).stem() != c.name) cell["name"].fail("must equal the file name stem '" + fs::path(path).stem().string() + "'");
+  if (fs::path(path).stem() != c.name)
+    cell["name"].fail("must equal the file name stem '" + fs::path(path).stem().string() + "'");
   c.description = cell["description"].str();
   c.frame = cell["frame"].str();
   if (c.frame != "world") cell["frame"].fail("must be 'world'");
@@ -311,13 +321,18 @@ CellDescription loadCell(const std::string& path, const std::string& description
     s.id = a["id"].id();
     s.name = a["name"].str();
     const std::string access = a["access"].str();
-    if (access == "shared") s.access = AreaSpec::Access::Shared;
-    else if (access == "robot_only") s.access = AreaSpec::Access::RobotOnly;
-    else if (access == "human_only") s.access = AreaSpec::Access::HumanOnly;
-    else a["access"].fail("must be shared, robot_only or human_only (got '" + access + "')");
+    if (access == "shared")
+      s.access = AreaSpec::Access::Shared;
+    else if (access == "robot_only")
+      s.access = AreaSpec::Access::RobotOnly;
+    else if (access == "human_only")
+      s.access = AreaSpec::Access::HumanOnly;
+    else
+      a["access"].fail("must be shared, robot_only or human_only (got '" + access + "')");
     s.box = {a["min"].vec3(), a["max"].vec3()};
     if (!(s.box.min.array() < s.box.max.array()).all()) a.fail("min must be below max on every axis");
-    if (!c.bounds.contains(s.box.min, 1e-9) || !c.bounds.contains(s.box.max, 1e-9)) a.fail("the area is not inside the cell bounds");
+    if (!c.bounds.contains(s.box.min, 1e-9) || !c.bounds.contains(s.box.max, 1e-9))
+      a.fail("the area is not inside the cell bounds");
     c.areas.push_back(s);
   }
   requireUniqueIds(c.areas, areas, [](const AreaSpec& a) { return a.id; });

@@ -33,15 +33,11 @@ KDL::Joint toKdlJoint(const urdf::Joint& j, const std::string& context) {
   const KDL::Frame f = toKdl(j.parent_to_joint_origin_transform);
   const KDL::Vector axis(j.axis.x, j.axis.y, j.axis.z);
   switch (j.type) {
-    case urdf::Joint::FIXED:
-      return KDL::Joint(j.name, KDL::Joint::None);
+    case urdf::Joint::FIXED: return KDL::Joint(j.name, KDL::Joint::None);
     case urdf::Joint::REVOLUTE:
-    case urdf::Joint::CONTINUOUS:
-      return KDL::Joint(j.name, f.p, f.M * axis, KDL::Joint::RotAxis);
-    case urdf::Joint::PRISMATIC:
-      return KDL::Joint(j.name, f.p, f.M * axis, KDL::Joint::TransAxis);
-    default:
-      throw std::runtime_error(context + ": joint '" + j.name + "' has an unsupported type (floating/planar)");
+    case urdf::Joint::CONTINUOUS: return KDL::Joint(j.name, f.p, f.M * axis, KDL::Joint::RotAxis);
+    case urdf::Joint::PRISMATIC: return KDL::Joint(j.name, f.p, f.M * axis, KDL::Joint::TransAxis);
+    default: throw std::runtime_error(context + ": joint '" + j.name + "' has an unsupported type (floating/planar)");
   }
 }
 

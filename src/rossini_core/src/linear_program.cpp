@@ -20,7 +20,8 @@ int boundType(double lb, double ub) {
 
 void checkBounds(double lb, double ub, const std::string& what) {
   if (std::isnan(lb) || std::isnan(ub)) throw std::invalid_argument(what + ": NaN bound");
-  if (lb > ub) throw std::invalid_argument(what + ": lower bound " + std::to_string(lb) + " > upper bound " + std::to_string(ub));
+  if (lb > ub)
+    throw std::invalid_argument(what + ": lower bound " + std::to_string(lb) + " > upper bound " + std::to_string(ub));
 }
 
 struct ProblemDeleter {
@@ -47,8 +48,8 @@ std::size_t LinearProgram::addVariable(double lb, double ub, double cost, bool i
   return columns_.size() - 1;
 }
 
-std::size_t LinearProgram::addConstraint(const std::vector<std::pair<std::size_t, double>>& terms, double lb,
-                                         double ub, std::string name) {
+std::size_t LinearProgram::addConstraint(const std::vector<std::pair<std::size_t, double>>& terms, double lb, double ub,
+                                         std::string name) {
   checkBounds(lb, ub, "constraint '" + name + "'");
   for (const auto& [col, coef] : terms) {
     if (col >= columns_.size()) throw std::invalid_argument("constraint '" + name + "': unknown variable index");
@@ -120,7 +121,8 @@ LinearProgram::Result LinearProgram::solve(double time_limit_seconds) const {
     }
     if (result.status == Status::Optimal) {
       result.objective = glp_get_obj_val(lp.get());
-      for (std::size_t j = 0; j < columns_.size(); ++j) result.x.push_back(glp_get_col_prim(lp.get(), static_cast<int>(j) + 1));
+      for (std::size_t j = 0; j < columns_.size(); ++j)
+        result.x.push_back(glp_get_col_prim(lp.get(), static_cast<int>(j) + 1));
     }
   } else {
     glp_iocp parm;
@@ -151,7 +153,8 @@ LinearProgram::Result LinearProgram::solve(double time_limit_seconds) const {
     }
     if (result.status == Status::Optimal || result.status == Status::Feasible) {
       result.objective = glp_mip_obj_val(lp.get());
-      for (std::size_t j = 0; j < columns_.size(); ++j) result.x.push_back(glp_mip_col_val(lp.get(), static_cast<int>(j) + 1));
+      for (std::size_t j = 0; j < columns_.size(); ++j)
+        result.x.push_back(glp_mip_col_val(lp.get(), static_cast<int>(j) + 1));
     }
   }
   result.solve_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -57,7 +57,8 @@ QpResult solveQuadraticProgram(const Eigen::MatrixXd& P, const Eigen::VectorXd& 
                                const Eigen::VectorXd& l, const Eigen::VectorXd& u, const QpSettings& settings) {
   const Eigen::Index n = q.size(), m = l.size();
   if (P.rows() != n || P.cols() != n) throw std::invalid_argument("QP: P must be n x n with n = size of q");
-  if (A.cols() != n || A.rows() != m || u.size() != m) throw std::invalid_argument("QP: A must be m x n, l and u of size m");
+  if (A.cols() != n || A.rows() != m || u.size() != m)
+    throw std::invalid_argument("QP: A must be m x n, l and u of size m");
   if (!P.allFinite() || !q.allFinite() || !A.allFinite()) throw std::invalid_argument("QP: P, q and A must be finite");
   for (Eigen::Index k = 0; k < m; ++k) {
     if (std::isnan(l(k)) || std::isnan(u(k))) throw std::invalid_argument("QP: NaN bound in row " + std::to_string(k));

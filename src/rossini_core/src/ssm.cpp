@@ -13,8 +13,10 @@ void SsmParameters::validate() const {
   check(max_deceleration, max_deceleration > 0.0, "max_deceleration (a_max, must be > 0 m/s^2)");
   check(reaction_time, reaction_time >= 0.0, "reaction_time (T_r, must be >= 0 s)");
   check(intrusion_distance, intrusion_distance >= 0.0, "intrusion_distance (C, must be >= 0 m)");
-  check(human_position_uncertainty, human_position_uncertainty >= 0.0, "human_position_uncertainty (Z_d, must be >= 0 m)");
-  check(robot_position_uncertainty, robot_position_uncertainty >= 0.0, "robot_position_uncertainty (Z_r, must be >= 0 m)");
+  check(human_position_uncertainty, human_position_uncertainty >= 0.0,
+        "human_position_uncertainty (Z_d, must be >= 0 m)");
+  check(robot_position_uncertainty, robot_position_uncertainty >= 0.0,
+        "robot_position_uncertainty (Z_r, must be >= 0 m)");
 }
 
 std::vector<std::string> ssmPresetNames() { return {"fig3_2", "table4_3", "prbt_sec3_5"}; }

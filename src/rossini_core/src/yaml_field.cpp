@@ -5,7 +5,10 @@
 namespace rossini_core {
 
 DescriptionError::DescriptionError(const std::string& file, const std::string& key, const std::string& reason)
-    : std::runtime_error(file + ": " + (key.empty() ? "" : key + ": ") + reason), file_(file), key_(key), reason_(reason) {}
+    : std::runtime_error(file + ": " + (key.empty() ? "" : key + ": ") + reason),
+      file_(file),
+      key_(key),
+      reason_(reason) {}
 
 Field loadYamlFile(const std::string& path) {
   if (!std::filesystem::exists(path)) throw DescriptionError(path, "", "file does not exist");

@@ -127,7 +127,9 @@ TEST_F(DescriptionLoaders, ValidFilesLoad) {
 }
 
 TEST_F(DescriptionLoaders, CellErrorsNameTheKeyAndReason) {
-  struct Case { std::string from, to, key, reason; };
+  struct Case {
+    std::string from, to, key, reason;
+  };
   const std::vector<Case> cases = {
       {"frame: world", "frame: world\n  colour: red", "cell.colour", "unknown key"},
       {"  description: \"test cell\"\n", "", "cell.description", "missing required key"},
@@ -136,14 +138,16 @@ TEST_F(DescriptionLoaders, CellErrorsNameTheKeyAndReason) {
       {"{id: 2, name: right", "{id: 1, name: right", "areas[1]", "duplicate id '1'"},
       {"task: 1, robot: arm, area: 1", "task: 1, robot: arm, area: 7", "tasks[0].area", "area '7' is not defined"},
       {"task: 1, robot: arm", "task: 1, robot: crane", "tasks[0].robot", "no robot named 'crane'"},
-      {"goals: [[0.5, 0.2], [0.6, 0.1]]", "goals: [[0.5, 0.2], [0.6]]", "tasks[0].goals[1]", "has 1 values, the robot has 2 joints"},
+      {"goals: [[0.5, 0.2], [0.6, 0.1]]", "goals: [[0.5, 0.2], [0.6]]", "tasks[0].goals[1]",
+       "has 1 values, the robot has 2 joints"},
       {"goals: [[0.5, 0.2], [0.6, 0.1]]", "goals: [[0.5, 2.5], [0.6, 0.1]]", "tasks[0].goals[0]", "joint 'j2' = 2.5"},
       {"goals: [[0.5, 0.2], [0.6, 0.1]]", "goals: []", "tasks[0].goals", "needs at least one goal"},
       {"model: two_link", "model: nothing", "robots[0].model", "cannot be loaded"},
       {"access: robot_only", "access: nobody", "areas[1].access", "must be shared, robot_only or human_only"},
       {"look_at: [0, 0, 0.8]", "look_at: [1.5, 1.5, 1.9]", "cameras[0].look_at", "must differ from position"},
       {"position: [1.5, 1.5, 1.9]", "position: [1.5, 1.5, 9]", "cameras[0].position", "outside the cell bounds"},
-      {"human_location: [0.5, 1.5, 0]", "human_location: [0.5, 1.5, .nan]", "tasks[0].human_location[2]", "must be finite"},
+      {"human_location: [0.5, 1.5, 0]", "human_location: [0.5, 1.5, .nan]", "tasks[0].human_location[2]",
+       "must be finite"},
       {"type: cylinder, radius: 0.1", "type: cone, radius: 0.1", "static_geometry[1].type", "must be box or cylinder"},
       {"area: 1}\ntasks", "area: 5}\ntasks", "objects[0].area", "area '5' is not defined"},
   };
@@ -178,9 +182,11 @@ TEST_F(DescriptionLoaders, RobotModelErrors) {
     EXPECT_EQ(e.key(), "joints[1].name");
     EXPECT_NE(e.reason().find("'j2'"), std::string::npos) << e.what();
   }
-  write("robots/two_link.yaml", std::regex_replace(std::string(kRobot), std::regex("home: \\[0.0, 0.5\\]"), "home: [0.0, 5.0]"));
+  write("robots/two_link.yaml",
+        std::regex_replace(std::string(kRobot), std::regex("home: \\[0.0, 0.5\\]"), "home: [0.0, 5.0]"));
   EXPECT_THROW(rossini_core::loadRobotModel(dir_.string(), "two_link"), DescriptionError);
-  write("robots/two_link.yaml", std::regex_replace(std::string(kRobot), std::regex("max_acceleration: 6.28\\}\n$"), "max_acceleration: -1}\n"));
+  write("robots/two_link.yaml",
+        std::regex_replace(std::string(kRobot), std::regex("max_acceleration: 6.28\\}\n$"), "max_acceleration: -1}\n"));
   EXPECT_THROW(rossini_core::loadRobotModel(dir_.string(), "two_link"), DescriptionError);
 }
 

@@ -154,7 +154,8 @@ TEST(CapsuleDistance, RandomCasesMatchSampledSurfaces) {
 
 TEST(CapsuleSets, FindsTheClosestPair) {
   const std::vector<Capsule> robot{{Vec3(0, 0, 0), Vec3(0, 0, 1), 0.1}, {Vec3(0, 0, 1), Vec3(0.5, 0, 1), 0.05}};
-  const std::vector<Capsule> human{{Vec3(2, 0, 0), Vec3(2, 0, 1.8), 0.2}, {Vec3(1.0, -0.2, 1.0), Vec3(1.0, 0.2, 1.0), 0.04}};
+  const std::vector<Capsule> human{{Vec3(2, 0, 0), Vec3(2, 0, 1.8), 0.2},
+                                   {Vec3(1.0, -0.2, 1.0), Vec3(1.0, 0.2, 1.0), 0.04}};
   const auto d = rossini_core::minimumDistance(robot, human);
   ASSERT_TRUE(d.valid);
   EXPECT_EQ(d.first, 1u);

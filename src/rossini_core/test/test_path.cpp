@@ -77,7 +77,8 @@ TEST(BlendedPath, ContinuousTangentBoundedDeviationAndDerivatives) {
       for (double p : path.pieceStarts()) near_joint |= std::abs(s - p) < 2 * h;
       if (near_joint) continue;
       EXPECT_NEAR(((path.position(s + h) - path.position(s - h)) / (2 * h) - t).norm(), 0.0, 1e-5) << "s=" << s;
-      EXPECT_NEAR(((path.tangent(s + h) - path.tangent(s - h)) / (2 * h) - path.curvature(s)).norm(), 0.0, 1e-4) << "s=" << s;
+      EXPECT_NEAR(((path.tangent(s + h) - path.tangent(s - h)) / (2 * h) - path.curvature(s)).norm(), 0.0, 1e-4)
+          << "s=" << s;
     }
   }
   // The arcs stay within the deviation of the corners they replace, and do replace them.

@@ -37,8 +37,8 @@ rossini_core::Capsule fromMsg(const rossini_msgs::Capsule& c) { return {vec(c.a)
 
 rossini_core::Vec3 velocityOf(const rossini_msgs::Capsule& c) { return {c.velocity.x, c.velocity.y, c.velocity.z}; }
 
-rossini_msgs::Capsule toMsg(const rossini_core::Capsule& capsule, const rossini_core::Vec3& velocity, const std::string& id,
-                            std::uint8_t owner) {
+rossini_msgs::Capsule toMsg(const rossini_core::Capsule& capsule, const rossini_core::Vec3& velocity,
+                            const std::string& id, std::uint8_t owner) {
   rossini_msgs::Capsule c;
   c.id = id;
   c.owner = owner;

@@ -15,12 +15,14 @@ JointReading readJoints(const sensor_msgs::JointState& msg, const std::vector<st
   }
   r.status = JointReading::Status::Malformed;
   if (msg.position.size() != msg.name.size()) {
-    r.error = "joint state has " + std::to_string(msg.position.size()) + " positions for " + std::to_string(msg.name.size()) + " names";
+    r.error = "joint state has " + std::to_string(msg.position.size()) + " positions for " +
+              std::to_string(msg.name.size()) + " names";
     return r;
   }
   const bool velocities = !msg.velocity.empty();
   if (velocities && msg.velocity.size() != msg.name.size()) {
-    r.error = "joint state has " + std::to_string(msg.velocity.size()) + " velocities for " + std::to_string(msg.name.size()) + " names";
+    r.error = "joint state has " + std::to_string(msg.velocity.size()) + " velocities for " +
+              std::to_string(msg.name.size()) + " names";
     return r;
   }
   const auto n = static_cast<Eigen::Index>(names.size());

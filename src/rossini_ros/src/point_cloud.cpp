@@ -4,8 +4,8 @@
 
 namespace rossini_ros {
 
-std::vector<Eigen::Vector3f> toWorldPoints(const sensor_msgs::PointCloud2& cloud, const Eigen::Isometry3d& world_from_cloud,
-                                           const std::string& camera) {
+std::vector<Eigen::Vector3f> toWorldPoints(const sensor_msgs::PointCloud2& cloud,
+                                           const Eigen::Isometry3d& world_from_cloud, const std::string& camera) {
   const auto fail = [&](const std::string& what) {
     throw CloudError("camera " + camera + ": cloud in frame '" + cloud.header.frame_id + "': " + what);
   };
@@ -25,7 +25,8 @@ std::vector<Eigen::Vector3f> toWorldPoints(const sensor_msgs::PointCloud2& cloud
   for (int k = 0; k < 3; ++k)
     if (static_cast<std::uint32_t>(offset[k]) + 4 > cloud.point_step) fail("field offsets exceed point_step");
   if (cloud.is_bigendian) fail("big-endian clouds are not supported");
-  if (cloud.row_step < cloud.width * cloud.point_step || cloud.data.size() < static_cast<std::size_t>(cloud.row_step) * cloud.height)
+  if (cloud.row_step < cloud.width * cloud.point_step ||
+      cloud.data.size() < static_cast<std::size_t>(cloud.row_step) * cloud.height)
     fail("data size " + std::to_string(cloud.data.size()) + " is smaller than row_step x height");
   const Eigen::Matrix3f R = world_from_cloud.rotation().cast<float>();
   const Eigen::Vector3f t = world_from_cloud.translation().cast<float>();

@@ -81,7 +81,8 @@ TEST(ReadJoints, MalformedMessagesAreRefusedWithTheReason) {
 
 TEST(Capsules, RoundTripAndOwnerFilter) {
   const rossini_core::Capsule c{{1, 2, 3}, {4, 5, 6}, 0.1};
-  const rossini_msgs::Capsule msg = rossini_ros::toMsg(c, {0.5, 0.0, -0.5}, "l_forearm", rossini_msgs::Capsule::OWNER_HUMAN);
+  const rossini_msgs::Capsule msg =
+      rossini_ros::toMsg(c, {0.5, 0.0, -0.5}, "l_forearm", rossini_msgs::Capsule::OWNER_HUMAN);
   EXPECT_EQ(msg.id, "l_forearm");
   const rossini_core::Capsule back = rossini_ros::fromMsg(msg);
   EXPECT_EQ(back.a, c.a);

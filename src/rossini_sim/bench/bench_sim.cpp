@@ -46,8 +46,8 @@ int main(int argc, char** argv) {
     human_pose.linear() = Eigen::AngleAxisd(M_PI / 2.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     for (const auto& c : human.capsulesAt(human.neutralPositions(human_pose))) scene.push_back(c);
 
-    std::printf("cell %s (%s), %zu static primitives, %zu capsules, %d frames\n\n", cell.name.c_str(), cell_file.c_str(),
-                cell.static_geometry.size(), scene.size(), frames);
+    std::printf("cell %s (%s), %zu static primitives, %zu capsules, %d frames\n\n", cell.name.c_str(),
+                cell_file.c_str(), cell.static_geometry.size(), scene.size(), frames);
     std::printf("| %-34s | %10s | %10s | %12s |\n", "measurement", "median", "p99", "valid points");
     std::printf("|%s|%s|%s|%s|\n", std::string(36, '-').c_str(), std::string(12, '-').c_str(),
                 std::string(12, '-').c_str(), std::string(14, '-').c_str());
@@ -67,8 +67,8 @@ int main(int argc, char** argv) {
       }
       std::size_t valid = 0;
       for (std::size_t i = 0; i < cloud.size(); i += 4) valid += std::isfinite(cloud[i + 2]) ? 1 : 0;
-      std::printf("| %-34s | %7.3f ms | %7.3f ms | %12zu |\n",
-                  ("camera " + cell.cameras[k].name + " 320x240").c_str(), percentile(ms, 0.5), percentile(ms, 0.99), valid);
+      std::printf("| %-34s | %7.3f ms | %7.3f ms | %12zu |\n", ("camera " + cell.cameras[k].name + " 320x240").c_str(),
+                  percentile(ms, 0.5), percentile(ms, 0.99), valid);
     }
 
     rossini_sim::RobotSimulator sim(rossini_sim::RobotSimulatorConfig::fromModel(model, chain, 500.0, 25), robot.home);

@@ -116,7 +116,8 @@ double DepthCameraConfig::focalLength() const { return (width / 2.0) / std::tan(
 DepthCameraSimulator::DepthCameraSimulator(const DepthCameraConfig& config,
                                            const std::vector<rossini_core::GeometrySpec>& static_geometry)
     : config_(config), noise_engine_(config.seed) {
-  if (config_.width <= 0 || config_.height <= 0) throw std::invalid_argument("depth camera: width and height must be > 0");
+  if (config_.width <= 0 || config_.height <= 0)
+    throw std::invalid_argument("depth camera: width and height must be > 0");
   if (!(config_.horizontal_fov > 0.0 && config_.horizontal_fov < M_PI))
     throw std::invalid_argument("depth camera: horizontal_fov must be in (0, pi) rad");
   if (!(config_.min_range >= 0.0 && config_.max_range > config_.min_range))
@@ -133,7 +134,8 @@ DepthCameraSimulator::DepthCameraSimulator(const DepthCameraConfig& config,
   depth_.assign(pixels, std::numeric_limits<float>::infinity());
   for (int v = 0; v < config_.height; ++v)
     for (int u = 0; u < config_.width; ++u)
-      directions_[static_cast<std::size_t>(v) * config_.width + u] = {(u + 0.5 - cu_) / focal_, (v + 0.5 - cv_) / focal_, 1.0};
+      directions_[static_cast<std::size_t>(v) * config_.width + u] = {(u + 0.5 - cu_) / focal_,
+                                                                      (v + 0.5 - cv_) / focal_, 1.0};
 
   for (const auto& g : static_geometry) {
     const Eigen::Isometry3d camera_from_primitive = camera_from_world_ * g.pose.isometry();
@@ -165,7 +167,7 @@ void DepthCameraSimulator::addCapsule(const rossini_core::Capsule& c) {
 
 DepthCameraSimulator::PixelRect DepthCameraSimulator::sphereRect(const Eigen::Vector3d& centre, double radius) const {
   const double r = radius * (1.0 + 1e-6) + 1e-9;
-  if (centre.z() < -r) return {};  // entirely behind the camera
+  if (centre.z() < -r) return {};                                             // entirely behind the camera
   if (centre.z() <= r) return {0, config_.width - 1, 0, config_.height - 1};  // straddles the image plane
   double x_lo, x_hi, y_lo, y_hi;
   slopeRange(centre.x(), centre.z(), r, x_lo, x_hi);
@@ -204,7 +206,8 @@ void DepthCameraSimulator::rasterCylinder(const LocalPrimitive& cylinder) {
     const std::size_t row = static_cast<std::size_t>(v) * config_.width;
     for (int u = cylinder.rect.u0; u <= cylinder.rect.u1; ++u) {
       const std::size_t i = row + u;
-      const double t = intersectCylinder(cylinder.origin, cylinder.rotation * directions_[i], cylinder.half.x(), cylinder.half.z());
+      const double t =
+          intersectCylinder(cylinder.origin, cylinder.rotation * directions_[i], cylinder.half.x(), cylinder.half.z());
       if (t < depth_[i]) depth_[i] = static_cast<float>(t);
     }
   }

@@ -15,8 +15,8 @@ using Type = HumanSegment::Type;
 
 const std::vector<std::pair<std::string, Type>>& typeNames() {
   static const std::vector<std::pair<std::string, Type>> names = {
-      {"walk_to", Type::WalkTo}, {"reach", Type::Reach},   {"work_at", Type::WorkAt}, {"stand", Type::Stand},
-      {"approach", Type::Approach}, {"hinder", Type::Hinder}, {"touch", Type::Touch}, {"leave", Type::Leave}};
+      {"walk_to", Type::WalkTo},    {"reach", Type::Reach},   {"work_at", Type::WorkAt}, {"stand", Type::Stand},
+      {"approach", Type::Approach}, {"hinder", Type::Hinder}, {"touch", Type::Touch},    {"leave", Type::Leave}};
   return names;
 }
 
@@ -122,7 +122,8 @@ std::string segmentTypeName(HumanSegment::Type type) {
   return "unknown";
 }
 
-HumanScriptContext HumanScriptContext::fromCell(const rossini_core::CellDescription& cell, const std::string& description_dir) {
+HumanScriptContext HumanScriptContext::fromCell(const rossini_core::CellDescription& cell,
+                                                const std::string& description_dir) {
   HumanScriptContext c;
   for (const auto& a : cell.areas) c.areas[a.id] = a.box;
   for (const auto& r : cell.robots) {

@@ -104,7 +104,8 @@ void HumanSimulator::replaceSegments(std::vector<HumanSegment> segments) {
   for (std::size_t i = 0; i < segments.size(); ++i) {
     segments[i].index = i;
     if (segments[i].type == HumanSegment::Type::WorkAt && !areas_.count(segments[i].area))
-      throw std::invalid_argument("human simulator: replacement segment " + std::to_string(i) + ": unknown area '" + segments[i].area + "'");
+      throw std::invalid_argument("human simulator: replacement segment " + std::to_string(i) + ": unknown area '" +
+                                  segments[i].area + "'");
   }
   script_.segments = std::move(segments);
   segment_ = 0;

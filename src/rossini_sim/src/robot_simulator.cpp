@@ -24,8 +24,8 @@ std::string joinIndex(const char* what, std::size_t i) { return std::string(what
 /// Checks length and finiteness of a command; returns the problem or "".
 std::string checkCommand(const std::vector<double>& values, std::size_t dof, const char* what) {
   if (values.size() != dof)
-    return std::string(what) + " has " + std::to_string(values.size()) + " values, the robot has " + std::to_string(dof) +
-           " joints";
+    return std::string(what) + " has " + std::to_string(values.size()) + " values, the robot has " +
+           std::to_string(dof) + " joints";
   for (std::size_t i = 0; i < values.size(); ++i)
     if (!std::isfinite(values[i])) return joinIndex(what, i) + " is not finite (" + std::to_string(values[i]) + ")";
   return "";
@@ -103,9 +103,9 @@ CommandResult RobotSimulator::commandPosition(const std::vector<double>& positio
   for (std::size_t j = 0; j < dof(); ++j) {
     const auto k = static_cast<Eigen::Index>(j);
     if (position[j] < config_.lower(k) || position[j] > config_.upper(k))
-      return refuse(joinIndex("position command", j) + " (" + config_.joint_names[j] + ") = " +
-                    std::to_string(position[j]) + " is outside the limits [" + std::to_string(config_.lower(k)) + ", " +
-                    std::to_string(config_.upper(k)) + "]");
+      return refuse(joinIndex("position command", j) + " (" + config_.joint_names[j] +
+                    ") = " + std::to_string(position[j]) + " is outside the limits [" +
+                    std::to_string(config_.lower(k)) + ", " + std::to_string(config_.upper(k)) + "]");
     if (j < firstArmJoint() && std::abs(position[j] - q_(k)) > 1e-3)
       return refuse(joinIndex("position command", j) + " (" + config_.joint_names[j] +
                     ") differs from the current base position: command the base through its Twist topic");
@@ -187,7 +187,8 @@ void RobotSimulator::stepBase() {
   const double yaw_mid = q_(2) + 0.5 * omega * dt, c = std::cos(yaw_mid), s = std::sin(yaw_mid);
   Eigen::Vector2d world_velocity(c * lin.x() - s * lin.y(), s * lin.x() + c * lin.y());
   Eigen::Vector2d next = q_.head<2>() + world_velocity * dt;
-  if ((next.array() < config_.lower.head<2>().array()).any() || (next.array() > config_.upper.head<2>().array()).any()) {
+  if ((next.array() < config_.lower.head<2>().array()).any() ||
+      (next.array() > config_.upper.head<2>().array()).any()) {
     // The virtual x/y joints end tens of metres away: hold the base there rather than slide along a limit.
     lin.setZero();
     world_velocity.setZero();

@@ -50,32 +50,39 @@ void expectError(const std::string& name, const std::string& text, const std::st
   }
 }
 
-const char* kHeader = "start: {position: [2.0, 0.0], yaw: 3.14159}\nsegments:\n  - {type: walk_to, point: [1.5, 0.0], speed: 1.0}\n";
+const char* kHeader =
+    "start: {position: [2.0, 0.0], yaw: 3.14159}\nsegments:\n  - {type: walk_to, point: [1.5, 0.0], speed: 1.0}\n";
 
 TEST(HumanScript, ValidationNamesFileSegmentAndField) {
   expectError("unknown_type", std::string(kHeader) + "  - {type: dance, duration: 2}\n", "segments[1].type",
               "unknown segment type 'dance'");
   expectError("missing_speed", std::string(kHeader) + "  - {type: walk_to, point: [1.0, 0.0]}\n", "segments[1].speed",
               "missing required key");
-  expectError("unknown_area", std::string(kHeader) + "  - {type: work_at, area: 7, duration: 3, motion: {amplitude: 0.1, period: 1}}\n",
+  expectError("unknown_area",
+              std::string(kHeader) + "  - {type: work_at, area: 7, duration: 3, motion: {amplitude: 0.1, period: 1}}\n",
               "segments[1].area", "unknown area '7'");
   expectError("bad_wrist", std::string(kHeader) + "  - {type: reach, wrist: x, point: [1, 0, 1], speed: 0.5}\n",
               "segments[1].wrist", "must be l or r");
-  expectError("unknown_link", std::string(kHeader) + "  - {type: approach, link: arm/nose, speed: 1, stop_distance: 0.5}\n",
+  expectError("unknown_link",
+              std::string(kHeader) + "  - {type: approach, link: arm/nose, speed: 1, stop_distance: 0.5}\n",
               "segments[1].link", "unknown robot link frame 'arm/nose'");
   expectError("typo", std::string(kHeader) + "  - {type: stand, duraton: 2}\n", "segments[1].duraton", "unknown key");
-  expectError("negative_duration", std::string(kHeader) + "  - {type: stand, duration: -1}\n", "segments[1].duration", "must be > 0");
-  expectError("missing_motion", std::string(kHeader) + "  - {type: work_at, area: 1, duration: 3}\n", "segments[1].motion",
-              "missing required key");
-  expectError("floor_point", std::string(kHeader) + "  - {type: leave, point: [1, 0, 1], speed: 1}\n", "segments[1].point",
-              "expected 2 numbers");
+  expectError("negative_duration", std::string(kHeader) + "  - {type: stand, duration: -1}\n", "segments[1].duration",
+              "must be > 0");
+  expectError("missing_motion", std::string(kHeader) + "  - {type: work_at, area: 1, duration: 3}\n",
+              "segments[1].motion", "missing required key");
+  expectError("floor_point", std::string(kHeader) + "  - {type: leave, point: [1, 0, 1], speed: 1}\n",
+              "segments[1].point", "expected 2 numbers");
   expectError("variation", std::string("variation: 1.5\n") + kHeader, "variation", "must be below 1");
   expectError("no_segments", "start: {position: [0, 0]}\nsegments: []\n", "segments", "at least one segment");
-  expectError("interrupt_segment", std::string(kHeader) + "interrupts:\n  - {when_robot_starts: 4, segments: [{type: hinder, point: [1, 0]}]}\n",
-              "interrupts[0].segments[0].duration", "missing required key");
+  expectError(
+      "interrupt_segment",
+      std::string(kHeader) + "interrupts:\n  - {when_robot_starts: 4, segments: [{type: hinder, point: [1, 0]}]}\n",
+      "interrupts[0].segments[0].duration", "missing required key");
   expectError("interrupt_empty", std::string(kHeader) + "interrupts:\n  - {when_robot_starts: 4, segments: []}\n",
               "interrupts[0].segments", "at least one segment");
-  expectError("interrupt_key", std::string(kHeader) + "interrupts:\n  - {when: 4, segments: [{type: stand, duration: 1}]}\n",
+  expectError("interrupt_key",
+              std::string(kHeader) + "interrupts:\n  - {when: 4, segments: [{type: stand, duration: 1}]}\n",
               "interrupts[0].when", "unknown key");
 }
 
@@ -83,7 +90,8 @@ TEST(HumanScript, InterruptsAreReadInOrder) {
   const HumanScript s = HumanScript::load(
       writeScript("interrupts", std::string(kHeader) +
                                     "interrupts:\n"
-                                    "  - {when_robot_starts: 4, segments: [{type: hinder, point: [1.0, 0.2], duration: 15}, {type: stand, duration: 1}]}\n"
+                                    "  - {when_robot_starts: 4, segments: [{type: hinder, point: [1.0, 0.2], duration: "
+                                    "15}, {type: stand, duration: 1}]}\n"
                                     "  - {when_robot_starts: '9', segments: [{type: stand, duration: 2}]}\n"),
       context());
   ASSERT_EQ(s.interrupts.size(), 2u);
@@ -117,13 +125,14 @@ std::vector<double> play(const HumanScript& script, const HumanSimulator::LinkLo
 const HumanSimulator::LinkLookup kNoLinks = [](const std::string&) { return std::optional<Vec3>(); };
 
 TEST(HumanSimulator, NominalTimingsFollowSpeedsAndDurations) {
-  const std::string path = writeScript("nominal",
-                                       "start: {position: [2.0, 0.0], yaw: 3.14159265}\n"
-                                       "segments:\n"
-                                       "  - {type: walk_to, point: [1.0, 0.0], speed: 0.5}\n"
-                                       "  - {type: stand, duration: 1.5}\n"
-                                       "  - {type: work_at, area: 1, duration: 2.0, motion: {amplitude: 0.05, period: 1.0}}\n"
-                                       "  - {type: leave, point: [2.5, 1.0], speed: 1.0}\n");
+  const std::string path =
+      writeScript("nominal",
+                  "start: {position: [2.0, 0.0], yaw: 3.14159265}\n"
+                  "segments:\n"
+                  "  - {type: walk_to, point: [1.0, 0.0], speed: 0.5}\n"
+                  "  - {type: stand, duration: 1.5}\n"
+                  "  - {type: work_at, area: 1, duration: 2.0, motion: {amplitude: 0.05, period: 1.0}}\n"
+                  "  - {type: leave, point: [2.5, 1.0], speed: 1.0}\n");
   HumanSimulator sim(humanModel(), HumanScript::load(path, context()).varied(), context().areas);
   const auto times = playToEnd(sim, kNoLinks);
   ASSERT_EQ(times.size(), 4u);
@@ -170,8 +179,10 @@ TEST(HumanSimulator, ReachMovesTheWristAndKeepsLimbLengths) {
   const auto joints = sim.jointPositions();
   const auto neutral = model.neutralPositions();
   EXPECT_NEAR((joints[model.jointIndex("r_wrist")] - Vec3(1.1, 0.1, 1.1)).norm(), 0.0, 1e-9);
-  for (const auto& [a, b] : {std::pair<const char*, const char*>{"r_shoulder", "r_elbow"}, {"r_elbow", "r_wrist"},
-                             {"r_wrist", "r_hand"}, {"l_shoulder", "l_elbow"}})
+  for (const auto& [a, b] : {std::pair<const char*, const char*>{"r_shoulder", "r_elbow"},
+                             {"r_elbow", "r_wrist"},
+                             {"r_wrist", "r_hand"},
+                             {"l_shoulder", "l_elbow"}})
     EXPECT_NEAR((joints[model.jointIndex(a)] - joints[model.jointIndex(b)]).norm(),
                 (neutral[model.jointIndex(a)] - neutral[model.jointIndex(b)]).norm(), 1e-9)
         << a << "-" << b;
@@ -183,9 +194,10 @@ TEST(HumanSimulator, ApproachStopsAtTheStopDistanceAndTouchReachesTheLink) {
   const HumanSimulator::LinkLookup links = [&](const std::string& name) {
     return name == "arm/wrist_3_link" ? std::optional<Vec3>(link) : std::nullopt;
   };
-  const std::string approach = writeScript("approach",
-                                           "start: {position: [2.5, 0.0]}\nsegments:\n"
-                                           "  - {type: approach, link: arm/wrist_3_link, speed: 1.0, stop_distance: 0.8}\n");
+  const std::string approach =
+      writeScript("approach",
+                  "start: {position: [2.5, 0.0]}\nsegments:\n"
+                  "  - {type: approach, link: arm/wrist_3_link, speed: 1.0, stop_distance: 0.8}\n");
   HumanSimulator walker(humanModel(), HumanScript::load(approach, context()), context().areas);
   playToEnd(walker, links);
   ASSERT_TRUE(walker.finished());
@@ -202,9 +214,10 @@ TEST(HumanSimulator, ApproachStopsAtTheStopDistanceAndTouchReachesTheLink) {
 }
 
 TEST(HumanSimulator, ApproachWaitsForAnUnknownLink) {
-  const std::string path = writeScript("waits",
-                                       "start: {position: [2.5, 0.0]}\nsegments:\n"
-                                       "  - {type: approach, link: arm/wrist_3_link, speed: 1.0, stop_distance: 0.5}\n");
+  const std::string path =
+      writeScript("waits",
+                  "start: {position: [2.5, 0.0]}\nsegments:\n"
+                  "  - {type: approach, link: arm/wrist_3_link, speed: 1.0, stop_distance: 0.5}\n");
   HumanSimulator sim(humanModel(), HumanScript::load(path, context()), context().areas);
   for (int i = 0; i < 240; ++i) sim.step(1.0 / 240.0, kNoLinks);
   EXPECT_FALSE(sim.finished());
@@ -212,9 +225,10 @@ TEST(HumanSimulator, ApproachWaitsForAnUnknownLink) {
 }
 
 TEST(HumanSimulator, WorkAtMovesTheWristsPeriodically) {
-  const std::string path = writeScript("work",
-                                       "start: {position: [1.3, 0.0], yaw: 3.14159265}\nsegments:\n"
-                                       "  - {type: work_at, area: 1, duration: 4.0, motion: {amplitude: 0.1, period: 1.0}}\n");
+  const std::string path =
+      writeScript("work",
+                  "start: {position: [1.3, 0.0], yaw: 3.14159265}\nsegments:\n"
+                  "  - {type: work_at, area: 1, duration: 4.0, motion: {amplitude: 0.1, period: 1.0}}\n");
   HumanSimulator sim(humanModel(), HumanScript::load(path, context()), context().areas);
   const std::size_t wrist = sim.model().jointIndex("r_wrist");
   double min_y = 1e9, max_y = -1e9;

@@ -158,7 +158,8 @@ TEST(RobotSimulator, NanInfAndWrongLengthCommandsAreRefusedAndTheRobotHolds) {
     std::vector<double> command;
     std::string expected;
   };
-  const std::vector<Case> cases = {{{nan, 0.0}, "not finite"}, {{0.0, inf}, "not finite"},
+  const std::vector<Case> cases = {{{nan, 0.0}, "not finite"},
+                                   {{0.0, inf}, "not finite"},
                                    {{1.0}, "has 1 values, the robot has 2 joints"},
                                    {{1.0, 1.0, 1.0}, "has 3 values"}};
   for (const Case& c : cases) {

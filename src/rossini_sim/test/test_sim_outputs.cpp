@@ -36,13 +36,13 @@ TEST(SimOutputs, SkeletonArrivesAfterItsLatency) {
   int received = 0;
   std::vector<double> delays;
   std::size_t names = 0, positions = 0;
-  auto sub = nh.subscribe<rossini_msgs::HumanSkeleton>(rossini_ros::topics::kHumanSkeleton, 1000,
-                                                       [&](const rossini_msgs::HumanSkeleton::ConstPtr& msg) {
-                                                         ++received;
-                                                         delays.push_back((ros::Time::now() - msg->header.stamp).toSec());
-                                                         names = msg->names.size();
-                                                         positions = msg->positions.size();
-                                                       });
+  auto sub = nh.subscribe<rossini_msgs::HumanSkeleton>(
+      rossini_ros::topics::kHumanSkeleton, 1000, [&](const rossini_msgs::HumanSkeleton::ConstPtr& msg) {
+        ++received;
+        delays.push_back((ros::Time::now() - msg->header.stamp).toSec());
+        names = msg->names.size();
+        positions = msg->positions.size();
+      });
   ASSERT_TRUE(waitFor([&] { return received >= 200; }, 60.0)) << "received " << received;
   EXPECT_EQ(names, 17u);
   EXPECT_EQ(positions, 17u);
@@ -56,8 +56,9 @@ TEST(SimOutputs, SkeletonArrivesAfterItsLatency) {
 TEST(SimOutputs, GroundTruthCapsulesAreComplete) {
   ros::NodeHandle nh;
   rossini_msgs::CapsuleArray::ConstPtr latest;
-  auto sub = nh.subscribe<rossini_msgs::CapsuleArray>(rossini_ros::topics::kGroundTruthHuman, 10,
-                                                      [&](const rossini_msgs::CapsuleArray::ConstPtr& msg) { latest = msg; });
+  auto sub =
+      nh.subscribe<rossini_msgs::CapsuleArray>(rossini_ros::topics::kGroundTruthHuman, 10,
+                                               [&](const rossini_msgs::CapsuleArray::ConstPtr& msg) { latest = msg; });
   ASSERT_TRUE(waitFor([&] { return latest != nullptr; }, 60.0));
   EXPECT_TRUE(latest->valid);
   EXPECT_EQ(latest->header.frame_id, "world");
@@ -71,15 +72,17 @@ TEST(SimOutputs, GroundTruthCapsulesAreComplete) {
 TEST(SimOutputs, CameraCloudIsOrganizedAndSeesTheScene) {
   ros::NodeHandle nh;
   sensor_msgs::PointCloud2::ConstPtr cloud;
-  auto sub = nh.subscribe<sensor_msgs::PointCloud2>(rossini_ros::topics::cameraPoints("cam_north"), 2,
-                                                    [&](const sensor_msgs::PointCloud2::ConstPtr& msg) { cloud = msg; });
+  auto sub =
+      nh.subscribe<sensor_msgs::PointCloud2>(rossini_ros::topics::cameraPoints("cam_north"), 2,
+                                             [&](const sensor_msgs::PointCloud2::ConstPtr& msg) { cloud = msg; });
   ASSERT_TRUE(waitFor([&] { return cloud != nullptr; }, 60.0));
   EXPECT_EQ(cloud->header.frame_id, rossini_ros::topics::cameraFrame("cam_north"));
   EXPECT_EQ(cloud->width, 320u);
   EXPECT_EQ(cloud->height, 240u);
   EXPECT_FALSE(cloud->is_dense);
   int finite = 0, nan = 0;
-  for (sensor_msgs::PointCloud2ConstIterator<float> x(*cloud, "x"), y(*cloud, "y"), z(*cloud, "z"); x != x.end(); ++x, ++y, ++z) {
+  for (sensor_msgs::PointCloud2ConstIterator<float> x(*cloud, "x"), y(*cloud, "y"), z(*cloud, "z"); x != x.end();
+       ++x, ++y, ++z) {
     if (std::isfinite(*z)) {
       ++finite;
       EXPECT_GT(*z, 0.3f - 0.05f);  // min_range of the cell, plus the noise

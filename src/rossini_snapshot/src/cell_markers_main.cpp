@@ -23,7 +23,8 @@ struct Params {
 Params readParameters(const ros::NodeHandle& pnh) {
   Params p;
   if (!pnh.getParam("cell", p.cell) || p.cell.empty())
-    throw std::runtime_error("~cell (" + pnh.resolveName("cell") + "): required, the path of a cell file (cells/<cell>.yaml)");
+    throw std::runtime_error("~cell (" + pnh.resolveName("cell") +
+                             "): required, the path of a cell file (cells/<cell>.yaml)");
   p.description_dir = ros::package::getPath("rossini_description");
   if (pnh.hasParam("description_dir") && !pnh.getParam("description_dir", p.description_dir))
     throw std::runtime_error("~description_dir: must be a string (directory)");
@@ -41,7 +42,8 @@ int main(int argc, char** argv) {
   try {
     const Params params = readParameters(pnh);
     const rossini_core::CellDescription cell = rossini_core::loadCell(params.cell, params.description_dir);
-    ros::Publisher publisher = nh.advertise<visualization_msgs::MarkerArray>(rossini_ros::topics::kCellMarkers, 1, true);
+    ros::Publisher publisher =
+        nh.advertise<visualization_msgs::MarkerArray>(rossini_ros::topics::kCellMarkers, 1, true);
     const visualization_msgs::MarkerArray markers = rossini_snapshot::cellMarkers(cell);
     publisher.publish(markers);
     ROS_INFO_STREAM("cell_markers: published " << markers.markers.size() << " markers of cell '" << cell.name << "' on "

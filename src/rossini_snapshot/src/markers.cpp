@@ -51,7 +51,8 @@ Marker marker(const std::string& frame, const std::string& ns, int id, int type,
   return m;
 }
 
-Marker label(const std::string& frame, const std::string& ns, int id, const Eigen::Vector3d& at, const std::string& text) {
+Marker label(const std::string& frame, const std::string& ns, int id, const Eigen::Vector3d& at,
+             const std::string& text) {
   Marker m = marker(frame, ns, id, Marker::TEXT_VIEW_FACING, rgba(1.0f, 1.0f, 1.0f, 0.9f));
   m.pose.position = toPoint(at);
   m.scale.z = 0.08;
@@ -108,7 +109,8 @@ visualization_msgs::MarkerArray cellMarkers(const rossini_core::CellDescription&
     m.scale.y = size.y();
     m.scale.z = size.z();
     out.markers.push_back(m);
-    out.markers.push_back(label(frame, "area_labels", id++, Eigen::Vector3d(centre.x(), centre.y(), a.box.max.z() + 0.05),
+    out.markers.push_back(label(frame, "area_labels", id++,
+                                Eigen::Vector3d(centre.x(), centre.y(), a.box.max.z() + 0.05),
                                 "area " + a.id + " " + a.name + " (" + accessName(a.access) + ")"));
   }
 

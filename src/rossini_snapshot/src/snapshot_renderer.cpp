@@ -1,8 +1,8 @@
 #include "rossini_snapshot/snapshot_renderer.h"
 
+#include <ros/package.h>
 #include <rossini_core/description.h>
 #include <rossini_ros/topics.h>
-#include <ros/package.h>
 #include <rviz/config.h>
 #include <rviz/display.h>
 #include <rviz/render_panel.h>
@@ -31,10 +31,10 @@ namespace topics = rossini_ros::topics;
 namespace rossini_snapshot {
 namespace {
 
-constexpr int kMaxSide = 8192;              ///< [px] largest accepted width or height
-constexpr double kResizeTimeout = 5.0;      ///< [s] wall time for the render window to take a new size
-constexpr double kUpdateTimeout = 2.0;      ///< [s] wall time for the displays' update cycles before a grab
-constexpr double kServiceMargin = 30.0;     ///< [s] added to wait_timeout for a service call's answer
+constexpr int kMaxSide = 8192;           ///< [px] largest accepted width or height
+constexpr double kResizeTimeout = 5.0;   ///< [s] wall time for the render window to take a new size
+constexpr double kUpdateTimeout = 2.0;   ///< [s] wall time for the displays' update cycles before a grab
+constexpr double kServiceMargin = 30.0;  ///< [s] added to wait_timeout for a service call's answer
 
 std::string join(const std::vector<std::string>& items) {
   std::string out;
@@ -83,7 +83,8 @@ Params readParameters(const ros::NodeHandle& pnh) {
     try {
       const auto cell = rossini_core::loadCell(p.cell, ros::package::getPath("rossini_description"));
       for (const auto& camera : cell.cameras)
-        if (std::find(p.cameras.begin(), p.cameras.end(), camera.name) == p.cameras.end()) p.cameras.push_back(camera.name);
+        if (std::find(p.cameras.begin(), p.cameras.end(), camera.name) == p.cameras.end())
+          p.cameras.push_back(camera.name);
     } catch (const std::exception& e) {
       throw std::runtime_error("~cell: " + std::string(e.what()));
     }
@@ -137,8 +138,9 @@ SnapshotRenderer::SnapshotRenderer(const Params& params, ros::NodeHandle nh)
 
   connect(&tick_, &QTimer::timeout, this, &SnapshotRenderer::onTick);
   tick_.start(20);
-  ROS_INFO_STREAM("snapshot_renderer: loaded '" << params_.config << "', serving " << topics::kSnapshotService
-                                                << (params_.times.empty() ? "" : ", timed snapshots into " + params_.output_dir));
+  ROS_INFO_STREAM("snapshot_renderer: loaded '"
+                  << params_.config << "', serving " << topics::kSnapshotService
+                  << (params_.times.empty() ? "" : ", timed snapshots into " + params_.output_dir));
 }
 
 SnapshotRenderer::~SnapshotRenderer() {
@@ -170,7 +172,8 @@ void SnapshotRenderer::loadConfig() {
 
 void SnapshotRenderer::addCameraDisplays() {
   for (const auto& camera : params_.cameras) {
-    rviz::Display* display = manager_->createDisplay("rviz/PointCloud2", QString::fromStdString("cloud " + camera), true);
+    rviz::Display* display =
+        manager_->createDisplay("rviz/PointCloud2", QString::fromStdString("cloud " + camera), true);
     display->subProp("Topic")->setValue(QString::fromStdString(topics::cameraPoints(camera)));
     display->subProp("Style")->setValue("Points");
     display->subProp("Size (Pixels)")->setValue(2);
@@ -180,8 +183,9 @@ void SnapshotRenderer::addCameraDisplays() {
 bool SnapshotRenderer::onSnapshot(rossini_msgs::Snapshot::Request& req, rossini_msgs::Snapshot::Response& res) {
   if (req.width > static_cast<uint32_t>(kMaxSide) || req.height > static_cast<uint32_t>(kMaxSide)) {
     res.success = false;
-    res.message = "snapshot of '" + req.path + "' refused: width and height must be at most " + std::to_string(kMaxSide) +
-                  " px (got " + std::to_string(req.width) + "x" + std::to_string(req.height) + ")";
+    res.message = "snapshot of '" + req.path + "' refused: width and height must be at most " +
+                  std::to_string(kMaxSide) + " px (got " + std::to_string(req.width) + "x" +
+                  std::to_string(req.height) + ")";
     return true;
   }
   Request request{req.path, static_cast<int>(req.width), static_cast<int>(req.height), req.view,
@@ -233,16 +237,11 @@ void SnapshotRenderer::onTaskEvent(const rossini_msgs::TaskEvent::ConstPtr& msg)
   }
   if (msg->agent != rossini_msgs::TaskEvent::AGENT_ROBOT) return;
   switch (msg->event) {
-    case rossini_msgs::TaskEvent::STARTED:
-      overlay_.robot_tasks.insert(msg->task_id);
-      break;
+    case rossini_msgs::TaskEvent::STARTED: overlay_.robot_tasks.insert(msg->task_id); break;
     case rossini_msgs::TaskEvent::SUCCEEDED:
     case rossini_msgs::TaskEvent::FAILED:
-    case rossini_msgs::TaskEvent::REASSIGNED:
-      overlay_.robot_tasks.erase(msg->task_id);
-      break;
-    default:
-      break;  // REFUSED concerns a human command, not the robot's task
+    case rossini_msgs::TaskEvent::REASSIGNED: overlay_.robot_tasks.erase(msg->task_id); break;
+    default: break;  // REFUSED concerns a human command, not the robot's task
   }
 }
 
@@ -255,9 +254,12 @@ void SnapshotRenderer::onTick() {
   while (!pending_times_.empty() && ros::Time::isValid() && !now.isZero() && now.toSec() >= pending_times_.front()) {
     const double t = pending_times_.front();
     pending_times_.erase(pending_times_.begin());
-    const RenderResult result = render({(fs::path(params_.output_dir) / timedSnapshotName(t)).string(), 0, 0, "", nullptr});
-    if (result.success) ROS_INFO_STREAM("snapshot_renderer: t = " << t << " s: " << result.message);
-    else ROS_ERROR_STREAM("snapshot_renderer: t = " << t << " s: " << result.message);
+    const RenderResult result =
+        render({(fs::path(params_.output_dir) / timedSnapshotName(t)).string(), 0, 0, "", nullptr});
+    if (result.success)
+      ROS_INFO_STREAM("snapshot_renderer: t = " << t << " s: " << result.message);
+    else
+      ROS_ERROR_STREAM("snapshot_renderer: t = " << t << " s: " << result.message);
     if (pending_times_.empty() && params_.exit_after_times) Q_EMIT finished();
   }
   while (true) {
@@ -370,7 +372,8 @@ RenderResult SnapshotRenderer::render(const Request& request) {
     } else {
       result = {true, "wrote " + name + " (" + std::to_string(width) + "x" + std::to_string(height) + " px)"};
       if (!missing.empty())
-        result.message += "; frames not available after " + std::to_string(params_.wait_timeout) + " s: " + join(missing);
+        result.message +=
+            "; frames not available after " + std::to_string(params_.wait_timeout) + " s: " + join(missing);
     }
   }
   if (previous_view) views->setCurrentFrom(previous_view.get());

@@ -17,9 +17,9 @@ namespace {
 
 /// Parameters of static_robot_tf.
 struct Params {
-  std::string robot_description;          ///< URDF text
-  std::string prefix = "arm";             ///< ~prefix: TF prefix of the links ("" = none)
-  std::string parent_frame = "world";     ///< ~parent_frame
+  std::string robot_description;           ///< URDF text
+  std::string prefix = "arm";              ///< ~prefix: TF prefix of the links ("" = none)
+  std::string parent_frame = "world";      ///< ~parent_frame
   std::vector<double> xyz{0.0, 0.0, 0.0};  ///< ~xyz [m] root link position in parent_frame
   std::vector<double> rpy{0.0, 0.0, 0.0};  ///< ~rpy [rad] root link orientation in parent_frame
 };
@@ -27,9 +27,11 @@ struct Params {
 Params readParameters(const ros::NodeHandle& nh, const ros::NodeHandle& pnh) {
   Params p;
   if (!nh.getParam("robot_description", p.robot_description) || p.robot_description.empty())
-    throw std::runtime_error("robot_description (" + nh.resolveName("robot_description") + "): required, the URDF text");
+    throw std::runtime_error("robot_description (" + nh.resolveName("robot_description") +
+                             "): required, the URDF text");
   auto optional = [&pnh](const std::string& name, auto& value, const char* expected) {
-    if (pnh.hasParam(name) && !pnh.getParam(name, value)) throw std::runtime_error("~" + name + ": must be " + expected);
+    if (pnh.hasParam(name) && !pnh.getParam(name, value))
+      throw std::runtime_error("~" + name + ": must be " + expected);
   };
   optional("prefix", p.prefix, "a string");
   optional("parent_frame", p.parent_frame, "a string");

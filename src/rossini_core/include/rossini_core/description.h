@@ -49,7 +49,7 @@ struct BaseSpec {
 struct RobotModel {
   std::string model;
   std::string description;
-  std::string urdf_path;    ///< absolute path of the URDF
+  std::string urdf_path;  ///< absolute path of the URDF
   std::string root_link;
   std::string tip_link;
   RobotKind kind = RobotKind::Arm;
@@ -77,15 +77,16 @@ std::vector<std::string> robotModelNames(const std::string& description_dir);
 // ------------------------------------------------------------------ human model
 
 struct HumanCapsuleSpec {
-  std::string name;  ///< limb name, e.g. "l_forearm"
-  std::string a, b;  ///< joint names at the segment ends
+  std::string name;     ///< limb name, e.g. "l_forearm"
+  std::string a, b;     ///< joint names at the segment ends
   double radius = 0.0;  ///< [m]
 };
 
 /// human/human.yaml: a capsule skeleton with named joints.
 struct HumanModel {
   std::vector<std::string> joints;
-  std::map<std::string, Vec3> neutral;  ///< [m] neutral standing pose in the human's own frame (feet at z = 0, facing +x)
+  std::map<std::string, Vec3>
+      neutral;  ///< [m] neutral standing pose in the human's own frame (feet at z = 0, facing +x)
   std::vector<HumanCapsuleSpec> capsules;
   std::vector<std::string> sources;
 
@@ -108,9 +109,9 @@ struct Aabb {
 };
 
 struct RobotInstance {
-  std::string name;   ///< instance name; TF prefix ("arm/base_link")
-  std::string model;  ///< robots/<model>.yaml
-  PoseSpec base_pose; ///< pose of the model's root link in `world`
+  std::string name;      ///< instance name; TF prefix ("arm/base_link")
+  std::string model;     ///< robots/<model>.yaml
+  PoseSpec base_pose;    ///< pose of the model's root link in `world`
   Eigen::VectorXd home;  ///< the instance's home (the model's unless the cell overrides it)
 };
 
@@ -153,14 +154,14 @@ struct ObjectSpec {
   std::string type;
   Vec3 size = Vec3::Zero();  ///< [m] full extents
   PoseSpec pose;
-  std::string area;          ///< may be empty
+  std::string area;  ///< may be empty
 };
 
 /// An entry of the task -> goal database (section 4.2.3).
 struct TaskGoalsSpec {
-  std::string task;        ///< the job's task id
-  std::string robot;       ///< robot instance name
-  std::string area;        ///< area id
+  std::string task;   ///< the job's task id
+  std::string robot;  ///< robot instance name
+  std::string area;   ///< area id
   bool robot_capable = true;
   std::vector<Eigen::VectorXd> goals;  ///< ordered goal configurations (empty iff !robot_capable)
   Vec3 human_location = Vec3::Zero();  ///< [m] where the human works when doing this task
@@ -179,9 +180,9 @@ struct CellDescription {
   std::vector<ObjectSpec> objects;
   std::vector<TaskGoalsSpec> tasks;
 
-  const RobotInstance& robot(const std::string& name) const;     ///< throws std::out_of_range naming it
-  const AreaSpec& area(const std::string& id) const;             ///< throws std::out_of_range naming it
-  const TaskGoalsSpec& task(const std::string& id) const;        ///< throws std::out_of_range naming it
+  const RobotInstance& robot(const std::string& name) const;  ///< throws std::out_of_range naming it
+  const AreaSpec& area(const std::string& id) const;          ///< throws std::out_of_range naming it
+  const TaskGoalsSpec& task(const std::string& id) const;     ///< throws std::out_of_range naming it
   /// Ids of the areas containing p.
   std::vector<std::string> areasContaining(const Vec3& p) const;
 };

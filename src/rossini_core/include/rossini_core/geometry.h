@@ -57,10 +57,10 @@ CapsuleDistance capsuleDistance(const Capsule& first, const Capsule& second);
 
 /// Minimum distance between two sets of capsules.
 struct CapsuleSetDistance {
-  bool valid = false;        ///< false when either set is empty
-  std::size_t first = 0;     ///< index into the first set
-  std::size_t second = 0;    ///< index into the second set
-  CapsuleDistance closest;   ///< the closest pair's distance, points and direction
+  bool valid = false;       ///< false when either set is empty
+  std::size_t first = 0;    ///< index into the first set
+  std::size_t second = 0;   ///< index into the second set
+  CapsuleDistance closest;  ///< the closest pair's distance, points and direction
 };
 
 /// Minimum distance between every capsule of `first` and every capsule of `second` (brute force,

@@ -25,11 +25,11 @@ using Matrix6X = Eigen::Matrix<double, 6, Eigen::Dynamic>;
 /// origin +- (length / 2) z.
 struct LinkCapsule {
   static constexpr std::size_t kRoot = static_cast<std::size_t>(-1);  ///< segment value of the root link
-  std::string link;    ///< URDF link name
-  std::size_t segment; ///< index of the link in KinematicChain::linkNames(), or kRoot for the root link
-  Vec3 a;              ///< [m] in the link frame
-  Vec3 b;              ///< [m] in the link frame
-  double radius;       ///< [m]
+  std::string link;                                                   ///< URDF link name
+  std::size_t segment;  ///< index of the link in KinematicChain::linkNames(), or kRoot for the root link
+  Vec3 a;               ///< [m] in the link frame
+  Vec3 b;               ///< [m] in the link frame
+  double radius;        ///< [m]
 };
 
 /// A serial chain from a root link to a tip link.

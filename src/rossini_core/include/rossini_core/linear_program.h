@@ -53,8 +53,16 @@ class LinearProgram {
   void setExact(bool exact) { exact_ = exact; }
 
  private:
-  struct Column { double lb, ub, cost; bool integer; std::string name; };
-  struct Row { std::vector<std::pair<std::size_t, double>> terms; double lb, ub; std::string name; };
+  struct Column {
+    double lb, ub, cost;
+    bool integer;
+    std::string name;
+  };
+  struct Row {
+    std::vector<std::pair<std::size_t, double>> terms;
+    double lb, ub;
+    std::string name;
+  };
   Sense sense_;
   bool exact_ = false;
   std::vector<Column> columns_;

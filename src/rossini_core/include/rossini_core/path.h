@@ -63,8 +63,8 @@ class BlendedPath {
   struct Piece {
     bool arc = false;
     double length = 0.0;
-    Eigen::VectorXd a, dir;           // line: a + s dir
-    Eigen::VectorXd center, x, y;     // arc: center + r (x cos(s/r) + y sin(s/r))
+    Eigen::VectorXd a, dir;        // line: a + s dir
+    Eigen::VectorXd center, x, y;  // arc: center + r (x cos(s/r) + y sin(s/r))
     double radius = 0.0;
   };
   const Piece& pieceAt(double& s) const;

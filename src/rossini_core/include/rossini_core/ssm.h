@@ -25,9 +25,9 @@ namespace rossini_core {
 
 /// Parameters of eq. 3.4 / 3.14.
 struct SsmParameters {
-  double max_deceleration = 0.0;  ///< a_max [m/s^2], absolute value, > 0
-  double reaction_time = 0.0;     ///< T_r [s], >= 0
-  double intrusion_distance = 0.0;        ///< C [m], >= 0
+  double max_deceleration = 0.0;            ///< a_max [m/s^2], absolute value, > 0
+  double reaction_time = 0.0;               ///< T_r [s], >= 0
+  double intrusion_distance = 0.0;          ///< C [m], >= 0
   double human_position_uncertainty = 0.0;  ///< Z_d [m], >= 0
   double robot_position_uncertainty = 0.0;  ///< Z_r [m], >= 0
 

@@ -35,7 +35,8 @@ class DescriptionError : public std::runtime_error {
 /// A YAML node together with the file and the key path that led to it, so that every error names both.
 class Field {
  public:
-  Field(YAML::Node node, std::string file, std::string key) : node_(std::move(node)), file_(std::move(file)), key_(std::move(key)) {}
+  Field(YAML::Node node, std::string file, std::string key)
+      : node_(std::move(node)), file_(std::move(file)), key_(std::move(key)) {}
 
   [[noreturn]] void fail(const std::string& reason) const { throw DescriptionError(file_, key_, reason); }
   const std::string& key() const { return key_; }
@@ -70,7 +71,8 @@ class Field {
   std::vector<Field> list() const {
     if (!node_.IsSequence()) fail("expected a list");
     std::vector<Field> out;
-    for (std::size_t i = 0; i < node_.size(); ++i) out.emplace_back(node_[i], file_, key_ + "[" + std::to_string(i) + "]");
+    for (std::size_t i = 0; i < node_.size(); ++i)
+      out.emplace_back(node_[i], file_, key_ + "[" + std::to_string(i) + "]");
     return out;
   }
   std::vector<std::pair<std::string, Field>> entries() const {

@@ -20,8 +20,8 @@ geometry_msgs::Point toPoint(const rossini_core::Vec3& v);
 rossini_core::Capsule fromMsg(const rossini_msgs::Capsule& c);
 /// [m/s] the capsule's worst-case velocity
 rossini_core::Vec3 velocityOf(const rossini_msgs::Capsule& c);
-rossini_msgs::Capsule toMsg(const rossini_core::Capsule& capsule, const rossini_core::Vec3& velocity, const std::string& id,
-                            std::uint8_t owner);
+rossini_msgs::Capsule toMsg(const rossini_core::Capsule& capsule, const rossini_core::Vec3& velocity,
+                            const std::string& id, std::uint8_t owner);
 
 /// The capsules of one owner (rossini_msgs::Capsule::OWNER_*) of an array, in order, with their velocities.
 struct CapsuleSet {

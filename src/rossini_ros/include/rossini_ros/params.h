@@ -34,7 +34,8 @@ inline std::string packagePathParam(const ros::NodeHandle& pnh, const std::strin
   if (!v.empty()) return v;
   const std::string dir = ros::package::getPath(package);
   if (dir.empty())
-    throw std::runtime_error("parameter " + pnh.resolveName(name) + " is not set and package " + package + " is not found");
+    throw std::runtime_error("parameter " + pnh.resolveName(name) + " is not set and package " + package +
+                             " is not found");
   return dir + suffix;
 }
 

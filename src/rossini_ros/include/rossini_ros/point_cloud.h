@@ -22,7 +22,7 @@ class CloudError : public std::runtime_error {
 /// Checks the cloud (fields x, y, z of type FLOAT32, consistent sizes, not empty) and returns its points
 /// transformed by world_from_cloud. NaN/Inf points are kept (the monitor ignores them). Throws CloudError
 /// "camera <camera>: cloud in frame '<frame>': <problem>".
-std::vector<Eigen::Vector3f> toWorldPoints(const sensor_msgs::PointCloud2& cloud, const Eigen::Isometry3d& world_from_cloud,
-                                           const std::string& camera);
+std::vector<Eigen::Vector3f> toWorldPoints(const sensor_msgs::PointCloud2& cloud,
+                                           const Eigen::Isometry3d& world_from_cloud, const std::string& camera);
 
 }  // namespace rossini_ros

@@ -10,15 +10,20 @@ namespace rossini_ros {
 namespace topics {
 
 // ---- simulator (/sim/*): stands in for the hardware
-inline const std::string kClock = "/clock";                                      ///< rosgraph_msgs/Clock (sim time)
-inline const std::string kJointStates = "/joint_states";                         ///< sensor_msgs/JointState
+inline const std::string kClock = "/clock";               ///< rosgraph_msgs/Clock (sim time)
+inline const std::string kJointStates = "/joint_states";  ///< sensor_msgs/JointState
 /// std_msgs/Float64MultiArray [rad/s | m/s], one value per chain joint (ros_control JointGroupVelocityController style)
-inline std::string velocityCommand(const std::string& robot) { return "/sim/" + robot + "/joint_group_velocity_controller/command"; }
+inline std::string velocityCommand(const std::string& robot) {
+  return "/sim/" + robot + "/joint_group_velocity_controller/command";
+}
 /// std_msgs/Float64MultiArray [rad | m], one value per chain joint (JointGroupPositionController style)
-inline std::string positionCommand(const std::string& robot) { return "/sim/" + robot + "/joint_group_position_controller/command"; }
+inline std::string positionCommand(const std::string& robot) {
+  return "/sim/" + robot + "/joint_group_position_controller/command";
+}
 /// geometry_msgs/Twist for mobile bases (diff drive uses linear.x and angular.z; omni also linear.y)
 inline std::string baseVelocityCommand(const std::string& robot) { return "/sim/" + robot + "/cmd_vel"; }
-inline const std::string kHumanSkeleton = "/sim/human/skeleton";                 ///< rossini_msgs/HumanSkeleton (non-safe tracking input)
+inline const std::string kHumanSkeleton =
+    "/sim/human/skeleton";  ///< rossini_msgs/HumanSkeleton (non-safe tracking input)
 /// rossini_msgs/CapsuleArray: ground truth for evaluation only; no layer may subscribe to it.
 inline const std::string kGroundTruthHuman = "/sim/ground_truth/human_capsules";
 /// sensor_msgs/PointCloud2, organized, frame cameraFrame(name)
@@ -28,38 +33,41 @@ inline std::string cameraFrame(const std::string& camera) { return camera + "_op
 inline const std::string kSimObjects = "/sim/objects";
 
 // ---- RS4 (/rs4/*)
-inline const std::string kSeparation = "/rs4/separation";                        ///< rossini_msgs/Separation
-inline const std::string kSafeStop = "/rs4/stop";                                ///< std_msgs/Bool, latched
+inline const std::string kSeparation = "/rs4/separation";  ///< rossini_msgs/Separation
+inline const std::string kSafeStop = "/rs4/stop";          ///< std_msgs/Bool, latched
 /// sensor_msgs/PointCloud2 in `world`: centres of the labelled voxels, fields x y z (float32) and label
 /// (uint8: 0 free is never sent, 1 occupied background, 2 occluded-possibly-human, 3 human, 4 robot)
 inline const std::string kLabelledVoxels = "/rs4/voxels";
 /// sensor_msgs/PointCloud2 in `world`: centres of the voxels treated as human (human + unexplained occluded)
 inline const std::string kHumanVoxels = "/rs4/human_voxels";
-inline const std::string kVoxelMarkers = "/rs4/markers";                         ///< visualization_msgs/MarkerArray (lazy)
+inline const std::string kVoxelMarkers = "/rs4/markers";  ///< visualization_msgs/MarkerArray (lazy)
 
 // ---- perception (/perception/*)
-inline const std::string kHumanShells = "/perception/human_capsules";            ///< rossini_msgs/CapsuleArray
-inline const std::string kRobotShells = "/perception/robot_capsules";            ///< rossini_msgs/CapsuleArray
-inline const std::string kHumanState = "/perception/human_state";                ///< rossini_msgs/HumanState
-inline const std::string kSceneObjects = "/perception/scene_objects";            ///< rossini_msgs/SceneObjects
+inline const std::string kHumanShells = "/perception/human_capsules";  ///< rossini_msgs/CapsuleArray
+inline const std::string kRobotShells = "/perception/robot_capsules";  ///< rossini_msgs/CapsuleArray
+inline const std::string kHumanState = "/perception/human_state";      ///< rossini_msgs/HumanState
+inline const std::string kSceneObjects = "/perception/scene_objects";  ///< rossini_msgs/SceneObjects
 
 // ---- cognitive (/cognitive/*)
-inline const std::string kHumanCommand = "/cognitive/human_command";             ///< rossini_msgs/HumanCommand
-inline const std::string kTaskEvents = "/cognitive/task_events";                 ///< rossini_msgs/TaskEvent
-inline const std::string kSchedule = "/cognitive/schedule";                      ///< rossini_msgs/Schedule, latched
-inline const std::string kHumanTask = "/cognitive/human_task";                   ///< std_msgs/String, latched: the task the human should do now ("" = none)
-inline const std::string kAssignJobService = "/cognitive/assign_job";            ///< rossini_msgs/AssignJob
+inline const std::string kHumanCommand = "/cognitive/human_command";  ///< rossini_msgs/HumanCommand
+inline const std::string kTaskEvents = "/cognitive/task_events";      ///< rossini_msgs/TaskEvent
+inline const std::string kSchedule = "/cognitive/schedule";           ///< rossini_msgs/Schedule, latched
+inline const std::string kHumanTask =
+    "/cognitive/human_task";  ///< std_msgs/String, latched: the task the human should do now ("" = none)
+inline const std::string kAssignJobService = "/cognitive/assign_job";  ///< rossini_msgs/AssignJob
 /// std_msgs/String for the AND/OR scheduler: "remove NAME" | "add NAME human|robot [LEVEL]" (actor substitution)
 inline const std::string kActorCommand = "/cognitive/actor_command";
 
 // ---- execution (/execution/*)
-inline const std::string kExecuteTaskAction = "/execution/execute_task";          ///< rossini_msgs/ExecuteTask action
-inline const std::string kScalingState = "/execution/scaling_state";             ///< rossini_msgs/ScalingState
+inline const std::string kExecuteTaskAction = "/execution/execute_task";  ///< rossini_msgs/ExecuteTask action
+inline const std::string kScalingState = "/execution/scaling_state";      ///< rossini_msgs/ScalingState
 
 // ---- snapshots (rossini_snapshot); config/default.rviz and the Python test checkers spell these out
-inline const std::string kSnapshotService = "/snapshot/render";                  ///< rossini_msgs/Snapshot
-inline const std::string kCellMarkers = "/snapshot/cell_markers";                ///< visualization_msgs/MarkerArray, latched: cell geometry, areas, cameras
-inline const std::string kHumanCapsuleMarkers = "/snapshot/human_capsules";      ///< visualization_msgs/MarkerArray of the human shells
+inline const std::string kSnapshotService = "/snapshot/render";  ///< rossini_msgs/Snapshot
+inline const std::string kCellMarkers =
+    "/snapshot/cell_markers";  ///< visualization_msgs/MarkerArray, latched: cell geometry, areas, cameras
+inline const std::string kHumanCapsuleMarkers =
+    "/snapshot/human_capsules";  ///< visualization_msgs/MarkerArray of the human shells
 
 }  // namespace topics
 }  // namespace rossini_ros

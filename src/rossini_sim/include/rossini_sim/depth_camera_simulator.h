@@ -25,15 +25,15 @@ namespace rossini_sim {
 
 /// Intrinsics, range and noise of a simulated depth camera.
 struct DepthCameraConfig {
-  int width = 320;                 ///< [px]
-  int height = 240;                ///< [px]
-  double horizontal_fov = 1.0;     ///< [rad], square pixels; the principal point is the image centre
-  double min_range = 0.3;          ///< [m] depth (optical z) below which there is no return
-  double max_range = 6.0;          ///< [m] depth (optical z) above which there is no return
+  int width = 320;              ///< [px]
+  int height = 240;             ///< [px]
+  double horizontal_fov = 1.0;  ///< [rad], square pixels; the principal point is the image centre
+  double min_range = 0.3;       ///< [m] depth (optical z) below which there is no return
+  double max_range = 6.0;       ///< [m] depth (optical z) above which there is no return
   /// Depth noise: Gaussian with standard deviation noise_stddev + noise_quadratic * z^2 at depth z.
-  double noise_stddev = 0.0;       ///< [m] constant part of the depth noise standard deviation
-  double noise_quadratic = 0.0;    ///< [1/m] part of the standard deviation growing with depth^2
-  std::uint32_t seed = 1;          ///< seed of the depth noise
+  double noise_stddev = 0.0;     ///< [m] constant part of the depth noise standard deviation
+  double noise_quadratic = 0.0;  ///< [1/m] part of the standard deviation growing with depth^2
+  std::uint32_t seed = 1;        ///< seed of the depth noise
   Eigen::Isometry3d optical_pose = Eigen::Isometry3d::Identity();  ///< optical frame in `world`
 
   /// Intrinsics, range and pose of a camera of the cell file (noise zero, seed 1).
@@ -60,7 +60,9 @@ class DepthCameraSimulator {
   void render(std::uint8_t* data, std::size_t point_step);
 
   /// Depth [m] of the last frame at pixel (u, v) before noise and range limits; +inf when no hit.
-  float rawDepth(int u, int v) const { return depth_[static_cast<std::size_t>(v) * width() + static_cast<std::size_t>(u)]; }
+  float rawDepth(int u, int v) const {
+    return depth_[static_cast<std::size_t>(v) * width() + static_cast<std::size_t>(u)];
+  }
   int width() const { return config_.width; }
   int height() const { return config_.height; }
   const DepthCameraConfig& config() const { return config_; }

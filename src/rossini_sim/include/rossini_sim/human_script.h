@@ -34,32 +34,33 @@ struct WristMotion {
 struct HumanSegment {
   enum class Type { WalkTo, Reach, WorkAt, Stand, Approach, Hinder, Touch, Leave };
   Type type = Type::Stand;
-  std::size_t index = 0;        ///< position in the script (for messages)
-  rossini_core::Vec3 point = rossini_core::Vec3::Zero();  ///< [m] walk_to, hinder, leave: floor point (z = 0); reach: wrist target
-  double speed = 1.0;           ///< [m/s] walking speed, or wrist speed for reach and touch
-  double duration = 0.0;        ///< [s] work_at, stand, hinder (after arriving), touch (contact time)
-  char wrist = 'r';             ///< reach: 'l' or 'r'
-  std::string area;             ///< work_at: area id
-  WristMotion motion;           ///< work_at
-  std::string link;             ///< approach, touch: robot link frame "<robot>/<link>"
-  double stop_distance = 0.0;   ///< [m] approach: horizontal distance to the link at which the human stops
+  std::size_t index = 0;  ///< position in the script (for messages)
+  rossini_core::Vec3 point =
+      rossini_core::Vec3::Zero();  ///< [m] walk_to, hinder, leave: floor point (z = 0); reach: wrist target
+  double speed = 1.0;              ///< [m/s] walking speed, or wrist speed for reach and touch
+  double duration = 0.0;           ///< [s] work_at, stand, hinder (after arriving), touch (contact time)
+  char wrist = 'r';                ///< reach: 'l' or 'r'
+  std::string area;                ///< work_at: area id
+  WristMotion motion;              ///< work_at
+  std::string link;                ///< approach, touch: robot link frame "<robot>/<link>"
+  double stop_distance = 0.0;      ///< [m] approach: horizontal distance to the link at which the human stops
 };
 
 /// Segments the human plays when the robot starts a given task (only with human_sim's ~follow_tasks, where the
 /// scheduler drives the human): the human interrupts his current task, plays them, then resumes that task.
 /// Each interrupt fires once, on the first start of its task. Its segments are not varied.
 struct HumanInterrupt {
-  std::string when_robot_starts;          ///< task id (of the cell's task database)
-  std::vector<HumanSegment> segments;     ///< at least one
+  std::string when_robot_starts;       ///< task id (of the cell's task database)
+  std::vector<HumanSegment> segments;  ///< at least one
 };
 
 /// A loaded and validated script.
 struct HumanScript {
   std::string file;
   rossini_core::Vec3 start_position = rossini_core::Vec3::Zero();  ///< [m] on the floor (z = 0) in `world`
-  double start_yaw = 0.0;       ///< [rad] heading (the human faces +x of its own frame)
-  std::uint32_t seed = 0;       ///< seed of the variation
-  double variation = 0.0;       ///< [-] fraction in [0, 1): speeds and timings are scaled by 1 + variation * U(-1, 1)
+  double start_yaw = 0.0;  ///< [rad] heading (the human faces +x of its own frame)
+  std::uint32_t seed = 0;  ///< seed of the variation
+  double variation = 0.0;  ///< [-] fraction in [0, 1): speeds and timings are scaled by 1 + variation * U(-1, 1)
   std::vector<HumanSegment> segments;
   std::vector<HumanInterrupt> interrupts;  ///< key `interrupts` (optional)
 

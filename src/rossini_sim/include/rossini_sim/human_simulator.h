@@ -27,11 +27,11 @@ class HumanSimulator {
   /// Returns the position of a robot link frame in `world`, or nullopt when it is not known (yet).
   using LinkLookup = std::function<std::optional<rossini_core::Vec3>(const std::string& link)>;
 
-  static constexpr double kTurnRate = 4.0;           ///< [rad/s] heading change while walking / facing
-  static constexpr double kFreeWristSpeed = 1.0;     ///< [m/s] wrist speed toward the hanging pose
-  static constexpr double kWorkHeight = 1.0;         ///< [m] height of the work point of work_at (clamped into the area)
-  static constexpr double kWorkHalfSpacing = 0.12;   ///< [m] lateral offset of each wrist from the work point
-  static constexpr double kTouchStandOff = 0.45;     ///< [m] horizontal distance from which touch reaches the link
+  static constexpr double kTurnRate = 4.0;          ///< [rad/s] heading change while walking / facing
+  static constexpr double kFreeWristSpeed = 1.0;    ///< [m/s] wrist speed toward the hanging pose
+  static constexpr double kWorkHeight = 1.0;        ///< [m] height of the work point of work_at (clamped into the area)
+  static constexpr double kWorkHalfSpacing = 0.12;  ///< [m] lateral offset of each wrist from the work point
+  static constexpr double kTouchStandOff = 0.45;    ///< [m] horizontal distance from which touch reaches the link
 
   /// `script` is played as given (call HumanScript::varied() first for the seeded variation); `areas`
   /// holds the boxes of the area ids that work_at uses.
@@ -44,13 +44,13 @@ class HumanSimulator {
   /// Advances by dt [s] > 0. approach and touch wait (standing) while `links` cannot resolve their link.
   void step(double dt, const LinkLookup& links);
 
-  double time() const { return time_; }                  ///< [s] since the start of the script
+  double time() const { return time_; }  ///< [s] since the start of the script
   bool finished() const { return segment_ >= script_.segments.size(); }
   std::size_t segmentIndex() const { return segment_; }  ///< current segment (== size when finished)
   /// Time [s] at which each finished segment ended, in script order.
   const std::vector<double>& segmentEndTimes() const { return end_times_; }
   const rossini_core::Vec3& position() const { return position_; }  ///< [m] floor point under the pelvis
-  double yaw() const { return yaw_; }                                ///< [rad]
+  double yaw() const { return yaw_; }                               ///< [rad]
   /// Joint positions [m] in `world`, in the order of HumanModel::joints.
   std::vector<rossini_core::Vec3> jointPositions() const;
   /// Capsules of the skeleton in `world`, in the order of HumanModel::capsules.
@@ -59,10 +59,10 @@ class HumanSimulator {
 
  private:
   struct Arm {
-    std::size_t shoulder, elbow, wrist, hand;  ///< joint indices
+    std::size_t shoulder, elbow, wrist, hand;                         ///< joint indices
     double upper_length = 0.0, fore_length = 0.0, hand_length = 0.0;  ///< [m]
-    double side = 1.0;                       ///< +1 left (+y), -1 right
-    rossini_core::Vec3 wrist_local;          ///< [m] current wrist in the body frame
+    double side = 1.0;                                                ///< +1 left (+y), -1 right
+    rossini_core::Vec3 wrist_local;                                   ///< [m] current wrist in the body frame
   };
 
   Eigen::Isometry3d bodyPose() const;
@@ -85,8 +85,8 @@ class HumanSimulator {
   double yaw_ = 0.0;
   double time_ = 0.0;
   std::size_t segment_ = 0;
-  double segment_time_ = 0.0;   ///< [s] since the current segment (or its timed phase) began
-  int phase_ = 0;               ///< sub-phase of hinder / touch
+  double segment_time_ = 0.0;  ///< [s] since the current segment (or its timed phase) began
+  int phase_ = 0;              ///< sub-phase of hinder / touch
   std::vector<double> end_times_;
 };
 

@@ -25,14 +25,13 @@ struct RobotSimulatorConfig {
   Eigen::VectorXd max_velocity;          ///< [rad/s | m/s] > 0
   Eigen::VectorXd max_acceleration;      ///< [rad/s^2 | m/s^2] > 0, also the deceleration limit
   rossini_core::RobotKind kind = rossini_core::RobotKind::Arm;
-  rossini_core::BaseSpec base;           ///< only for DiffDrive / Omni
-  double period = 0.002;                 ///< [s] integration step, 1 / rate
-  int watchdog_cycles = 25;              ///< steps without a fresh command after which the robot stops
+  rossini_core::BaseSpec base;  ///< only for DiffDrive / Omni
+  double period = 0.002;        ///< [s] integration step, 1 / rate
+  int watchdog_cycles = 25;     ///< steps without a fresh command after which the robot stops
 
   /// Limits from a model and its chain; period = 1 / rate [Hz].
   static RobotSimulatorConfig fromModel(const rossini_core::RobotModel& model,
-                                        const rossini_core::KinematicChain& chain, double rate,
-                                        int watchdog_cycles);
+                                        const rossini_core::KinematicChain& chain, double rate, int watchdog_cycles);
 };
 
 /// Outcome of handing a command to the simulator.
@@ -99,8 +98,8 @@ class RobotSimulator {
   RobotSimulatorConfig config_;
   Eigen::VectorXd q_, qd_;
   Mode mode_ = Mode::Hold;
-  Eigen::VectorXd velocity_ref_;  ///< used in Mode::Velocity
-  Eigen::VectorXd position_ref_;  ///< used in Mode::Position
+  Eigen::VectorXd velocity_ref_;                         ///< used in Mode::Velocity
+  Eigen::VectorXd position_ref_;                         ///< used in Mode::Position
   Eigen::Vector3d base_ref_ = Eigen::Vector3d::Zero();   ///< body-frame base velocity reference
   Eigen::Vector3d base_body_ = Eigen::Vector3d::Zero();  ///< body-frame base velocity
   int joint_age_ = kNeverCommanded;

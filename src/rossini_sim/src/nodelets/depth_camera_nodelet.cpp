@@ -14,13 +14,13 @@
 #include <rossini_ros/topics.h>
 
 #include <nodelet/nodelet.h>
-#include <pluginlib/class_list_macros.hpp>
 #include <ros/ros.h>
 #include <sensor_msgs/JointState.h>
 #include <sensor_msgs/PointCloud2.h>
 #include <sensor_msgs/point_cloud2_iterator.h>
 #include <tf2_eigen/tf2_eigen.h>
 #include <tf2_ros/static_transform_broadcaster.h>
+#include <pluginlib/class_list_macros.hpp>
 
 #include <boost/make_shared.hpp>
 
@@ -51,16 +51,16 @@ void sendStaticTransform(const geometry_msgs::TransformStamped& transform) {
 class DepthCameraNodelet : public nodelet::Nodelet {
  public:
   struct Params {
-    std::string cell_file;          ///< required: cells/<cell>.yaml
-    std::string description_dir;    ///< rossini_description directory
-    std::string camera;             ///< required: camera name in the cell
-    int width = 0, height = 0;      ///< [px] <= 0: the cell's
-    double rate = 0.0;              ///< [Hz] <= 0: the cell's
-    double min_range = -1.0;        ///< [m] < 0: the cell's
-    double max_range = -1.0;        ///< [m] < 0: the cell's
-    double noise_stddev = 0.0;      ///< [m] constant depth noise standard deviation
-    double noise_quadratic = 0.0;   ///< [1/m] depth noise standard deviation growing with depth^2
-    int seed = 1;                   ///< noise seed
+    std::string cell_file;         ///< required: cells/<cell>.yaml
+    std::string description_dir;   ///< rossini_description directory
+    std::string camera;            ///< required: camera name in the cell
+    int width = 0, height = 0;     ///< [px] <= 0: the cell's
+    double rate = 0.0;             ///< [Hz] <= 0: the cell's
+    double min_range = -1.0;       ///< [m] < 0: the cell's
+    double max_range = -1.0;       ///< [m] < 0: the cell's
+    double noise_stddev = 0.0;     ///< [m] constant depth noise standard deviation
+    double noise_quadratic = 0.0;  ///< [1/m] depth noise standard deviation growing with depth^2
+    int seed = 1;                  ///< noise seed
   };
 
  private:
@@ -80,8 +80,9 @@ class DepthCameraNodelet : public nodelet::Nodelet {
     const rossini_core::CameraSpec* spec = nullptr;
     for (const auto& c : cell.cameras)
       if (c.name == params_.camera) spec = &c;
-    if (!spec) throw std::runtime_error("parameter " + pnh.resolveName("camera") + ": no camera '" + params_.camera +
-                                        "' in " + params_.cell_file);
+    if (!spec)
+      throw std::runtime_error("parameter " + pnh.resolveName("camera") + ": no camera '" + params_.camera + "' in " +
+                               params_.cell_file);
     DepthCameraConfig config = DepthCameraConfig::fromSpec(*spec);
     if (params_.width > 0) config.width = params_.width;
     if (params_.height > 0) config.height = params_.height;

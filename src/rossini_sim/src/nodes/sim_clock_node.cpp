@@ -57,9 +57,11 @@ class SimClockNode {
     p.real_time_factor = optionalParam(pnh, "real_time_factor", p.real_time_factor);
     p.step = optionalParam(pnh, "step", p.step);
     p.start_time = optionalParam(pnh, "start_time", p.start_time);
-    if (!(p.real_time_factor > 0.0)) throw std::runtime_error("parameter " + pnh.resolveName("real_time_factor") + " must be > 0");
+    if (!(p.real_time_factor > 0.0))
+      throw std::runtime_error("parameter " + pnh.resolveName("real_time_factor") + " must be > 0");
     if (!(p.step > 0.0)) throw std::runtime_error("parameter " + pnh.resolveName("step") + " must be > 0 s");
-    if (!(p.start_time >= 0.0)) throw std::runtime_error("parameter " + pnh.resolveName("start_time") + " must be >= 0 s");
+    if (!(p.start_time >= 0.0))
+      throw std::runtime_error("parameter " + pnh.resolveName("start_time") + " must be >= 0 s");
     return p;
   }
 

@@ -11,7 +11,6 @@
 
 namespace rossini_snapshot {
 
-
 /// Markers of a cell in frame `world`, namespaces "geometry" (grey boxes and cylinders), "areas"
 /// (translucent boxes: shared yellow, robot_only red, human_only green), "area_labels", "objects"
 /// (brown boxes), "cameras" (an arrow from the optical centre towards look_at) and "camera_labels".

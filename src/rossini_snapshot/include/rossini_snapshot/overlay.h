@@ -14,13 +14,13 @@ namespace rossini_snapshot {
 
 /// What the overlay shows. Unset optionals are shown as "n/a" (no message received yet).
 struct OverlayState {
-  double sim_time = 0.0;               ///< [s] ros::Time::now() at render time (sim time under use_sim_time)
+  double sim_time = 0.0;                  ///< [s] ros::Time::now() at render time (sim time under use_sim_time)
   std::optional<std::string> human_task;  ///< task the human should do now ("" = none), from topics::kHumanTask
-  std::set<std::string> robot_tasks;   ///< robot tasks STARTED and not yet ended, from topics::kTaskEvents
-  std::optional<double> alpha;         ///< [-] scaling factor, from topics::kScalingState
-  std::optional<double> d_min;         ///< [m] RS4 minimum separation, from topics::kSeparation (+inf = no human)
-  bool separation_valid = true;        ///< false when the last Separation was flagged invalid
-  bool stop = false;                   ///< the last Separation requested a stop
+  std::set<std::string> robot_tasks;      ///< robot tasks STARTED and not yet ended, from topics::kTaskEvents
+  std::optional<double> alpha;            ///< [-] scaling factor, from topics::kScalingState
+  std::optional<double> d_min;            ///< [m] RS4 minimum separation, from topics::kSeparation (+inf = no human)
+  bool separation_valid = true;           ///< false when the last Separation was flagged invalid
+  bool stop = false;                      ///< the last Separation requested a stop
 };
 
 /// The overlay's text lines, top to bottom, e.g. "t = 12.300 s", "tasks: human 3 | robot 5, 7",

@@ -6,13 +6,13 @@
 
 #include "rossini_snapshot/overlay.h"
 
+#include <ros/callback_queue.h>
+#include <ros/ros.h>
+#include <ros/spinner.h>
 #include <rossini_msgs/ScalingState.h>
 #include <rossini_msgs/Separation.h>
 #include <rossini_msgs/Snapshot.h>
 #include <rossini_msgs/TaskEvent.h>
-#include <ros/callback_queue.h>
-#include <ros/ros.h>
-#include <ros/spinner.h>
 #include <std_msgs/String.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
@@ -36,20 +36,21 @@ namespace rossini_snapshot {
 
 /// Parameters of the renderer (private namespace ~).
 struct Params {
-  std::string config;                      ///< ~config: .rviz file (default: this package's config/default.rviz)
-  int width = 640;                         ///< ~width [px]: size used when a request gives 0
-  int height = 480;                        ///< ~height [px]
-  std::vector<double> times;               ///< ~times [s]: sim times at which to write output_dir/snapshot_<t>.png
-  std::string output_dir;                  ///< ~output_dir: required when ~times is not empty
-  bool overlay = true;                     ///< ~overlay: draw the text overlay
+  std::string config;         ///< ~config: .rviz file (default: this package's config/default.rviz)
+  int width = 640;            ///< ~width [px]: size used when a request gives 0
+  int height = 480;           ///< ~height [px]
+  std::vector<double> times;  ///< ~times [s]: sim times at which to write output_dir/snapshot_<t>.png
+  std::string output_dir;     ///< ~output_dir: required when ~times is not empty
+  bool overlay = true;        ///< ~overlay: draw the text overlay
   /// ~render_on_demand: run rviz's update loop only while a snapshot is taken (saves most of a core when
   /// the whole architecture shares two cores; displays then show the newest data they queued)
   bool render_on_demand = false;
-  std::vector<std::string> cameras;        ///< ~cameras: camera names; one PointCloud2 display each (topics::cameraPoints)
-  std::string cell;                        ///< ~cell: optional cell file; its cameras are added to ~cameras
-  std::vector<std::string> wait_for_frames;  ///< ~wait_for_frames: TF frames that must resolve in the fixed frame before a render
-  double wait_timeout = 5.0;               ///< ~wait_timeout [s, wall]: longest wait for those frames
-  bool exit_after_times = false;           ///< ~exit_after_times: quit once every ~times snapshot is written
+  std::vector<std::string> cameras;  ///< ~cameras: camera names; one PointCloud2 display each (topics::cameraPoints)
+  std::string cell;                  ///< ~cell: optional cell file; its cameras are added to ~cameras
+  std::vector<std::string>
+      wait_for_frames;            ///< ~wait_for_frames: TF frames that must resolve in the fixed frame before a render
+  double wait_timeout = 5.0;      ///< ~wait_timeout [s, wall]: longest wait for those frames
+  bool exit_after_times = false;  ///< ~exit_after_times: quit once every ~times snapshot is written
 };
 
 /// Reads ~config, ~width, ~height, ~times, ~output_dir, ~overlay, ~render_on_demand, ~cameras, ~cell, ~wait_for_frames,
