@@ -51,9 +51,10 @@ Job randomDag(std::size_t n, std::mt19937& rng) {
 int main(int argc, char** argv) {
   const std::string jobs_dir = argc > 1 ? argv[1] : ROSSINI_JOBS_DIR;
   const TaskAssigner assigner;
-  std::printf("\n## Task assignment (MILP 2.3, GLPK), %s\n\n", "ms per solve");
+  std::printf("\n## Task assignment (MILP 2.3, GLPK, the default: optimum over every level count), %s\n\n",
+              "ms per assignment (L = the chain, the lower bound, the search over more levels: 0.5 s at most)");
   std::printf(
-      "| job | tasks | levels | binaries | status | median [ms] | p90 [ms] | max [ms] "
+      "| job | tasks | levels of the result | levels searched | status | median [ms] | p90 [ms] | max [ms] "
       "|\n|---|---|---|---|---|---|---|---|\n");
   for (const char* name : {"j1", "j2", "lab", "datalogic", "whirlpool", "schindler", "ima"}) {
     const Job job = loadJob(jobs_dir + "/" + name + ".yaml");
@@ -65,12 +66,12 @@ int main(int argc, char** argv) {
     }
     const Stats s = stats(ms);
     std::printf("| %s | %zu | %zu | %zu | %s | %.2f | %.2f | %.2f |\n", name, job.tasks.size(), a.level_count,
-                2 * job.tasks.size() * a.level_count, toString(a.status), s.median, s.p90, s.max);
+                a.levels_searched, toString(a.status), s.median, s.p90, s.max);
   }
   std::mt19937 rng(2022);
   for (std::size_t n : {10, 20, 30}) {
     std::vector<double> ms;
-    std::size_t levels = 0, binaries = 0, optimal = 0;
+    std::size_t levels = 0, searched = 0, optimal = 0;
     const int samples = 10;
     for (int k = 0; k < samples; ++k) {
       const Job job = randomDag(n, rng);
@@ -79,12 +80,12 @@ int main(int argc, char** argv) {
       const Assignment a = assigner.assign(job, o);
       ms.push_back(a.solve_ms);
       levels = std::max(levels, a.level_count);
-      binaries = std::max(binaries, 2 * n * a.level_count);
+      searched = std::max(searched, a.levels_searched);
       optimal += a.status == Assignment::Status::Optimal;
     }
     const Stats s = stats(ms);
     std::printf("| random DAG (%d samples) | %zu | <= %zu | <= %zu | %zu/%d optimal | %.2f | %.2f | %.2f |\n", samples,
-                n, levels, binaries, optimal, samples, s.median, s.p90, s.max);
+                n, levels, searched, optimal, samples, s.median, s.p90, s.max);
   }
 
   std::printf("\n## Rescheduling decision (DynamicScheduler::step, penalty variant, eq. 4.2 over all open tasks)\n\n");

@@ -40,14 +40,41 @@ struct Model {
   std::vector<std::size_t> c;
 };
 
-enum Families : unsigned { kPrecedence = 1u, kQuality = 2u };
+enum Families : unsigned { kPrecedence = 1u, kQuality = 2u, kCompact = 4u, kWorkload = 8u };
+
+/// The tasks reachable from each task through precedences (its descendants), or leading to it (ancestors).
+std::vector<std::vector<std::size_t>> reachable(const Job& job, bool forward) {
+  const std::size_t N = job.tasks.size();
+  std::vector<std::vector<std::size_t>> out(N);
+  for (std::size_t i = 0; i < N; ++i) {
+    std::vector<bool> seen(N, false);
+    std::vector<std::size_t> stack = forward ? job.successors(i) : job.predecessors(i);
+    while (!stack.empty()) {
+      const std::size_t j = stack.back();
+      stack.pop_back();
+      if (seen[j]) continue;
+      seen[j] = true;
+      out[i].push_back(j);
+      for (std::size_t k : forward ? job.successors(j) : job.predecessors(j)) stack.push_back(k);
+    }
+  }
+  return out;
+}
+
+std::vector<std::size_t> descendantCounts(const Job& job) {
+  std::vector<std::size_t> out;
+  for (const auto& d : reachable(job, true)) out.push_back(d.size());
+  return out;
+}
 
 /// Builds (2.3). `families` selects the optional constraint families (for diagnosing infeasibility);
 /// `only_metric` >= 0 keeps a single quality constraint.
 /// Level window of every task: a task with a chain of d tasks up to and including it cannot be placed
 /// before level d, and one with a chain of h tasks from it to a sink not after level L - h + 1 (1-based).
 /// Fixing x to 0 outside the window removes no feasible point but shrinks the branch-and-bound tree.
-std::vector<std::pair<std::size_t, std::size_t>> levelWindows(const Job& job, std::size_t L) {
+/// With kCompact (the non-empty levels come first) a task cannot stand after level N - D (1-based), D = its
+/// descendants: every level before it holds at least one task that is neither it nor one of them.
+std::vector<std::pair<std::size_t, std::size_t>> levelWindows(const Job& job, std::size_t L, bool compact) {
   const std::size_t N = job.tasks.size();
   std::vector<std::size_t> depth(N, 0), height(N, 0);
   std::function<std::size_t(std::size_t)> d = [&](std::size_t i) -> std::size_t {
@@ -62,15 +89,22 @@ std::vector<std::pair<std::size_t, std::size_t>> levelWindows(const Job& job, st
     for (std::size_t s : job.successors(i)) best = std::max(best, h(s) + 1);
     return height[i] = best;
   };
+  const std::vector<std::size_t> desc = compact ? descendantCounts(job) : std::vector<std::size_t>(N, 0);
   std::vector<std::pair<std::size_t, std::size_t>> w(N);
-  for (std::size_t i = 0; i < N; ++i) w[i] = {d(i) - 1, L >= h(i) ? L - h(i) : 0};  // 0-based, inclusive
+  for (std::size_t i = 0; i < N; ++i) {
+    std::size_t last = L >= h(i) ? L - h(i) : 0;  // 0-based, inclusive
+    if (compact) last = std::min(last, N - 1 - desc[i]);
+    w[i] = {d(i) - 1, last};
+  }
   return w;
 }
 
 Model build(const Job& job, std::size_t L, unsigned families, int only_metric = -1) {
   Model m;
   const std::size_t N = job.tasks.size();
-  const auto window = levelWindows(job, L);
+  // Without precedences (the layout-free lower bound below) every level is open to every task.
+  const auto window = families & kPrecedence ? levelWindows(job, L, families & kCompact)
+                                             : std::vector<std::pair<std::size_t, std::size_t>>(N, {0, L - 1});
   const double inv_tmax = 1.0 / job.maxNominalTime();
   m.x.assign(2, std::vector<std::vector<std::size_t>>(N, std::vector<std::size_t>(L)));
   for (Agent a : kAgents) {
@@ -99,6 +133,56 @@ Model build(const Job& job, std::size_t L, unsigned families, int only_metric = 
       t.emplace_back(m.c[l], -1.0);
       m.lp.addConstraint(t, -LinearProgram::kInf, 0,
                          "cycle time of level " + std::to_string(l + 1) + " (" + toString(a) + ")");
+    }
+  }
+  if (families & kCompact) {
+    // Symmetry breaking for the search over level counts: level l + 1 holds a task only when level l does (empty levels
+    // last).
+    for (std::size_t l = 0; l + 1 < L; ++l) {
+      std::vector<std::pair<std::size_t, double>> t;
+      for (Agent a : kAgents)
+        for (std::size_t i = 0; i < N; ++i) {
+          t.emplace_back(m.x[static_cast<int>(a)][i][l + 1], 1.0);
+          t.emplace_back(m.x[static_cast<int>(a)][i][l], -double(N));
+        }
+      m.lp.addConstraint(t, -LinearProgram::kInf, 0, "level " + std::to_string(l + 2) + " after a non-empty level");
+    }
+  }
+  if (families & kWorkload) {
+    // Only with L = 1 (the lower bound). In any layout let s_j = sum of c_l up to the last level of task j's
+    // ancestors A_j. Those levels hold A_j, so s_j >= each agent's time on A_j; every task k with A_k
+    // containing A_j (j, its descendants, its "siblings") stands in a later level, so sum c_l - s_j >= each
+    // agent's time on them; an edge i -> j gives s_j >= s_i + t_i.
+    const auto anc = reachable(job, false);
+    std::vector<std::vector<bool>> is_anc(N, std::vector<bool>(N, false));
+    for (std::size_t j = 0; j < N; ++j)
+      for (std::size_t i : anc[j]) is_anc[j][i] = true;
+    const auto after_set = [&](std::size_t j) {
+      std::vector<std::size_t> k_set;
+      for (std::size_t k = 0; k < N; ++k)
+        if (std::all_of(anc[j].begin(), anc[j].end(), [&](std::size_t i) { return is_anc[k][i]; })) k_set.push_back(k);
+      return k_set;
+    };
+    std::vector<std::size_t> start(N);
+    for (std::size_t j = 0; j < N; ++j)
+      start[j] = m.lp.addVariable(0, LinearProgram::kInf, 0.0, false, "s_" + job.tasks[j].id);
+    const auto work = [&](Agent a, std::size_t i) {
+      return std::make_pair(m.x[static_cast<int>(a)][i][0], job.tasks[i].agent(a).time);
+    };
+    for (std::size_t j = 0; j < N; ++j) {
+      const std::vector<std::size_t> later = after_set(j);
+      for (Agent a : kAgents) {
+        std::vector<std::pair<std::size_t, double>> before{{start[j], -1.0}}, after{{start[j], 1.0}, {m.c[0], -1.0}};
+        for (std::size_t i : anc[j]) before.push_back(work(a, i));
+        for (std::size_t k : later) after.push_back(work(a, k));
+        m.lp.addConstraint(before, -LinearProgram::kInf, 0, "work of the agents before task " + job.tasks[j].id);
+        m.lp.addConstraint(after, -LinearProgram::kInf, 0, "work of the agents from task " + job.tasks[j].id);
+      }
+    }
+    for (const auto& [i, j] : job.precedences) {
+      std::vector<std::pair<std::size_t, double>> t{{start[i], 1.0}, {start[j], -1.0}};
+      for (Agent a : kAgents) t.push_back(work(a, i));
+      m.lp.addConstraint(t, -LinearProgram::kInf, 0, "path " + job.tasks[i].id + " -> " + job.tasks[j].id);
     }
   }
   if (families & kPrecedence) {
@@ -159,12 +243,24 @@ std::vector<double> estimateQuality(const Job& job, const std::vector<bool>& by_
   return out;
 }
 
-}  // namespace
+/// Keeps only layouts with G below `bound` (by 1e-6): the incumbent of the search over level counts, so that
+/// branch and bound prunes every node that cannot beat it.
+void addObjectiveCutoff(const Job& job, Model& m, double bound) {
+  std::vector<std::pair<std::size_t, double>> t;
+  for (Agent a : kAgents)
+    for (std::size_t i = 0; i < job.tasks.size(); ++i)
+      for (std::size_t x : m.x[static_cast<int>(a)][i]) t.emplace_back(x, job.tasks[i].agent(a).cost);
+  for (std::size_t c : m.c) t.emplace_back(c, 1.0 / job.maxNominalTime());
+  m.lp.addConstraint(t, -LinearProgram::kInf, bound - 1e-6, "objective below the incumbent");
+}
 
-Assignment TaskAssigner::assign(const Job& job, const Options& options) const {
+/// (2.3) with L levels. `compact` (the search over level counts) adds the symmetry breaking, drops the
+/// empty levels, keeps only layouts cheaper than `better_than`, and reports Infeasible without a diagnosis
+/// when there is none.
+Assignment solveWithLevels(const Job& job, std::size_t L, double time_limit, bool compact,
+                           double better_than = LinearProgram::kInf) {
   Assignment out;
   const std::size_t chain = job.longestChain();
-  const std::size_t L = options.levels ? options.levels : chain;
   out.level_count = L;
   if (L < chain) {
     const auto ids = job.longestChainIds();
@@ -176,9 +272,15 @@ Assignment TaskAssigner::assign(const Job& job, const Options& options) const {
     return out;
   }
 
-  Model model = build(job, L, kPrecedence | kQuality);
-  const auto r = model.lp.solve(options.time_limit);
+  Model model = build(job, L, kPrecedence | kQuality | (compact ? kCompact : 0u));
+  if (compact && std::isfinite(better_than)) addObjectiveCutoff(job, model, better_than);
+  const auto r = model.lp.solve(time_limit);
   out.solve_ms = r.solve_seconds * 1000.0;
+  if (compact && r.status == LinearProgram::Status::Infeasible) {
+    out.status = Assignment::Status::Infeasible;
+    out.message = "no layout is cheaper than the incumbent";
+    return out;
+  }
   if (r.status == LinearProgram::Status::Infeasible || r.status == LinearProgram::Status::NoSolution) {
     out.status =
         r.status == LinearProgram::Status::Infeasible ? Assignment::Status::Infeasible : Assignment::Status::Error;
@@ -187,13 +289,13 @@ Assignment TaskAssigner::assign(const Job& job, const Options& options) const {
       // Find the family that makes it so: every metric bound alone, then the precedences.
       std::string culprits;
       for (std::size_t k = 0; k < job.metrics.size(); ++k) {
-        const auto without = build(job, L, kPrecedence | kQuality, static_cast<int>(k)).lp.solve(options.time_limit);
+        const auto without = build(job, L, kPrecedence | kQuality, static_cast<int>(k)).lp.solve(time_limit);
         if (without.status == LinearProgram::Status::Infeasible)
           culprits += (culprits.empty() ? "" : "; ") + std::string("job-quality bound of metric '") +
                       job.metrics[k].name + "' (max " + std::to_string(job.metrics[k].max) + ")";
       }
       if (culprits.empty()) {
-        const auto no_quality = build(job, L, kPrecedence).lp.solve(options.time_limit);
+        const auto no_quality = build(job, L, kPrecedence).lp.solve(time_limit);
         culprits = no_quality.status == LinearProgram::Status::Infeasible
                        ? "precedence constraints with " + std::to_string(L) + " levels"
                        : "the job-quality bounds taken together";
@@ -228,8 +330,82 @@ Assignment TaskAssigner::assign(const Job& job, const Options& options) const {
     }
     out.cycle_time += level.cycle_time;
   }
+  if (compact) {
+    // Empty levels are last; a pause (c_l above the busy times, eq. 2.2) GLPK put in one moves to the last
+    // level with tasks, which leaves sum c_l unchanged.
+    while (out.levels.size() > 1 && out.levels.back().human.empty() && out.levels.back().robot.empty()) {
+      const double pause = out.levels.back().cycle_time;
+      out.levels.pop_back();
+      out.levels.back().cycle_time += pause;
+    }
+    out.level_count = out.levels.size();
+  }
   out.job_quality = estimateQuality(job, by_human, out.cycle_time);
   return out;
+}
+
+}  // namespace
+
+Assignment TaskAssigner::assign(const Job& job, const Options& options) const {
+  if (options.levels) {
+    Assignment fixed = solveWithLevels(job, options.levels, options.time_limit, false);
+    fixed.levels_searched = options.levels;
+    return fixed;
+  }
+  // The optimum of (2.3) over every level count. Two adjacent levels with no precedence from the first to the
+  // second merge into one at no cost (c = max of the summed busy times <= c_l + c_l+1; a pause keeps sum c_l
+  // for eq. 2.2), so some optimal layout has, in every level but the last, a task with a successor in the
+  // next, and in every level but the first a task with a predecessor: L <= 1 + the fewer of the tasks with a
+  // successor and those with a predecessor (and <= N). L = the longest chain is the thesis' layout and is
+  // kept on a tie, so that its schedules stay what the thesis prints when they are optimal.
+  const std::size_t chain = job.longestChain(), N = job.tasks.size();
+  std::size_t with_successor = 0, with_predecessor = 0;
+  for (std::size_t i = 0; i < N; ++i) {
+    with_successor += !job.successors(i).empty();
+    with_predecessor += !job.predecessors(i).empty();
+  }
+  const std::size_t most = std::min(N, 1 + std::min(with_successor, with_predecessor));
+  Assignment by_chain = solveWithLevels(job, chain, options.time_limit, false);
+  by_chain.levels_searched = most;  // up to `most` levels are covered by the bound or by the search below
+  if (!by_chain.ok() || most <= chain) return by_chain;
+  // A lower bound over every layout: (2.3) with one level (c_1 = sum_l c_l) and the precedences relaxed to the
+  // work each agent must do before and after every task (kWorkload), with every quality bound. When the
+  // chain's result reaches it, no layout is cheaper and the search over more levels is not needed.
+  const auto bound = build(job, 1, kQuality | kWorkload).lp.solve(options.time_limit);
+  by_chain.solve_ms += bound.solve_seconds * 1000.0;
+  if (by_chain.status == Assignment::Status::Optimal && bound.status == LinearProgram::Status::Optimal &&
+      by_chain.objective <= bound.objective + 1e-9)
+    return by_chain;
+  const double left = std::min(options.level_search_time_limit, options.time_limit - by_chain.solve_ms / 1000.0);
+  if (!(left > 0.0)) {
+    by_chain.status = Assignment::Status::Feasible;
+    by_chain.message =
+        "optimal for " + std::to_string(chain) + " levels; no time left to search up to " + std::to_string(most);
+    return by_chain;
+  }
+  Assignment any = solveWithLevels(job, most, left, true, by_chain.objective);
+  any.solve_ms += by_chain.solve_ms;
+  any.levels_searched = most;
+  by_chain.solve_ms = any.solve_ms;
+  if (any.status == Assignment::Status::Infeasible) return by_chain;  // no layout beats the chain's: optimal
+  if (any.ok() && any.objective < by_chain.objective - 1e-9) {
+    any.message =
+        "more levels than the longest chain (" + std::to_string(chain) +
+        ") are cheaper: " + std::to_string(any.level_count) + " levels" +
+        (any.status == Assignment::Status::Optimal ? ""
+                                                   : "; the search over up to " + std::to_string(most) +
+                                                         " levels hit its " + std::to_string(left) + " s limit");
+    return any;
+  }
+  if (any.status != Assignment::Status::Optimal) {
+    // The search over level counts did not finish: the result is optimal for L = chain only.
+    by_chain.status = Assignment::Status::Feasible;
+    by_chain.message =
+        "optimal for " + std::to_string(chain) + " levels; the search over up to " + std::to_string(most) + " levels " +
+        (any.ok() || any.status == Assignment::Status::Error ? "hit its " + std::to_string(left) + " s limit"
+                                                             : std::string("failed: ") + any.message);
+  }
+  return by_chain;
 }
 
 bool TaskAssigner::evaluate(const Job& job, const std::vector<std::pair<Agent, std::size_t>>& placement,

@@ -166,6 +166,83 @@ TEST(TaskAssigner, OptimalAgainstEnumerationOnRandomSmallJobs) {
   }
 }
 
+TEST(TaskAssigner, APipelineNeedsMoreLevelsThanItsLongestChain) {
+  // Human-only A before robot-only B, human-only C before robot-only D, 10 s each. With the chain's two levels
+  // the human does A and C in level 1 and the robot B and D in level 2: sum c_l = 20 + 20 s. Three levels
+  // pipeline them, A | C with B | D: 10 + 10 + 10 s.
+  Job job;
+  job.name = "pipeline";
+  for (const char* id : {"A", "B", "C", "D"}) {
+    rossini_cognitive::Task t;
+    t.id = id;
+    const bool human = t.id == "A" || t.id == "C";
+    t.human = {human, 0.1, human ? 10.0 : 0.0};
+    t.robot = {!human, 0.1, human ? 0.0 : 10.0};
+    job.tasks.push_back(t);
+  }
+  job.precedences = {{0, 1}, {2, 3}};
+  ASSERT_EQ(job.longestChain(), 2u);
+  TaskAssigner::Options two;
+  two.levels = 2;
+  const Assignment fixed = TaskAssigner().assign(job, two);
+  ASSERT_TRUE(fixed.ok()) << fixed.message;
+  EXPECT_NEAR(fixed.cycle_time, 40.0, 1e-6);
+  const Assignment best = TaskAssigner().assign(job);
+  ASSERT_EQ(best.status, Assignment::Status::Optimal) << best.message;
+  EXPECT_EQ(best.level_count, 3u);
+  EXPECT_NEAR(best.cycle_time, 30.0, 1e-6);
+  EXPECT_NEAR(best.objective, enumerateOptimum(job, 4), 1e-6);
+  EXPECT_LT(best.objective, fixed.objective - 0.1);
+  EXPECT_NE(best.message.find("more levels than the longest chain (2)"), std::string::npos) << best.message;
+  expectPrecedencesHold(job, best);
+}
+
+TEST(TaskAssigner, DefaultLevelCountIsTheOptimumOverEveryLevelCount) {
+  // Random 4-6-task jobs: the default (levels = 0) against a brute force over every placement with up to N
+  // levels (which covers every level count). Some jobs are cheaper with more levels than the longest chain;
+  // the test needs at least one of them, or it would not show what it is for (the test below has one by hand).
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> cost(0.1, 1.0), time(5.0, 30.0);
+  const TaskAssigner assigner;
+  int more_levels_cheaper = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    Job job;
+    job.name = "random" + std::to_string(trial);
+    const std::size_t n = trial % 10 == 9 ? 6 : 4 + static_cast<std::size_t>(trial % 2);
+    for (std::size_t i = 0; i < n; ++i) {
+      rossini_cognitive::Task t;
+      t.id = std::to_string(i + 1);
+      // A third of the tasks only one agent can do: such tasks make layouts with more levels pay (a human
+      // task before a robot task, twice, is a pipeline of three levels, not two).
+      const unsigned kind = rng() % 6;
+      t.human = {kind != 0, cost(rng), time(rng)};
+      t.robot = {kind != 1, cost(rng), time(rng)};
+      if (!t.human.capable) t.human.time = 0.0;
+      if (!t.robot.capable) t.robot.time = 0.0;
+      job.tasks.push_back(t);
+    }
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = i + 1; j < n; ++j)
+        if (rng() % 3 == 0) job.precedences.emplace_back(i, j);
+    const Assignment a = assigner.assign(job);
+    ASSERT_EQ(a.status, Assignment::Status::Optimal) << job.name << ": " << a.message;
+    const double best = enumerateOptimum(job, n);
+    EXPECT_NEAR(a.objective, best, 1e-6) << job.name;
+    expectPrecedencesHold(job, a);
+    EXPECT_EQ(a.levels.size(), a.level_count);
+    for (const auto& l : a.levels) EXPECT_FALSE(l.human.empty() && l.robot.empty()) << job.name << ": an empty level";
+    const double by_chain = enumerateOptimum(job, job.longestChain());
+    if (best < by_chain - 1e-9) {
+      ++more_levels_cheaper;
+      EXPECT_GT(a.level_count, job.longestChain()) << job.name;
+      EXPECT_NE(a.message.find("more levels than the longest chain"), std::string::npos) << a.message;
+    }
+  }
+  EXPECT_GE(more_levels_cheaper, 1);
+  std::printf("[ task_assigner ] %d of 40 random jobs are cheaper with more levels than their longest chain\n",
+              more_levels_cheaper);
+}
+
 TEST(TaskAssigner, J2AfterJ1RespectsTheAverageWeightBound) {
   // Section 2.7: after J1 (human did T5 in 15 s, c = 79 s) K_1,0 = 1.7; J2 must keep K_1,av <= 1.1, so the
   // human gets no weight task.

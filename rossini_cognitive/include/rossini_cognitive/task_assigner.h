@@ -36,7 +36,9 @@ struct Assignment {
   std::vector<AssignmentLevel> levels;
   std::vector<double> job_quality;  ///< estimated K_m after the job (eq. 2.1 / 2.2 with nominal times)
   double solve_ms = 0.0;
-  std::size_t level_count = 0;  ///< L of the model
+  std::size_t level_count = 0;  ///< L: the levels of the result (the model's L when it was given)
+  std::size_t levels_searched =
+      0;  ///< the most levels considered (levels = 0: 1 + min(with successor, with predecessor))
 
   bool ok() const { return status == Status::Optimal || status == Status::Feasible; }
   /// Agent and level of a task, or throws std::out_of_range.
@@ -47,8 +49,18 @@ const char* toString(Assignment::Status s);
 class TaskAssigner {
  public:
   struct Options {
-    std::size_t levels = 0;  ///< L; 0 = the longest precedence chain (never worse: merging levels cannot raise sum c_l)
+    /// L; 0 = the optimum of (2.3) over every level count. Merging adjacent levels never raises sum c_l, but
+    /// precedences may forbid it, and a layout with more levels than the longest chain can then be cheaper.
+    /// Solved with L = the longest chain (the thesis' layout, kept on a tie); then, unless a layout-free lower
+    /// bound shows it optimal, with up to 1 + min(tasks with a successor, tasks with a predecessor) levels
+    /// (some optimal layout has no mergeable adjacent levels; empty levels last and dropped) and a cutoff at
+    /// the chain's G. `Assignment::message` says when more levels won.
+    std::size_t levels = 0;
     double time_limit = 10.0;  ///< [s] GLPK time limit; the best incumbent is returned with status Feasible
+    /// [s] budget of the search over more levels than the chain (levels = 0). When it runs out, the better
+    /// of the chain's result and the search's incumbent is returned as Feasible, and `message` says that the
+    /// level count was searched only so far.
+    double level_search_time_limit = 0.5;
   };
 
   Assignment assign(const Job& job) const { return assign(job, Options{}); }

@@ -92,6 +92,7 @@ int main(int argc, char** argv) {
     y << YAML::EndMap;
   }
   y << YAML::Key << "level_count" << YAML::Value << r.level_count;
+  y << YAML::Key << "levels_searched" << YAML::Value << r.levels_searched;
   y << YAML::Key << "solve_ms" << YAML::Value << r.solve_ms;
   y << YAML::EndMap;
   std::cout << y.c_str() << std::endl;
