@@ -10,6 +10,9 @@
   <arg name="robot" default="arm"/>
   <arg name="model" default="ur10e" doc="robot model of the cell's robot (for robot_description)"/>
   <arg name="job" default="$(find rossini_cognitive)/jobs/lab.yaml"/>
+  <arg name="jobs" default="" doc="a work shift: YAML list of job files run in order (job quality carried over); overrides job"/>
+  <arg name="human_durations" default="{}" doc="YAML map task -> real duration [s] of the operator (overrides the slowdown)"/>
+  <arg name="human_messages" default="[]" doc="YAML list of the operator's reassign / delegate messages (human_agent ~messages)"/>
   <arg name="human_script" default="$(dirname)/lab/human_start.yaml" doc="opening of the operator's script"/>
   <arg name="scheduler" default="penalty" doc="baseline | rescheduling | penalty"/>
   <arg name="human_slowdown" default="1.0" doc="the operator's task times = nominal t_H x slowdown"/>
@@ -64,13 +67,17 @@
 
   <node pkg="rossini_cognitive" type="scheduler_node" name="scheduler" output="screen" required="true">
     <param name="job" value="$(arg job)"/>
+    <rosparam if="$(eval jobs != '')" param="jobs" subst_value="true">$(arg jobs)</rosparam>
     <param name="scheduler" value="$(arg scheduler)"/>
     <param name="output_dir" value="$(arg out)"/>
     <param name="shutdown_when_done" value="true"/>
   </node>
   <node pkg="rossini_cognitive" type="human_agent" name="human_agent" output="screen">
     <param name="job" value="$(arg job)"/>
+    <rosparam if="$(eval jobs != '')" param="jobs" subst_value="true">$(arg jobs)</rosparam>
     <param name="slowdown" value="$(arg human_slowdown)"/>
+    <rosparam param="durations" subst_value="true">$(arg human_durations)</rosparam>
+    <rosparam param="messages" subst_value="true">$(arg human_messages)</rosparam>
     <param name="publish_progress" value="true"/>
   </node>
 

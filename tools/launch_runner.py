@@ -170,6 +170,7 @@ def main():
     os.environ.update(ROS_MASTER_URI="http://127.0.0.1:%d" % a.port, ROS_IP="127.0.0.1")
     os.environ.pop("ROS_HOSTNAME", None)
     say = os.fdopen(os.dup(1), "w", buffering=1)  # the caller's stdout, for progress lines
+    os.makedirs(os.path.dirname(os.path.abspath(a.log)), exist_ok=True)
     log = open(a.log, "w")
     os.dup2(log.fileno(), 1)
     os.dup2(log.fileno(), 2)

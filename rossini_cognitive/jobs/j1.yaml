@@ -4,7 +4,7 @@
 job:
   name: J1
   description: "Shapes, weights and USB packaging on the lab bench"
-  cell: lab
+  cell: lab_ch2
   source: "thesis Tables 2.1, 2.2"
 metrics:
   - {name: weight, type: average, max: 1.1}   # K_1,av: average weight lifted by the human, bound 1.1

@@ -5,7 +5,7 @@
 job:
   name: J2
   description: "Shapes and weights on the lab bench"
-  cell: lab
+  cell: lab_ch2
   source: "thesis Tables 2.1, 2.2"
 metrics:
   - {name: weight, type: average, max: 1.1}

@@ -92,6 +92,20 @@ void writeRunRecord(const std::string& path, const Job& job, const Assignment& a
   for (std::size_t m = 0; m < job.metrics.size() && m < job_quality.size(); ++m)
     y << YAML::Key << job.metrics[m].name << YAML::Value << job_quality[m];
   y << YAML::EndMap;
+  y << YAML::Key << "assignment" << YAML::Value << YAML::BeginMap;  // the MILP (2.3) result the job started from
+  y << YAML::Key << "objective" << YAML::Value << assignment.objective;
+  y << YAML::Key << "cycle_time" << YAML::Value << assignment.cycle_time;
+  y << YAML::Key << "levels" << YAML::Value << YAML::BeginSeq;
+  for (const auto& l : assignment.levels)
+    y << YAML::Flow << YAML::BeginMap << YAML::Key << "human" << YAML::Value << YAML::Flow << l.human << YAML::Key
+      << "robot" << YAML::Value << YAML::Flow << l.robot << YAML::Key << "cycle_time" << YAML::Value << l.cycle_time
+      << YAML::Key << "human_busy" << YAML::Value << l.human_busy << YAML::Key << "robot_busy" << YAML::Value
+      << l.robot_busy << YAML::EndMap;
+  y << YAML::EndSeq;
+  y << YAML::Key << "estimated_quality" << YAML::Value << YAML::BeginMap;
+  for (std::size_t m = 0; m < job.metrics.size() && m < assignment.job_quality.size(); ++m)
+    y << YAML::Key << job.metrics[m].name << YAML::Value << assignment.job_quality[m];
+  y << YAML::EndMap << YAML::EndMap;
   y << YAML::Key << "nominal" << YAML::Value;
   emitTimeline(y, nominalTimeline(job, assignment));
   y << YAML::Key << "executed" << YAML::Value;

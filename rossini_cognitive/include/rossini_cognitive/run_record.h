@@ -28,8 +28,9 @@ RunKpis computeKpis(const Assignment& nominal, const std::vector<ExecutedTask>& 
 /// start; level l + 1 starts c_l after level l.
 std::vector<ExecutedTask> nominalTimeline(const Job& job, const Assignment& assignment);
 
-/// Writes the run as YAML (job, scheduler, nominal, executed, events, kpis, job_quality). Throws
-/// std::runtime_error naming the path if it cannot be written.
+/// Writes the run as YAML: job, scheduler, kpis, job_quality (K_m,0 after the job, from updateJQ),
+/// assignment (levels with S_H, S_R and c_l, objective, the quality the assignment estimated), nominal,
+/// executed, events. Throws std::runtime_error naming the path if it cannot be written.
 void writeRunRecord(const std::string& path, const Job& job, const Assignment& assignment, const std::string& scheduler,
                     const std::vector<ExecutedTask>& record, const std::vector<SchedulerEvent>& events,
                     const std::vector<double>& job_quality);

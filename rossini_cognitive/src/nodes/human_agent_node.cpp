@@ -1,13 +1,15 @@
 // human_agent: a simulated operator for demos and tests. It performs the task the scheduler gives it
 // (latched std_msgs/String on topics::kHumanTask) for a scripted duration (nominal t_H * slowdown, or a
 // per-task override), then reports HumanCommand DONE; it sends scripted reassign/delegate messages at given
-// times. With ~publish_progress it also publishes HumanState (completion, t_res = (1 - completion) t_H,
-// occupied area), standing in for the perception layer's OE-DTW monitoring.
+// times, after given tasks of its own or when the robot starts a given task. With ~publish_progress it also publishes
+// HumanState (completion, t_res = (1 - completion) t_H, occupied area), standing in for the perception layer's OE-DTW
+// monitoring.
 #include "rossini_cognitive/job.h"
 
 #include <ros/ros.h>
 #include <rossini_msgs/HumanCommand.h>
 #include <rossini_msgs/HumanState.h>
+#include <rossini_msgs/TaskEvent.h>
 #include <rossini_ros/node_main.h>
 #include <rossini_ros/topics.h>
 #include <std_msgs/String.h>
@@ -18,16 +20,45 @@ namespace {
 
 namespace topics = rossini_ros::topics;
 
+/// A reassign / delegate the operator sends, on one trigger: `time` [s] after the first task starts,
+/// `after_task` (right after reporting that task done) or `when_robot_starts` (a TaskEvent STARTED of the robot).
 struct ScriptedMessage {
-  double time = 0.0;  ///< [s] after the first task starts
+  enum class Trigger { Time, AfterTask, RobotStarts };
+  Trigger trigger = Trigger::Time;
+  double time = 0.0;
+  std::string on_task;  ///< AfterTask, RobotStarts: the task that triggers it
   std::uint8_t command = rossini_msgs::HumanCommand::DONE;
   std::string task;
   bool sent = false;
 };
 
+ScriptedMessage readMessage(XmlRpc::XmlRpcValue& v, const std::string& where) {
+  ScriptedMessage m;
+  const int triggers = v.hasMember("time") + v.hasMember("after_task") + v.hasMember("when_robot_starts");
+  if (triggers != 1 || !v.hasMember("command") || !v.hasMember("task"))
+    throw std::runtime_error(where + " needs command, task and one of time, after_task, when_robot_starts");
+  if (v.hasMember("time")) {
+    m.time = v["time"].getType() == XmlRpc::XmlRpcValue::TypeInt ? double(int(v["time"])) : double(v["time"]);
+  } else {
+    m.trigger = v.hasMember("after_task") ? ScriptedMessage::Trigger::AfterTask : ScriptedMessage::Trigger::RobotStarts;
+    XmlRpc::XmlRpcValue& t = v[v.hasMember("after_task") ? "after_task" : "when_robot_starts"];
+    m.on_task = t.getType() == XmlRpc::XmlRpcValue::TypeInt ? std::to_string(int(t)) : static_cast<std::string>(t);
+  }
+  const std::string c = v["command"];
+  if (c == "reassign")
+    m.command = rossini_msgs::HumanCommand::REASSIGN;
+  else if (c == "delegate")
+    m.command = rossini_msgs::HumanCommand::DELEGATE;
+  else
+    throw std::runtime_error(where + ".command must be reassign or delegate, got '" + c + "'");
+  XmlRpc::XmlRpcValue& task = v["task"];
+  m.task = task.getType() == XmlRpc::XmlRpcValue::TypeInt ? std::to_string(int(task)) : static_cast<std::string>(task);
+  return m;
+}
+
 struct Params {
-  std::string job_file;           ///< optional: nominal times and areas of the tasks
-  double default_duration = 5.0;  ///< [s] for tasks not in a job file (e.g. AND/OR jobs)
+  std::vector<std::string> job_files;  ///< optional (~job or ~jobs): nominal times and areas of the tasks
+  double default_duration = 5.0;       ///< [s] for tasks not in a job file (e.g. AND/OR jobs)
   double slowdown = 1.0;
   std::map<std::string, double> durations;  ///< [s] per-task overrides
   std::vector<ScriptedMessage> messages;
@@ -37,7 +68,10 @@ struct Params {
 
 Params readParameters(const ros::NodeHandle& pnh) {
   Params p;
-  pnh.param("job", p.job_file, p.job_file);
+  std::string job;
+  if (pnh.getParam("job", job)) p.job_files = {job};
+  if (pnh.hasParam("jobs") && !pnh.getParam("jobs", p.job_files))
+    throw std::runtime_error("parameter ~jobs must be a list of job files");
   pnh.param("default_duration", p.default_duration, p.default_duration);
   if (!(p.default_duration > 0.0)) throw std::runtime_error("parameter ~default_duration must be > 0");
   pnh.param("slowdown", p.slowdown, p.slowdown);
@@ -54,23 +88,8 @@ Params readParameters(const ros::NodeHandle& pnh) {
   }
   if (pnh.getParam("messages", v)) {
     if (v.getType() != XmlRpc::XmlRpcValue::TypeArray) throw std::runtime_error("parameter ~messages must be a list");
-    for (int i = 0; i < v.size(); ++i) {
-      ScriptedMessage m;
-      const std::string where = "parameter ~messages[" + std::to_string(i) + "]";
-      if (!v[i].hasMember("time") || !v[i].hasMember("command") || !v[i].hasMember("task"))
-        throw std::runtime_error(where + " needs time, command and task");
-      m.time =
-          v[i]["time"].getType() == XmlRpc::XmlRpcValue::TypeInt ? double(int(v[i]["time"])) : double(v[i]["time"]);
-      const std::string c = v[i]["command"];
-      if (c == "reassign")
-        m.command = rossini_msgs::HumanCommand::REASSIGN;
-      else if (c == "delegate")
-        m.command = rossini_msgs::HumanCommand::DELEGATE;
-      else
-        throw std::runtime_error(where + ".command must be reassign or delegate, got '" + c + "'");
-      m.task = static_cast<std::string>(v[i]["task"]);
-      p.messages.push_back(m);
-    }
+    for (int i = 0; i < v.size(); ++i)
+      p.messages.push_back(readMessage(v[i], "parameter ~messages[" + std::to_string(i) + "]"));
   }
   pnh.param("publish_progress", p.publish_progress, p.publish_progress);
   pnh.param("progress_rate", p.progress_rate, p.progress_rate);
@@ -80,10 +99,13 @@ Params readParameters(const ros::NodeHandle& pnh) {
 class HumanAgent {
  public:
   HumanAgent(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), params_(readParameters(pnh)) {
-    if (!params_.job_file.empty()) job_ = rossini_cognitive::loadJob(params_.job_file);
+    for (const auto& f : params_.job_files)  // a work shift: a task id means the same task in every job
+      for (const auto& t : rossini_cognitive::loadJob(f).tasks)
+        if (!jobTask(t.id)) tasks_.push_back(t);
     command_pub_ = nh_.advertise<rossini_msgs::HumanCommand>(topics::kHumanCommand, 10);
     state_pub_ = nh_.advertise<rossini_msgs::HumanState>(topics::kHumanState, 10);
     task_sub_ = nh_.subscribe(topics::kHumanTask, 10, &HumanAgent::onTask, this);
+    events_sub_ = nh_.subscribe(topics::kTaskEvents, 50, &HumanAgent::onTaskEvent, this);
     timer_ = nh_.createTimer(ros::Duration(1.0 / params_.progress_rate), &HumanAgent::tick, this);
   }
 
@@ -100,14 +122,35 @@ class HumanAgent {
     ROS_INFO("human_agent: starts task %s (%.1f s, nominal %.1f s)", task_.c_str(), duration_, nominal);
   }
 
-  /// t_H of the job file, or the default duration for tasks it does not know.
+  void onTaskEvent(const rossini_msgs::TaskEvent& e) {
+    if (e.event == rossini_msgs::TaskEvent::STARTED && e.agent == rossini_msgs::TaskEvent::AGENT_ROBOT)
+      send(ScriptedMessage::Trigger::RobotStarts, e.task_id, e.header.stamp);
+  }
+
+  /// Sends the scripted messages of this trigger (and task) that are due.
+  void send(ScriptedMessage::Trigger trigger, const std::string& task, const ros::Time& now) {
+    for (auto& m : params_.messages) {
+      if (m.sent || m.trigger != trigger) continue;
+      if (trigger == ScriptedMessage::Trigger::Time ? (now - first_start_).toSec() < m.time : m.on_task != task)
+        continue;
+      m.sent = true;
+      rossini_msgs::HumanCommand c;
+      c.header.stamp = now;
+      c.command = m.command;
+      c.task_id = m.task;
+      command_pub_.publish(c);
+      ROS_INFO("human_agent: sends %s %s", m.command == rossini_msgs::HumanCommand::REASSIGN ? "reassign" : "delegate",
+               m.task.c_str());
+    }
+  }
+
+  /// t_H of the job files, or the default duration for tasks they do not know.
   double nominalTime(const std::string& task) const {
-    for (const auto& t : job_.tasks)
-      if (t.id == task) return t.human.time;
-    return params_.default_duration;
+    const rossini_cognitive::Task* t = jobTask(task);
+    return t ? t->human.time : params_.default_duration;
   }
   const rossini_cognitive::Task* jobTask(const std::string& task) const {
-    for (const auto& t : job_.tasks)
+    for (const auto& t : tasks_)
       if (t.id == task) return &t;
     return nullptr;
   }
@@ -115,19 +158,7 @@ class HumanAgent {
   void tick(const ros::TimerEvent&) {
     const ros::Time now = ros::Time::now();
     if (now.isZero()) return;
-    if (!first_start_.isZero()) {
-      for (auto& m : params_.messages) {
-        if (m.sent || (now - first_start_).toSec() < m.time) continue;
-        m.sent = true;
-        rossini_msgs::HumanCommand c;
-        c.header.stamp = now;
-        c.command = m.command;
-        c.task_id = m.task;
-        command_pub_.publish(c);
-        ROS_INFO("human_agent: sends %s %s",
-                 m.command == rossini_msgs::HumanCommand::REASSIGN ? "reassign" : "delegate", m.task.c_str());
-      }
-    }
+    if (!first_start_.isZero()) send(ScriptedMessage::Trigger::Time, "", now);
     const double elapsed = task_.empty() ? 0.0 : (now - started_).toSec();
     if (!task_.empty() && elapsed >= duration_) {
       rossini_msgs::HumanCommand c;
@@ -136,7 +167,9 @@ class HumanAgent {
       c.task_id = task_;
       command_pub_.publish(c);
       ROS_INFO("human_agent: done with task %s", task_.c_str());
+      const std::string done = task_;
       task_.clear();
+      send(ScriptedMessage::Trigger::AfterTask, done, now);
     }
     if (!params_.publish_progress) return;
     auto s = boost::make_shared<rossini_msgs::HumanState>();
@@ -159,12 +192,12 @@ class HumanAgent {
 
   ros::NodeHandle nh_;
   Params params_;
-  rossini_cognitive::Job job_;
+  std::vector<rossini_cognitive::Task> tasks_;
   std::string task_;
   ros::Time started_, first_start_;
   double duration_ = 0.0;
   ros::Publisher command_pub_, state_pub_;
-  ros::Subscriber task_sub_;
+  ros::Subscriber task_sub_, events_sub_;
   ros::Timer timer_;
 };
 

@@ -103,6 +103,7 @@ class SchedulerNode {
     t0_ = ros::Time::now();
     ROS_INFO("scheduler: job '%s' assigned in %.1f ms, nominal cycle time %.1f s, objective %.3f", job.name.c_str(),
              assignment_.solve_ms, assignment_.cycle_time, assignment_.objective);
+    if (!assignment_.message.empty()) ROS_INFO("scheduler: assignment: %s", assignment_.message.c_str());
     publishSchedule();
     return true;
   }
