@@ -6,6 +6,7 @@
 #include "rossini_rs4/separation_monitor.h"
 
 #include <rossini_core/description.h>
+#include <rossini_core/statistics.h>
 #include <rossini_sim/depth_camera_simulator.h>
 
 #include <octomap/OcTree.h>
@@ -21,11 +22,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double percentile(std::vector<double> values, double p) {
-  std::sort(values.begin(), values.end());
-  const auto i = static_cast<std::size_t>(p * static_cast<double>(values.size() - 1) + 0.5);
-  return values[std::min(i, values.size() - 1)];
-}
+using rossini_core::percentile;
 
 double ms(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); }
 

@@ -7,6 +7,7 @@
 #include "rossini_sim/robot_simulator.h"
 
 #include <rossini_core/description.h>
+#include <rossini_core/statistics.h>
 
 #include <algorithm>
 #include <chrono>
@@ -19,11 +20,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double percentile(std::vector<double> values, double p) {
-  std::sort(values.begin(), values.end());
-  const auto i = static_cast<std::size_t>(p * static_cast<double>(values.size() - 1) + 0.5);
-  return values[std::min(i, values.size() - 1)];
-}
+using rossini_core::percentile;
 
 }  // namespace
 
