@@ -323,11 +323,20 @@ void DynamicScheduler::robotFinished(bool success, double now, const std::string
   entry.detail = detail;
   s_.robot_task.reset();
   if (success) {
+    if (task == kHomeTask) s_.attempts[kHomeTask] = 0;
     if (task != kHomeTask) s_.done.insert(task);
     s_.failed_areas.clear();
     return;
   }
   if (task == kHomeTask) {
+    // T_home is not a job task: after max_robot_attempts failures in a row it is dropped, or an operator who
+    // stays next to the robot (waiting for the level to end) and a robot that cannot home hold each other.
+    if (++s_.attempts[kHomeTask] >= s_.params.max_robot_attempts) {
+      s_.attempts[kHomeTask] = 0;
+      s_.log(now, SchedulerEvent::Kind::Retry, {kHomeTask}, Agent::Robot,
+             "homing failed " + std::to_string(s_.params.max_robot_attempts) + " times: dropped, the robot goes on");
+      return;
+    }
     s_.log(now, SchedulerEvent::Kind::Retry, {kHomeTask}, Agent::Robot, "homing failed: retrying");
     s_.levels[s_.level].robot.push_front(kHomeTask);
     return;

@@ -365,3 +365,30 @@ TEST(DynamicScheduler, AStrategyChoosesTheRobotsNextTaskAndTheCommonRulesStay) {
   EXPECT_TRUE(s.stuck());
   EXPECT_NE(s.stuckReason().find(failing), std::string::npos);
 }
+
+TEST(DynamicScheduler, AHomingThatKeepsFailingIsDroppedAndTheJobGoesOn) {
+  // Alg. 3: the robot fails a task the human can do: delegated, with T_home first. If homing fails every time
+  // (the operator stands in the way), it is dropped after max_robot_attempts and the robot goes on.
+  const Job job = load("j1");
+  const Assignment a = TaskAssigner().assign(job);
+  DynamicScheduler s(job, a, SchedulerVariant::Rescheduling);
+  double now = 0.0;
+  auto act = s.step(now);
+  ASSERT_TRUE(act.robot_start.has_value());
+  const std::string failed = *act.robot_start;
+  s.robotFinished(false, now += 1.0, "no plan");
+  const int attempts = DynamicScheduler::Params{}.max_robot_attempts;
+  for (int k = 0; k < attempts; ++k) {
+    act = s.step(now);
+    ASSERT_TRUE(act.robot_start.has_value());
+    ASSERT_EQ(*act.robot_start, kHomeTask) << "attempt " << k + 1;
+    s.robotFinished(false, now += 1.0, "the human stays within the protective separation distance");
+  }
+  act = s.step(now);
+  ASSERT_TRUE(act.robot_start.has_value()) << "the robot stands still after homing failed " << attempts << " times";
+  EXPECT_NE(*act.robot_start, kHomeTask);
+  EXPECT_NE(*act.robot_start, failed);  // the failed task went to the human
+  EXPECT_FALSE(s.stuck());
+  EXPECT_TRUE(std::any_of(s.events().begin(), s.events().end(),
+                          [](const SchedulerEvent& e) { return e.what.find("dropped") != std::string::npos; }));
+}
