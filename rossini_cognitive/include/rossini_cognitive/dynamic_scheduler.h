@@ -68,7 +68,7 @@ struct SchedulerParams {
   double homing_time = 5.0;     ///< [s] nominal duration of T_home (for projections)
   double big_m = 1000.0;        ///< M of eq. 4.2
   double small_m = 0.01;        ///< m of eq. 4.2
-  int max_robot_attempts = 3;   ///< attempts of one robot task before it is handed to the human (or the job fails)
+  int max_robot_attempts = 3;   ///< tries of a task before the human gets it (else the job fails), or T_home is dropped
   double switch_margin = 0.05;  ///< the Penalty robot leaves its own next task only for one with gamma lower by this
 };
 
