@@ -23,6 +23,8 @@ class TaskEventPublisher {
   /// `event` and `error` are TaskEvent / ExecuteTaskResult codes; `human` selects AGENT_HUMAN.
   void publish(const std::string& job, const std::string& task, bool human, std::uint8_t event, std::uint8_t error = 0,
                const std::string& detail = {}) const;
+  /// Current subscribers of /cognitive/task_events (a job can wait for its listeners before it starts).
+  std::uint32_t subscribers() const { return pub_.getNumSubscribers(); }
 
  private:
   ros::Publisher pub_;

@@ -32,6 +32,9 @@ struct Params {
   int successes_per_level = 10;
   double tick_rate = 20.0;
   bool shutdown_when_done = false;
+  /// The job starts only when /cognitive/task_events has this many subscribers: a listener that must see
+  /// the whole job (a run recorder, a test) is not raced by a job that ends within a second of sim time.
+  int wait_for_event_subscribers = 0;
 };
 
 Params readParameters(const ros::NodeHandle& pnh) {
@@ -45,9 +48,11 @@ Params readParameters(const ros::NodeHandle& pnh) {
   pnh.param("successes_per_level", p.successes_per_level, p.successes_per_level);
   pnh.param("tick_rate", p.tick_rate, p.tick_rate);
   pnh.param("shutdown_when_done", p.shutdown_when_done, p.shutdown_when_done);
+  pnh.param("wait_for_event_subscribers", p.wait_for_event_subscribers, p.wait_for_event_subscribers);
   if (p.operator_level < 0) throw std::runtime_error("parameter ~operator_level must be >= 0");
   if (p.successes_per_level < 1) throw std::runtime_error("parameter ~successes_per_level must be >= 1");
   if (!(p.tick_rate > 0.0)) throw std::runtime_error("parameter ~tick_rate must be > 0");
+  if (p.wait_for_event_subscribers < 0) throw std::runtime_error("parameter ~wait_for_event_subscribers must be >= 0");
   return p;
 }
 
@@ -79,6 +84,14 @@ class AndOrSchedulerNode {
   void tick(const ros::TimerEvent&) {
     if (done_ || ros::Time::now().isZero()) return;
     if (hasRobot() && !robot_client_.ready()) return;
+    if (!started_) {
+      if (events_.subscribers() < static_cast<std::uint32_t>(params_.wait_for_event_subscribers)) {
+        ROS_INFO_THROTTLE(5.0, "andor_scheduler: waiting for %d subscriber(s) of %s before the job starts",
+                          params_.wait_for_event_subscribers, topics::kTaskEvents.c_str());
+        return;
+      }
+      started_ = true;
+    }
     const std::size_t logged = scheduler_->log().size();
     for (const auto& a : scheduler_->step()) {
       const AndOrTask& t = scheduler_->graph().task(a.task);
@@ -193,6 +206,7 @@ class AndOrSchedulerNode {
   HumanSkills skills_;
   std::unique_ptr<AndOrScheduler> scheduler_;
   bool robot_present_ = params_.robot;
+  bool started_ = false;
   bool done_ = false;
   std::string human_task_;
   std::vector<std::string> human_executed_;
