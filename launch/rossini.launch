@@ -2,9 +2,11 @@
      hardware, RS4 and the perception shells in the sensing manager, the execution layer in its own manager, the
      cognitive layer (MILP assignment + dynamic scheduler) with the simulated operator's task agent, and
      optionally off-screen snapshots and a rosbag.
-     Stand-ins: human_agent is the operator's cognitive model (task durations x slowdown, HumanState); the
-     physical operator (human_sim) follows the scheduler's human task. human_monitor and scene_map are not
-     started here: human_agent publishes the HumanState the scheduler reads. -->
+     The operator: human_agent is his mind (which task, how long it really takes, his messages; it tells human_sim
+     and the evaluation its true remaining time on /sim/ground_truth/human_state), human_sim his body (walks to
+     the task and does the task's own wrist motion, varied per execution, timed by that plan). Perception's
+     human_monitor (OE-DTW, section 2.7) estimates t_res from the tracked wrists and publishes the HumanState the
+     scheduler reads (human_state:=model swaps in human_agent's task model instead). scene_map is not started. -->
 <launch>
   <arg name="cell" default="lab"/>
   <arg name="robot" default="arm"/>
@@ -17,6 +19,8 @@
   <arg name="scheduler" default="penalty" doc="baseline | rescheduling | penalty"/>
   <arg name="human_slowdown" default="1.0" doc="the operator's task times = nominal t_H x slowdown"/>
   <arg name="real_time_factor" default="1.0"/>
+  <arg name="human_state" default="monitor" doc="monitor: perception's OE-DTW human_monitor gives the scheduler t_res and the occupied areas | model: human_agent's task model (a stand-in)"/>
+  <arg name="references" default="$(find rossini_perception)/data/references/$(arg cell)" doc="OE-DTW references of the cell's tasks"/>
   <arg name="rs4" default="true" doc="run RS4 (false: the tracked skeleton alone gives the shells, as in thesis 4.3.1)"/>
   <arg name="snapshots" default="true"/>
   <arg name="snapshot_times" default="[]"/>
@@ -52,7 +56,8 @@
   <include file="$(find rossini_perception)/launch/perception.launch">
     <arg name="manager" value="sim_sensing_manager"/>
     <arg name="cell_file" value="$(arg cell_file)"/>
-    <arg name="monitor" value="false"/>
+    <arg name="monitor" value="$(eval human_state == 'monitor')"/>
+    <arg name="references_dir" value="$(arg references)"/>
     <arg name="scene" value="false"/>
   </include>
 
@@ -78,7 +83,7 @@
     <param name="slowdown" value="$(arg human_slowdown)"/>
     <rosparam param="durations" subst_value="true">$(arg human_durations)</rosparam>
     <rosparam param="messages" subst_value="true">$(arg human_messages)</rosparam>
-    <param name="publish_progress" value="true"/>
+    <param name="publish_progress" value="$(eval human_state == 'model')"/>
   </node>
 
   <group if="$(arg snapshots)">
@@ -96,5 +101,5 @@
     <param name="snapshots" value="$(arg snapshots)"/>
   </node>
   <node if="$(eval bag != '')" pkg="rosbag" type="record" name="rosbag_record"
-        args="-O $(arg bag) /cognitive/task_events /cognitive/schedule /cognitive/human_task /execution/scaling_state /rs4/separation /perception/human_capsules /joint_states /sim/ground_truth/human_capsules /tf /tf_static"/>
+        args="-O $(arg bag) /cognitive/task_events /cognitive/schedule /cognitive/human_task /perception/human_state /sim/ground_truth/human_state /execution/scaling_state /rs4/separation /perception/human_capsules /joint_states /sim/ground_truth/human_capsules /tf /tf_static"/>
 </launch>

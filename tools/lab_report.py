@@ -25,6 +25,9 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import yaml  # noqa: E402
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import t_res_table  # noqa: E402
+
 THESIS = {"baseline_makespan_s": 110.0, "proposed_makespan_s": 100.0, "kpi_eq_4_3": 0.09}
 
 
@@ -193,6 +196,7 @@ def main():
             vals = [latency_ms(f[field], key) for f in (fb, fp)]
             lines.append("| %s %s [ms] | %s | %s |" % (sensor, name, *("-" if v is None else "%.1f" % v for v in vals)))
     lines.append("")
+    lines += t_res_table.markdown([(r["record"]["scheduler"], t_res_table.load(r["dir"])) for r in (base, prop)])
     if perf:
         procs = sorted({p for run in perf.values() for p in run.get("cpu_percent_of_one_core", {})})
         runs = list(perf.keys())

@@ -18,6 +18,9 @@ import sys
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "test"))
 import workshift_checks as ws  # noqa: E402
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import t_res_table  # noqa: E402
+
 GANTT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "rossini_cognitive", "tools", "gantt.py")
 
 THESIS = {
@@ -112,6 +115,7 @@ def main():
               "  (eq. 2.7 with t_e = 0). updateJQ carries the time frame of the shift (t_e = t_m = J1's makespan) as",
               "  eq. 2.2 is written, so with K_1,0 = 0 a human weight task in J2 can stay under K_1,av,max without a pause;",
               "  the suite checks that a pause appears exactly when eq. 2.2 needs one.", ""]
+    lines += t_res_table.markdown([(run, t_res_table.load(d)) for run, d in dirs.items()])
     lines += ["## Gantt charts", ""] + ["![%s](gantt_%s.png)" % (r, r) for r in ws.RUNS if
                                          os.path.exists(os.path.join(a.out, "gantt_%s.png" % r))] + [""]
     for run, d in dirs.items():

@@ -105,58 +105,74 @@ TEST(TaskReferences, StoredLabReferencesLoad) {
 }
 
 #ifdef HAVE_ROSSINI_SIM
-// The simulated human works at area 1 for slowdown * 25 s with the motion period scaled likewise (a slow
-// or fast worker), with human_sim's 5 mm tracking noise at 240 Hz; TaskProgressEstimator (OE-DTW
-// against data/references/lab/task_1.txt) must follow segment_time / duration within 5 %.
+// The simulated human does lab tasks 1 (area 1, t_H 25 s), 4 (area 2, 15 s) and 8 (area 3, 10 s) with the task's
+// own wrist path (rossini_sim::TaskMotion at human_sim's amplitude), slower or faster than t_H and varied per
+// execution as human_sim varies it (stroke speeds and amplitude +-25 %, up to two stops), with human_sim's 5 mm
+// tracking noise at 240 Hz. TaskProgressEstimator (OE-DTW against data/references/lab) is compared with the path's true
+// progress (HumanSimulator::taskProgress) every 5th sample after the first 0.5 s. Measured (27 cases, 22 749
+// estimates): error median 0.028, p95 0.104, max 0.207; the worst cases are executions with stops, where the
+// alignment runs ahead along the slow end of a stroke. Bounds: per case p95 <= 0.17 and max <= 0.25, overall
+// median <= 0.035.
 TEST(TaskProgressEstimator, SimulatedWorkerAgainstStoredReference) {
   const std::string dir = ROSSINI_DESCRIPTION_DIR;
   const auto cell = rossini_core::loadCell(dir + "/cells/lab.yaml", dir);
   const auto model = rossini_core::loadHumanModel(dir + "/human/human.yaml");
   std::map<std::string, rossini_core::Aabb> boxes;
   for (const auto& a : cell.areas) boxes[a.id] = a.box;
+  const auto refs = loadTaskReferences(std::string(PERCEPTION_DIR) + "/data/references/lab");
   ErrorStats all;
-  for (double slowdown : {0.85, 1.0, 1.2, 1.4})
-    for (unsigned seed : {1u, 2u}) {
-      auto refs = loadTaskReferences(std::string(PERCEPTION_DIR) + "/data/references/lab");
-      TaskProgressEstimator est(refs);
-      AreaMonitor areas(cell.areas, AreaMonitor::Params{});
-      rossini_sim::HumanScript script;
-      script.start_position = rossini_core::Vec3(-0.80, -0.85, 0.0);
-      script.start_yaw = M_PI / 2;
-      rossini_sim::HumanSegment w;
-      w.type = rossini_sim::HumanSegment::Type::WorkAt;
-      w.area = "1";
-      w.duration = 25.0 * slowdown;
-      w.motion.amplitude = 0.05;
-      w.motion.period = 2.0 * slowdown;
-      script.segments.push_back(w);
-      rossini_sim::HumanSimulator sim(model, script, boxes);
-      std::mt19937 rng(seed);
-      std::normal_distribution<double> noise(0.0, 0.005);
-      est.setActiveTask("1", 0.0);
-      const double dt = 1.0 / 240.0;
-      ErrorStats one;
-      for (long k = 0; !sim.finished(); ++k) {
-        const double t = k * dt;
-        JointMap joints;
-        const auto p = sim.jointPositions();
-        for (std::size_t j = 0; j < p.size(); ++j)
-          joints[model.joints[j]] = p[j] + rossini_core::Vec3(noise(rng), noise(rng), noise(rng));
-        est.update(t, joints, areas.update(joints));
-        if (k % 5 == 0 && t > 0.5) {  // skip the first 0.5 s (the wrists reach the area)
-          const double c = est.estimates().at(0).completion;
-          const double err = std::abs(c - t / w.duration);
-          one.add(err);
-          all.add(err);
-          ASSERT_NEAR(est.estimates().at(0).remaining_time, (1.0 - c) * 25.0, 1e-9);
+  for (const std::string task : {"1", "4", "8"})
+    for (double slowdown : {0.85, 1.0, 1.4})
+      for (unsigned seed : {1u, 2u, 3u}) {
+        TaskProgressEstimator est(refs);
+        AreaMonitor areas(cell.areas, AreaMonitor::Params{});
+        const auto& goals = cell.task(task);
+        const rossini_core::Aabb& box = boxes.at(goals.area);
+        const rossini_core::Vec3 centre = 0.5 * (box.min + box.max);
+        rossini_sim::HumanScript script;
+        script.start_position = rossini_core::Vec3(goals.human_location.x(), goals.human_location.y(), 0.0);
+        script.start_yaw = std::atan2(centre.y() - script.start_position.y(), centre.x() - script.start_position.x());
+        rossini_sim::HumanSegment w;
+        w.type = rossini_sim::HumanSegment::Type::WorkAt;
+        w.area = goals.area;
+        w.duration = refs.at(task).nominal_duration * slowdown;
+        w.motion.task = task;
+        w.motion.amplitude = 0.12;
+        w.motion.variation.speed = 0.25;
+        w.motion.variation.amplitude = 0.25;
+        w.motion.variation.pauses = 2;
+        w.motion.variation.seed = seed;
+        script.segments.push_back(w);
+        rossini_sim::HumanSimulator sim(model, script, boxes);
+        std::mt19937 rng(seed);
+        std::normal_distribution<double> noise(0.0, 0.005);
+        est.setActiveTask(task, 0.0);
+        const double dt = 1.0 / 240.0;
+        ErrorStats one;
+        for (long k = 0; !sim.finished(); ++k) {
+          const double t = k * dt;
+          JointMap joints;
+          const auto p = sim.jointPositions();
+          for (std::size_t j = 0; j < p.size(); ++j)
+            joints[model.joints[j]] = p[j] + rossini_core::Vec3(noise(rng), noise(rng), noise(rng));
+          est.update(t, joints, areas.update(joints));
+          const auto truth = sim.taskProgress();
+          if (k % 5 == 0 && t > 0.5 && truth) {  // skip the first 0.5 s (the wrists reach the area)
+            const double c = est.estimates().at(0).completion;
+            const double err = std::abs(c - *truth);
+            one.add(err);
+            all.add(err);
+            ASSERT_NEAR(est.estimates().at(0).remaining_time, (1.0 - c) * refs.at(task).nominal_duration, 1e-9);
+          }
+          sim.step(dt, [](const std::string&) { return std::optional<rossini_core::Vec3>(); });
         }
-        sim.step(dt, [](const std::string&) { return std::optional<rossini_core::Vec3>(); });
+        char what[96];
+        std::snprintf(what, sizeof what, "task %s, slowdown %.2f, variation seed %u", task.c_str(), slowdown, seed);
+        one.print(what);
+        EXPECT_LE(one.quantile(0.95), 0.17) << what;
+        EXPECT_LE(one.quantile(1.0), 0.25) << what;
       }
-      char what[96];
-      std::snprintf(what, sizeof what, "simulated worker, slowdown %.2f seed %u", slowdown, seed);
-      one.print(what);
-      EXPECT_LE(one.quantile(1.0), 0.05) << what;
-    }
   all.print("simulated worker vs stored reference, all cases");
+  EXPECT_LE(all.quantile(0.5), 0.035);
 }
 #endif

@@ -1,11 +1,13 @@
 // make_dtw_references: makes the OE-DTW reference of every task of a job from the human simulator's
 // work_at template (rossini_sim::HumanSimulator, no noise, no variation): the human stands at the task's
-// human_location of the cell, works at the task's area for t_H (the job's human time) with the given
-// wrist motion, and wristFeatures() is averaged over 1 / rate bins exactly as TaskProgressEstimator does.
+// human_location of the cell, works at the task's area for t_H (the job's human time) with the task's own wrist
+// path (rossini_sim::TaskMotion, the motion human_sim plays in the compositions, at the same amplitude), and
+// wristFeatures() is averaged over 1 / rate bins exactly as TaskProgressEstimator does.
 // Like the estimator's query, the reference starts when the human first occupies the task's area
 // (AreaMonitor with its default rule), i.e. after the wrists have reached into the area box.
 //
-// usage: make_dtw_references <job.yaml> <cell.yaml> <description_dir> <out_dir> [amplitude 0.05] [period 2.0] [rate 50]
+// usage: make_dtw_references <job.yaml> <cell.yaml> <description_dir> <out_dir> [amplitude 0.12] [rate 50]
+// (amplitude = human_sim's ~motion_amplitude)
 #include "rossini_perception/human_monitor.h"
 
 #include <rossini_sim/human_simulator.h>
@@ -23,15 +25,13 @@ using rossini_perception::JointMap;
 
 int main(int argc, char** argv) {
   if (argc < 5) {
-    std::cerr << "usage: make_dtw_references <job.yaml> <cell.yaml> <description_dir> <out_dir> [amplitude] [period] "
-                 "[rate]\n";
+    std::cerr << "usage: make_dtw_references <job.yaml> <cell.yaml> <description_dir> <out_dir> [amplitude] [rate]\n";
     return 2;
   }
   try {
     const std::string job_file = argv[1], cell_file = argv[2], description_dir = argv[3], out_dir = argv[4];
-    const double amplitude = argc > 5 ? std::stod(argv[5]) : 0.05;
-    const double period = argc > 6 ? std::stod(argv[6]) : 2.0;
-    const double rate = argc > 7 ? std::stod(argv[7]) : 50.0;
+    const double amplitude = argc > 5 ? std::stod(argv[5]) : 0.12;
+    const double rate = argc > 6 ? std::stod(argv[6]) : 50.0;
     const double sim_rate = 240.0;
     const auto cell = rossini_core::loadCell(cell_file, description_dir);
     const auto model = rossini_core::loadHumanModel(description_dir + "/human/human.yaml");
@@ -52,8 +52,8 @@ int main(int argc, char** argv) {
       work.type = rossini_sim::HumanSegment::Type::WorkAt;
       work.area = goals.area;
       work.duration = t_h;
+      work.motion.task = id;
       work.motion.amplitude = amplitude;
-      work.motion.period = period;
       script.segments.push_back(work);
       rossini_sim::HumanSimulator sim(model, script, areas);
       const auto no_links = [](const std::string&) { return std::optional<rossini_core::Vec3>(); };
@@ -64,10 +64,11 @@ int main(int argc, char** argv) {
       ref.nominal_duration = t_h;
       ref.trajectory.period = 1.0 / rate;
       char src[256];
-      std::snprintf(src, sizeof src,
-                    "make_dtw_references: rossini_sim HumanSimulator work_at area %s, t_H %.2f s, amplitude %.3f m, "
-                    "period %.2f s, %g Hz sim averaged to %g Hz, no noise, from the first sample in the area",
-                    goals.area.c_str(), t_h, amplitude, period, sim_rate, rate);
+      std::snprintf(
+          src, sizeof src,
+          "make_dtw_references: rossini_sim HumanSimulator work_at area %s, task motion of task %s, t_H "
+          "%.2f s, amplitude %.3f m, %g Hz sim averaged to %g Hz, no noise, from the first sample in the area",
+          goals.area.c_str(), id.c_str(), t_h, amplitude, sim_rate, rate);
       ref.source = src;
       std::vector<Eigen::VectorXd> samples;
       Eigen::VectorXd sum = Eigen::VectorXd::Zero(6);

@@ -25,6 +25,7 @@ add_library(rossini_sim_core
   src/depth_camera_simulator.cpp
   src/human_script.cpp
   src/human_simulator.cpp
+  src/task_motion.cpp
 )
 target_link_libraries(rossini_sim_core ${catkin_LIBRARIES})
 add_dependencies(rossini_sim_core ${catkin_EXPORTED_TARGETS})

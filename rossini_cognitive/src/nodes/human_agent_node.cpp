@@ -1,9 +1,10 @@
 // human_agent: a simulated operator for demos and tests. It performs the task the scheduler gives it
 // (latched std_msgs/String on topics::kHumanTask) for a scripted duration (nominal t_H * slowdown, or a
 // per-task override), then reports HumanCommand DONE; it sends scripted reassign/delegate messages at given
-// times, after given tasks of its own or when the robot starts a given task. With ~publish_progress it also publishes
-// HumanState (completion, t_res = (1 - completion) t_H, occupied area), standing in for the perception layer's OE-DTW
-// monitoring.
+// times, after given tasks of its own or when the robot starts a given task. It always publishes its true remaining
+// time on topics::kGroundTruthHumanState (human_sim times the operator's wrist motion by it; the reports compare
+// perception's estimate with it). With ~publish_progress it also publishes the model's HumanState (completion,
+// t_res = (1 - completion) t_H, occupied area) on topics::kHumanState, standing in for perception's OE-DTW monitor.
 #include "rossini_cognitive/job.h"
 
 #include <ros/ros.h>
@@ -103,7 +104,8 @@ class HumanAgent {
       for (const auto& t : rossini_cognitive::loadJob(f).tasks)
         if (!jobTask(t.id)) tasks_.push_back(t);
     command_pub_ = nh_.advertise<rossini_msgs::HumanCommand>(topics::kHumanCommand, 10);
-    state_pub_ = nh_.advertise<rossini_msgs::HumanState>(topics::kHumanState, 10);
+    if (params_.publish_progress) state_pub_ = nh_.advertise<rossini_msgs::HumanState>(topics::kHumanState, 10);
+    truth_pub_ = nh_.advertise<rossini_msgs::HumanState>(topics::kGroundTruthHumanState, 10);
     task_sub_ = nh_.subscribe(topics::kHumanTask, 10, &HumanAgent::onTask, this);
     events_sub_ = nh_.subscribe(topics::kTaskEvents, 50, &HumanAgent::onTaskEvent, this);
     timer_ = nh_.createTimer(ros::Duration(1.0 / params_.progress_rate), &HumanAgent::tick, this);
@@ -171,23 +173,34 @@ class HumanAgent {
       task_.clear();
       send(ScriptedMessage::Trigger::AfterTask, done, now);
     }
-    if (!params_.publish_progress) return;
-    auto s = boost::make_shared<rossini_msgs::HumanState>();
-    s->header.stamp = now;
-    s->valid = true;
+    publishStates(now, elapsed);
+  }
+
+  /// The operator's own account of his task on topics::kGroundTruthHumanState (the true remaining time, for the
+  /// simulator and the evaluation) and, with ~publish_progress, the model's HumanState for the scheduler
+  /// (t_res = (1 - completion) t_H of section 2.7, completion = elapsed / real duration): the stand-in for
+  /// perception's OE-DTW monitor.
+  void publishStates(const ros::Time& now, double elapsed) {
+    auto truth = boost::make_shared<rossini_msgs::HumanState>();
+    truth->header.stamp = now;
+    truth->valid = true;
     if (!task_.empty()) {
       const rossini_cognitive::Task* t = jobTask(task_);
-      if (t && !t->area.empty()) s->occupied_areas.push_back(t->area);
+      if (t && !t->area.empty()) truth->occupied_areas.push_back(t->area);
       rossini_msgs::TaskProgress p;
       p.task_id = task_;
       p.active = true;
       p.completion = std::min(1.0, elapsed / duration_);
       p.elapsed = elapsed;
       p.nominal_duration = nominalTime(task_);
-      p.remaining_time = (1.0 - p.completion) * p.nominal_duration;  // t_res of section 2.7
-      s->tasks.push_back(p);
+      p.remaining_time = std::max(0.0, duration_ - elapsed);
+      truth->tasks.push_back(p);
     }
-    state_pub_.publish(s);
+    truth_pub_.publish(truth);
+    if (!params_.publish_progress) return;
+    auto model = boost::make_shared<rossini_msgs::HumanState>(*truth);
+    for (auto& p : model->tasks) p.remaining_time = (1.0 - p.completion) * p.nominal_duration;
+    state_pub_.publish(model);
   }
 
   ros::NodeHandle nh_;
@@ -196,7 +209,7 @@ class HumanAgent {
   std::string task_;
   ros::Time started_, first_start_;
   double duration_ = 0.0;
-  ros::Publisher command_pub_, state_pub_;
+  ros::Publisher command_pub_, state_pub_, truth_pub_;
   ros::Subscriber task_sub_, events_sub_;
   ros::Timer timer_;
 };

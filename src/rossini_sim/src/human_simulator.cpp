@@ -111,6 +111,7 @@ void HumanSimulator::replaceSegments(std::vector<HumanSegment> segments) {
   segment_ = 0;
   segment_time_ = 0.0;
   phase_ = 0;
+  task_motion_.reset();
   end_times_.clear();
 }
 
@@ -119,6 +120,12 @@ void HumanSimulator::finishSegment() {
   ++segment_;
   segment_time_ = 0.0;
   phase_ = 0;
+  task_motion_.reset();
+}
+
+std::optional<double> HumanSimulator::taskProgress() const {
+  if (!task_motion_ || finished()) return std::nullopt;
+  return task_motion_->pathProgress(segment_time_ / work_time_);
 }
 
 void HumanSimulator::step(double dt, const LinkLookup& links) {
@@ -151,6 +158,24 @@ void HumanSimulator::step(double dt, const LinkLookup& links) {
       const Vec3 centre = (box.min + box.max) / 2.0;
       const Vec3 work_point(centre.x(), centre.y(), std::clamp(kWorkHeight, box.min.z(), box.max.z()));
       turnToward(work_point, dt);
+      if (!seg.motion.task.empty()) {
+        if (!task_motion_) {
+          task_motion_.emplace(seg.motion.task, seg.motion.amplitude, seg.motion.variation);
+          const double start = time_ - dt;
+          work_time_ = seg.motion.end_time >= 0.0   ? std::max(kMinWorkTime, seg.motion.end_time - start)
+                       : seg.motion.work_time > 0.0 ? seg.motion.work_time
+                                                    : seg.duration;
+          task_wrist_speed_ = std::max(kFreeWristSpeed, 1.5 * task_motion_->peakSpeed(work_time_));
+        }
+        segment_time_ += dt;
+        const auto [l, r] = task_motion_->offsets(segment_time_ / work_time_);
+        const Eigen::Matrix3d body = bodyPose().linear();
+        const Vec3 lateral = body * Vec3::UnitY();
+        moveWrist(left, work_point + lateral * kWorkHalfSpacing + body * l, task_wrist_speed_, dt);
+        moveWrist(right, work_point - lateral * kWorkHalfSpacing + body * r, task_wrist_speed_, dt);
+        if (segment_time_ >= seg.duration) finishSegment();
+        break;
+      }
       segment_time_ += dt;
       const double offset = seg.motion.amplitude * std::sin(2.0 * M_PI * segment_time_ / seg.motion.period);
       const Vec3 lateral = bodyPose().linear() * Vec3::UnitY();

@@ -269,3 +269,81 @@ TEST(HumanSimulator, ReplacedSegmentsArePlayedFromTheCurrentPose) {
   work.area = "no_such_area";
   EXPECT_THROW(sim.replaceSegments({work}), std::invalid_argument);
 }
+
+TEST(TaskMotion, EachTaskHasItsOwnPathFromAndBackToTheWorkPose) {
+  const rossini_sim::TaskMotion a("4", 0.12), again("4", 0.12), b("5", 0.12);
+  EXPECT_TRUE(a.offsets(0.0).first.isZero() && a.offsets(1.0).second.isZero());
+  double differs = 0.0, same = 0.0;
+  for (double s = 0.0; s <= 1.0; s += 0.01) {
+    same = std::max(same, (a.offsets(s).first - again.offsets(s).first).norm());
+    differs = std::max(differs, (a.offsets(s).first - b.offsets(s).first).norm());
+    EXPECT_LE(a.offsets(s).first.norm(), 0.12 * std::sqrt(1.5) + 1e-9);
+    EXPECT_LE(std::abs(a.offsets(s).first.y()), 0.06 + 1e-9);
+  }
+  EXPECT_EQ(same, 0.0);
+  EXPECT_GT(differs, 0.05);
+  EXPECT_THROW(rossini_sim::TaskMotion("4", -0.1), std::invalid_argument);
+  rossini_sim::TaskMotionVariation too_many;
+  too_many.pauses = 5;
+  too_many.pause_share = 0.2;
+  EXPECT_THROW(rossini_sim::TaskMotion("4", 0.1, too_many), std::invalid_argument);
+}
+
+TEST(TaskMotion, VariationWarpsTimeAndStopsButKeepsThePath) {
+  rossini_sim::TaskMotionVariation v;
+  v.speed = 0.25;
+  v.pauses = 2;
+  bool some_stop = false, some_warp = false;
+  for (std::uint32_t seed = 1; seed <= 10; ++seed) {
+    v.seed = seed;
+    const rossini_sim::TaskMotion nominal("7", 0.12), varied("7", 0.12, v);
+    double previous = 0.0, flat = 0.0;
+    for (int i = 0; i <= 1000; ++i) {
+      const double s = i / 1000.0, p = varied.pathProgress(s);
+      ASSERT_GE(p, previous - 1e-12) << "the path never runs backwards";
+      if (i > 0 && p == previous) flat += 0.001;
+      some_warp = some_warp || std::abs(p - nominal.pathProgress(s)) > 0.02;
+      previous = p;
+    }
+    EXPECT_DOUBLE_EQ(varied.pathProgress(1.0), 1.0);
+    // Same path (no amplitude variation): the nominal motion's phase is its progress, so where the varied motion is
+    // at progress p, its wrists are where the nominal ones are at phase p.
+    for (double s : {0.2, 0.5, 0.8})
+      EXPECT_LT((varied.offsets(s).first - nominal.offsets(varied.pathProgress(s)).first).norm(), 1e-9);
+    some_stop = some_stop || flat >= v.pause_share - 0.002;
+  }
+  EXPECT_TRUE(some_stop) << "no execution stopped";
+  EXPECT_TRUE(some_warp) << "no execution differed in timing";
+}
+
+TEST(HumanSimulator, TaskMotionEndsAtThePlannedTime) {
+  const auto ctx = context();
+  HumanScript script;
+  script.start_position = Vec3(2.0, 0.0, 0.0);
+  rossini_sim::HumanSegment walk;
+  walk.type = rossini_sim::HumanSegment::Type::WalkTo;
+  walk.point = Vec3(1.0, 0.0, 0.0);
+  walk.speed = 1.0;
+  rossini_sim::HumanSegment work;
+  work.type = rossini_sim::HumanSegment::Type::WorkAt;
+  work.area = ctx.areas.begin()->first;
+  work.duration = 1e9;
+  work.motion.task = "3";
+  work.motion.amplitude = 0.1;
+  work.motion.end_time = 6.0;
+  script.segments = {walk, work};
+  HumanSimulator sim(humanModel(), script, ctx.areas);
+  const auto none = [](const std::string&) { return std::optional<Vec3>(); };
+  EXPECT_FALSE(sim.taskProgress());
+  double arrived = -1.0;
+  while (sim.time() < 7.0) {
+    sim.step(0.01, none);
+    if (arrived < 0.0 && sim.segmentIndex() == 1) arrived = sim.time();
+    if (sim.time() < 5.9 && sim.taskProgress()) {
+      EXPECT_LT(*sim.taskProgress(), 1.0);
+    }
+  }
+  ASSERT_GT(arrived, 0.5);
+  ASSERT_TRUE(sim.taskProgress());
+  EXPECT_DOUBLE_EQ(*sim.taskProgress(), 1.0) << "the motion is over at end_time and the human holds the work pose";
+}

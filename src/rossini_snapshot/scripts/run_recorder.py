@@ -11,6 +11,11 @@ stop) when ~snapshots is true, and on shutdown writes into ~out:
   execution.csv   t, alpha, beta, protective_stop, min_distance, max_ratio, hold_reason
   separation.csv  t, valid, stop, min_distance, delta_s, human_speed
   events.csv      t, task, agent, event, detail
+  t_res.csv       t, trigger, task, estimate, truth, truth_nominal, error: the t_res of the human's task that the
+                  scheduler reads (/perception/human_state) against the operator's true remaining time
+                  (/sim/ground_truth/human_state) and against (1 - true share done) t_H (the formula of section 2.7
+                  with the true %compl: what a perfect progress estimate would give), sampled at every robot task
+                  start / end (where the scheduler decides with it) and once per sim second
   recorder.json   the run's safety and execution figures (field names documented in docs/metrics.md)
 """
 import csv
@@ -20,7 +25,7 @@ import os
 import threading
 
 import rospy
-from rossini_msgs.msg import ExecuteTaskActionResult, ScalingState, Separation, TaskEvent
+from rossini_msgs.msg import ExecuteTaskActionResult, HumanState, ScalingState, Separation, TaskEvent
 from rossini_msgs.srv import Snapshot
 from std_msgs.msg import String
 
@@ -60,11 +65,17 @@ class RunRecorder:
         self.last_alpha = float("nan")
         self.last_progress = None
         self.snapshot_done = set()
+        self.human_estimate = None  # latest HumanState the scheduler reads
+        self.human_truth = None     # latest ground truth of the operator
+        self.t_res = []             # (t, trigger, task, estimate, truth)
+        self.last_t_res_sample = None
         rospy.Subscriber("/execution/scaling_state", ScalingState, self.on_scaling, queue_size=1000, tcp_nodelay=True)
         rospy.Subscriber("/rs4/separation", Separation, self.on_separation, queue_size=100)
         rospy.Subscriber("/cognitive/task_events", TaskEvent, self.on_event, queue_size=100)
         rospy.Subscriber("/cognitive/human_task", String, self.on_human_task, queue_size=10)
         rospy.Subscriber("/execution/execute_task/result", ExecuteTaskActionResult, self.on_result, queue_size=100)
+        rospy.Subscriber("/perception/human_state", HumanState, self.on_human_estimate, queue_size=10)
+        rospy.Subscriber("/sim/ground_truth/human_state", HumanState, self.on_human_truth, queue_size=10)
         rospy.on_shutdown(self.write)
 
     def on_scaling(self, m):
@@ -123,12 +134,39 @@ class RunRecorder:
                 self.robot_task = e.task_id
             elif e.agent == TaskEvent.AGENT_ROBOT and e.event in (TaskEvent.SUCCEEDED, TaskEvent.FAILED):
                 self.robot_task = ""
+        if e.agent == TaskEvent.AGENT_ROBOT and e.event in (TaskEvent.STARTED, TaskEvent.SUCCEEDED, TaskEvent.FAILED):
+            self.sample_t_res(t, "robot_" + name)
         rospy.loginfo("[run] t=%.1f s %s %s task %s %s", t, AGENTS.get(e.agent, "?"), name, e.task_id, e.detail[:80])
         if e.event in (TaskEvent.FAILED, TaskEvent.REASSIGNED):
             self.snapshot("%s_%s_%.1f" % (name, e.task_id, t))
 
     def on_human_task(self, m):
         self.human_task = m.data
+
+    def on_human_estimate(self, m):
+        self.human_estimate = m
+
+    def on_human_truth(self, m):
+        self.human_truth = m
+        t = m.header.stamp.to_sec()
+        if self.last_t_res_sample is None or t - self.last_t_res_sample >= 1.0:
+            self.last_t_res_sample = t
+            self.sample_t_res(t, "periodic")
+
+    def sample_t_res(self, t, trigger):
+        """One t_res sample: the estimate of the human's active task (fresh, valid) against the truth."""
+        est, truth = self.human_estimate, self.human_truth
+        if est is None or truth is None or not est.valid or abs(t - est.header.stamp.to_sec()) > 1.0:
+            return
+        real = [p for p in truth.tasks if p.active]
+        if not real:
+            return
+        guess = [p for p in est.tasks if p.active and p.task_id == real[0].task_id]
+        if not guess:
+            return
+        with self.lock:
+            self.t_res.append((t, trigger, real[0].task_id, guess[0].remaining_time, real[0].remaining_time,
+                               (1.0 - real[0].completion) * real[0].nominal_duration))
 
     def on_result(self, m):
         with self.lock:
@@ -183,6 +221,10 @@ class RunRecorder:
                 w = csv.writer(f)
                 w.writerow(["t", "task", "agent", "event", "detail"])
                 w.writerows(self.events)
+            with open(os.path.join(self.out, "t_res.csv"), "w", newline="") as f:
+                w = csv.writer(f)
+                w.writerow(["t", "trigger", "task", "estimate", "truth", "truth_nominal", "error"])
+                w.writerows([s + (s[3] - s[4],) for s in self.t_res])
             fin = lambda v: v if math.isfinite(v) else None  # noqa: E731
 
             def stats(values):
@@ -206,9 +248,32 @@ class RunRecorder:
                 "robot_task_results": self.results,
                 "latency_tracker_to_command": stats(self.latencies["shells"]),
                 "latency_rs4_frame_to_command": stats(self.latencies["separation"]),
+                "t_res_error": t_res_errors(self.t_res),
             }
         with open(os.path.join(self.out, "recorder.json"), "w") as f:
             json.dump(summary, f, indent=2)
+
+
+def t_res_errors(samples):
+    """Error statistics [s] of t_res (estimate - truth) per task and overall, at the robot's task events (where the
+    scheduler decides) and over all samples; `progress_only`: the same against (1 - true share done) t_H, the error
+    of the progress estimate alone (without the formula's bias when the operator is slower or faster than t_H)."""
+    def summary(errors):
+        if not errors:
+            return None
+        a = sorted(abs(e) for e in errors)
+        signed = sorted(errors)
+        q = lambda v, f: v[min(len(v) - 1, int(f * len(v)))]  # noqa: E731
+        return {"n": len(a), "median_abs_s": q(a, 0.5), "p95_abs_s": q(a, 0.95), "max_abs_s": a[-1],
+                "median_signed_s": q(signed, 0.5)}
+    def block(rows):
+        return dict(summary([r[3] - r[4] for r in rows]) or {},
+                    progress_only=summary([r[3] - r[5] for r in rows])) if rows else None
+    out = {"overall": block(samples), "at_robot_events": block([r for r in samples if r[1] != "periodic"]),
+           "per_task": {}}
+    for task in sorted({r[2] for r in samples}, key=lambda x: (len(x), x)):
+        out["per_task"][task] = block([r for r in samples if r[2] == task])
+    return out
 
 
 if __name__ == "__main__":

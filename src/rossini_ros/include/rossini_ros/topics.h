@@ -26,6 +26,9 @@ inline const std::string kHumanSkeleton =
     "/sim/human/skeleton";  ///< rossini_msgs/HumanSkeleton (non-safe tracking input)
 /// rossini_msgs/CapsuleArray: ground truth for evaluation only; no layer may subscribe to it.
 inline const std::string kGroundTruthHuman = "/sim/ground_truth/human_capsules";
+/// rossini_msgs/HumanState: the simulated operator's own account of his task (human_agent): the true remaining
+/// time of the task he works at. Evaluation and the simulator only; no layer reads it.
+inline const std::string kGroundTruthHumanState = "/sim/ground_truth/human_state";
 /// sensor_msgs/PointCloud2, organized, frame cameraFrame(name)
 inline std::string cameraPoints(const std::string& camera) { return "/sim/cameras/" + camera + "/points"; }
 inline std::string cameraFrame(const std::string& camera) { return camera + "_optical_frame"; }

@@ -4,6 +4,8 @@
 /// segment index ("segments[3].speed") and the reason. Units: [m], [m/s], [s], [rad]; points in `world`.
 #pragma once
 
+#include "rossini_sim/task_motion.h"
+
 #include <rossini_core/description.h>
 
 #include <cstddef>
@@ -24,10 +26,18 @@ struct HumanScriptContext {
   static HumanScriptContext fromCell(const rossini_core::CellDescription& cell, const std::string& description_dir);
 };
 
-/// Periodic wrist motion while working: a sinusoid of the wrists along the human's left-right axis.
+/// Wrist motion while working: by default a sinusoid of the wrists along the human's left-right axis; with a
+/// `task`, that task's own non-periodic path (TaskMotion), played once over the work time.
 struct WristMotion {
   double amplitude = 0.0;  ///< [m] >= 0
-  double period = 1.0;     ///< [s] > 0
+  double period = 1.0;     ///< [s] > 0 (sinusoid)
+  std::string task;        ///< non-empty: TaskMotion(task, amplitude, variation)
+  TaskMotionVariation variation;
+  /// [s] the task motion is played over this time; <= 0: over the segment's duration.
+  double work_time = 0.0;
+  /// [s] simulator time at which the task motion ends (the operator's plan: the work then takes the time left
+  /// after walking, at least HumanSimulator::kMinWorkTime); < 0: not set, work_time applies.
+  double end_time = -1.0;
 };
 
 /// One timed segment of the script. Which fields are meaningful depends on the type.

@@ -31,7 +31,9 @@ class HumanSimulator {
   static constexpr double kFreeWristSpeed = 1.0;    ///< [m/s] wrist speed toward the hanging pose
   static constexpr double kWorkHeight = 1.0;        ///< [m] height of the work point of work_at (clamped into the area)
   static constexpr double kWorkHalfSpacing = 0.12;  ///< [m] lateral offset of each wrist from the work point
-  static constexpr double kTouchStandOff = 0.45;    ///< [m] horizontal distance from which touch reaches the link
+  static constexpr double kTouchStandOff = 0.45;
+  static constexpr double kMinWorkTime = 1.0;  ///< [s] shortest task motion when its end_time comes early    ///< [m]
+                                               ///< horizontal distance from which touch reaches the link
 
   /// `script` is played as given (call HumanScript::varied() first for the seeded variation); `areas`
   /// holds the boxes of the area ids that work_at uses.
@@ -56,6 +58,9 @@ class HumanSimulator {
   /// Capsules of the skeleton in `world`, in the order of HumanModel::capsules.
   std::vector<rossini_core::Capsule> capsules() const;
   const rossini_core::HumanModel& model() const { return model_; }
+  /// Ground truth of the current work_at's task motion: TaskMotion::pathProgress in [0, 1]; nullopt when the
+  /// human is not playing a task motion.
+  std::optional<double> taskProgress() const;
 
  private:
   struct Arm {
@@ -85,8 +90,11 @@ class HumanSimulator {
   double yaw_ = 0.0;
   double time_ = 0.0;
   std::size_t segment_ = 0;
-  double segment_time_ = 0.0;  ///< [s] since the current segment (or its timed phase) began
-  int phase_ = 0;              ///< sub-phase of hinder / touch
+  double segment_time_ = 0.0;              ///< [s] since the current segment (or its timed phase) began
+  int phase_ = 0;                          ///< sub-phase of hinder / touch
+  std::optional<TaskMotion> task_motion_;  ///< of the current work_at with a task (made when it starts)
+  double work_time_ = 0.0;                 ///< [s] over which task_motion_ is played
+  double task_wrist_speed_ = 0.0;          ///< [m/s] wrist speed limit that lets the wrists follow it
   std::vector<double> end_times_;
 };
 

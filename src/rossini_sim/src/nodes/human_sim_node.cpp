@@ -5,7 +5,10 @@
 /// come from TF (world -> <robot>/<link>).
 /// With ~follow_tasks the script only opens the run: each task the scheduler gives the human
 /// (std_msgs/String on topics::kHumanTask) replaces the rest of it by "walk to the task's human_location
-/// (cell task database), then work at its area until the next task"; "" means stand where you are.
+/// (cell task database), then work at its area until the next task"; "" means stand where you are. The work is the
+/// task's own wrist path (TaskMotion, varied per execution by ~motion_variation and ~motion_pauses), timed to end when
+/// the operator's plan says the task ends (topics::kGroundTruthHumanState, human_agent's true remaining time); until
+/// that plan arrives the wrists move sideways periodically.
 /// The script's `interrupts` (follow_tasks only) fire on the scheduler's TaskEvents: when the robot first starts
 /// the named task, the human plays the interrupt's segments, then resumes his current task.
 #include "rossini_sim/human_script.h"
@@ -15,6 +18,7 @@
 #include <rossini_core/description.h>
 #include <rossini_msgs/CapsuleArray.h>
 #include <rossini_msgs/HumanSkeleton.h>
+#include <rossini_msgs/HumanState.h>
 #include <rossini_msgs/TaskEvent.h>
 #include <rossini_ros/capsules.h>
 #include <rossini_ros/topics.h>
@@ -51,6 +55,9 @@ class HumanSimNode {
     std::optional<double> variation;  ///< overrides the script's variation
     bool follow_tasks = false;        ///< walk to and work at the scheduler's current human task
     double walk_speed = 1.0;          ///< [m/s] follow_tasks: walking speed
+    double motion_amplitude = 0.12;   ///< [m] follow_tasks: reach of the task motions' keyframes
+    double motion_variation = 0.25;   ///< [-] in [0, 1): per-execution speed and amplitude variation
+    int motion_pauses = 2;            ///< follow_tasks: at most this many stops per task execution
   };
 
   HumanSimNode(ros::NodeHandle nh, const ros::NodeHandle& pnh)
@@ -80,6 +87,8 @@ class HumanSimNode {
     if (params_.follow_tasks) {
       cell_ = cell;
       task_sub_ = nh.subscribe(rossini_ros::topics::kHumanTask, 10, &HumanSimNode::onHumanTask, this);
+      plan_sub_ = nh.subscribe(rossini_ros::topics::kGroundTruthHumanState, 10, &HumanSimNode::onPlan, this);
+      motion_seed_ = script.seed;
       if (!interrupts_.empty())
         event_sub_ = nh.subscribe(rossini_ros::topics::kTaskEvents, 50, &HumanSimNode::onTaskEvent, this);
     }
@@ -111,6 +120,15 @@ class HumanSimNode {
     if (pnh.hasParam("variation")) p.variation = requiredParam<double>(pnh, "variation");
     p.follow_tasks = optionalParam(pnh, "follow_tasks", p.follow_tasks);
     p.walk_speed = optionalParam(pnh, "walk_speed", p.walk_speed);
+    p.motion_amplitude = optionalParam(pnh, "motion_amplitude", p.motion_amplitude);
+    p.motion_variation = optionalParam(pnh, "motion_variation", p.motion_variation);
+    p.motion_pauses = optionalParam(pnh, "motion_pauses", p.motion_pauses);
+    if (!(p.motion_amplitude >= 0.0 && p.motion_amplitude <= 0.3))
+      throw std::runtime_error("parameter " + pnh.resolveName("motion_amplitude") + " must be in [0, 0.3] m");
+    if (!(p.motion_variation >= 0.0 && p.motion_variation < 1.0))
+      throw std::runtime_error("parameter " + pnh.resolveName("motion_variation") + " must be in [0, 1)");
+    if (p.motion_pauses < 0 || p.motion_pauses > 5)
+      throw std::runtime_error("parameter " + pnh.resolveName("motion_pauses") + " must be in [0, 5]");
     if (!(p.walk_speed > 0.0))
       throw std::runtime_error("parameter " + pnh.resolveName("walk_speed") + " must be > 0 m/s");
     if (!(p.rate > 0.0)) throw std::runtime_error("parameter " + pnh.resolveName("rate") + " must be > 0 Hz");
@@ -154,9 +172,36 @@ class HumanSimNode {
     work.type = HumanSegment::Type::WorkAt;
     work.area = task->area;
     work.duration = 1e9;
-    work.motion.amplitude = 0.05;
-    work.motion.period = 2.0;
+    if (plan_ && plan_->task == id) {
+      work.motion.task = id;
+      work.motion.amplitude = params_.motion_amplitude;
+      work.motion.variation = plan_->variation;
+      work.motion.end_time = plan_->end_time;
+    } else {
+      work.motion.amplitude = 0.05;
+      work.motion.period = 2.0;
+    }
     return std::vector<HumanSegment>{walk, work};
+  }
+
+  /// The operator's plan for his current task: play its task motion so that it ends when he means to finish.
+  void onPlan(const rossini_msgs::HumanState::ConstPtr& msg) {
+    if (task_.empty() || (plan_ && plan_->task == task_)) return;
+    for (const auto& t : msg->tasks) {
+      if (!t.active || t.task_id != task_) continue;
+      Plan plan;
+      plan.task = task_;
+      plan.end_time = sim_->time() + std::max(0.0, t.remaining_time);
+      plan.variation.speed = params_.motion_variation;
+      plan.variation.amplitude = params_.motion_variation;
+      plan.variation.pauses = params_.motion_pauses;
+      plan.variation.seed = motion_seed_ * 1000u + static_cast<std::uint32_t>(++executions_);
+      plan_ = plan;
+      follow();
+      ROS_INFO("human_sim: task '%s' ends in %.1f s by the operator's plan (motion seed %u)", task_.c_str(),
+               t.remaining_time, plan.variation.seed);
+      return;
+    }
   }
 
   void onHumanTask(const std_msgs::String::ConstPtr& msg) {
@@ -167,15 +212,21 @@ class HumanSimNode {
       return;
     }
     task_ = msg->data;
-    // A new task during an interrupt: the interrupt is played to its end first.
+    plan_.reset();
+    follow();
+    ROS_INFO("human_sim: following human task '%s'", msg->data.c_str());
+  }
+
+  /// Replaces the simulator's segments by the current task's; an interrupt being played is played to its end first.
+  void follow() {
     std::vector<HumanSegment> rest;
     if (sim_->segmentIndex() < interrupt_segments_.size())
       rest = std::vector<HumanSegment>(interrupt_segments_.begin() + static_cast<long>(sim_->segmentIndex()),
                                        interrupt_segments_.end());
     interrupt_segments_ = rest;
-    rest.insert(rest.end(), segments->begin(), segments->end());
+    const auto segments = taskSegments(task_);
+    if (segments) rest.insert(rest.end(), segments->begin(), segments->end());
     sim_->replaceSegments(rest);
-    ROS_INFO("human_sim: following human task '%s'", msg->data.c_str());
   }
 
   void onTaskEvent(const rossini_msgs::TaskEvent::ConstPtr& e) {
@@ -267,7 +318,15 @@ class HumanSimNode {
   std::optional<HumanSimulator> sim_;
   ros::Publisher skeleton_pub_, truth_pub_;
   ros::Timer timer_;
-  ros::Subscriber task_sub_, event_sub_;
+  ros::Subscriber task_sub_, event_sub_, plan_sub_;
+  struct Plan {
+    std::string task;
+    double end_time = 0.0;  ///< [s] simulator time
+    TaskMotionVariation variation;
+  };
+  std::optional<Plan> plan_;  ///< follow_tasks: the operator's plan for task_, once human_agent has told it
+  std::uint32_t motion_seed_ = 0;
+  int executions_ = 0;
   std::optional<rossini_core::CellDescription> cell_;
   std::string task_;                              ///< follow_tasks: the human's current task ("" none)
   std::vector<HumanInterrupt> interrupts_;        ///< not fired yet
