@@ -17,9 +17,9 @@ namespace rossini_sim {
 /// One execution's deviation from the nominal motion: the speed along the path varies from stroke to stroke,
 /// the operator stops a few times, and the strokes are larger or smaller. Drawn from `seed`, reproducibly.
 struct TaskMotionVariation {
-  double speed = 0.0;      ///< [-] in [0, 1): each stroke takes 1 + speed * U(-1, 1) of its nominal share
-  double amplitude = 0.0;  ///< [-] in [0, 1): the whole path is scaled by 1 + amplitude * U(-1, 1)
-  int pauses = 0;          ///< at most this many stops (0..pauses, uniformly), each at a random keyframe
+  double speed = 0.0;         ///< [-] in [0, 1): each stroke takes 1 + speed * U(-1, 1) of its nominal share
+  double amplitude = 0.0;     ///< [-] in [0, 1): the whole path is scaled by 1 + amplitude * U(-1, 1)
+  int pauses = 0;             ///< at most this many stops (0..pauses, uniformly), each at a random keyframe
   double pause_share = 0.08;  ///< [-] each stop lasts this share of the work time
   std::uint32_t seed = 0;
 };
@@ -33,7 +33,8 @@ class TaskMotion {
 
   /// `amplitude` [m] >= 0 bounds every keyframe offset: forward (into the area, away from the operator)
   /// 0.2..1 x amplitude, lateral and vertical +-amplitude / 2 (sideways the wrists stay within the old
-  /// work_at band, +-0.12 m +-0.05 m, so that an operator at one lab area keeps clear of the robot at the next). Throws std::invalid_argument for a variation outside its range.
+  /// work_at band, +-0.12 m +-0.05 m, so that an operator at one lab area keeps clear of the robot at the next). Throws
+  /// std::invalid_argument for a variation outside its range.
   TaskMotion(const std::string& task, double amplitude, const TaskMotionVariation& variation = {});
 
   /// Left and right wrist offsets at work phase s = (time since the work started) / (work duration), clamped
