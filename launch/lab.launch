@@ -15,6 +15,7 @@
   <arg name="snapshots" default="true"/>
   <arg name="snapshot_times" default="[3.0, 20.0, 45.0, 70.0]"/>
   <arg name="bag" default=""/>
+  <arg name="beta" default="false" doc="beta replans; off as in thesis 4.2.4"/>
   <arg name="out" default="$(env PWD)/out/lab"/>
   <arg name="rs4" default="false"/>
   <arg name="camera_1" default=""/>
@@ -33,6 +34,7 @@
     <arg name="snapshots" value="$(arg snapshots)"/>
     <arg name="snapshot_times" value="$(arg snapshot_times)"/>
     <arg name="bag" value="$(arg bag)"/>
+    <arg name="beta" value="$(arg beta)"/>
     <arg name="out" value="$(arg out)"/>
     <arg name="execution_overrides" value="$(dirname)/lab/execution.yaml"/>
     <arg name="rs4" value="$(arg rs4)"/>

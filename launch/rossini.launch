@@ -32,6 +32,7 @@
   <arg name="camera_3" default="cam_sw"/>
   <arg name="camera_4" default="cam_se"/>
   <arg name="execution_overrides" default=""/>
+  <arg name="beta" default="false" doc="beta replans (alpha at alpha_min asks for a new trajectory): off in the chapter 4 compositions, as thesis 4.2.4 runs them"/>
   <arg name="cell_file" default="$(find rossini_description)/cells/$(arg cell).yaml"/>
 
   <param name="robot_description" textfile="$(find rossini_description)/urdf/$(arg model).urdf"/>
@@ -68,6 +69,7 @@
     <arg name="robot" value="$(arg robot)"/>
     <arg name="overrides" value="$(arg execution_overrides)"/>
     <arg name="use_separation" value="$(arg rs4)"/>
+    <arg name="beta" value="$(arg beta)"/>
   </include>
 
   <node pkg="rossini_cognitive" type="scheduler_node" name="scheduler" output="screen" required="true">

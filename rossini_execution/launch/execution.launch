@@ -8,11 +8,13 @@
   <arg name="overrides" default="" doc="a YAML file of parameters that replace the defaults"/>
   <arg name="name" default="execution"/>
   <arg name="use_separation" default="" doc="true | false: overrides the parameter files (e.g. whether RS4 runs)"/>
+  <arg name="beta" default="" doc="true | false: overrides beta_enabled of the parameter files"/>
   <node pkg="nodelet" type="nodelet" name="$(arg name)" args="load rossini_execution/ExecutionNodelet $(arg manager)" output="screen">
     <rosparam command="load" file="$(find rossini_execution)/config/execution.yaml"/>
     <rosparam if="$(eval overrides != '')" command="load" file="$(arg overrides)"/>
     <param name="cell_file" value="$(arg cell_file)"/>
     <param name="robot" value="$(arg robot)"/>
     <param if="$(eval use_separation != '')" name="use_separation" type="bool" value="$(arg use_separation)"/>
+    <param if="$(eval beta != '')" name="beta_enabled" type="bool" value="$(arg beta)"/>
   </node>
 </launch>
