@@ -57,6 +57,11 @@ if(CATKIN_ENABLE_TESTING)
     rossini_add_gtest(test_${t} test/test_${t}.cpp LIBRARIES rossini_execution_core ${rossini_sim_LIBRARIES}
       SYSTEM_INCLUDES ${rossini_sim_INCLUDE_DIRS} DEFINITIONS ${EXECUTION_TEST_DEFINITIONS})
   endforeach()
+  # The RS4 channel's invariant: depth cameras -> RS4's core -> the controller -> the robot, in one process.
+  find_package(rossini_rs4 REQUIRED)
+  rossini_add_gtest(test_rs4_channel_invariant test/test_rs4_channel_invariant.cpp
+    LIBRARIES rossini_execution_core ${rossini_sim_LIBRARIES} ${rossini_rs4_LIBRARIES}
+    SYSTEM_INCLUDES ${rossini_sim_INCLUDE_DIRS} ${rossini_rs4_INCLUDE_DIRS} DEFINITIONS ${EXECUTION_TEST_DEFINITIONS})
   add_rostest_gtest(test_safety_invariant test/safety_invariant.test test/test_safety_invariant.cpp)
   target_include_directories(test_safety_invariant SYSTEM PRIVATE ${rossini_sim_INCLUDE_DIRS})
   target_link_libraries(test_safety_invariant ${rossini_sim_LIBRARIES} ${catkin_LIBRARIES})

@@ -180,7 +180,7 @@ int main(int argc, char** argv) {
     ControlInputs in;
     in.q = a;
     in.q_dot = Eigen::VectorXd::Zero(6);
-    in.separation = SeparationInput{0.0, true, false, 1.0, ""};
+    in.separation = SeparationInput::clear(0.0);
     HumanShells shells;
     shells.valid = true;
     shells.capsules = body;

@@ -49,6 +49,10 @@ void ExecutionControllerOptions::validate(std::size_t dof) const {
   if (!(goal_tolerance > 0.0)) throw std::invalid_argument("goal_tolerance must be > 0");
   if (!(speed_limit_margin >= 0.0 && speed_limit_margin < 0.1))
     throw std::invalid_argument("speed_limit_margin must be in [0, 0.1) m");
+  if (!(separation_distance_margin >= 0.0 && separation_distance_margin < 0.5))
+    throw std::invalid_argument("separation_distance_margin must be in [0, 0.5) m");
+  if (!(separation_frame_period > 0.0 && separation_frame_period <= 1.0))
+    throw std::invalid_argument("separation_frame_period must be in (0, 1] s");
   try {
     human_bound.validate();
   } catch (const std::invalid_argument& e) {
@@ -106,6 +110,13 @@ std::string ExecutionController::checkInputs(const ControlInputs& in, double* de
       return "RS4 stop: " + sep.reason;
     }
     if (!std::isfinite(sep.delta_s)) return "RS4 delta_s is not finite";
+    if (options_.use_separation_rows)
+      for (const auto& l : sep.links)
+        if (std::none_of(chain_.linkCapsules().begin(), chain_.linkCapsules().end(),
+                         [&](const auto& c) { return c.link == l.link; }))
+          return "RS4 separation names link '" + l.link +
+                 "', which the robot's chain does not have (RS4 configured "
+                 "for another robot?)";
     *delta_s = std::clamp(sep.delta_s, 0.0, 1.0);
   }
   *cause = HoldCause::Shells;
@@ -192,6 +203,67 @@ void ExecutionController::protectiveStop(const ControlInputs& in, const HumanShe
       "; holds (no point toward the human: " + away_refused + "; rows of (3.16): " + rows_refused + ")";
 }
 
+std::vector<ControlPoint> ExecutionController::separationPoints(const SeparationInput& sep, const Eigen::VectorXd& q,
+                                                                double time, std::size_t* unknown_links) const {
+  std::vector<ControlPoint> out;
+  if (unknown_links) *unknown_links = 0;
+  rossini_core::SsmParameters ssm = options_.ssm;
+  ssm.reaction_time += std::max(0.0, time - sep.stamp) + options_.separation_frame_period;
+  // RS4's v_h is the filtered speed of the human voxels' centroid: it lags a walk by its filter constant and misses
+  // a hand reaching out while the body stands (the RS4 channel's invariant found both). Unless the thesis' model is
+  // asked for (human_max_acceleration 0: the measured speed holds), the rows assume ISO 13855's approach speed.
+  const double measured = std::isfinite(sep.human_speed) ? std::max(0.0, sep.human_speed) : 0.0;
+  const double v_h =
+      options_.human_bound.max_acceleration > 0.0 ? std::max(measured, options_.human_bound.max_speed) : measured;
+  const auto poses = chain_.linkPoses(q);
+  const auto& links = chain_.linkCapsules();
+  auto row = [&](std::size_t k, double distance, const rossini_core::Vec3& point_world,
+                 const rossini_core::Vec3& direction_world) {
+    const rossini_core::Vec3 x_r = base_inverse_ * point_world;
+    const rossini_core::Vec3 n = (base_inverse_.linear() * direction_world).normalized();
+    ControlPoint p;
+    p.name = "rs4:" + links[k].link;
+    p.distance = std::max(0.0, distance);
+    p.human_speed = v_h;
+    const auto J = chain_.pointJacobian(q, links[k].segment, poses[links[k].segment].inverse() * x_r);
+    p.jacobian = n.transpose() * J.topRows<3>();
+    p.v_max = rossini_core::maxRobotSpeed(p.distance - options_.separation_distance_margin, p.human_speed, ssm);
+    out.push_back(p);
+  };
+  auto usable = [](double d, const rossini_core::Vec3& x, const rossini_core::Vec3& n) {
+    return std::isfinite(d) && x.allFinite() && n.allFinite() && n.norm() > 0.5;
+  };
+  if (!sep.links.empty()) {
+    for (const auto& l : sep.links) {
+      const auto it = std::find_if(links.begin(), links.end(), [&](const auto& c) { return c.link == l.link; });
+      if (it == links.end()) {
+        if (unknown_links) ++*unknown_links;
+        continue;
+      }
+      if (it->segment == rossini_core::LinkCapsule::kRoot || !usable(l.distance, l.robot_point, l.direction)) continue;
+      row(static_cast<std::size_t>(it - links.begin()), l.distance, l.robot_point, l.direction);
+    }
+    return out;
+  }
+  if (!usable(sep.min_distance, sep.closest_robot_point, sep.direction)) return out;
+  // Only the closest pair: attach x_R to the moving link whose capsule is nearest to it.
+  const rossini_core::Vec3 x_r = base_inverse_ * sep.closest_robot_point;
+  const auto capsules = chain_.capsules(q);
+  std::optional<std::size_t> nearest;
+  double nearest_distance = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < capsules.size(); ++k) {
+    if (links[k].segment == rossini_core::LinkCapsule::kRoot) continue;  // the base does not move
+    const double d =
+        rossini_core::closestPointOnSegment(x_r, capsules[k].a, capsules[k].b).distance - capsules[k].radius;
+    if (d < nearest_distance) {
+      nearest_distance = d;
+      nearest = k;
+    }
+  }
+  if (nearest) row(*nearest, sep.min_distance, sep.closest_robot_point, sep.direction);
+  return out;
+}
+
 ControlOutput ExecutionController::step(const ControlInputs& in) {
   const auto n = static_cast<Eigen::Index>(chain_.dof());
   ControlOutput out;
@@ -222,6 +294,10 @@ ControlOutput ExecutionController::step(const ControlInputs& in) {
     if (options_.speed_limit_margin > 0.0)
       for (auto& p : out.points)
         p.v_max = rossini_core::maxRobotSpeed(p.distance - options_.speed_limit_margin, p.human_speed, options_.ssm);
+  }
+  if (why.empty() && options_.use_separation && options_.use_separation_rows) {
+    const auto rows = separationPoints(*in.separation, in.q, in.time);
+    out.points.insert(out.points.end(), rows.begin(), rows.end());
   }
   if (why.empty() && trajectory_.empty()) {
     why = "idle: no trajectory";

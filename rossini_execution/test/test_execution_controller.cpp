@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 using namespace rossini_execution;
 using rossini_core::Vec3;
@@ -32,7 +33,7 @@ struct Loop {
   rossini_sim::RobotSimulator robot{
       rossini_sim::RobotSimulatorConfig::fromModel(lab.model, lab.checker.chain(), 1.0 / kPeriod, 25), a};
   double t = 0.0;
-  SeparationInput separation{0.0, true, false, 1.0, ""};
+  SeparationInput separation = SeparationInput::clear(0.0);
   HumanShells shells{0.0, true, "", {}, {}};
 
   static ExecutionControllerOptions makeOptions(const Lab& lab, bool retreat_in_protective_stop,
@@ -118,11 +119,14 @@ TEST(ExecutionController, EveryBadInputStopsInTheSameCycle) {
   loop.separation.stop = true;
   loop.separation.reason = "contact";
   expectStop("RS4 stop: contact");
-  loop.separation = {0.0, false, true, 0.0, "camera cam_nw is silent"};
+  loop.separation = SeparationInput::clear(0.0, 0.0);
+  loop.separation.valid = false;
+  loop.separation.stop = true;
+  loop.separation.reason = "camera cam_nw is silent";
   expectStop("cam_nw");
-  loop.separation = {0.0, true, false, std::nan(""), ""};
+  loop.separation = SeparationInput::clear(0.0, std::nan(""));
   expectStop("delta_s is not finite");
-  loop.separation = {0.0, true, false, 1.0, ""};
+  loop.separation = SeparationInput::clear(0.0);
   loop.shells.valid = false;
   loop.shells.reason = "skeleton stale";
   expectStop("skeleton stale");
@@ -134,7 +138,7 @@ TEST(ExecutionController, EveryBadInputStopsInTheSameCycle) {
   in.time = loop.t;
   in.q = loop.robot.position();
   in.q_dot = loop.robot.velocity();
-  in.separation = SeparationInput{loop.t - 0.5, true, false, 1.0, ""};
+  in.separation = SeparationInput::clear(loop.t - 0.5);
   in.shells = HumanShells{loop.t, true, "", {}, {}};
   ControlOutput out = loop.controller.step(in);
   EXPECT_EQ(out.q_dot_cmd.norm(), 0.0);
@@ -142,13 +146,13 @@ TEST(ExecutionController, EveryBadInputStopsInTheSameCycle) {
   in.separation.reset();
   out = loop.controller.step(in);
   EXPECT_NE(out.hold_reason.find("no RS4 separation"), std::string::npos) << out.hold_reason;
-  in.separation = SeparationInput{loop.t, true, false, 1.0, ""};
+  in.separation = SeparationInput::clear(loop.t);
   in.q[2] = std::nan("");
   out = loop.controller.step(in);
   EXPECT_EQ(out.q_dot_cmd.norm(), 0.0);
   EXPECT_NE(out.hold_reason.find("NaN"), std::string::npos) << out.hold_reason;
   // Inputs good again: the robot resumes along the same trajectory.
-  loop.separation = {0.0, true, false, 1.0, ""};
+  loop.separation = SeparationInput::clear(0.0);
   const double s_before = loop.controller.s();
   for (int i = 0; i < 50; ++i) out = loop.cycle();
   EXPECT_EQ(out.hold_reason, "");
@@ -357,6 +361,130 @@ TEST(ExecutionController, SpeedLimitMarginShiftsTheIsoRowsOutward) {
     }
   }
   EXPECT_TRUE(placed) << "test setup: no offset put the closest point inside the margin";
+}
+
+TEST(ExecutionController, RS4ClosestPairAloneBoundsTheSpeedTowardTheHuman) {
+  // Shells off: RS4's closest pair is the only channel. A hand (a point) approaches the moving tool at 1 m/s and
+  // stops 0.3 m short of where the nominal path would take it; each cycle RS4's Separation is the exact closest pair
+  // between the hand and the robot capsules, 50 ms old. The row "rs4:<link>" must be there, with v_max of eq. 3.14
+  // at d_min - separation_distance_margin and T_r + age + frame period, and the closest point's commanded speed
+  // toward the hand (n_RH^T J q_dot_cmd) must never exceed it. The rows' human speed is max(RS4's, ISO 13855's
+  // 2.0 m/s) (human_bound).
+  seedPlanner(3);
+  Loop loop;
+  loop.options.use_shells = false;
+  loop.controller = ExecutionController(loop.lab.model.chain(), loop.lab.arm.base_pose.isometry(), loop.options);
+  const JointTrajectory traj = loop.plan();
+  loop.controller.follow(traj);
+  const double T = traj.endTime();
+  const Eigen::Isometry3d base = loop.lab.arm.base_pose.isometry();
+  const rossini_core::KinematicChain chain = loop.lab.model.chain();
+  const rossini_core::Vec3 target = base * loop.lab.checker.chain().tipPose(traj.position(0.5 * T)).translation();
+  const rossini_core::Vec3 start = target + rossini_core::Vec3(0.0, -1.0, 0.0);
+  const double depart = std::max(0.0, 0.5 * T - 1.0), age = 0.05;
+  int rows = 0, bound = 0;
+  double closest = 1e9;
+  for (int i = 0; i < 2500; ++i) {
+    const double travelled = std::clamp(loop.t - depart, 0.0, 0.7);
+    const rossini_core::Vec3 hand = start + rossini_core::Vec3(0.0, travelled, 0.0);
+    const auto robot = chain.capsules(loop.robot.position());
+    rossini_core::Capsule point{base.inverse() * hand, base.inverse() * hand, 0.0};
+    std::vector<rossini_core::Capsule> moving;
+    for (std::size_t k = 0; k < robot.size(); ++k)
+      if (chain.linkCapsules()[k].segment != rossini_core::LinkCapsule::kRoot) moving.push_back(robot[k]);
+    const auto pair = rossini_core::minimumDistance(moving, {point});
+    loop.separation.min_distance = pair.closest.distance;
+    loop.separation.closest_robot_point = base * pair.closest.on_first;
+    loop.separation.direction = base.linear() * pair.closest.direction;
+    loop.separation.human_speed =
+        travelled > 0.0 && travelled < 0.7 ? -(base.linear() * pair.closest.direction).y() : 0.0;
+    loop.separation.human_speed = std::max(0.0, loop.separation.human_speed);
+    ControlInputs in;
+    in.time = loop.t;
+    in.q = loop.robot.position();
+    in.q_dot = loop.robot.velocity();
+    SeparationInput sep = loop.separation;
+    sep.stamp = loop.t - age;
+    in.separation = sep;
+    const ControlOutput out = loop.controller.step(in);
+    loop.robot.commandVelocity(std::vector<double>(out.q_dot_cmd.data(), out.q_dot_cmd.data() + out.q_dot_cmd.size()));
+    loop.robot.step();
+    loop.t += kPeriod;
+    closest = std::min(closest, pair.closest.distance);
+    ASSERT_EQ(out.points.size(), 1u) << "one row, from RS4";
+    ++rows;
+    const ControlPoint& p = out.points[0];
+    ASSERT_EQ(p.name.rfind("rs4:", 0), 0u) << p.name;
+    rossini_core::SsmParameters ssm = loop.options.ssm;
+    ssm.reaction_time += age + loop.options.separation_frame_period;
+    ASSERT_NEAR(
+        p.v_max,
+        rossini_core::maxRobotSpeed(pair.closest.distance - loop.options.separation_distance_margin,
+                                    std::max(loop.separation.human_speed, loop.options.human_bound.max_speed), ssm),
+        1e-12);
+    ASSERT_LE((p.jacobian * out.q_dot_cmd)(0), p.v_max + 1e-9) << "t=" << loop.t;
+    if (out.scaling.binding == "iso:" + p.name) ++bound;
+  }
+  EXPECT_GT(bound, 0) << "the RS4 row must have slowed the robot (closest " << closest << " m)";
+  EXPECT_GT(closest, loop.options.ssm.constantTerms()) << "the robot stays outside C + Z_d + Z_r";
+  RecordProperty("rs4_row_cycles", rows);
+  RecordProperty("rs4_row_bound_cycles", bound);
+}
+
+TEST(ExecutionController, RS4PerLinkSeparationGivesOneRowPerMovingLinkAndUnknownLinksStop) {
+  seedPlanner(3);
+  Loop loop;
+  loop.controller.follow(loop.plan());
+  for (int i = 0; i < 100; ++i) loop.cycle();
+  const rossini_core::KinematicChain chain = loop.lab.model.chain();
+  const Eigen::Isometry3d base = loop.lab.arm.base_pose.isometry();
+  const auto capsules = chain.capsules(loop.robot.position());
+  // A human voxel 0.5 m above every link's first capsule point: each moving link gets its row.
+  SeparationInput sep = loop.separation;
+  sep.human_speed = 0.4;
+  std::size_t moving = 0;
+  for (std::size_t k = 0; k < capsules.size(); ++k) {
+    LinkSeparationInput l;
+    l.link = chain.linkCapsules()[k].link;
+    l.distance = 0.5;
+    l.robot_point = base * capsules[k].a;
+    l.direction = base.linear() * Vec3::UnitZ();
+    sep.links.push_back(l);
+    if (chain.linkCapsules()[k].segment != rossini_core::LinkCapsule::kRoot) ++moving;
+  }
+  const double age = 0.03;
+  sep.stamp = loop.t - age;
+  std::size_t unknown = 0;
+  const auto rows = loop.controller.separationPoints(sep, loop.robot.position(), loop.t, &unknown);
+  EXPECT_EQ(unknown, 0u);
+  ASSERT_EQ(rows.size(), moving) << "one row per moving link, none for the base";
+  rossini_core::SsmParameters ssm = loop.options.ssm;
+  ssm.reaction_time += age + loop.options.separation_frame_period;
+  for (const auto& r : rows) {
+    EXPECT_EQ(r.name.rfind("rs4:", 0), 0u);
+    EXPECT_NEAR(r.v_max,
+                rossini_core::maxRobotSpeed(0.5 - loop.options.separation_distance_margin,
+                                            std::max(0.4, loop.options.human_bound.max_speed), ssm),
+                1e-12);
+  }
+  // An entry with no human voxel (distance +inf) gives no row; a link the chain does not have stops the robot.
+  sep.links.front().distance = std::numeric_limits<double>::infinity();
+  EXPECT_LE(loop.controller.separationPoints(sep, loop.robot.position(), loop.t).size(), moving);
+  sep.links.push_back(sep.links.back());
+  sep.links.back().link = "gripper_of_another_robot";
+  loop.separation = sep;
+  loop.separation.stamp = loop.t;
+  ControlInputs in;
+  in.time = loop.t;
+  in.q = loop.robot.position();
+  in.q_dot = loop.robot.velocity();
+  in.separation = loop.separation;
+  in.shells = loop.shells;
+  in.shells->stamp = loop.t;
+  const ControlOutput out = loop.controller.step(in);
+  EXPECT_EQ(out.q_dot_cmd.norm(), 0.0);
+  EXPECT_EQ(out.hold_cause, HoldCause::Separation);
+  EXPECT_NE(out.hold_reason.find("gripper_of_another_robot"), std::string::npos) << out.hold_reason;
 }
 
 TEST(ExecutionController, ReplaceKeepsTheTrajectoryTimeAndClearHolds) {

@@ -468,6 +468,26 @@ void SeparationMonitor::closestPoints(SeparationResult* res) const {
   }
 }
 
+void SeparationMonitor::linkClearances(const std::vector<rossini_core::Capsule>& robot, SeparationResult* res) const {
+  // Per link, the closest human voxel to the padded capsule (the region markRobot labels robot): the rows of
+  // (3.16) need each link's own distance and direction, not only the closest pair of the whole robot.
+  res->links.assign(robot.size(), LinkClearance{});
+  for (auto& l : res->links) l.distance = std::numeric_limits<double>::infinity();
+  for (std::uint32_t h : impl_->human) {
+    const Vec3 c = centre(h).cast<double>();
+    for (std::size_t k = 0; k < robot.size(); ++k) {
+      const auto axis = rossini_core::closestPointOnSegment(c, robot[k].a, robot[k].b);
+      const double d = axis.distance - (robot[k].radius + params_.robot_padding);
+      if (d >= res->links[k].distance) continue;
+      LinkClearance& l = res->links[k];
+      l.distance = d;
+      l.human_point = c;
+      l.direction = axis.distance > 1e-9 ? Vec3((c - axis.closest) / axis.distance) : Vec3::Zero();
+      l.robot_point = axis.closest + l.direction * (robot[k].radius + params_.robot_padding);
+    }
+  }
+}
+
 void SeparationMonitor::estimateHumanSpeed(SeparationResult* res) {
   // The human voxels' centroid velocity along -n_RH, first-order filter.
   const auto& human_occupied = impl_->human_occupied;
@@ -543,6 +563,7 @@ const SeparationResult& SeparationMonitor::update(const std::vector<CameraCloud>
   clusterHumans(&res);
   addShadowedVoxels(&res);
   closestPoints(&res);
+  linkClearances(robot, &res);
   estimateHumanSpeed(&res);
   limitSpeed(&res);
   tree_stale_ = true;

@@ -67,6 +67,14 @@ class CheckRs4Sim(unittest.TestCase):
         self.assertAlmostEqual(n, 1.0, places=3)
         self.assertGreaterEqual(m.max_robot_speed, 0.0)
         self.assertTrue(0.0 <= m.delta_s <= 1.0)
+        # per link: the arm's links by name, each with its own closest human voxel; the nearest link's distance is
+        # not farther than d_min by more than one voxel diagonal (d_min joins voxel centres, the links' entries
+        # reach the padded capsules)
+        names = [l.link for l in m.links]
+        self.assertIn("wrist_3_link", names, names)
+        finite = [l.distance for l in m.links if math.isfinite(l.distance)]
+        self.assertTrue(finite, "no link has a human voxel")
+        self.assertLessEqual(min(finite), m.min_distance + math.sqrt(3) * 0.05 + 1e-6)
         self.assertIn(False, self.stops, "the latched stop was never released")
         rospy.loginfo("valid at sim %.2f s: d_min %.3f m, %d human voxels, %d robot voxels, %d occluded",
                       t_ok, m.min_distance, m.human_voxels, m.robot_voxels, m.occluded_voxels)

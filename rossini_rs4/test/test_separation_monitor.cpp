@@ -157,6 +157,41 @@ TEST(SeparationMonitor, HumanBoxAtKnownDistance) {
   }
 }
 
+TEST(SeparationMonitor, EveryLinkGetsItsClosestHumanVoxel) {
+  // The robot of two capsules: the column (kRobot) and a short arm pointing away from the human (-x). Per link,
+  // the distance is from the closest human voxel centre to the padded capsule's surface: within half a voxel
+  // diagonal of the true surface distance less the padding; the closest link's entry is RS4's closest pair's
+  // region (not farther than d_min by more than a voxel diagonal), and its direction is robot -> human (+x).
+  const MonitorParams p = params();
+  const Capsule arm{{-0.2, 0.0, 1.2}, {-0.6, 0.0, 1.2}, 0.06};
+  SeparationMonitor m(p);
+  double t = 0.0;
+  Scene empty{{kFloor}, {kRobot, arm}};
+  for (int i = 0; i < p.background_frames; ++i) {
+    m.update(renderAll(empty, kBehindRobot, t), {kRobot, arm}, t);
+    t += 1.0 / 24.0;
+  }
+  ASSERT_TRUE(m.backgroundReady());
+  const double near_x = 0.6;
+  const auto& r = m.update(renderAll(Scene{{kFloor, human(near_x)}, {kRobot, arm}}, kBehindRobot, t), {kRobot, arm}, t);
+  ASSERT_TRUE(r.valid) << r.reason;
+  ASSERT_EQ(r.links.size(), 2u);
+  const double column_truth = near_x - kRobot.radius - p.robot_padding;
+  EXPECT_NEAR(r.links[0].distance, column_truth, 0.5 * kVoxelDiagonal);
+  EXPECT_GT(r.links[0].direction.x(), 0.8);
+  EXPECT_NEAR(r.links[0].direction.norm(), 1.0, 1e-9);
+  EXPECT_NEAR((r.links[0].human_point - r.links[0].robot_point).norm(), r.links[0].distance, 1e-6);
+  // the arm's nearest point is its root end (x = -0.2): the human face is 0.8 m from it in x
+  const double arm_truth = near_x + 0.2 - arm.radius - p.robot_padding;
+  EXPECT_GE(r.links[1].distance, arm_truth - 0.5 * kVoxelDiagonal);
+  EXPECT_GT(r.links[1].distance, r.links[0].distance + 0.1);
+  EXPECT_LE(r.links[0].distance, r.min_distance + kVoxelDiagonal);
+  // no human: every link's distance is +inf
+  const auto& none = m.update(renderAll(empty, kBehindRobot, t + 1.0), {kRobot, arm}, t + 1.0);
+  ASSERT_EQ(none.links.size(), 2u);
+  EXPECT_TRUE(std::isinf(none.links[0].distance) && std::isinf(none.links[1].distance));
+}
+
 TEST(SeparationMonitor, HumanOccludingPartOfTheRobot) {
   // Camera A looks at the robot through the human; camera B sees the gap from the side and camera C the far
   // side of the robot (without C, the voxels behind the robot for B in A's human shadow are seen by no camera

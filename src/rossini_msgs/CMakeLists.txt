@@ -9,6 +9,7 @@ add_message_files(FILES
   HumanCommand.msg
   HumanSkeleton.msg
   HumanState.msg
+  LinkSeparation.msg
   ScalingState.msg
   SceneObject.msg
   SceneObjects.msg

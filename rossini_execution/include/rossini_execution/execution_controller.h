@@ -20,6 +20,16 @@
 /// the human), then the rows of (3.16) as they are (only the points inside their protective distance are
 /// held back: a far link may swing toward him while the near one leaves).
 ///
+/// RS4 channel (section 4.2.4, "the trajectory scaling exploits the data computed by the RS4"): besides RS4's stop
+/// and its global bound delta_s, RS4's output gives ISO/TS 15066 rows of (3.16), one per moving link from RS4's
+/// per-link separation (the link's closest human voxel): J_r = n^T J(q, x_R) (eq. 4.1, 3.17) at the link's point x_R,
+/// with v_max of eq. 3.14 at that distance minus `separation_distance_margin` (voxel quantisation) and the human speed
+/// max(RS4's v_h, human_bound.max_speed) (RS4's v_h alone with human_bound.max_acceleration = 0, the thesis' model:
+/// RS4's filtered centroid speed lags a walk and misses a reaching hand), and with the detection in the reaction time:
+/// T_r + the separation's age + one frame period (ISO/TS 15066's T_r covers the sensing). A Separation without per-link
+/// entries gives one row from RS4's closest pair, attached to the moving link nearest to x_R. The shells' rows stay;
+/// each channel alone bounds the speed toward the human.
+///
 /// beta is raised only when the human shells keep alpha at or below alpha_min (an ISO row binds or the
 /// protective stop holds): not for input faults, not when RS4's delta_s is the bound (a new path cannot
 /// raise RS4's global bound), and not when the robot's own acceleration rows are (after a merge, at the
@@ -39,6 +49,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -60,6 +71,13 @@ struct ExecutionControllerOptions {
   /// slowed to rest by them stops this much outside the protective distance, and tracking noise or its own
   /// one-cycle lag do not carry it into the protective stop (where only retreating is allowed, if at all)
   double speed_limit_margin = 0.0;
+  /// RS4's closest pair gives an ISO/TS 15066 row (see the file comment); needs use_separation
+  bool use_separation_rows = true;
+  /// [m] >= 0 subtracted from RS4's d_min before eq. 3.14: d_min joins voxel centres, so the true surfaces can be
+  /// up to half a voxel diagonal nearer on each side (sqrt(3) x the voxel edge in all)
+  double separation_distance_margin = 0.0866;
+  /// [s] > 0 RS4's frame period: a change is seen at most one frame after it happens
+  double separation_frame_period = 1.0 / 24.0;
   /// what the operator can do while the robot stops (the protective stop's braking envelope)
   HumanMotionBound human_bound;
   /// Checks the options against a chain of `dof` joints; throws std::invalid_argument whose message starts
@@ -77,6 +95,14 @@ struct HumanShells {
   std::vector<rossini_core::Vec3> velocities;  ///< [m/s] one per capsule
 };
 
+/// One link's entry of RS4's per-link separation, in `world`.
+struct LinkSeparationInput {
+  std::string link;
+  double distance = std::numeric_limits<double>::infinity();    ///< [m]; +inf: no human voxel
+  rossini_core::Vec3 robot_point = rossini_core::Vec3::Zero();  ///< [m] on the link (RS4's padded capsule)
+  rossini_core::Vec3 direction = rossini_core::Vec3::Zero();    ///< unit robot -> human; zero: undefined
+};
+
 /// RS4's output relevant to the scaling.
 struct SeparationInput {
   double stamp = 0.0;  ///< [s]
@@ -84,6 +110,21 @@ struct SeparationInput {
   bool stop = false;
   double delta_s = 0.0;
   std::string reason;
+  /// [m] d_min between the closest human and robot voxels; +inf when RS4 sees no human
+  double min_distance = std::numeric_limits<double>::infinity();
+  rossini_core::Vec3 closest_robot_point = rossini_core::Vec3::Zero();  ///< [m] x_R in `world`
+  rossini_core::Vec3 direction = rossini_core::Vec3::Zero();  ///< n_RH, unit robot -> human in `world`; zero: undefined
+  double human_speed = 0.0;                                   ///< [m/s] v_h toward the robot (>= 0)
+  std::vector<LinkSeparationInput> links;                     ///< per link; empty: only the closest pair
+
+  /// A valid separation at `stamp` [s] without a stop, bound `delta_s`, and no human seen.
+  static SeparationInput clear(double stamp, double delta_s = 1.0) {
+    SeparationInput s;
+    s.stamp = stamp;
+    s.valid = true;
+    s.delta_s = delta_s;
+    return s;
+  }
 };
 
 struct ControlInputs {
@@ -143,6 +184,12 @@ class ExecutionController {
   void hold(const std::string& reason) { hold_ = reason; }
 
   ControlOutput step(const ControlInputs& in);
+
+  /// The ISO/TS 15066 rows of RS4's separation at configuration q and cycle time `time` (see the file comment):
+  /// one per moving link with a finite distance and a direction, named "rs4:<link>"; entries naming a link the chain
+  /// does not have are skipped (and counted in `unknown_links`).
+  std::vector<ControlPoint> separationPoints(const SeparationInput& separation, const Eigen::VectorXd& q, double time,
+                                             std::size_t* unknown_links = nullptr) const;
 
   bool hasTrajectory() const { return !trajectory_.empty(); }
   double s() const { return s_; }

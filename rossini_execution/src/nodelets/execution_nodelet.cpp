@@ -165,6 +165,9 @@ class ExecutionNodelet : public nodelet::Nodelet {
     c.use_shells = optionalParam(pnh, "use_shells", c.use_shells);
     c.retreat_in_protective_stop = optionalParam(pnh, "retreat_in_protective_stop", c.retreat_in_protective_stop);
     c.speed_limit_margin = optionalParam(pnh, "speed_limit_margin", c.speed_limit_margin);
+    c.use_separation_rows = optionalParam(pnh, "use_separation_rows", c.use_separation_rows);
+    c.separation_distance_margin = optionalParam(pnh, "separation_distance_margin", c.separation_distance_margin);
+    c.separation_frame_period = optionalParam(pnh, "separation_frame_period", c.separation_frame_period);
     c.human_bound.max_speed = optionalParam(pnh, "human_max_speed", c.human_bound.max_speed);
     c.human_bound.max_acceleration = optionalParam(pnh, "human_max_acceleration", c.human_bound.max_acceleration);
     c.goal_tolerance = optionalParam(pnh, "goal_tolerance", c.goal_tolerance);
@@ -211,6 +214,23 @@ class ExecutionNodelet : public nodelet::Nodelet {
     s.stop = msg->stop;
     s.delta_s = msg->delta_s;
     s.reason = msg->reason;
+    if (msg->header.frame_id != cell_.frame) {
+      s.valid = false;
+      s.reason = "separation in frame '" + msg->header.frame_id + "', expected '" + cell_.frame + "'";
+    }
+    s.min_distance = msg->min_distance;
+    s.closest_robot_point =
+        rossini_core::Vec3(msg->closest_robot_point.x, msg->closest_robot_point.y, msg->closest_robot_point.z);
+    s.direction = rossini_core::Vec3(msg->direction.x, msg->direction.y, msg->direction.z);
+    s.human_speed = msg->human_speed;
+    for (const auto& l : msg->links) {
+      LinkSeparationInput in;
+      in.link = l.link;
+      in.distance = l.distance;
+      in.robot_point = rossini_core::Vec3(l.robot_point.x, l.robot_point.y, l.robot_point.z);
+      in.direction = rossini_core::Vec3(l.direction.x, l.direction.y, l.direction.z);
+      s.links.push_back(in);
+    }
     std::lock_guard<std::mutex> lock(mutex_);
     separation_ = s;
   }

@@ -66,6 +66,14 @@ struct CameraCloud {
   std::vector<Eigen::Vector3f> points;  ///< [m] in `world`; NaN/Inf points are ignored
 };
 
+/// One robot link's closest human voxel (mirrors rossini_msgs/LinkSeparation; the link is the index of its capsule).
+struct LinkClearance {
+  double distance = 0.0;  ///< [m] human voxel centre to the padded capsule's surface; +inf when there is no human voxel
+  Vec3 robot_point = Vec3::Zero();  ///< [m] closest point of the padded capsule's surface
+  Vec3 human_point = Vec3::Zero();  ///< [m] the human voxel's centre
+  Vec3 direction = Vec3::Zero();    ///< unit, robot -> human; zero when undefined
+};
+
 /// The result of one update (mirrors rossini_msgs/Separation).
 struct SeparationResult {
   bool valid = false;
@@ -75,10 +83,11 @@ struct SeparationResult {
   double min_distance = 0.0;  ///< [m] +inf when there is no human voxel
   Vec3 closest_human = Vec3::Zero();
   Vec3 closest_robot = Vec3::Zero();
-  Vec3 direction = Vec3::Zero();  ///< n_RH (eq. 4.1), zero when undefined
-  double human_speed = 0.0;       ///< [m/s] filtered, >= 0
-  double max_robot_speed = 0.0;   ///< [m/s] eq. 3.14
-  double delta_s = 0.0;           ///< [-] in [0, 1]
+  Vec3 direction = Vec3::Zero();     ///< n_RH (eq. 4.1), zero when undefined
+  double human_speed = 0.0;          ///< [m/s] filtered, >= 0
+  double max_robot_speed = 0.0;      ///< [m/s] eq. 3.14
+  double delta_s = 0.0;              ///< [-] in [0, 1]
+  std::vector<LinkClearance> links;  ///< one per robot capsule given to update(), in that order
   bool contact = false;
   std::uint32_t occupied_voxels = 0, occluded_voxels = 0, human_voxels = 0, robot_voxels = 0;
   std::uint32_t background_voxels = 0, human_clusters = 0;
@@ -137,6 +146,7 @@ class SeparationMonitor {
   void addShadowedVoxels(SeparationResult* res);
   bool isRobotSurface(int x, int y, int z) const;
   void closestPoints(SeparationResult* res) const;
+  void linkClearances(const std::vector<rossini_core::Capsule>& robot, SeparationResult* res) const;
   void estimateHumanSpeed(SeparationResult* res);
   void limitSpeed(SeparationResult* res);
   void decide(SeparationResult* res, bool all_fused, bool learning, std::ostringstream& reason) const;

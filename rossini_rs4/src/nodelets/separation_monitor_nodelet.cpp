@@ -285,6 +285,18 @@ class SeparationMonitorNodelet : public nodelet::Nodelet {
     msg->direction.y = r.direction.y();
     msg->direction.z = r.direction.z();
     msg->human_speed = r.human_speed;
+    const auto& link_capsules = chain_->linkCapsules();
+    for (std::size_t k = 0; k < r.links.size() && k < link_capsules.size(); ++k) {
+      rossini_msgs::LinkSeparation l;
+      l.link = link_capsules[k].link;
+      l.distance = r.links[k].distance;
+      l.robot_point = toPoint(r.links[k].robot_point);
+      l.human_point = toPoint(r.links[k].human_point);
+      l.direction.x = r.links[k].direction.x();
+      l.direction.y = r.links[k].direction.y();
+      l.direction.z = r.links[k].direction.z();
+      msg->links.push_back(l);
+    }
     msg->max_robot_speed = msg->stop ? 0.0 : r.max_robot_speed;
     msg->delta_s = msg->stop ? 0.0 : r.delta_s;
     msg->occupied_voxels = r.occupied_voxels;

@@ -11,6 +11,7 @@ geometry_msgs/Vector3 direction      # n_RH = (x_H - x_R) / d_min, unit vector r
 float64 human_speed                  # [m/s] v_h, filtered human speed toward the robot (>= 0)
 float64 max_robot_speed              # [m/s] v_r,max, robot speed toward the human allowed by eq. 3.14 (>= 0)
 float64 delta_s                      # [-] in [0, 1]: upper bound of the scaling factor alpha in (3.16); 0 when stop
+LinkSeparation[] links               # per robot link (in the robot model's capsule order): its closest human voxel
 uint32 occupied_voxels               # voxels observed occupied in the monitored volume
 uint32 occluded_voxels               # voxels of the monitored volume that no camera observes
 uint32 human_voxels                  # voxels labelled human (occupied non-robot non-background, plus unexplained occluded)

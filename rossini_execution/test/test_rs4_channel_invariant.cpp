@@ -1,0 +1,326 @@
+/// The safety invariant of the RS4 channel (issue 14 item 3), in one process and in lock step, without a ROS
+/// master: the simulated depth cameras of the lab cell (rossini_sim::DepthCameraSimulator) render the true robot and
+/// the true human at 24 Hz; RS4's core (rossini_rs4::SeparationMonitor) fuses them, and its Separation reaches the
+/// execution layer's controller (ExecutionController, shells OFF: RS4 is the only channel) `kRs4Latency` after the
+/// frame; the controller's command drives rossini_sim::RobotSimulator (the lab UR10e) at 500 Hz. The nodelets around
+/// these cores (clouds and TF, the Separation message) have their own tests (rs4_sim, rs4_inputs, execution_inputs).
+///
+/// Each seed is one episode: RS4 learns the empty cell (the robot at its start configuration), then the robot goes
+/// from one task's goal to another's while an operator walks up to the bench at 0.8-1.6 m/s and reaches over it
+/// with the right hand toward a random point at 0.5-1.5 m/s. Checked at every control cycle in which the robot
+/// moves (a joint faster than 1e-3 rad/s), against the simulator's ground truth:
+///  1. for every moving link, the commanded speed of its point closest to the true human toward him is at most
+///     v_max of eq. 3.14 at the true distance and the true human speed toward that point, with ISO/TS 15066's
+///     reaction time of this channel: the robot's control period + the age of the separation used + one frame
+///     period (the detection is part of T_r); margin 1e-6 m/s;
+///  2. no true contact (link capsules against the unpadded human capsules);
+///  3. a cycle that used a separation with stop = true commands exactly zero.
+/// Counts are printed and written as JUnit properties. `--seeds N --first-seed S` (default 100 from 1); the bench
+/// (./rossini bench) runs 1000 more.
+#include "rossini_execution/dynamic_planner.h"
+#include "rossini_execution/execution_controller.h"
+
+#include "lab_fixture.h"
+
+#include <rossini_core/ssm.h>
+#include <rossini_rs4/separation_monitor.h>
+#include <rossini_sim/depth_camera_simulator.h>
+#include <rossini_sim/human_simulator.h>
+#include <rossini_sim/robot_simulator.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <deque>
+#include <limits>
+#include <random>
+#include <string>
+#include <vector>
+
+using namespace rossini_execution;
+using rossini_core::Capsule;
+using rossini_core::Vec3;
+
+namespace {
+
+constexpr double kPeriod = 0.002;         ///< [s] 500 Hz control
+constexpr double kFramePeriod = 1 / 24.;  ///< [s] the lab cameras' rate
+constexpr double kRs4Latency = 0.03;      ///< [s] from a frame to its Separation at the controller
+constexpr double kEpisode = 2.5;          ///< [s] after RS4 has learned the empty cell
+constexpr double kMoving = 1e-3;          ///< [rad/s]
+
+int g_seeds = 100;
+int g_first_seed = 1;
+
+struct Tally {
+  long cycles = 0, moving = 0, rows = 0, violations = 0, contacts = 0, stop_cycles = 0, stop_violations = 0;
+  long rs4_rows = 0, rs4_bound = 0, frames = 0;
+  double max_ratio = 0.0;           ///< commanded speed toward the true human / its v_max, over moving cycles
+  double min_true_distance = 1e9;   ///< [m] link to human while moving
+  double rs4_ms = 0.0, render_ms = 0.0;
+};
+
+/// One camera: the simulator and its cloud in `world`.
+struct Camera {
+  rossini_sim::DepthCameraSimulator sim;
+  std::vector<std::uint8_t> buffer;
+  rossini_rs4::CameraCloud render(const std::vector<Capsule>& capsules, double stamp, const std::string& name) {
+    sim.setCapsules(capsules);
+    buffer.resize(static_cast<std::size_t>(sim.width() * sim.height()) * 12);
+    sim.render(buffer.data(), 12);
+    rossini_rs4::CameraCloud c;
+    c.camera = name;
+    c.stamp = stamp;
+    const Eigen::Isometry3d pose = sim.config().optical_pose;
+    c.origin = pose.translation();
+    c.points.reserve(static_cast<std::size_t>(sim.width() * sim.height()));
+    const float* f = reinterpret_cast<const float*>(buffer.data());
+    for (int i = 0; i < sim.width() * sim.height(); ++i) {
+      const Eigen::Vector3f p(f[3 * i], f[3 * i + 1], f[3 * i + 2]);
+      c.points.push_back(p.allFinite() ? Eigen::Vector3f((pose * p.cast<double>()).cast<float>()) : p);
+    }
+    return c;
+  }
+};
+
+SeparationInput toInput(const rossini_rs4::SeparationResult& r, const rossini_core::KinematicChain& chain) {
+  SeparationInput s;
+  s.stamp = r.stamp;
+  s.valid = r.valid;
+  s.stop = r.stop;
+  s.reason = r.reason;
+  s.delta_s = r.stop ? 0.0 : r.delta_s;
+  s.min_distance = r.min_distance;
+  s.closest_robot_point = r.closest_robot;
+  s.direction = r.direction;
+  s.human_speed = r.human_speed;
+  for (std::size_t k = 0; k < r.links.size(); ++k) {
+    LinkSeparationInput l;
+    l.link = chain.linkCapsules()[k].link;
+    l.distance = r.links[k].distance;
+    l.robot_point = r.links[k].robot_point;
+    l.direction = r.links[k].direction;
+    s.links.push_back(l);
+  }
+  return s;
+}
+
+double uniform(std::mt19937& rng, double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); }
+
+void runEpisode(unsigned seed, Tally& T) {
+  using Clock = std::chrono::steady_clock;
+  static const rossini_execution_test::Lab lab;
+  static const rossini_core::KinematicChain chain = lab.model.chain();
+  static const rossini_core::HumanModel human_model =
+      rossini_core::loadHumanModel(rossini_execution_test::kDescriptionDir + "/human/human.yaml");
+  std::mt19937 rng(seed);
+  const Eigen::Isometry3d base = lab.arm.base_pose.isometry();
+
+  // Robot: from one task's goal to another's.
+  std::vector<Eigen::VectorXd> goals;
+  for (const auto& t : lab.cell.tasks)
+    if (!t.goals.empty()) goals.push_back(t.goals.back());
+  const std::size_t from = std::uniform_int_distribution<std::size_t>(0, goals.size() - 1)(rng);
+  std::size_t to = std::uniform_int_distribution<std::size_t>(0, goals.size() - 2)(rng);
+  if (to >= from) ++to;
+  ExecutionControllerOptions o;
+  o.limits.qd_max = lab.checker.chain().velocityLimits();
+  o.limits.qd_min = -o.limits.qd_max;
+  o.limits.qdd_max = lab.model.accelerationLimits();
+  o.limits.qdd_min = -o.limits.qdd_max;
+  o.limits.T_r = kPeriod;
+  o.ssm = rossini_core::ssmPreset("table4_3");
+  o.use_shells = false;
+  o.use_separation = true;
+  o.input_timeout = 0.2;
+  o.separation_frame_period = kFramePeriod;
+  ExecutionController controller(chain, base, o);
+  rossini_sim::RobotSimulator robot(
+      rossini_sim::RobotSimulatorConfig::fromModel(lab.model, lab.checker.chain(), 1.0 / kPeriod, 25), goals[from]);
+  {
+    seedPlanner(seed);
+    JointSpacePlanner planner(lab.checker, {1.0, 0.005, true});
+    DynamicPlannerOptions po;
+    po.qd_max = o.limits.qd_max;
+    po.qdd_max = o.limits.qdd_max;
+    DynamicPlanner dp(lab.checker, planner, po);
+    ASSERT_EQ(dp.start(robot.position(), goals[to]), "") << "seed " << seed;
+    controller.follow(dp.trajectory());
+  }
+
+  // Operator: walks up to the bench, then reaches over it.
+  std::map<std::string, rossini_core::Aabb> areas;
+  for (const auto& a : lab.cell.areas) areas[a.id] = a.box;
+  rossini_sim::HumanScript script;
+  script.start_position = Vec3(uniform(rng, -1.0, 1.0), uniform(rng, -2.0, -1.4), 0.0);
+  script.start_yaw = M_PI / 2;
+  rossini_sim::HumanSegment walk;
+  walk.type = rossini_sim::HumanSegment::Type::WalkTo;
+  walk.point = Vec3(uniform(rng, -0.6, 0.6), uniform(rng, -0.85, -0.7), 0.0);
+  walk.speed = uniform(rng, 0.8, 1.6);
+  rossini_sim::HumanSegment reach;
+  reach.type = rossini_sim::HumanSegment::Type::Reach;
+  reach.wrist = 'r';
+  reach.point = Vec3(walk.point.x() + uniform(rng, -0.4, 0.4), uniform(rng, -0.3, 0.25), uniform(rng, 0.95, 1.4));
+  reach.speed = uniform(rng, 0.5, 1.5);
+  rossini_sim::HumanSegment stand;
+  stand.type = rossini_sim::HumanSegment::Type::Stand;
+  stand.duration = 1e9;
+  script.segments = {walk, reach, stand};
+  rossini_sim::HumanSimulator human(human_model, script, areas);
+  const auto no_links = [](const std::string&) { return std::optional<Vec3>(); };
+
+  // RS4 on the lab's four cameras; it learns the empty cell first.
+  static std::vector<Camera> cameras;
+  if (cameras.empty())
+    for (const auto& spec : lab.cell.cameras)
+      cameras.push_back({rossini_sim::DepthCameraSimulator(rossini_sim::DepthCameraConfig::fromSpec(spec),
+                                                           lab.cell.static_geometry),
+                         {}});
+  rossini_rs4::MonitorParams mp;
+  mp.bounds = lab.cell.bounds;
+  for (const auto& spec : lab.cell.cameras) mp.max_range = std::max(mp.max_range, spec.max_range);
+  rossini_rs4::SeparationMonitor rs4(mp);
+  auto robotCapsules = [&](const Eigen::VectorXd& q) {
+    std::vector<Capsule> out;
+    for (const auto& c : chain.capsules(q)) out.push_back({base * c.a, base * c.b, c.radius});
+    return out;
+  };
+  auto frame = [&](double stamp, const std::vector<Capsule>& human_capsules) {
+    const std::vector<Capsule> robot_capsules = robotCapsules(robot.position());
+    std::vector<Capsule> all = robot_capsules;
+    all.insert(all.end(), human_capsules.begin(), human_capsules.end());
+    const auto t0 = Clock::now();
+    std::vector<rossini_rs4::CameraCloud> clouds;
+    for (std::size_t c = 0; c < cameras.size(); ++c)
+      clouds.push_back(cameras[c].render(all, stamp, lab.cell.cameras[c].name));
+    const auto t1 = Clock::now();
+    const rossini_rs4::SeparationResult r = rs4.update(clouds, robot_capsules, stamp);
+    T.render_ms += std::chrono::duration<double, std::milli>(t1 - t0).count();
+    T.rs4_ms += std::chrono::duration<double, std::milli>(Clock::now() - t1).count();
+    ++T.frames;
+    return r;
+  };
+  double t = 0.0;
+  for (int i = 0; i < mp.background_frames; ++i, t += kFramePeriod) frame(t, {});
+  ASSERT_TRUE(rs4.backgroundReady());
+
+  std::deque<std::pair<double, SeparationInput>> in_flight;  // (delivery time, separation)
+  std::optional<SeparationInput> separation;
+  double next_frame = t;
+  std::vector<Vec3> previous_joints = human.jointPositions();
+  const double end = t + kEpisode;
+  while (t < end) {
+    const std::vector<Vec3> joints = human.jointPositions();
+    const std::vector<Capsule> human_capsules = human_model.capsulesAt(joints);
+    if (t >= next_frame - 1e-9) {
+      in_flight.emplace_back(t + kRs4Latency, toInput(frame(t, human_capsules), chain));
+      next_frame += kFramePeriod;
+    }
+    while (!in_flight.empty() && in_flight.front().first <= t + 1e-9) {
+      separation = in_flight.front().second;
+      in_flight.pop_front();
+    }
+    ControlInputs in;
+    in.time = t;
+    in.q = robot.position();
+    in.q_dot = robot.velocity();
+    in.separation = separation;
+    const ControlOutput out = controller.step(in);
+    ++T.cycles;
+    for (const auto& p : out.points)
+      if (p.name.rfind("rs4:", 0) == 0) ++T.rs4_rows;
+    if (out.scaling.binding.rfind("iso:rs4:", 0) == 0) ++T.rs4_bound;
+    if (separation && separation->stop) {
+      ++T.stop_cycles;
+      if (out.q_dot_cmd.norm() != 0.0) ++T.stop_violations;
+    }
+    const bool moving = out.q_dot_cmd.cwiseAbs().maxCoeff() > kMoving;
+    if (moving) {
+      ++T.moving;
+      // The true human capsules' velocities from the simulator's joints (one step of finite differences).
+      std::vector<Vec3> human_velocity;
+      for (const auto& spec : human_model.capsules) {
+        const std::size_t a = human_model.jointIndex(spec.a), b = human_model.jointIndex(spec.b);
+        const Vec3 va = (joints[a] - previous_joints[a]) / kPeriod, vb = (joints[b] - previous_joints[b]) / kPeriod;
+        human_velocity.push_back(va.norm() >= vb.norm() ? va : vb);
+      }
+      rossini_core::SsmParameters ssm = o.ssm;
+      ssm.reaction_time += (separation ? t - separation->stamp : 0.0) + kFramePeriod;
+      const auto poses = chain.linkPoses(robot.position());
+      const auto links = chain.capsules(robot.position());
+      std::vector<Capsule> human_root;
+      for (const auto& c : human_capsules) human_root.push_back({base.inverse() * c.a, base.inverse() * c.b, c.radius});
+      for (std::size_t k = 0; k < links.size(); ++k) {
+        const auto& lc = chain.linkCapsules()[k];
+        if (lc.segment == rossini_core::LinkCapsule::kRoot) continue;
+        const auto best = rossini_core::minimumDistance({links[k]}, human_root);
+        const double d = best.closest.distance;
+        T.min_true_distance = std::min(T.min_true_distance, d);
+        if (d <= 0.0) {
+          ++T.contacts;
+          continue;
+        }
+        const Vec3& n = best.closest.direction;
+        const auto J = chain.pointJacobian(robot.position(), lc.segment, poses[lc.segment].inverse() * best.closest.on_first);
+        const double toward = n.dot(J.topRows<3>() * out.q_dot_cmd);
+        const double v_h = std::max(0.0, -(base.linear().transpose() * human_velocity[best.second]).dot(n));
+        const double v_max = rossini_core::maxRobotSpeed(d, v_h, ssm);
+        ++T.rows;
+        if (toward > v_max + 1e-6) ++T.violations;
+        if (v_max > 1e-9) T.max_ratio = std::max(T.max_ratio, toward / v_max);
+      }
+    }
+    robot.commandVelocity(std::vector<double>(out.q_dot_cmd.data(), out.q_dot_cmd.data() + out.q_dot_cmd.size()));
+    robot.step();
+    previous_joints = joints;
+    human.step(kPeriod, no_links);
+    t += kPeriod;
+  }
+}
+
+}  // namespace
+
+TEST(Rs4ChannelInvariant, TheTrueHumanNeverSeesTheRobotFasterThanVmax) {
+  Tally T;
+  const auto start = std::chrono::steady_clock::now();
+  for (int s = g_first_seed; s < g_first_seed + g_seeds; ++s) {
+    runEpisode(static_cast<unsigned>(s), T);
+    if (HasFatalFailure()) return;
+    if ((s - g_first_seed + 1) % 20 == 0)
+      std::printf("[rs4_channel_invariant] %d/%d seeds, %ld cycles, violations %ld, contacts %ld, stop violations %ld\n",
+                  s - g_first_seed + 1, g_seeds, T.cycles, T.violations, T.contacts, T.stop_violations);
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::printf(
+      "[rs4_channel_invariant] seeds %d, cycles %ld (robot moving in %ld), true-human rows checked %ld, violations %ld, "
+      "contacts %ld, RS4 rows %ld (binding alpha in %ld cycles), RS4-stop cycles %ld (non-zero commands %ld), max "
+      "speed toward the human / v_max %.3f, min true distance while moving %.3f m, %ld frames (render %.1f ms, RS4 "
+      "%.1f ms per frame), %.0f s wall\n",
+      g_seeds, T.cycles, T.moving, T.rows, T.violations, T.contacts, T.rs4_rows, T.rs4_bound, T.stop_cycles,
+      T.stop_violations, T.max_ratio, T.min_true_distance, T.frames, T.render_ms / std::max(1L, T.frames),
+      T.rs4_ms / std::max(1L, T.frames), wall);
+  RecordProperty("seeds", g_seeds);
+  RecordProperty("cycles", static_cast<int>(T.cycles));
+  RecordProperty("rows_checked", static_cast<int>(T.rows));
+  RecordProperty("violations", static_cast<int>(T.violations));
+  RecordProperty("contacts", static_cast<int>(T.contacts));
+  RecordProperty("rs4_bound_cycles", static_cast<int>(T.rs4_bound));
+  EXPECT_EQ(T.violations, 0);
+  EXPECT_EQ(T.contacts, 0);
+  EXPECT_EQ(T.stop_violations, 0);
+  EXPECT_GT(T.rs4_bound + T.stop_cycles, 0) << "RS4 never slowed or stopped the robot: the episodes test nothing";
+}
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  for (int i = 1; i + 1 < argc; ++i) {
+    if (std::string(argv[i]) == "--seeds") g_seeds = std::atoi(argv[i + 1]);
+    if (std::string(argv[i]) == "--first-seed") g_first_seed = std::atoi(argv[i + 1]);
+  }
+  return RUN_ALL_TESTS();
+}
