@@ -39,7 +39,8 @@ add_dependencies(scene_map ${catkin_EXPORTED_TARGETS})
 # Benchmark (built, not run by the tests).
 add_executable(bench_perception bench/bench_perception.cpp)
 target_link_libraries(bench_perception rossini_perception_core)
-target_compile_definitions(bench_perception PRIVATE ROSSINI_DESCRIPTION_DIR="${rossini_description_SOURCE_PREFIX}")
+target_compile_definitions(bench_perception PRIVATE ROSSINI_DESCRIPTION_DIR="${rossini_description_SOURCE_PREFIX}"
+  PERCEPTION_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 if(rossini_sim_FOUND)
   # Makes data/references/<job>/task_<id>.txt from the simulator's work_at template (README.md).

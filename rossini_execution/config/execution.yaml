@@ -7,6 +7,7 @@ use_separation: true        # require RS4 (delta_s, stop)
 use_separation_rows: true   # RS4's closest pair gives an ISO/TS 15066 row of (3.16) (execution_controller.h)
 separation_distance_margin: 0.0866  # [m] sqrt(3) x RS4's 0.05 m voxel edge, subtracted from d_min before eq. 3.14
 separation_frame_period: 0.0417     # [s] RS4's frame period (24 Hz cameras), added with the separation's age to T_r
+separation_direction_cone: 1.5708   # [rad] each RS4 row bounds the speed toward every direction within this of n
 use_shells: true            # require the perception's human shells
 retreat_in_protective_stop: false   # true: in the protective stop the robot may move if its braking envelope stays no closer to the human than holding
 speed_limit_margin: 0.0     # [m] the ISO/TS 15066 rows bring the robot to rest this far outside the protective distance

@@ -51,6 +51,8 @@ void ExecutionControllerOptions::validate(std::size_t dof) const {
     throw std::invalid_argument("speed_limit_margin must be in [0, 0.1) m");
   if (!(separation_distance_margin >= 0.0 && separation_distance_margin < 0.5))
     throw std::invalid_argument("separation_distance_margin must be in [0, 0.5) m");
+  if (!(separation_direction_cone >= 0.0 && separation_direction_cone <= M_PI))
+    throw std::invalid_argument("separation_direction_cone must be in [0, pi] rad");
   if (!(separation_frame_period > 0.0 && separation_frame_period <= 1.0))
     throw std::invalid_argument("separation_frame_period must be in (0, 1] s");
   try {
@@ -203,8 +205,25 @@ void ExecutionController::protectiveStop(const ControlInputs& in, const HumanShe
       "; holds (no point toward the human: " + away_refused + "; rows of (3.16): " + rows_refused + ")";
 }
 
+namespace {
+
+/// The unit vector within `cone` [rad] of n along which v is largest (n, v in the same frame; n unit).
+rossini_core::Vec3 worstDirection(const rossini_core::Vec3& n, const rossini_core::Vec3& v, double cone) {
+  const double speed = v.norm();
+  if (speed < 1e-12) return n;
+  const rossini_core::Vec3 u = v / speed;
+  const double angle = std::acos(std::clamp(u.dot(n), -1.0, 1.0));
+  if (angle <= cone) return u;
+  const rossini_core::Vec3 side = u - u.dot(n) * n;
+  if (side.norm() < 1e-12) return n;  // v points straight away from the human: any cone edge gives the same
+  return std::cos(cone) * n + std::sin(cone) * side.normalized();
+}
+
+}  // namespace
+
 std::vector<ControlPoint> ExecutionController::separationPoints(const SeparationInput& sep, const Eigen::VectorXd& q,
-                                                                double time, std::size_t* unknown_links) const {
+                                                                double time, const Eigen::VectorXd& q_prime,
+                                                                std::size_t* unknown_links) const {
   std::vector<ControlPoint> out;
   if (unknown_links) *unknown_links = 0;
   rossini_core::SsmParameters ssm = options_.ssm;
@@ -217,18 +236,32 @@ std::vector<ControlPoint> ExecutionController::separationPoints(const Separation
       options_.human_bound.max_acceleration > 0.0 ? std::max(measured, options_.human_bound.max_speed) : measured;
   const auto poses = chain_.linkPoses(q);
   const auto& links = chain_.linkCapsules();
+  const auto capsules = chain_.capsules(q);
+  const bool directed = q_prime.size() == static_cast<Eigen::Index>(chain_.dof());
+  // Rows at RS4's point and at both ends of the link's axis (a rigid link's axis points move at velocities between
+  // those of its ends), each along the direction within separation_direction_cone of RS4's n in which that point
+  // moves fastest under this cycle's q': RS4's closest voxel may be another part of the operator than the truly
+  // closest one (the RS4 channel's invariant saw 44-73 deg between them), so the row bounds the speed toward every
+  // direction of the cone, not only toward n.
   auto row = [&](std::size_t k, double distance, const rossini_core::Vec3& point_world,
                  const rossini_core::Vec3& direction_world) {
-    const rossini_core::Vec3 x_r = base_inverse_ * point_world;
     const rossini_core::Vec3 n = (base_inverse_.linear() * direction_world).normalized();
-    ControlPoint p;
-    p.name = "rs4:" + links[k].link;
-    p.distance = std::max(0.0, distance);
-    p.human_speed = v_h;
-    const auto J = chain_.pointJacobian(q, links[k].segment, poses[links[k].segment].inverse() * x_r);
-    p.jacobian = n.transpose() * J.topRows<3>();
-    p.v_max = rossini_core::maxRobotSpeed(p.distance - options_.separation_distance_margin, p.human_speed, ssm);
-    out.push_back(p);
+    const double v_max =
+        rossini_core::maxRobotSpeed(std::max(0.0, distance) - options_.separation_distance_margin, v_h, ssm);
+    const rossini_core::Vec3 points[3] = {base_inverse_ * point_world, capsules[k].a, capsules[k].b};
+    const char* suffix[3] = {"", ":a", ":b"};
+    for (int i = 0; i < 3; ++i) {
+      ControlPoint p;
+      p.name = "rs4:" + links[k].link + suffix[i];
+      p.distance = std::max(0.0, distance);
+      p.human_speed = v_h;
+      const auto J = chain_.pointJacobian(q, links[k].segment, poses[links[k].segment].inverse() * points[i]);
+      const rossini_core::Vec3 u =
+          directed ? worstDirection(n, J.topRows<3>() * q_prime, options_.separation_direction_cone) : n;
+      p.jacobian = u.transpose() * J.topRows<3>();
+      p.v_max = v_max;
+      out.push_back(p);
+    }
   };
   auto usable = [](double d, const rossini_core::Vec3& x, const rossini_core::Vec3& n) {
     return std::isfinite(d) && x.allFinite() && n.allFinite() && n.norm() > 0.5;
@@ -248,7 +281,6 @@ std::vector<ControlPoint> ExecutionController::separationPoints(const Separation
   if (!usable(sep.min_distance, sep.closest_robot_point, sep.direction)) return out;
   // Only the closest pair: attach x_R to the moving link whose capsule is nearest to it.
   const rossini_core::Vec3 x_r = base_inverse_ * sep.closest_robot_point;
-  const auto capsules = chain_.capsules(q);
   std::optional<std::size_t> nearest;
   double nearest_distance = std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k < capsules.size(); ++k) {
@@ -295,10 +327,6 @@ ControlOutput ExecutionController::step(const ControlInputs& in) {
       for (auto& p : out.points)
         p.v_max = rossini_core::maxRobotSpeed(p.distance - options_.speed_limit_margin, p.human_speed, options_.ssm);
   }
-  if (why.empty() && options_.use_separation && options_.use_separation_rows) {
-    const auto rows = separationPoints(*in.separation, in.q, in.time);
-    out.points.insert(out.points.end(), rows.begin(), rows.end());
-  }
   if (why.empty() && trajectory_.empty()) {
     why = "idle: no trajectory";
     cause = HoldCause::Idle;
@@ -320,6 +348,10 @@ ControlOutput ExecutionController::step(const ControlInputs& in) {
     const Eigen::VectorXd q_ref = trajectory_.position(std::min(s_, end));
     direction = options_.tracking_gain * (q_ref - in.q);
     if (!settling) direction += trajectory_.velocity(s_);
+  }
+  if (why.empty() && options_.use_separation && options_.use_separation_rows) {
+    const auto rows = separationPoints(*in.separation, in.q, in.time, direction);
+    out.points.insert(out.points.end(), rows.begin(), rows.end());
   }
   ScalingInput si;
   si.q_prime = direction;

@@ -411,19 +411,20 @@ TEST(ExecutionController, RS4ClosestPairAloneBoundsTheSpeedTowardTheHuman) {
     loop.robot.step();
     loop.t += kPeriod;
     closest = std::min(closest, pair.closest.distance);
-    ASSERT_EQ(out.points.size(), 1u) << "one row, from RS4";
-    ++rows;
-    const ControlPoint& p = out.points[0];
-    ASSERT_EQ(p.name.rfind("rs4:", 0), 0u) << p.name;
+    ASSERT_EQ(out.points.size(), 3u) << "three rows from RS4's closest pair (its point and the link's axis ends)";
     rossini_core::SsmParameters ssm = loop.options.ssm;
     ssm.reaction_time += age + loop.options.separation_frame_period;
-    ASSERT_NEAR(
-        p.v_max,
-        rossini_core::maxRobotSpeed(pair.closest.distance - loop.options.separation_distance_margin,
-                                    std::max(loop.separation.human_speed, loop.options.human_bound.max_speed), ssm),
-        1e-12);
-    ASSERT_LE((p.jacobian * out.q_dot_cmd)(0), p.v_max + 1e-9) << "t=" << loop.t;
-    if (out.scaling.binding == "iso:" + p.name) ++bound;
+    for (const ControlPoint& p : out.points) {
+      ++rows;
+      ASSERT_EQ(p.name.rfind("rs4:", 0), 0u) << p.name;
+      ASSERT_NEAR(
+          p.v_max,
+          rossini_core::maxRobotSpeed(pair.closest.distance - loop.options.separation_distance_margin,
+                                      std::max(loop.separation.human_speed, loop.options.human_bound.max_speed), ssm),
+          1e-12);
+      ASSERT_LE((p.jacobian * out.q_dot_cmd)(0), p.v_max + 1e-9) << "t=" << loop.t;
+      if (out.scaling.binding == "iso:" + p.name) ++bound;
+    }
   }
   EXPECT_GT(bound, 0) << "the RS4 row must have slowed the robot (closest " << closest << " m)";
   EXPECT_GT(closest, loop.options.ssm.constantTerms()) << "the robot stays outside C + Z_d + Z_r";
@@ -455,9 +456,9 @@ TEST(ExecutionController, RS4PerLinkSeparationGivesOneRowPerMovingLinkAndUnknown
   const double age = 0.03;
   sep.stamp = loop.t - age;
   std::size_t unknown = 0;
-  const auto rows = loop.controller.separationPoints(sep, loop.robot.position(), loop.t, &unknown);
+  const auto rows = loop.controller.separationPoints(sep, loop.robot.position(), loop.t, {}, &unknown);
   EXPECT_EQ(unknown, 0u);
-  ASSERT_EQ(rows.size(), moving) << "one row per moving link, none for the base";
+  ASSERT_EQ(rows.size(), 3 * moving) << "three rows per moving link (RS4's point, the axis ends), none for the base";
   rossini_core::SsmParameters ssm = loop.options.ssm;
   ssm.reaction_time += age + loop.options.separation_frame_period;
   for (const auto& r : rows) {
@@ -468,8 +469,8 @@ TEST(ExecutionController, RS4PerLinkSeparationGivesOneRowPerMovingLinkAndUnknown
                 1e-12);
   }
   // An entry with no human voxel (distance +inf) gives no row; a link the chain does not have stops the robot.
-  sep.links.front().distance = std::numeric_limits<double>::infinity();
-  EXPECT_LE(loop.controller.separationPoints(sep, loop.robot.position(), loop.t).size(), moving);
+  sep.links.back().distance = std::numeric_limits<double>::infinity();  // the last link moves
+  EXPECT_EQ(loop.controller.separationPoints(sep, loop.robot.position(), loop.t).size(), 3 * moving - 3);
   sep.links.push_back(sep.links.back());
   sep.links.back().link = "gripper_of_another_robot";
   loop.separation = sep;

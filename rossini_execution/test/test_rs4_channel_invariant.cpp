@@ -59,9 +59,10 @@ int g_first_seed = 1;
 struct Tally {
   long cycles = 0, moving = 0, rows = 0, violations = 0, contacts = 0, stop_cycles = 0, stop_violations = 0;
   long rs4_rows = 0, rs4_bound = 0, frames = 0;
-  double max_ratio = 0.0;           ///< commanded speed toward the true human / its v_max, over moving cycles
-  double min_true_distance = 1e9;   ///< [m] link to human while moving
+  double max_ratio = 0.0;          ///< commanded speed toward the true human / its v_max, over moving cycles
+  double min_true_distance = 1e9;  ///< [m] link to human while moving
   double rs4_ms = 0.0, render_ms = 0.0;
+  std::vector<std::string> first_violations;  ///< per violating seed, its first violation
 };
 
 /// One camera: the simulator and its cloud in `world`.
@@ -178,9 +179,9 @@ void runEpisode(unsigned seed, Tally& T) {
   static std::vector<Camera> cameras;
   if (cameras.empty())
     for (const auto& spec : lab.cell.cameras)
-      cameras.push_back({rossini_sim::DepthCameraSimulator(rossini_sim::DepthCameraConfig::fromSpec(spec),
-                                                           lab.cell.static_geometry),
-                         {}});
+      cameras.push_back(
+          {rossini_sim::DepthCameraSimulator(rossini_sim::DepthCameraConfig::fromSpec(spec), lab.cell.static_geometry),
+           {}});
   rossini_rs4::MonitorParams mp;
   mp.bounds = lab.cell.bounds;
   for (const auto& spec : lab.cell.cameras) mp.max_range = std::max(mp.max_range, spec.max_range);
@@ -214,6 +215,7 @@ void runEpisode(unsigned seed, Tally& T) {
   double next_frame = t;
   std::vector<Vec3> previous_joints = human.jointPositions();
   const double end = t + kEpisode;
+  bool violated = false;
   while (t < end) {
     const std::vector<Vec3> joints = human.jointPositions();
     const std::vector<Capsule> human_capsules = human_model.capsulesAt(joints);
@@ -266,12 +268,34 @@ void runEpisode(unsigned seed, Tally& T) {
           continue;
         }
         const Vec3& n = best.closest.direction;
-        const auto J = chain.pointJacobian(robot.position(), lc.segment, poses[lc.segment].inverse() * best.closest.on_first);
+        const auto J =
+            chain.pointJacobian(robot.position(), lc.segment, poses[lc.segment].inverse() * best.closest.on_first);
         const double toward = n.dot(J.topRows<3>() * out.q_dot_cmd);
         const double v_h = std::max(0.0, -(base.linear().transpose() * human_velocity[best.second]).dot(n));
         const double v_max = rossini_core::maxRobotSpeed(d, v_h, ssm);
         ++T.rows;
-        if (toward > v_max + 1e-6) ++T.violations;
+        if (toward > v_max + 1e-6) {
+          ++T.violations;
+          if (!violated) {
+            violated = true;
+            double rs4_d = std::numeric_limits<double>::quiet_NaN(), angle = rs4_d, offset = rs4_d;
+            for (const auto& l : separation->links)
+              if (l.link == lc.link) {
+                rs4_d = l.distance;
+                angle = std::acos(std::clamp((base.linear() * n).dot(l.direction), -1.0, 1.0)) * 180.0 / M_PI;
+                offset = (l.robot_point - base * best.closest.on_first).norm();
+              }
+            char line[400];
+            std::snprintf(line, sizeof line,
+                          "seed %u t %.3f s %s: toward %.3f > v_max %.3f m/s at true d %.3f m, v_h %.2f m/s; RS4 (age "
+                          "%.3f s): link d %.3f m, its direction %.0f deg and point %.3f m from the true ones, d_min "
+                          "%.3f m, %s; alpha %.2f (%s)",
+                          seed, t, lc.link.c_str(), toward, v_max, d, v_h, t - separation->stamp, rs4_d, angle, offset,
+                          separation->min_distance, separation->valid ? "valid" : separation->reason.c_str(),
+                          out.scaling.alpha, out.scaling.binding.c_str());
+            T.first_violations.push_back(line);
+          }
+        }
         if (v_max > 1e-9) T.max_ratio = std::max(T.max_ratio, toward / v_max);
       }
     }
@@ -292,18 +316,21 @@ TEST(Rs4ChannelInvariant, TheTrueHumanNeverSeesTheRobotFasterThanVmax) {
     runEpisode(static_cast<unsigned>(s), T);
     if (HasFatalFailure()) return;
     if ((s - g_first_seed + 1) % 20 == 0)
-      std::printf("[rs4_channel_invariant] %d/%d seeds, %ld cycles, violations %ld, contacts %ld, stop violations %ld\n",
-                  s - g_first_seed + 1, g_seeds, T.cycles, T.violations, T.contacts, T.stop_violations);
+      std::printf(
+          "[rs4_channel_invariant] %d/%d seeds, %ld cycles, violations %ld, contacts %ld, stop violations %ld\n",
+          s - g_first_seed + 1, g_seeds, T.cycles, T.violations, T.contacts, T.stop_violations);
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::printf(
-      "[rs4_channel_invariant] seeds %d, cycles %ld (robot moving in %ld), true-human rows checked %ld, violations %ld, "
+      "[rs4_channel_invariant] seeds %d, cycles %ld (robot moving in %ld), true-human rows checked %ld, violations "
+      "%ld, "
       "contacts %ld, RS4 rows %ld (binding alpha in %ld cycles), RS4-stop cycles %ld (non-zero commands %ld), max "
       "speed toward the human / v_max %.3f, min true distance while moving %.3f m, %ld frames (render %.1f ms, RS4 "
       "%.1f ms per frame), %.0f s wall\n",
       g_seeds, T.cycles, T.moving, T.rows, T.violations, T.contacts, T.rs4_rows, T.rs4_bound, T.stop_cycles,
       T.stop_violations, T.max_ratio, T.min_true_distance, T.frames, T.render_ms / std::max(1L, T.frames),
       T.rs4_ms / std::max(1L, T.frames), wall);
+  for (const auto& v : T.first_violations) std::printf("[rs4_channel_invariant] violation: %s\n", v.c_str());
   RecordProperty("seeds", g_seeds);
   RecordProperty("cycles", static_cast<int>(T.cycles));
   RecordProperty("rows_checked", static_cast<int>(T.rows));

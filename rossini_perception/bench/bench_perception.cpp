@@ -3,8 +3,10 @@
 //    cloud) — it runs on every skeleton, 240 Hz; target <= 50 us.
 //  - fuseVoxels of a 400-voxel cloud (24 Hz, per camera frame).
 //  - robot shell update of the lab's UR10e with joint velocities (jacobian-based padding).
-//  - one OE-DTW step against a 10 s reference sampled at 50 Hz (500 samples, 6 features); target <= 0.5 ms.
+//  - one OE-DTW step against a 10 s reference sampled at 50 Hz (500 samples, 6 features), and against the longest
+//    reference the compositions use (data/references/lab/task_1.txt); target <= 0.5 ms.
 // Prints a markdown table (median and p99 of single-call times).
+#include "rossini_perception/human_monitor.h"
 #include "rossini_perception/oe_dtw.h"
 #include "rossini_perception/safety_shells.h"
 
@@ -97,6 +99,18 @@ int main(int argc, char** argv) {
         dtw.step(x);
         sink += dtw.completion();
       }));
+  // The longest reference the compositions use (lab task 1 and the work shift's T7-T9: t_H 25 s at 50 Hz).
+  const TaskReference longest = loadTaskReference(std::string(PERCEPTION_DIR) + "/data/references/lab/task_1.txt");
+  const Eigen::Index m = longest.trajectory.samples.cols();
+  OpenEndDtw lab_dtw(longest.trajectory);
+  rows.push_back(timeIt("one OE-DTW step against lab task 1's reference (" + std::to_string(m) + " samples, 25 s)",
+                        20000, 500.0, [&](int i) {
+                          const Eigen::Index j = static_cast<Eigen::Index>(i) % (2 * m);
+                          if (j == 0) lab_dtw.reset();
+                          for (int f = 0; f < 6; ++f) x[f] = longest.trajectory.samples(f, j / 2) + noise(rng) * 0.005;
+                          lab_dtw.step(x);
+                          sink += lab_dtw.completion();
+                        }));
 
   std::printf("\n### bench_perception\n\n| operation | median [us] | p99 [us] | target [us] |\n|---|---:|---:|---:|\n");
   for (const auto& r : rows) {

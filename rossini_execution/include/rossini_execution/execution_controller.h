@@ -21,14 +21,16 @@
 /// held back: a far link may swing toward him while the near one leaves).
 ///
 /// RS4 channel (section 4.2.4, "the trajectory scaling exploits the data computed by the RS4"): besides RS4's stop
-/// and its global bound delta_s, RS4's output gives ISO/TS 15066 rows of (3.16), one per moving link from RS4's
+/// and its global bound delta_s, RS4's output gives ISO/TS 15066 rows of (3.16), per moving link from RS4's
 /// per-link separation (the link's closest human voxel): J_r = n^T J(q, x_R) (eq. 4.1, 3.17) at the link's point x_R,
 /// with v_max of eq. 3.14 at that distance minus `separation_distance_margin` (voxel quantisation) and the human speed
 /// max(RS4's v_h, human_bound.max_speed) (RS4's v_h alone with human_bound.max_acceleration = 0, the thesis' model:
 /// RS4's filtered centroid speed lags a walk and misses a reaching hand), and with the detection in the reaction time:
-/// T_r + the separation's age + one frame period (ISO/TS 15066's T_r covers the sensing). A Separation without per-link
-/// entries gives one row from RS4's closest pair, attached to the moving link nearest to x_R. The shells' rows stay;
-/// each channel alone bounds the speed toward the human.
+/// T_r + the separation's age + one frame period (ISO/TS 15066's T_r covers the sensing). Each link gets rows at RS4's
+/// point and at both ends of its axis, each along the direction within `separation_direction_cone` of n in which the
+/// point moves fastest this cycle. A Separation without per-link entries gives these rows from RS4's closest pair,
+/// attached to the moving link nearest to x_R. The shells' rows stay; each channel alone bounds the speed toward the
+/// human.
 ///
 /// beta is raised only when the human shells keep alpha at or below alpha_min (an ISO row binds or the
 /// protective stop holds): not for input faults, not when RS4's delta_s is the bound (a new path cannot
@@ -78,6 +80,9 @@ struct ExecutionControllerOptions {
   double separation_distance_margin = 0.0866;
   /// [s] > 0 RS4's frame period: a change is seen at most one frame after it happens
   double separation_frame_period = 1.0 / 24.0;
+  /// [rad] in [0, pi]: each RS4 row bounds the point's speed along every direction within this angle of RS4's n
+  /// (RS4's closest voxel may be another part of the operator than the truly closest one)
+  double separation_direction_cone = M_PI / 2;
   /// what the operator can do while the robot stops (the protective stop's braking envelope)
   HumanMotionBound human_bound;
   /// Checks the options against a chain of `dof` joints; throws std::invalid_argument whose message starts
@@ -188,7 +193,9 @@ class ExecutionController {
   /// The ISO/TS 15066 rows of RS4's separation at configuration q and cycle time `time` (see the file comment):
   /// one per moving link with a finite distance and a direction, named "rs4:<link>"; entries naming a link the chain
   /// does not have are skipped (and counted in `unknown_links`).
+  /// `q_prime`: this cycle's direction q' (what alpha scales; empty: the rows use RS4's n as it is).
   std::vector<ControlPoint> separationPoints(const SeparationInput& separation, const Eigen::VectorXd& q, double time,
+                                             const Eigen::VectorXd& q_prime = {},
                                              std::size_t* unknown_links = nullptr) const;
 
   bool hasTrajectory() const { return !trajectory_.empty(); }

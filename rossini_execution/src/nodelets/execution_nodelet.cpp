@@ -168,6 +168,7 @@ class ExecutionNodelet : public nodelet::Nodelet {
     c.use_separation_rows = optionalParam(pnh, "use_separation_rows", c.use_separation_rows);
     c.separation_distance_margin = optionalParam(pnh, "separation_distance_margin", c.separation_distance_margin);
     c.separation_frame_period = optionalParam(pnh, "separation_frame_period", c.separation_frame_period);
+    c.separation_direction_cone = optionalParam(pnh, "separation_direction_cone", c.separation_direction_cone);
     c.human_bound.max_speed = optionalParam(pnh, "human_max_speed", c.human_bound.max_speed);
     c.human_bound.max_acceleration = optionalParam(pnh, "human_max_acceleration", c.human_bound.max_acceleration);
     c.goal_tolerance = optionalParam(pnh, "goal_tolerance", c.goal_tolerance);
