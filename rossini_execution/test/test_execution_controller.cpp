@@ -38,15 +38,9 @@ struct Loop {
 
   static ExecutionControllerOptions makeOptions(const Lab& lab, bool retreat_in_protective_stop,
                                                 double speed_limit_margin) {
-    ExecutionControllerOptions o;
+    ExecutionControllerOptions o = lab.controllerOptions(kPeriod);
     o.retreat_in_protective_stop = retreat_in_protective_stop;
     o.speed_limit_margin = speed_limit_margin;
-    o.limits.qd_max = lab.checker.chain().velocityLimits();
-    o.limits.qd_min = -o.limits.qd_max;
-    o.limits.qdd_max = lab.model.accelerationLimits();
-    o.limits.qdd_min = -o.limits.qdd_max;
-    o.limits.T_r = kPeriod;
-    o.ssm = rossini_core::ssmPreset("table4_3");
     return o;
   }
 

@@ -128,13 +128,7 @@ void runEpisode(unsigned seed, Tally& T) {
   const std::size_t from = std::uniform_int_distribution<std::size_t>(0, goals.size() - 1)(rng);
   std::size_t to = std::uniform_int_distribution<std::size_t>(0, goals.size() - 2)(rng);
   if (to >= from) ++to;
-  ExecutionControllerOptions o;
-  o.limits.qd_max = lab.checker.chain().velocityLimits();
-  o.limits.qd_min = -o.limits.qd_max;
-  o.limits.qdd_max = lab.model.accelerationLimits();
-  o.limits.qdd_min = -o.limits.qdd_max;
-  o.limits.T_r = kPeriod;
-  o.ssm = rossini_core::ssmPreset("table4_3");
+  ExecutionControllerOptions o = lab.controllerOptions(kPeriod);
   o.use_shells = false;
   o.use_separation = true;
   o.input_timeout = 0.2;
