@@ -61,7 +61,10 @@ class ReschedulingStrategy : public SchedulingStrategy {
   static void reschedule(ScheduleState& s, double now) {
     // Alg. 2: the robot is idle in the level while the human is still busy. Fill the human's remaining time in
     // the level (t_res of T_H plus the nominal times of its queued level tasks) with tasks of future levels
-    // whose precedences are all done (split / fill / concat).
+    // whose precedences are all done (split / fill / concat). A task in an area the human occupies (isHA) is not
+    // anticipated: the execution layer keeps the robot out of that area (avoid_areas), so the task would fail and
+    // go to the human by Alg. 3 (the work shift suite caught J1 growing by T6 that way once perception reported
+    // the areas).
     double budget = s.humanRemaining(now);
     for (const auto& t : s.levels[s.level].human) budget += s.nominal(t, Agent::Human);
     std::vector<std::string> moved;
@@ -69,7 +72,9 @@ class ReschedulingStrategy : public SchedulingStrategy {
       auto& q = s.levels[l].robot;
       for (auto it = q.begin(); it != q.end();) {
         const double t = s.nominal(*it, Agent::Robot);
-        if (t <= budget && s.unfinishedPredecessors(*it) == 0) {
+        const std::string& area = s.job.tasks[s.job.taskIndex(*it)].area;
+        const bool isHA = !area.empty() && std::count(s.occupied_areas.begin(), s.occupied_areas.end(), area);
+        if (t <= budget && !isHA && s.unfinishedPredecessors(*it) == 0) {
           budget -= t;
           moved.push_back(*it);
           s.levels[s.level].robot.push_back(*it);

@@ -136,6 +136,15 @@ TEST(DynamicScheduler, RescheduleFillsTheHumansRemainingTime) {
   // Without monitoring, t_res = t_H - elapsed = 10 s < t_RC: the delay is invisible and nothing moves.
   slow.monitored = false;
   EXPECT_NEAR(simulateJob(job, a, SchedulerVariant::Rescheduling, slow, {}).makespan, 55.0, 1e-9);
+  // C in the area the human works in (isHA): not anticipated, the robot waits for the level as the baseline does.
+  slow.monitored = true;
+  Job shared = job;
+  shared.tasks[2].area = "1";
+  const auto in_area = simulateJob(shared, a, SchedulerVariant::Rescheduling, slow, {});
+  expectValidExecution(shared, in_area);
+  for (const auto& e : in_area.events)
+    EXPECT_FALSE(e.kind == SchedulerEvent::Kind::Reassigned && e.agent == Agent::Robot) << e.what;
+  EXPECT_NEAR(in_area.makespan, 55.0, 1e-9);
 }
 
 TEST(DynamicScheduler, DelegateAndReassignOfSection27) {

@@ -83,9 +83,15 @@ HumanSegment readSegment(const Field& f, std::size_t index, const HumanScriptCon
       }
       s.duration = f["duration"].positive();
       const Field m = f["motion"];
-      m.allowKeys({"amplitude", "period"});
-      s.motion.amplitude = m["amplitude"].nonNegative();
-      s.motion.period = m["period"].positive();
+      if (m.has("task")) {  // the task's own wrist path (TaskMotion), played once over the duration
+        m.allowKeys({"task", "amplitude"});
+        s.motion.task = m["task"].id();
+        s.motion.amplitude = m["amplitude"].nonNegative();
+      } else {
+        m.allowKeys({"amplitude", "period"});
+        s.motion.amplitude = m["amplitude"].nonNegative();
+        s.motion.period = m["period"].positive();
+      }
       break;
     }
     case Type::Stand:
