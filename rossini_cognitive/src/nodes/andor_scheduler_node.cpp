@@ -32,8 +32,10 @@ struct Params {
   int successes_per_level = 10;
   double tick_rate = 20.0;
   bool shutdown_when_done = false;
-  /// The job starts only when /cognitive/task_events has this many subscribers: a listener that must see
-  /// the whole job (a run recorder, a test) is not raced by a job that ends within a second of sim time.
+  /// The job starts only when /cognitive/task_events has this many subscribers and (if > 0) the operator's
+  /// HumanCommand publisher (HMI, human_agent) is connected: a listener that must see the whole job (a run
+  /// recorder, a test) is not raced by a job that ends within a second of sim time, and the operator's first
+  /// "done" is not sent before its connection to this node exists (ROS 1 drops it then).
   int wait_for_event_subscribers = 0;
 };
 
@@ -88,6 +90,11 @@ class AndOrSchedulerNode {
       if (events_.subscribers() < static_cast<std::uint32_t>(params_.wait_for_event_subscribers)) {
         ROS_INFO_THROTTLE(5.0, "andor_scheduler: waiting for %d subscriber(s) of %s before the job starts",
                           params_.wait_for_event_subscribers, topics::kTaskEvents.c_str());
+        return;
+      }
+      if (params_.wait_for_event_subscribers > 0 && command_sub_.getNumPublishers() == 0) {
+        ROS_INFO_THROTTLE(5.0, "andor_scheduler: waiting for the operator's publisher on %s before the job starts",
+                          topics::kHumanCommand.c_str());
         return;
       }
       started_ = true;
