@@ -226,6 +226,15 @@ std::vector<ControlPoint> ExecutionController::separationPoints(const Separation
                                                                 std::size_t* unknown_links) const {
   std::vector<ControlPoint> out;
   if (unknown_links) *unknown_links = 0;
+  auto usable = [](double d, const rossini_core::Vec3& x, const rossini_core::Vec3& n) {
+    return std::isfinite(d) && x.allFinite() && n.allFinite() && n.norm() > 0.5;
+  };
+  // Most cycles RS4 sees no human: no rows, and no kinematics to compute for them (this runs at the control rate).
+  const bool any = sep.links.empty() ? usable(sep.min_distance, sep.closest_robot_point, sep.direction)
+                                     : std::any_of(sep.links.begin(), sep.links.end(), [&](const auto& l) {
+                                         return usable(l.distance, l.robot_point, l.direction);
+                                       });
+  if (!any && !unknown_links) return out;
   rossini_core::SsmParameters ssm = options_.ssm;
   ssm.reaction_time += std::max(0.0, time - sep.stamp) + options_.separation_frame_period;
   // RS4's v_h is the filtered speed of the human voxels' centroid: it lags a walk by its filter constant and misses
@@ -262,9 +271,6 @@ std::vector<ControlPoint> ExecutionController::separationPoints(const Separation
       p.v_max = v_max;
       out.push_back(p);
     }
-  };
-  auto usable = [](double d, const rossini_core::Vec3& x, const rossini_core::Vec3& n) {
-    return std::isfinite(d) && x.allFinite() && n.allFinite() && n.norm() > 0.5;
   };
   if (!sep.links.empty()) {
     for (const auto& l : sep.links) {
