@@ -1,4 +1,7 @@
 #include "rossini_cognitive/dynamic_scheduler.h"
+#include <deque>
+#include <limits>
+#include <map>
 
 #include <algorithm>
 #include <stdexcept>
@@ -97,16 +100,52 @@ double ScheduleState::humanSpeedRatio(double now) const {
 }
 
 double ScheduleState::projectedMakespan(const std::vector<Level>& plan, double now) const {
-  // The time until both agents are done with what is left: in Alg. 6 levels are not barriers (each agent
-  // takes its next task once its precedences are done), so the longer agent's remaining work, with the
-  // human's queued tasks at the human's observed pace.
-  double h = humanRemaining(now), r = 0.0;
+  // The time until both agents are done with what is left. In Alg. 6 levels are not barriers: each agent takes
+  // its queued tasks in order, each once its predecessors are done. So the projection is that list schedule:
+  // the human from the end of his current task, at his observed pace, the robot from now, a task starting when
+  // its agent is free and its predecessors have ended. (Without the precedences, a job whose second level
+  // needs all of the first (Datalogic, Table 4.5) looked 10 s shorter with a human task moved to the robot at
+  // t = 0, although no schedule can end before the MILP's c.)
   const double pace = humanSpeedRatio(now);
+  std::deque<std::string> queue[2];
   for (std::size_t l = level; l < plan.size(); ++l) {
-    for (const auto& t : plan[l].human) h += nominal(t, Agent::Human) * pace;
-    for (const auto& t : plan[l].robot) r += nominal(t, Agent::Robot);
+    queue[0].insert(queue[0].end(), plan[l].human.begin(), plan[l].human.end());
+    queue[1].insert(queue[1].end(), plan[l].robot.begin(), plan[l].robot.end());
   }
-  return std::max(h, r);
+  double free_at[2] = {humanRemaining(now), 0.0};
+  std::map<std::string, double> end;  // projected end of the tasks not yet done [s from now]
+  if (human_task) end[*human_task] = free_at[0];
+  if (robot_task) end[*robot_task] = 0.0;
+  // When a task's predecessor is neither done, running nor projected yet (it waits later in a queue), the
+  // task waits for it; if both agents wait, the plan's order cannot be executed: the projection is infinite.
+  const auto readyAt = [&](const std::string& t, double* at) {
+    *at = 0.0;
+    if (t == kHomeTask) return true;
+    for (std::size_t p : job.predecessors(job.taskIndex(t))) {
+      const std::string& id = job.tasks[p].id;
+      if (isDone(id)) continue;
+      const auto e = end.find(id);
+      if (e == end.end()) return false;
+      *at = std::max(*at, e->second);
+    }
+    return true;
+  };
+  while (!queue[0].empty() || !queue[1].empty()) {
+    int best = -1;
+    double best_start = std::numeric_limits<double>::infinity();
+    for (int a = 0; a < 2; ++a) {
+      double ready = 0.0;
+      if (queue[a].empty() || !readyAt(queue[a].front(), &ready)) continue;
+      const double start = std::max(free_at[a], ready);
+      if (start < best_start) best_start = start, best = a;
+    }
+    if (best < 0) return std::numeric_limits<double>::infinity();
+    const std::string t = queue[best].front();
+    queue[best].pop_front();
+    free_at[best] = best_start + (best == 0 ? nominal(t, Agent::Human) * pace : nominal(t, Agent::Robot));
+    end[t] = free_at[best];
+  }
+  return std::max(free_at[0], free_at[1]);
 }
 
 bool ScheduleState::removeFromPlan(const std::string& task, Agent* owner, std::size_t* at_level) {

@@ -115,7 +115,8 @@ class PenaltyStrategy : public SchedulingStrategy {
           plan[s.level].robot.push_front(t);
           const Task& task = s.job.tasks[s.job.taskIndex(t)];
           const double dw = owner == Agent::Human ? task.robot.cost - task.human.cost : 0.0;
-          const double dG = dw + (s.projectedMakespan(plan, now) - before) * inv_tmax;
+          const double after = s.projectedMakespan(plan, now);
+          const double dG = dw + (after == before ? 0.0 : after - before) * inv_tmax;  // inf == inf: no change
           const bool isHA =
               !task.area.empty() && std::count(s.occupied_areas.begin(), s.occupied_areas.end(), task.area);
           const bool isFA = !task.area.empty() && s.failed_areas.count(task.area);

@@ -102,6 +102,16 @@ TEST(DynamicScheduler, SlowHumanInTheDatalogicJob) {
   expectValidExecution(job, base);
   expectValidExecution(job, penalty);
   EXPECT_LT(penalty.makespan, base.makespan);
+  // As the thesis narrates: both start with the nominal schedule, and the robot takes T2 and T6 only once the
+  // human is late. (With a projection that ignored the precedences, the robot took T2 at t = 0: the second
+  // box's tasks looked as if they could start before the first box was full.)
+  const auto first_robot = std::find_if(penalty.record.begin(), penalty.record.end(),
+                                        [](const ExecutedTask& e) { return e.agent == Agent::Robot; });
+  ASSERT_NE(first_robot, penalty.record.end());
+  EXPECT_EQ(first_robot->task, a.levels[0].robot.front());
+  EXPECT_EQ(agentOf(penalty, "2"), "robot");
+  EXPECT_EQ(agentOf(penalty, "6"), "robot");
+  EXPECT_EQ(agentOf(base, "2"), "human");
   std::printf("datalogic, late human: baseline %.1f s, penalty %.1f s, KPI %.1f %%\n", base.makespan, penalty.makespan,
               100.0 * (base.makespan - penalty.makespan) / penalty.makespan);
 }

@@ -108,7 +108,8 @@ struct ScheduleState {
   double humanRemaining(double now) const;
   /// updateG(t_real): the human's real / nominal time so far.
   double humanSpeedRatio(double now) const;
-  /// [s] time until both agents are done with `plan` (levels not barriers, the human at its observed pace).
+  /// [s] time until both agents are done with `plan`: the list schedule of both queues with the precedences
+  /// (levels not barriers, the human at its observed pace); infinite when the queues' order deadlocks.
   double projectedMakespan(const std::vector<Level>& plan, double now) const;
   /// Removes the task from the plan; tells who had it and in which level.
   bool removeFromPlan(const std::string& task, Agent* owner, std::size_t* level);

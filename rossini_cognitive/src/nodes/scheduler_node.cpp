@@ -3,6 +3,7 @@
 // human what to do (latched std_msgs/String), takes HumanCommand messages and HumanState monitoring, and
 // writes a run record per job (drawn by `rosrun rossini_cognitive gantt.py`). Job quality is carried from
 // job to job (updateJQ).
+#include <algorithm>
 #include "rossini_cognitive/ros_interface.h"
 #include "rossini_cognitive/run_record.h"
 
@@ -159,8 +160,21 @@ class SchedulerNode {
     scheduler_->setHumanMonitoring(remaining, areas);
   }
 
+  /// avoid_areas of a robot task: the occupied areas that some task of the job names. A job without areas
+  /// (Datalogic, Table 4.5: operator and robot fill one box together) keeps the robot out of none; the ISO/TS
+  /// 15066 rows keep them apart.
+  std::vector<std::string> areasToAvoid() const {
+    std::vector<std::string> areas;
+    if (!last_state_) return areas;
+    const Job& job = jobs_[job_index_];
+    for (const auto& a : last_state_->occupied_areas)
+      if (std::any_of(job.tasks.begin(), job.tasks.end(), [&](const auto& t) { return t.area == a; }))
+        areas.push_back(a);
+    return areas;
+  }
+
   void sendRobotTask(const std::string& task) {
-    const std::vector<std::string> areas = last_state_ ? last_state_->occupied_areas : std::vector<std::string>{};
+    const std::vector<std::string> areas = areasToAvoid();
     const bool sent = robot_.send(task, areas, [this](const std::string& t, const RobotTaskClient::Result& r) {
       publishEvent(t, Agent::Robot, r.success ? Event::SUCCEEDED : Event::FAILED, r.error, r.reason);
       if (!r.success) ROS_WARN("scheduler: robot task %s failed: %s", t.c_str(), r.reason.c_str());
