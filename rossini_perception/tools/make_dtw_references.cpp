@@ -102,6 +102,9 @@ int main(int argc, char** argv) {
         sim.step(dt, no_links);
       }
       if (count > 0) samples.push_back(sum / count);
+      if (samples.empty())
+        throw std::runtime_error("task " + id + ": the operator never occupied area " + ref.area +
+                                 " from its human_location (perception's AreaMonitor never reported it)");
       ref.trajectory.samples.resize(6, static_cast<Eigen::Index>(samples.size()));
       for (std::size_t c = 0; c < samples.size(); ++c)
         ref.trajectory.samples.col(static_cast<Eigen::Index>(c)) = samples[c];
