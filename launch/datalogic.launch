@@ -5,16 +5,17 @@
      the simulated depth cameras cam_nw, cam_ne, cam_top at 24 Hz, RS4 fusing them into the voxel map and giving
      the closest human and robot points (the ISO/TS 15066 rows of the RS4 channel), perception's safety shells
      and its OE-DTW human monitor (t_res for the scheduler), the MILP assignment and the dynamic scheduler,
-     the execution layer. As the thesis narrates, the operator is late in T1 and in T5: both take 22.5 s
-     (1.5 x t_H = 15 s), the others t_H. Run it once with scheduler:=baseline and once with the proposed
-     scheduler (penalty) to compare makespans (thesis: 75 s and 60 s, eq. 4.4). -->
+     the execution layer. As the thesis narrates, the operator is late in T1 and in T5 (t_H = 15 s): T1 takes 28 s
+     and T5 17 s (the thesis gives no durations; these make the baseline's makespan the thesis' 75 s, and T1 long
+     enough that the robot, done with T3 and T4 after 20-24 s, can take T2). Run it once with scheduler:=baseline
+     and once with the proposed scheduler (penalty) to compare makespans (thesis: 75 s and 60 s, eq. 4.4). -->
 <launch>
   <arg name="scheduler" default="penalty"/>
-  <arg name="human_durations" default="{'1': 22.5, '5': 22.5}" doc="YAML map task -> the operator's real duration [s]"/>
+  <arg name="human_durations" default="{'1': 28.0, '5': 17.0}" doc="YAML map task -> the operator's real duration [s]"/>
   <arg name="human_script" default="$(dirname)/datalogic/human_start.yaml"/>
   <arg name="real_time_factor" default="1.0"/>
   <arg name="snapshots" default="true"/>
-  <arg name="snapshot_times" default="[5.0, 25.0, 40.0, 55.0]"/>
+  <arg name="snapshot_times" default="[8.0, 24.0, 33.0, 45.0]" doc="the snapshots show RS4's voxel map (cf. Fig. 4.8 and 4.20)"/>
   <arg name="bag" default=""/>
   <arg name="beta" default="false" doc="beta replans; off as in thesis 4.2.4"/>
   <arg name="out" default="$(env PWD)/out/datalogic"/>
@@ -29,6 +30,8 @@
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
     <arg name="snapshots" value="$(arg snapshots)"/>
     <arg name="snapshot_times" value="$(arg snapshot_times)"/>
+    <arg name="snapshot_config" value="$(find rossini_rs4)/config/rs4_snapshot.rviz"/>
+    <arg name="snapshot_view" value="operator"/>
     <arg name="bag" value="$(arg bag)"/>
     <arg name="beta" value="$(arg beta)"/>
     <arg name="out" value="$(arg out)"/>

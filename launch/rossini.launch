@@ -24,6 +24,8 @@
   <arg name="rs4" default="true" doc="run RS4 (false: the tracked skeleton alone gives the shells, as in thesis 4.3.1)"/>
   <arg name="snapshots" default="true"/>
   <arg name="snapshot_times" default="[]"/>
+  <arg name="snapshot_config" default="$(find rossini_snapshot)/config/default.rviz" doc="rviz configuration of the snapshots"/>
+  <arg name="snapshot_view" default="" doc="a saved view of snapshot_config (empty: its current view)"/>
   <arg name="bag" default="" doc="rosbag file to record (empty: none)"/>
   <arg name="out" default="$(env PWD)/out/rossini"/>
   <arg name="cameras" default="[cam_nw, cam_ne, cam_sw, cam_se]" doc="cameras RS4 fuses"/>
@@ -90,6 +92,8 @@
 
   <group if="$(arg snapshots)">
     <include file="$(find rossini_snapshot)/launch/snapshot.launch">
+      <arg name="config" value="$(arg snapshot_config)"/>
+      <arg name="view" value="$(arg snapshot_view)"/>
       <arg name="output_dir" value="$(arg out)"/>
       <arg name="times" value="$(arg snapshot_times)"/>
       <arg name="cell" value="$(arg cell_file)"/>

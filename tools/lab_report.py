@@ -1,13 +1,15 @@
 #!/usr/bin/python3
-"""Report of the lab use case (thesis section 4.3.1): baseline against proposed scheduler.
+"""Report of a chapter 4 use case, baseline against proposed scheduler: the lab (thesis section 4.3.1) or
+Datalogic (section 4.3.2).
 
-usage: lab_report.py --baseline DIR --proposed DIR --out DIR [--rtf-log FILE]
+usage: lab_report.py [--use-case lab|datalogic] --baseline DIR --proposed DIR --out DIR [--performance FILE]
 
-Each DIR is the output of one run of launch/lab.launch: the scheduler's run record (lab_<scheduler>.yaml)
-and run_recorder's files (recorder.json, execution.csv, separation.csv, events.csv). Writes into --out:
-  report.md     the KPIs beside the thesis' own (Fig. 4.6, eq. 4.3)
+Each DIR is the output of one run of launch/<use case>.launch: the scheduler's run record
+(<job>_<scheduler>.yaml) and run_recorder's files (recorder.json, execution.csv, separation.csv, events.csv).
+Writes into --out:
+  report.md     the KPIs beside the thesis' own (lab: Fig. 4.6, eq. 4.3; Datalogic: Fig. 4.9, eq. 4.4)
   metrics.json  the same figures (field names in docs/metrics.md)
-  gantt.png     nominal, baseline and proposed schedules (Fig. 4.6)
+  gantt.png     nominal, baseline and proposed schedules
   alpha_dmin.png  alpha(t) and d_min(t) of both runs
 """
 import argparse
@@ -28,13 +30,19 @@ import yaml  # noqa: E402
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import t_res_table  # noqa: E402
 
-THESIS = {"baseline_makespan_s": 110.0, "proposed_makespan_s": 100.0, "kpi_eq_4_3": 0.09}
+USE_CASES = {
+    "lab": {"title": "Lab use case (thesis section 4.3.1): slow human", "job": "lab", "equation": "4.3",
+            "figure": "Fig. 4.6", "thesis": {"baseline_makespan_s": 110.0, "proposed_makespan_s": 100.0, "kpi": 0.09}},
+    "datalogic": {"title": "Datalogic use case (thesis section 4.3.2): the operator late in T1 and T5",
+                  "job": "datalogic", "equation": "4.4", "figure": "Fig. 4.9",
+                  "thesis": {"baseline_makespan_s": 75.0, "proposed_makespan_s": 60.0, "kpi": 0.25}},
+}
 
 
-def load_run(d):
-    records = sorted(glob.glob(os.path.join(d, "lab_*.yaml")))
+def load_run(d, job):
+    records = sorted(glob.glob(os.path.join(d, job + "_*.yaml")))
     if not records:
-        sys.exit("lab_report: no scheduler run record (lab_*.yaml) in %s: the run did not finish" % d)
+        sys.exit("lab_report: no scheduler run record (%s_*.yaml) in %s: the run did not finish" % (job, d))
     with open(records[0]) as f:
         record = yaml.safe_load(f)
     rec_json = os.path.join(d, "recorder.json")
@@ -87,7 +95,7 @@ def latency_ms(stats, key):
     return None if not stats else 1000.0 * stats[key]
 
 
-def plot_signals(runs, path):
+def plot_signals(runs, path, title):
     fig, axes = plt.subplots(2, 1, figsize=(11, 6), sharex=True)
     for run, color in zip(runs, ["#888888", "#dd8452"]):
         label = run["record"]["scheduler"]
@@ -110,33 +118,37 @@ def plot_signals(runs, path):
     axes[1].legend(loc="upper right")
     for ax in axes:
         ax.grid(alpha=0.3)
-    fig.suptitle("Lab use case: trajectory scaling alpha(t) and human-robot separation d_min(t)")
+    fig.suptitle(title + ": trajectory scaling alpha(t) and human-robot separation d_min(t)")
     fig.tight_layout()
     fig.savefig(path, dpi=110)
 
 
 def main():
     ap = argparse.ArgumentParser()
+    ap.add_argument("--use-case", default="lab", choices=sorted(USE_CASES))
     ap.add_argument("--baseline", required=True)
     ap.add_argument("--proposed", required=True)
     ap.add_argument("--out", required=True)
     ap.add_argument("--performance", help="JSON with rtf and per-process CPU (from ./rossini demo lab)")
     a = ap.parse_args()
-    base, prop = load_run(a.baseline), load_run(a.proposed)
+    uc = USE_CASES[a.use_case]
+    thesis = uc["thesis"]
+    base, prop = load_run(a.baseline, uc["job"]), load_run(a.proposed, uc["job"])
     fb, fp = figures(base), figures(prop)
     kpi = (fb["makespan_s"] - fp["makespan_s"]) / fp["makespan_s"]
     perf = {}
     if a.performance and os.path.exists(a.performance):
         with open(a.performance) as f:
             perf = json.load(f)
-    metrics = {"baseline": fb, "proposed": fp, "kpi_eq_4_3": kpi, "thesis": THESIS, "performance": perf}
+    metrics = {"use_case": a.use_case, "baseline": fb, "proposed": fp, "kpi_eq_" + uc["equation"].replace(".", "_"): kpi,
+               "thesis": thesis, "performance": perf}
     os.makedirs(a.out, exist_ok=True)
     with open(os.path.join(a.out, "metrics.json"), "w") as f:
         json.dump(metrics, f, indent=2)
     gantt = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "rossini_cognitive", "tools", "gantt.py")
     subprocess.run(["/usr/bin/python3", gantt, base["record_file"], prop["record_file"], "--out", os.path.join(a.out, "gantt.png"),
-                    "--title", "Lab use case, slow human: nominal, baseline and proposed (cf. thesis Fig. 4.6)"], check=True)
-    plot_signals([base, prop], os.path.join(a.out, "alpha_dmin.png"))
+                    "--title", "%s: nominal, baseline and proposed (cf. thesis %s)" % (uc["title"], uc["figure"])], check=True)
+    plot_signals([base, prop], os.path.join(a.out, "alpha_dmin.png"), uc["title"].split(" (")[0])
 
     def row(name, key, unit="", fmt="%.1f"):
         vb, vp = fb[key], fp[key]
@@ -144,7 +156,7 @@ def main():
         return "| %s | %s | %s |" % (name + (" [%s]" % unit if unit else ""), show(vb), show(vp))
 
     lines = [
-        "# Lab use case (thesis section 4.3.1): slow human, baseline against proposed",
+        "# %s, baseline against proposed" % uc["title"],
         "",
         "Generated by `tools/lab_report.py` from `%s` and `%s`." % (os.path.relpath(base["dir"], a.out), os.path.relpath(prop["dir"], a.out)),
         "",
@@ -152,9 +164,9 @@ def main():
         "",
         "| | rossini (this run) | thesis |",
         "|---|---|---|",
-        "| baseline makespan [s] | %.1f | %.0f |" % (fb["makespan_s"], THESIS["baseline_makespan_s"]),
-        "| proposed (%s) makespan [s] | %.1f | %.0f |" % (fp["scheduler"], fp["makespan_s"], THESIS["proposed_makespan_s"]),
-        "| KPI of eq. 4.3, (T_BL - T_PR) / T_PR | %.1f %% | %.0f %% |" % (100 * kpi, 100 * THESIS["kpi_eq_4_3"]),
+        "| baseline makespan [s] | %.1f | %.0f |" % (fb["makespan_s"], thesis["baseline_makespan_s"]),
+        "| proposed (%s) makespan [s] | %.1f | %.0f |" % (fp["scheduler"], fp["makespan_s"], thesis["proposed_makespan_s"]),
+        "| KPI of eq. %s, (T_BL - T_PR) / T_PR | %.1f %% | %.0f %% |" % (uc["equation"], 100 * kpi, 100 * thesis["kpi"]),
         "| nominal makespan (assignment) [s] | %.1f | - |" % fp["nominal_makespan_s"],
         "",
         "## Per run",

@@ -11,4 +11,4 @@ segments:
 interrupts:
   - when_robot_starts: 4
     segments:
-      - {type: hinder, point: [-0.15, -0.70], duration: 15.0}
+      - {type: hinder, point: [-0.10, -0.60], duration: 15.0}

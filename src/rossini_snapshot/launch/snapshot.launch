@@ -5,6 +5,7 @@
      from the simulator or robot_state_publisher. -->
 <launch>
   <arg name="config" default="$(find rossini_snapshot)/config/default.rviz" doc=".rviz configuration"/>
+  <arg name="view" default="" doc="a saved view of the configuration for the snapshots (empty: its current view)"/>
   <arg name="output_dir" default="$(env HOME)/.ros/rossini_snapshots" doc="directory of the timed snapshots"/>
   <arg name="times" default="[]" doc="sim times [s] of the timed snapshots, a YAML list, e.g. [5, 12.5]"/>
   <arg name="cameras" default="[]" doc="extra camera names, a YAML list; one PointCloud2 display each"/>
@@ -16,6 +17,7 @@
 
   <node pkg="rossini_snapshot" type="snapshot_renderer" name="snapshot_renderer" output="screen">
     <param name="config" value="$(arg config)"/>
+    <param name="view" value="$(arg view)"/>
     <param name="output_dir" value="$(arg output_dir)"/>
     <rosparam param="times" subst_value="true">$(arg times)</rosparam>
     <rosparam param="cameras" subst_value="true">$(arg cameras)</rosparam>

@@ -58,6 +58,9 @@ class RunRecorder:
         self.stop_stamps = {}       # Separation stamp -> stop, for the recent ones
         self.stop_cycles = 0
         self.stop_violations = 0
+        self.separation_frames = 0  # RS4 Separation messages received, and how many were valid
+        self.separation_valid_frames = 0
+        self.rs4_row_cycles = 0     # control cycles with at least one ISO row from RS4
         self.replans = 0
         self.results = []
         self.robot_task = ""
@@ -84,6 +87,7 @@ class RunRecorder:
         dmin = math.inf
         with self.lock:
             self.cycles += 1
+            self.rs4_row_cycles += int(any(n.startswith("rs4:") for n in m.control_points))
             for v, lim, d in zip(m.velocities_toward_human, m.velocity_limits, m.distances):
                 self.rows_checked += 1
                 if v > lim + 1e-9:
@@ -119,6 +123,8 @@ class RunRecorder:
         t = m.header.stamp.to_sec()
         with self.lock:
             self.separation.append((t, int(m.valid), int(m.stop), m.min_distance, m.delta_s, m.human_speed))
+            self.separation_frames += 1
+            self.separation_valid_frames += int(m.valid)
             self.stop_stamps[m.header.stamp.to_nsec()] = m.stop
             if len(self.stop_stamps) > 200:
                 self.stop_stamps.pop(next(iter(self.stop_stamps)))
@@ -242,6 +248,9 @@ class RunRecorder:
                 "protective_stop_cycles": self.protective_cycles,
                 "rs4_stop_cycles": self.stop_cycles,
                 "rs4_stop_violations": self.stop_violations,
+                "separation_frames": self.separation_frames,
+                "separation_valid_frames": self.separation_valid_frames,
+                "rs4_row_cycles": self.rs4_row_cycles,
                 "held_cycles": self.held_cycles,
                 "beta_cycles": self.beta_cycles,
                 "replans": self.replans,

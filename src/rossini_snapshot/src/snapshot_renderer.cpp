@@ -75,6 +75,7 @@ Params readParameters(const ros::NodeHandle& pnh) {
   optional("output_dir", p.output_dir, "a string (directory)");
   if (!p.times.empty() && p.output_dir.empty())
     throw std::runtime_error("~output_dir: required when ~times is set (where snapshot_<t>.png files go)");
+  optional("view", p.view, "a string (name of a saved view of ~config)");
   optional("overlay", p.overlay, "a boolean");
   optional("render_on_demand", p.render_on_demand, "a boolean");
   optional("cameras", p.cameras, "a list of camera names");
@@ -168,6 +169,18 @@ void SnapshotRenderer::loadConfig() {
   if (!visualization.isValid())
     throw std::runtime_error("~config: '" + params_.config + "' has no 'Visualization Manager' section");
   manager_->load(visualization);
+  if (params_.view.empty()) return;
+  rviz::ViewManager* views = manager_->getViewManager();
+  std::vector<std::string> names;
+  for (int i = 0; i < views->getNumViews(); ++i) {
+    names.push_back(views->getViewAt(i)->getNameStd());
+    if (names.back() == params_.view) {
+      views->setCurrentFrom(views->getViewAt(i));
+      return;
+    }
+  }
+  throw std::runtime_error("~view: no view named '" + params_.view + "' in '" + params_.config +
+                           "' (saved views: " + (names.empty() ? std::string("none") : join(names)) + ")");
 }
 
 void SnapshotRenderer::addCameraDisplays() {

@@ -41,6 +41,7 @@ struct Params {
   int height = 480;           ///< ~height [px]
   std::vector<double> times;  ///< ~times [s]: sim times at which to write output_dir/snapshot_<t>.png
   std::string output_dir;     ///< ~output_dir: required when ~times is not empty
+  std::string view;           ///< ~view: a saved view of ~config that becomes the current one (empty: the config's)
   bool overlay = true;        ///< ~overlay: draw the text overlay
   /// ~render_on_demand: run rviz's update loop only while a snapshot is taken (saves most of a core when
   /// the whole architecture shares two cores; displays then show the newest data they queued)
@@ -53,8 +54,8 @@ struct Params {
   bool exit_after_times = false;  ///< ~exit_after_times: quit once every ~times snapshot is written
 };
 
-/// Reads ~config, ~width, ~height, ~times, ~output_dir, ~overlay, ~render_on_demand, ~cameras, ~cell, ~wait_for_frames,
-/// ~wait_timeout and ~exit_after_times. Throws std::runtime_error naming the parameter on bad values.
+/// Reads ~config, ~view, ~width, ~height, ~times, ~output_dir, ~overlay, ~render_on_demand, ~cameras, ~cell,
+/// ~wait_for_frames, ~wait_timeout and ~exit_after_times. Throws std::runtime_error naming the parameter on bad values.
 Params readParameters(const ros::NodeHandle& pnh);
 
 /// File name of the snapshot taken at sim time `t` [s]: "snapshot_<t>.png", with <t> printed with up
