@@ -23,6 +23,7 @@
   <arg name="references" default="$(find rossini_perception)/data/references/$(arg cell)" doc="OE-DTW references of the cell's tasks"/>
   <arg name="rs4" default="true" doc="run RS4 (false: the tracked skeleton alone gives the shells, as in thesis 4.3.1)"/>
   <arg name="snapshots" default="true"/>
+  <arg name="ground_truth_check" default="true" doc="check every control cycle against the simulator's true human (out/ground_truth.json)"/>
   <arg name="snapshot_times" default="[]"/>
   <arg name="snapshot_config" default="$(find rossini_snapshot)/config/default.rviz" doc="rviz configuration of the snapshots"/>
   <arg name="snapshot_view" default="" doc="a saved view of snapshot_config (empty: its current view)"/>
@@ -102,6 +103,11 @@
       <arg name="render_on_demand" value="true"/>
     </include>
   </group>
+  <node if="$(arg ground_truth_check)" pkg="rossini_execution" type="ground_truth_monitor" name="ground_truth_monitor" output="screen">
+    <param name="cell_file" value="$(arg cell_file)"/>
+    <param name="robot" value="$(arg robot)"/>
+    <param name="out" value="$(arg out)/ground_truth.json"/>
+  </node>
   <node pkg="rossini_snapshot" type="run_recorder.py" name="run_recorder" output="screen">
     <param name="out" value="$(arg out)"/>
     <param name="snapshots" value="$(arg snapshots)"/>

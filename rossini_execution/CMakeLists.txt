@@ -20,7 +20,7 @@ catkin_package(
 # ROS-free core
 add_library(rossini_execution_core src/trajectory_scaler.cpp src/collision_checker.cpp src/joint_space_planner.cpp
   src/time_parametrization.cpp src/dynamic_planner.cpp src/braking_envelope.cpp src/execution_controller.cpp src/motion_supervisor.cpp
-  src/task_execution.cpp)
+  src/task_execution.cpp src/ground_truth_check.cpp)
 target_include_directories(rossini_execution_core PUBLIC include)
 target_link_libraries(rossini_execution_core ${rossini_core_LIBRARIES} ${OMPL_LIBRARIES} fcl)
 
@@ -31,6 +31,10 @@ add_dependencies(rossini_execution_nodelets ${catkin_EXPORTED_TARGETS})
 add_executable(execution src/nodes/execution_node.cpp)
 target_link_libraries(execution ${catkin_LIBRARIES})
 add_dependencies(execution rossini_execution_nodelets)
+# The safety invariant of a composed simulated run against the simulator's ground truth
+add_executable(ground_truth_monitor src/nodes/ground_truth_monitor_node.cpp)
+target_link_libraries(ground_truth_monitor rossini_execution_core ${catkin_LIBRARIES})
+add_dependencies(ground_truth_monitor ${catkin_EXPORTED_TARGETS})
 
 # Benchmark (run by ./rossini bench, not by the tests)
 add_executable(bench_execution bench/bench_execution.cpp)
@@ -39,7 +43,7 @@ target_compile_definitions(bench_execution PRIVATE ROSSINI_DESCRIPTION_DIR="${CM
 
 install(TARGETS rossini_execution_core rossini_execution_nodelets ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
-install(TARGETS execution RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS execution ground_truth_monitor RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
@@ -47,7 +51,7 @@ catkin_install_python(PROGRAMS scripts/flexible_execution_experiment.py DESTINAT
 
 if(CATKIN_ENABLE_TESTING)
   set(EXECUTION_TEST_DEFINITIONS ROSSINI_DESCRIPTION_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../rossini_description")
-  foreach(t trajectory_scaler braking_envelope dynamic_planner joint_space_planner)
+  foreach(t trajectory_scaler braking_envelope dynamic_planner joint_space_planner ground_truth_check)
     rossini_add_gtest(test_${t} test/test_${t}.cpp LIBRARIES rossini_execution_core DEFINITIONS ${EXECUTION_TEST_DEFINITIONS})
   endforeach()
   rossini_add_gtest(test_time_parametrization test/test_time_parametrization.cpp LIBRARIES rossini_execution_core)

@@ -8,7 +8,9 @@ records and run_recorder summaries:
   - no process died, other than the scheduler's clean exit;
   - RS4 ran: its separation was valid in most frames and reached the execution layer (RS4 rows in the cycles);
   - the safety invariant of the composition held: no ISO/TS 15066 row (RS4's and the shells') exceeded in any
-    control cycle, and every cycle that used an RS4 stop commanded zero;
+    control cycle, every cycle that used an RS4 stop commanded zero, and against the simulator's true human
+    (ground_truth_monitor, >= 90 % of the cycles checked): no link faster toward him than eq. 3.14's v_max at the
+    true distance and speed (Table 4.3), no contact while moving;
   - proposed run: T2 and T6 went to the robot (as the thesis narrates), the proposed makespan is below the
     baseline's, and the baseline kept the nominal assignment (T2 and T6 by the operator).
 
@@ -67,6 +69,16 @@ class DatalogicUseCase(unittest.TestCase):
         self.assertGreater(rec["rs4_row_cycles"], 0, "%s: no control cycle had an RS4 row" % scheduler)
         self.assertEqual(rec["iso_row_violations"], 0, "%s: commanded speed toward the human above v_max" % scheduler)
         self.assertEqual(rec["rs4_stop_violations"], 0, "%s: a cycle that used an RS4 stop moved the robot" % scheduler)
+        with open(os.path.join(out, "ground_truth.json")) as f:
+            truth = json.load(f)
+        rospy.loginfo("check_datalogic: %s: against the true human: %d cycles (%d unchecked), %d moving, %d rows, "
+                      "%d violations, %d contacts, max ratio %.3f, min true distance %s m", scheduler, truth["cycles"],
+                      truth["unchecked_cycles"], truth["moving_cycles"], truth["rows"], truth["violations"],
+                      truth["contacts"], truth["max_ratio"], truth["min_distance_m"])
+        self.assertGreater(truth["cycles"], 0.9 * rec["control_cycles"],
+                           "%s: the ground-truth check saw too few control cycles" % scheduler)
+        self.assertEqual(truth["violations"], 0, "%s: too fast toward the true human: %s" % (scheduler, truth["first_violations"]))
+        self.assertEqual(truth["contacts"], 0, "%s: the moving robot touched the true human: %s" % (scheduler, truth["first_violations"]))
         return record
 
     def test_datalogic(self):

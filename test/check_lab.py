@@ -6,7 +6,9 @@ on their run records and run_recorder summaries:
   - every task of the job was done once, precedences kept (check_job_run.check_record), in every run;
   - no process died in any run (tools/launch_runner.py's status), other than the scheduler's clean exit;
   - the safety invariant held in every run: no ISO/TS 15066 row exceeded (commanded speed toward the human
-    <= v_max + 1e-9 in every control cycle), and every cycle that used an RS4 stop commanded zero;
+    <= v_max + 1e-9 in every control cycle), every cycle that used an RS4 stop commanded zero, and against the
+    simulator's true human (ground_truth_monitor, >= 90 % of the cycles): no link faster toward him than eq. 3.14's
+    v_max at the true distance and speed (Table 4.3), no contact while moving;
   - slow human: the proposed makespan is below the baseline's;
   - proposed scheduler, both runs (isHA): no robot task started while the human was working at a task of the
     same area;
@@ -87,6 +89,15 @@ class LabUseCase(unittest.TestCase):
         self.assertGreater(rec["control_cycles"], 1000, "%s: the execution layer hardly ran" % name)
         self.assertEqual(rec["iso_row_violations"], 0, "%s: commanded speed toward the human above v_max" % name)
         self.assertEqual(rec["rs4_stop_violations"], 0, "%s: a cycle that used an RS4 stop moved the robot" % name)
+        with open(os.path.join(out, "ground_truth.json")) as f:
+            truth = json.load(f)
+        rospy.loginfo("check_lab: %s: against the true human: %d cycles (%d unchecked), %d moving, %d rows, %d violations, "
+                      "%d contacts, max ratio %.3f, min true distance %s m", name, truth["cycles"], truth["unchecked_cycles"],
+                      truth["moving_cycles"], truth["rows"], truth["violations"], truth["contacts"], truth["max_ratio"],
+                      truth["min_distance_m"])
+        self.assertGreater(truth["cycles"], 0.9 * rec["control_cycles"], "%s: the ground-truth check saw too few cycles" % name)
+        self.assertEqual(truth["violations"], 0, "%s: too fast toward the true human: %s" % (name, truth["first_violations"]))
+        self.assertEqual(truth["contacts"], 0, "%s: the moving robot touched the true human: %s" % (name, truth["first_violations"]))
         return record, rec
 
     def test_lab_scenarios(self):

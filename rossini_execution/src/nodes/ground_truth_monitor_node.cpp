@@ -1,0 +1,144 @@
+// ground_truth_monitor: the safety invariant of a composed simulated run against the simulator's ground truth
+// (GroundTruthCheck, include/rossini_execution/ground_truth_check.h). Per ScalingState (one per control
+// cycle; its stamp is the joint state's that the cycle used) it takes that joint state, the true human capsules
+// nearest in time, moved by their velocity to the cycle's stamp, and the command the cycle sent, and checks every
+// link of the robot. Writes the tally as JSON to ~out every 2 s and at shutdown.
+// Parameters: ~cell_file, ~robot (required), ~description_dir, ~ssm_preset (default table4_3), ~out (required).
+#include "rossini_execution/ground_truth_check.h"
+
+#include <ros/ros.h>
+#include <rossini_core/description.h>
+#include <rossini_msgs/CapsuleArray.h>
+#include <rossini_msgs/ScalingState.h>
+#include <rossini_ros/capsules.h>
+#include <rossini_ros/joint_state.h>
+#include <rossini_ros/node_main.h>
+#include <rossini_ros/params.h>
+#include <rossini_ros/topics.h>
+#include <sensor_msgs/JointState.h>
+
+#include <cmath>
+#include <deque>
+#include <fstream>
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace {
+
+using rossini_execution::GroundTruthCheck;
+using rossini_execution::TrueHumanCapsule;
+using rossini_ros::optionalParam;
+using rossini_ros::requiredParam;
+
+class GroundTruthMonitor {
+ public:
+  GroundTruthMonitor(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
+    const auto cell_file = requiredParam<std::string>(pnh, "cell_file");
+    robot_ = requiredParam<std::string>(pnh, "robot");
+    out_ = requiredParam<std::string>(pnh, "out");
+    const auto description_dir = rossini_ros::packagePathParam(pnh, "description_dir", "rossini_description");
+    const auto preset = optionalParam<std::string>(pnh, "ssm_preset", "table4_3");
+    const auto cell = rossini_core::loadCell(cell_file, description_dir);
+    const auto& instance = cell.robot(robot_);
+    const auto model = rossini_core::loadRobotModel(description_dir, instance.model);
+    auto chain = model.chain();
+    joint_names_ = chain.jointNames();
+    check_ = std::make_unique<GroundTruthCheck>(std::move(chain), instance.base_pose.isometry(),
+                                                rossini_core::ssmPreset(preset));
+    joint_sub_ = nh.subscribe(rossini_ros::topics::kJointStates, 200, &GroundTruthMonitor::onJoints, this);
+    human_sub_ = nh.subscribe(rossini_ros::topics::kGroundTruthHuman, 50, &GroundTruthMonitor::onHuman, this);
+    scaling_sub_ = nh.subscribe(rossini_ros::topics::kScalingState, 500, &GroundTruthMonitor::onScaling, this);
+    timer_ = nh.createWallTimer(ros::WallDuration(2.0), [this](const ros::WallTimerEvent&) { write(); });
+    ROS_INFO("ground_truth_monitor: robot %s, eq. 3.14 with ssm preset %s, tally in %s", robot_.c_str(), preset.c_str(),
+             out_.c_str());
+  }
+  ~GroundTruthMonitor() { write(); }
+
+ private:
+  void onJoints(const sensor_msgs::JointState::ConstPtr& msg) {
+    const auto reading = rossini_ros::readJoints(*msg, joint_names_);
+    if (!reading.ok()) return;
+    joints_.push_back({msg->header.stamp, reading.q});
+    while (joints_.size() > 200) joints_.pop_front();
+  }
+
+  void onHuman(const rossini_msgs::CapsuleArray::ConstPtr& msg) {
+    humans_.push_back(msg);
+    while (humans_.size() > 50) humans_.pop_front();
+  }
+
+  void onScaling(const rossini_msgs::ScalingState::ConstPtr& m) {
+    const ros::Time t = m->header.stamp;
+    const Eigen::VectorXd* q = nullptr;
+    for (auto it = joints_.rbegin(); it != joints_.rend(); ++it)
+      if (it->first == t) {
+        q = &it->second;
+        break;
+      }
+    if (!q || humans_.empty() || m->command.size() != joint_names_.size()) {
+      ++unchecked_;
+      return;
+    }
+    const rossini_msgs::CapsuleArray* nearest = nullptr;
+    for (const auto& h : humans_)
+      if (!nearest || std::abs((h->header.stamp - t).toSec()) < std::abs((nearest->header.stamp - t).toSec()))
+        nearest = h.get();
+    if (!nearest->valid || std::abs((nearest->header.stamp - t).toSec()) > 0.05) {
+      ++unchecked_;
+      return;
+    }
+    const double dt = (t - nearest->header.stamp).toSec();
+    std::vector<TrueHumanCapsule> human;
+    for (const auto& c : nearest->capsules) {
+      if (c.owner != rossini_msgs::Capsule::OWNER_HUMAN) continue;
+      TrueHumanCapsule h;
+      h.capsule = rossini_ros::fromMsg(c);
+      h.velocity = rossini_ros::velocityOf(c);
+      h.capsule.a += h.velocity * dt;
+      h.capsule.b += h.velocity * dt;
+      human.push_back(h);
+    }
+    Eigen::VectorXd q_dot(static_cast<Eigen::Index>(m->command.size()));
+    for (std::size_t i = 0; i < m->command.size(); ++i) q_dot[static_cast<Eigen::Index>(i)] = m->command[i];
+    try {
+      check_->check(t.toSec(), *q, q_dot, human);
+    } catch (const std::exception& e) {
+      ++unchecked_;
+      ROS_WARN_THROTTLE(5.0, "ground_truth_monitor: cycle at %.3f s not checked: %s", t.toSec(), e.what());
+    }
+  }
+
+  void write() const {
+    const auto& T = check_->tally();
+    std::ofstream f(out_);
+    f << "{\n  \"cycles\": " << T.cycles << ",\n  \"unchecked_cycles\": " << unchecked_
+      << ",\n  \"moving_cycles\": " << T.moving << ",\n  \"rows\": " << T.rows
+      << ",\n  \"violations\": " << T.violations << ",\n  \"contacts\": " << T.contacts
+      << ",\n  \"max_ratio\": " << T.max_ratio << ",\n  \"min_distance_m\": "
+      << (std::isfinite(T.min_distance) ? std::to_string(T.min_distance) : std::string("null"))
+      << ",\n  \"first_violations\": [";
+    for (std::size_t i = 0; i < T.first_violations.size(); ++i) {
+      std::string s = T.first_violations[i];
+      for (auto& ch : s)
+        if (ch == '"' || ch == '\\') ch = '\'';
+      f << (i ? ", " : "") << "\"" << s << "\"";
+    }
+    f << "]\n}\n";
+  }
+
+  std::string robot_, out_;
+  std::vector<std::string> joint_names_;
+  std::unique_ptr<GroundTruthCheck> check_;
+  std::deque<std::pair<ros::Time, Eigen::VectorXd>> joints_;
+  std::deque<rossini_msgs::CapsuleArray::ConstPtr> humans_;
+  long unchecked_ = 0;
+  ros::Subscriber joint_sub_, human_sub_, scaling_sub_;
+  ros::WallTimer timer_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return rossini_ros::spinNode<GroundTruthMonitor>(argc, argv, "ground_truth_monitor");
+}
