@@ -2,7 +2,8 @@
 // (GroundTruthCheck, include/rossini_execution/ground_truth_check.h). Per ScalingState (one per control
 // cycle; its stamp is the joint state's that the cycle used) it takes that joint state, the true human capsules
 // nearest in time, moved by their velocity to the cycle's stamp, and the command the cycle sent, and checks every
-// link of the robot. Writes the tally as JSON to ~out every 2 s and at shutdown.
+// link of the robot. A cycle whose joint state or ground truth has not arrived 0.2 s (sim) later is counted as
+// unchecked. Writes the tally as JSON to ~out every 2 s and at shutdown.
 // Parameters: ~cell_file, ~robot (required), ~description_dir, ~ssm_preset (default table4_3), ~out (required).
 #include "rossini_execution/ground_truth_check.h"
 
@@ -17,6 +18,7 @@
 #include <rossini_ros/topics.h>
 #include <sensor_msgs/JointState.h>
 
+#include <algorithm>
 #include <cmath>
 #include <deque>
 #include <fstream>
@@ -61,14 +63,39 @@ class GroundTruthMonitor {
     if (!reading.ok()) return;
     joints_.push_back({msg->header.stamp, reading.q});
     while (joints_.size() > 200) joints_.pop_front();
+    processPending();
   }
 
   void onHuman(const rossini_msgs::CapsuleArray::ConstPtr& msg) {
     humans_.push_back(msg);
     while (humans_.size() > 50) humans_.pop_front();
+    processPending();
   }
 
+  // The three topics come over separate connections, so a cycle's ScalingState may arrive before its joint
+  // state or before the ground truth of its instant: it waits (at most kWait of sim time) until both are here.
+  static constexpr double kWait = 0.2;  ///< [s]
+
   void onScaling(const rossini_msgs::ScalingState::ConstPtr& m) {
+    pending_.push_back(m);
+    processPending();
+  }
+
+  void processPending() {
+    while (!pending_.empty()) {
+      const auto& m = pending_.front();
+      const ros::Time t = m->header.stamp;
+      const bool joints_here = std::any_of(joints_.begin(), joints_.end(), [&](const auto& j) { return j.first == t; });
+      const bool truth_here = !humans_.empty() && humans_.back()->header.stamp >= t;
+      const bool waited = !joints_.empty() && (joints_.back().first - t).toSec() > kWait;
+      if (!(joints_here && truth_here) && !waited) return;
+      checkCycle(*m);
+      pending_.pop_front();
+    }
+  }
+
+  void checkCycle(const rossini_msgs::ScalingState& msg) {
+    const rossini_msgs::ScalingState* m = &msg;
     const ros::Time t = m->header.stamp;
     const Eigen::VectorXd* q = nullptr;
     for (auto it = joints_.rbegin(); it != joints_.rend(); ++it)
@@ -132,6 +159,7 @@ class GroundTruthMonitor {
   std::unique_ptr<GroundTruthCheck> check_;
   std::deque<std::pair<ros::Time, Eigen::VectorXd>> joints_;
   std::deque<rossini_msgs::CapsuleArray::ConstPtr> humans_;
+  std::deque<rossini_msgs::ScalingState::ConstPtr> pending_;
   long unchecked_ = 0;
   ros::Subscriber joint_sub_, human_sub_, scaling_sub_;
   ros::WallTimer timer_;
