@@ -311,7 +311,10 @@ class SeparationMonitorNodelet : public nodelet::Nodelet {
 
   void publishFailSafe(const std::string& reason) {
     auto msg = boost::make_shared<rossini_msgs::Separation>();
-    msg->header.stamp = ros::Time::now();
+    // now + 1 ns: camera frames are stamped on the clock's millisecond grid, and a frame taken at this very
+    // instant is published later with the same stamp; consumers that pair a cycle with its Separation by
+    // stamp (run_recorder's RS4-stop check) must be able to tell the two apart (41 collisions in one run).
+    msg->header.stamp = ros::Time::now() + ros::Duration(0, 1);
     msg->header.frame_id = frame_;
     msg->valid = false;
     msg->stop = true;
