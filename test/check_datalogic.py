@@ -65,7 +65,7 @@ class DatalogicUseCase(unittest.TestCase):
                       sum(1 for r in rec["robot_task_results"] if r["error"] != 0), rec["held_cycles"])
         self.assertGreater(rec["control_cycles"], 1000, "%s: the execution layer hardly ran" % scheduler)
         # RS4 must be in the loop. Not the real-time target of issue 14 item 5: a camera of the sensing manager
-        # still falls silent past RS4's watchdog now and then (2-9 % of the frames measured, CI included).
+        # still falls silent past RS4's watchdog now and then (2-13 % of the frames measured, CI included).
         self.assertGreater(rec["separation_valid_frames"], 0.8 * rec["separation_frames"],
                            "%s: RS4 was invalid in more than 20 %% of its frames" % scheduler)
         self.assertGreater(rec["rs4_row_cycles"], 0, "%s: no control cycle had an RS4 row" % scheduler)
