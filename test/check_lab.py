@@ -32,7 +32,7 @@ import yaml
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(rospkg.RosPack().get_path("rossini_cognitive"), "test"))
 from check_job_run import check_record  # noqa: E402
-from system_run import run_launch  # noqa: E402
+from system_run import assert_ground_truth, run_launch  # noqa: E402
 
 
 def run_lab(runner, launch, scheduler, out, rtf, port, timeout, human_script=None):
@@ -89,15 +89,7 @@ class LabUseCase(unittest.TestCase):
         self.assertGreater(rec["control_cycles"], 1000, "%s: the execution layer hardly ran" % name)
         self.assertEqual(rec["iso_row_violations"], 0, "%s: commanded speed toward the human above v_max" % name)
         self.assertEqual(rec["rs4_stop_violations"], 0, "%s: a cycle that used an RS4 stop moved the robot" % name)
-        with open(os.path.join(out, "ground_truth.json")) as f:
-            truth = json.load(f)
-        rospy.loginfo("check_lab: %s: against the true human: %d cycles (%d unchecked), %d moving, %d rows, %d violations, "
-                      "%d contacts, max ratio %.3f, min true distance %s m", name, truth["cycles"], truth["unchecked_cycles"],
-                      truth["moving_cycles"], truth["rows"], truth["violations"], truth["contacts"], truth["max_ratio"],
-                      truth["min_distance_m"])
-        self.assertGreater(truth["cycles"], 0.9 * rec["control_cycles"], "%s: the ground-truth check saw too few cycles" % name)
-        self.assertEqual(truth["violations"], 0, "%s: too fast toward the true human: %s" % (name, truth["first_violations"]))
-        self.assertEqual(truth["contacts"], 0, "%s: the moving robot touched the true human: %s" % (name, truth["first_violations"]))
+        assert_ground_truth(self, out, name, rec["control_cycles"], "check_lab")
         return record, rec
 
     def test_lab_scenarios(self):

@@ -94,16 +94,15 @@ class GroundTruthMonitor {
     }
   }
 
-  void checkCycle(const rossini_msgs::ScalingState& msg) {
-    const rossini_msgs::ScalingState* m = &msg;
-    const ros::Time t = m->header.stamp;
+  void checkCycle(const rossini_msgs::ScalingState& m) {
+    const ros::Time t = m.header.stamp;
     const Eigen::VectorXd* q = nullptr;
     for (auto it = joints_.rbegin(); it != joints_.rend(); ++it)
       if (it->first == t) {
         q = &it->second;
         break;
       }
-    if (!q || humans_.empty() || m->command.size() != joint_names_.size()) {
+    if (!q || humans_.empty() || m.command.size() != joint_names_.size()) {
       ++unchecked_;
       return;
     }
@@ -126,8 +125,8 @@ class GroundTruthMonitor {
       h.capsule.b += h.velocity * dt;
       human.push_back(h);
     }
-    Eigen::VectorXd q_dot(static_cast<Eigen::Index>(m->command.size()));
-    for (std::size_t i = 0; i < m->command.size(); ++i) q_dot[static_cast<Eigen::Index>(i)] = m->command[i];
+    Eigen::VectorXd q_dot(static_cast<Eigen::Index>(m.command.size()));
+    for (std::size_t i = 0; i < m.command.size(); ++i) q_dot[static_cast<Eigen::Index>(i)] = m.command[i];
     try {
       check_->check(t.toSec(), *q, q_dot, human);
     } catch (const std::exception& e) {
