@@ -17,6 +17,14 @@
 ///  3. a cycle that used a separation with stop = true commands exactly zero.
 /// Counts are printed and written as JUnit properties. `--seeds N --first-seed S` (default 100 from 1); the bench
 /// (./rossini bench) runs 1000 more.
+///
+/// The same episodes measure RS4's detection against the ground truth (issue 14 item 4): on every frame in which
+/// the true human is within kNear of the true robot, whether RS4 sees him (a finite d_min) and the error of its
+/// d_min and of its smallest per-link distance (the one the rows use) against the true capsule distance. The
+/// largest over-estimate of either must stay within the execution layer's separation_distance_margin. A human wholly
+/// outside RS4's monitored volume (the cell's bounds) is counted apart: the cell file decides what RS4 watches. A
+/// second test runs the lab job's robot goals with no human in the cell: RS4 must never report a human voxel, a stop or
+/// an invalid frame there (the robot's own shadows are explained).
 #include "rossini_execution/dynamic_planner.h"
 #include "rossini_execution/execution_controller.h"
 
@@ -52,6 +60,7 @@ constexpr double kFramePeriod = 1 / 24.;  ///< [s] the lab cameras' rate
 constexpr double kRs4Latency = 0.03;      ///< [s] from a frame to its Separation at the controller
 constexpr double kEpisode = 2.5;          ///< [s] after RS4 has learned the empty cell
 constexpr double kMoving = 1e-3;          ///< [rad/s]
+constexpr double kNear = 2.0;             ///< [m] detection is measured while the true human is this close
 
 int g_seeds = 100;
 int g_first_seed = 1;
@@ -63,7 +72,64 @@ struct Tally {
   double min_true_distance = 1e9;  ///< [m] link to human while moving
   double rs4_ms = 0.0, render_ms = 0.0;
   std::vector<std::string> first_violations;  ///< per violating seed, its first violation
+  // Detection against the ground truth, over the frames with the true human within kNear.
+  long near_frames = 0, seen_frames = 0, invalid_near_frames = 0;
+  long outside_frames = 0;  ///< within kNear but wholly outside RS4's monitored volume (not counted above)
+  std::string first_miss;
+  std::vector<double> dmin_error, link_error;  ///< [m] RS4's d_min / smallest link distance - the true distance
+  std::string worst_over;                      ///< the frame of the largest per-link over-estimate
 };
+
+/// Quantile q in [0, 1] of `v` (nearest rank; NaN when empty).
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size())))];
+}
+
+/// Compares one RS4 frame with the true capsules (both in `world`, the robot's unpadded); `volume` is RS4's.
+void tallyDetection(const rossini_rs4::SeparationResult& r, const std::vector<Capsule>& robot,
+                    const std::vector<Capsule>& human, const rossini_core::Aabb& volume, Tally& T) {
+  if (human.empty()) return;
+  // Overlapping capsules (a hand reaching into a stopped robot) are a contact: true distance 0, not a depth.
+  const double d = std::max(0.0, rossini_core::minimumDistance(robot, human).closest.distance);
+  if (d > kNear) return;
+  // RS4 monitors the cell's volume only: a human with no part of his capsules' axes in it is not RS4's to see.
+  bool inside = false;
+  for (const auto& c : human)
+    for (int k = 0; k <= 4 && !inside; ++k) inside = volume.contains(c.a + (c.b - c.a) * (k / 4.0));
+  if (!inside) {
+    ++T.outside_frames;
+    return;
+  }
+  ++T.near_frames;
+  if (!r.valid) {
+    ++T.invalid_near_frames;  // a stop: the fail-safe side, neither a detection nor a miss
+    return;
+  }
+  if (!std::isfinite(r.min_distance)) {
+    if (T.first_miss.empty()) {
+      char line[160];
+      std::snprintf(line, sizeof line, "stamp %.3f s, true distance %.3f m, %u occupied voxels, %u clusters", r.stamp,
+                    d, r.occupied_voxels, r.human_clusters);
+      T.first_miss = line;
+    }
+    return;
+  }
+  ++T.seen_frames;
+  T.dmin_error.push_back(r.min_distance - d);
+  double link_d = std::numeric_limits<double>::infinity();
+  for (const auto& l : r.links) link_d = std::min(link_d, l.distance);
+  if (!std::isfinite(link_d)) return;
+  const double e = link_d - d;
+  if (T.link_error.empty() || e > *std::max_element(T.link_error.begin(), T.link_error.end())) {
+    char line[200];
+    std::snprintf(line, sizeof line, "stamp %.3f s: smallest link distance %.3f m, true %.3f m, d_min %.3f m", r.stamp,
+                  link_d, d, r.min_distance);
+    T.worst_over = line;
+  }
+  T.link_error.push_back(e);
+}
 
 /// One camera: the simulator and its cloud in `world`.
 struct Camera {
@@ -108,6 +174,43 @@ SeparationInput toInput(const rossini_rs4::SeparationResult& r, const rossini_co
     s.links.push_back(l);
   }
   return s;
+}
+
+/// The lab's four depth cameras (built once: the simulators precompute their rays).
+std::vector<Camera>& labCameras(const rossini_execution_test::Lab& lab) {
+  static std::vector<Camera> cameras;
+  if (cameras.empty())
+    for (const auto& spec : lab.cell.cameras)
+      cameras.push_back(
+          {rossini_sim::DepthCameraSimulator(rossini_sim::DepthCameraConfig::fromSpec(spec), lab.cell.static_geometry),
+           {}});
+  return cameras;
+}
+
+/// RS4's defaults on the lab cell's volume and its cameras' range.
+rossini_rs4::MonitorParams labMonitorParams(const rossini_execution_test::Lab& lab) {
+  rossini_rs4::MonitorParams mp;
+  mp.bounds = lab.cell.bounds;
+  for (const auto& spec : lab.cell.cameras) mp.max_range = std::max(mp.max_range, spec.max_range);
+  return mp;
+}
+
+/// The robot's unpadded link capsules in `world`.
+std::vector<Capsule> worldCapsules(const rossini_core::KinematicChain& chain, const Eigen::Isometry3d& base,
+                                   const Eigen::VectorXd& q) {
+  std::vector<Capsule> out;
+  for (const auto& c : chain.capsules(q)) out.push_back({base * c.a, base * c.b, c.radius});
+  return out;
+}
+
+/// The controller's inputs at time t [s]: the robot's state and the last separation delivered.
+ControlInputs inputsAt(double t, const rossini_sim::RobotSimulator& robot, const std::optional<SeparationInput>& s) {
+  ControlInputs in;
+  in.time = t;
+  in.q = robot.position();
+  in.q_dot = robot.velocity();
+  in.separation = s;
+  return in;
 }
 
 double uniform(std::mt19937& rng, double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); }
@@ -170,21 +273,10 @@ void runEpisode(unsigned seed, Tally& T) {
   const auto no_links = [](const std::string&) { return std::optional<Vec3>(); };
 
   // RS4 on the lab's four cameras; it learns the empty cell first.
-  static std::vector<Camera> cameras;
-  if (cameras.empty())
-    for (const auto& spec : lab.cell.cameras)
-      cameras.push_back(
-          {rossini_sim::DepthCameraSimulator(rossini_sim::DepthCameraConfig::fromSpec(spec), lab.cell.static_geometry),
-           {}});
-  rossini_rs4::MonitorParams mp;
-  mp.bounds = lab.cell.bounds;
-  for (const auto& spec : lab.cell.cameras) mp.max_range = std::max(mp.max_range, spec.max_range);
+  std::vector<Camera>& cameras = labCameras(lab);
+  const rossini_rs4::MonitorParams mp = labMonitorParams(lab);
   rossini_rs4::SeparationMonitor rs4(mp);
-  auto robotCapsules = [&](const Eigen::VectorXd& q) {
-    std::vector<Capsule> out;
-    for (const auto& c : chain.capsules(q)) out.push_back({base * c.a, base * c.b, c.radius});
-    return out;
-  };
+  auto robotCapsules = [&](const Eigen::VectorXd& q) { return worldCapsules(chain, base, q); };
   auto frame = [&](double stamp, const std::vector<Capsule>& human_capsules) {
     const std::vector<Capsule> robot_capsules = robotCapsules(robot.position());
     std::vector<Capsule> all = robot_capsules;
@@ -195,6 +287,7 @@ void runEpisode(unsigned seed, Tally& T) {
       clouds.push_back(cameras[c].render(all, stamp, lab.cell.cameras[c].name));
     const auto t1 = Clock::now();
     const rossini_rs4::SeparationResult r = rs4.update(clouds, robot_capsules, stamp);
+    tallyDetection(r, robot_capsules, human_capsules, mp.bounds, T);
     T.render_ms += std::chrono::duration<double, std::milli>(t1 - t0).count();
     T.rs4_ms += std::chrono::duration<double, std::milli>(Clock::now() - t1).count();
     ++T.frames;
@@ -221,12 +314,7 @@ void runEpisode(unsigned seed, Tally& T) {
       separation = in_flight.front().second;
       in_flight.pop_front();
     }
-    ControlInputs in;
-    in.time = t;
-    in.q = robot.position();
-    in.q_dot = robot.velocity();
-    in.separation = separation;
-    const ControlOutput out = controller.step(in);
+    const ControlOutput out = controller.step(inputsAt(t, robot, separation));
     ++T.cycles;
     for (const auto& p : out.points)
       if (p.name.rfind("rs4:", 0) == 0) ++T.rs4_rows;
@@ -325,6 +413,24 @@ TEST(Rs4ChannelInvariant, TheTrueHumanNeverSeesTheRobotFasterThanVmax) {
       T.stop_violations, T.max_ratio, T.min_true_distance, T.frames, T.render_ms / std::max(1L, T.frames),
       T.rs4_ms / std::max(1L, T.frames), wall);
   for (const auto& v : T.first_violations) std::printf("[rs4_channel_invariant] violation: %s\n", v.c_str());
+  const double seen =
+      T.near_frames > T.invalid_near_frames
+          ? static_cast<double>(T.seen_frames) / static_cast<double>(T.near_frames - T.invalid_near_frames)
+          : 0.0;
+  const double worst_over = T.link_error.empty() ? 0.0 : *std::max_element(T.link_error.begin(), T.link_error.end());
+  const double worst_dmin_over =
+      T.dmin_error.empty() ? 0.0 : *std::max_element(T.dmin_error.begin(), T.dmin_error.end());
+  std::printf(
+      "[rs4_detection] frames with the true human within %.1f m of the robot and in RS4's volume %ld (and %ld with him "
+      "outside it), RS4 invalid in %ld, human seen in %ld of the valid ones (%.2f %%%s%s); RS4 - true distance [m]: "
+      "d_min median %.3f, p99 %.3f, largest %.3f; smallest link distance median %.3f, p99 %.3f, largest %.3f (%s); "
+      "margin %.4f\n",
+      kNear, T.near_frames, T.outside_frames, T.invalid_near_frames, T.seen_frames, 100.0 * seen,
+      T.first_miss.empty() ? "" : ", first miss: ", T.first_miss.c_str(), quantile(T.dmin_error, 0.5),
+      quantile(T.dmin_error, 0.99), worst_dmin_over, quantile(T.link_error, 0.5), quantile(T.link_error, 0.99),
+      worst_over, T.worst_over.c_str(), ExecutionControllerOptions().separation_distance_margin);
+  RecordProperty("near_frames", static_cast<int>(T.near_frames));
+  RecordProperty("seen_frames", static_cast<int>(T.seen_frames));
   RecordProperty("seeds", g_seeds);
   RecordProperty("cycles", static_cast<int>(T.cycles));
   RecordProperty("rows_checked", static_cast<int>(T.rows));
@@ -335,6 +441,102 @@ TEST(Rs4ChannelInvariant, TheTrueHumanNeverSeesTheRobotFasterThanVmax) {
   EXPECT_EQ(T.contacts, 0);
   EXPECT_EQ(T.stop_violations, 0);
   EXPECT_GT(T.rs4_bound + T.stop_cycles, 0) << "RS4 never slowed or stopped the robot: the episodes test nothing";
+  // Issue 14 item 4: RS4 sees the operator in >= 99.5 % of its valid frames with him within 2 m (and in its volume),
+  // and neither its d_min nor its per-link distance exceeds the true one by more than the margin the rows subtract
+  // before eq. 3.14.
+  EXPECT_GT(T.near_frames, 1000) << "too few frames with the human near the robot to measure detection";
+  EXPECT_GE(seen, 0.995);
+  EXPECT_LE(worst_over, ExecutionControllerOptions().separation_distance_margin) << T.worst_over;
+  EXPECT_LE(worst_dmin_over, ExecutionControllerOptions().separation_distance_margin);
+}
+
+/// The lab job's robot goals, every robot task in the cell file's order from home, with nobody in the cell:
+/// RS4 on the four cameras must explain every voxel by the background and the robot (no human voxel, no
+/// "possibly human" shadow, no stop, no invalid frame), so the RS4 rows never hold the robot.
+TEST(Rs4Detection, NoHumanNoStopOverTheLabJob) {
+  const rossini_execution_test::Lab lab;
+  const rossini_core::KinematicChain chain = lab.model.chain();
+  const Eigen::Isometry3d base = lab.arm.base_pose.isometry();
+  ExecutionControllerOptions o = lab.controllerOptions(kPeriod);
+  o.use_shells = false;
+  o.use_separation = true;
+  o.input_timeout = 0.2;
+  o.separation_frame_period = kFramePeriod;
+  ExecutionController controller(chain, base, o);
+  rossini_sim::RobotSimulator robot(
+      rossini_sim::RobotSimulatorConfig::fromModel(lab.model, lab.checker.chain(), 1.0 / kPeriod, 25), lab.arm.home);
+  std::vector<Camera>& cameras = labCameras(lab);
+  rossini_rs4::SeparationMonitor rs4(labMonitorParams(lab));
+  long frames = 0, flagged = 0, held = 0, goals_reached = 0;
+  std::string first_flag, first_hold;
+  auto frame = [&](double stamp) {
+    const std::vector<Capsule> robot_capsules = worldCapsules(chain, base, robot.position());
+    std::vector<rossini_rs4::CameraCloud> clouds;
+    for (std::size_t c = 0; c < cameras.size(); ++c)
+      clouds.push_back(cameras[c].render(robot_capsules, stamp, lab.cell.cameras[c].name));
+    return rs4.update(clouds, robot_capsules, stamp);
+  };
+  double t = 0.0;
+  for (int i = 0; i < labMonitorParams(lab).background_frames; ++i, t += kFramePeriod) frame(t);
+  ASSERT_TRUE(rs4.backgroundReady());
+  std::vector<Eigen::VectorXd> goals;
+  for (const auto& task : lab.cell.tasks) goals.insert(goals.end(), task.goals.begin(), task.goals.end());
+  goals.push_back(lab.arm.home);
+  ASSERT_GT(goals.size(), 10u);
+  seedPlanner(1);
+  JointSpacePlanner planner(lab.checker, {1.0, 0.005, true});
+  DynamicPlannerOptions po;
+  po.qd_max = o.limits.qd_max;
+  po.qdd_max = o.limits.qdd_max;
+  DynamicPlanner dp(lab.checker, planner, po);
+  std::deque<std::pair<double, SeparationInput>> in_flight;
+  std::optional<SeparationInput> separation;
+  double next_frame = t;
+  for (const auto& goal : goals) {
+    ASSERT_EQ(dp.start(robot.position(), goal), "") << "goal " << goals_reached;
+    controller.follow(dp.trajectory());
+    const double give_up = t + 30.0;
+    bool finished = false;
+    while (!finished && t < give_up) {
+      if (t >= next_frame - 1e-9) {
+        const rossini_rs4::SeparationResult r = frame(t);
+        ++frames;
+        if (!r.valid || r.stop || r.human_voxels > 0) {
+          if (flagged++ == 0) {
+            char line[300];
+            std::snprintf(line, sizeof line, "t %.3f s: valid %d, stop %d, %u human voxels (with shadows), %s", t,
+                          r.valid, r.stop, r.human_voxels, r.reason.c_str());
+            first_flag = line;
+          }
+        }
+        in_flight.emplace_back(t + kRs4Latency, toInput(r, chain));
+        next_frame += kFramePeriod;
+      }
+      while (!in_flight.empty() && in_flight.front().first <= t + 1e-9) {
+        separation = in_flight.front().second;
+        in_flight.pop_front();
+      }
+      const ControlOutput out = controller.step(inputsAt(t, robot, separation));
+      // Before the first separation arrives the controller holds for its missing input, as it must.
+      if (separation && (!out.hold_reason.empty() || out.scaling.binding.rfind("iso:rs4:", 0) == 0)) {
+        if (held++ == 0) first_hold = out.hold_reason + out.scaling.binding;
+      }
+      finished = out.finished;
+      robot.commandVelocity(std::vector<double>(out.q_dot_cmd.data(), out.q_dot_cmd.data() + out.q_dot_cmd.size()));
+      robot.step();
+      t += kPeriod;
+    }
+    ASSERT_TRUE(finished) << "goal " << goals_reached << " not reached in 30 s";
+    ++goals_reached;
+  }
+  std::printf(
+      "[rs4_detection] no human, lab job: %ld goals in %.1f s, %ld frames, %ld with a human voxel, a shadow, a stop "
+      "or invalid%s%s; %ld control cycles held or bound by RS4 after its first frame\n",
+      goals_reached, t, frames, flagged, flagged ? ", the first: " : "", first_flag.c_str(), held);
+  RecordProperty("no_human_frames", static_cast<int>(frames));
+  RecordProperty("no_human_flagged_frames", static_cast<int>(flagged));
+  EXPECT_EQ(flagged, 0) << first_flag;
+  EXPECT_EQ(held, 0) << first_hold;
 }
 
 int main(int argc, char** argv) {
