@@ -31,6 +31,7 @@
 #include "lab_fixture.h"
 
 #include <rossini_core/ssm.h>
+#include <rossini_core/statistics.h>
 #include <rossini_rs4/separation_monitor.h>
 #include <rossini_sim/depth_camera_simulator.h>
 #include <rossini_sim/human_simulator.h>
@@ -80,11 +81,9 @@ struct Tally {
   std::string worst_over;                      ///< the frame of the largest per-link over-estimate
 };
 
-/// Quantile q in [0, 1] of `v` (nearest rank; NaN when empty).
-double quantile(std::vector<double> v, double q) {
-  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size())))];
+/// rossini_core::percentile, NaN when there is no value.
+double quantile(const std::vector<double>& v, double q) {
+  return v.empty() ? std::numeric_limits<double>::quiet_NaN() : rossini_core::percentile(v, q);
 }
 
 /// Compares one RS4 frame with the true capsules (both in `world`, the robot's unpadded); `volume` is RS4's.
@@ -192,6 +191,7 @@ rossini_rs4::MonitorParams labMonitorParams(const rossini_execution_test::Lab& l
   rossini_rs4::MonitorParams mp;
   mp.bounds = lab.cell.bounds;
   for (const auto& spec : lab.cell.cameras) mp.max_range = std::max(mp.max_range, spec.max_range);
+  mp.frozen_frames = 0;  // the cameras here are noise-free, and the empty cell repeats its frames exactly
   return mp;
 }
 

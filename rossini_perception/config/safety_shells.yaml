@@ -9,6 +9,7 @@ max_human_speed: 1.6     # [m/s] growth of the stale envelope (ISO 13855 walking
 skeleton_timeout: 0.1    # [s] older skeleton -> valid=false, envelope of the voxels
 voxel_timeout: 0.5       # [s] older voxel cloud is not used for the envelope
 check_rate: 50.0         # [Hz] staleness check
+frozen_samples: 3        # skeletons in a row with new stamps and identical joints = a frozen tracker (stale); 0: off
 robot_latency: 0.01      # [s]
 robot_reaction_time: 0.1 # [s]
 robot_padding: 0.01      # [m]

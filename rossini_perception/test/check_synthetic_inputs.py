@@ -5,12 +5,15 @@ Publishes a standing human skeleton (human.yaml's neutral pose in front of the l
 time, an RS4-like human voxel cloud (the true body offset by 3 cm from the tracked one, plus a cluster
 0.6 m away), the lab arm's joint state and the simulator's object observations, and checks:
 - human shells valid and containing every voxel (fusion), one extra capsule for the far cluster;
+- a frozen tracker (the same joints re-stamped): shells valid=false with a 'frozen' reason within 3 samples,
+  valid again when the joints move;
 - once the skeleton stops: shells valid=false with a 'stale' reason, every voxel inside the envelope,
   and HumanState valid=false (areas: the last known, here none);
 - robot shells for every link capsule of the arm, ids 'arm/<link>';
 - the scene map reports shape_circle moved (5 cm), usb_key_1 missing and weight_1 damaged, ok otherwise.
 """
 import math
+import random
 import struct
 import threading
 import time
@@ -33,9 +36,14 @@ def seg_dist(p, a, b):
     return math.sqrt(sum((a[i] + t * ab[i] - p[i]) ** 2 for i in range(3)))
 
 
-def contains(msg, points):
+NOISE = 0.0001  # [m] the live tracker's noise per coordinate (a frozen one repeats its joints exactly)
+
+
+def contains(msg, points, tolerance=5 * NOISE):
+    # The voxels enlarge the limbs of the skeleton they were fused with; a later, noisy skeleton moves the limbs
+    # by a few NOISE, hence the tolerance.
     caps = [((c.a.x, c.a.y, c.a.z), (c.b.x, c.b.y, c.b.z), c.radius) for c in msg.capsules]
-    return [p for p in points if not any(seg_dist(p, a, b) <= r + 1e-6 for a, b, r in caps)]
+    return [p for p in points if not any(seg_dist(p, a, b) <= r + tolerance for a, b, r in caps)]
 
 
 class SyntheticInputs(unittest.TestCase):
@@ -57,6 +65,7 @@ class SyntheticInputs(unittest.TestCase):
         self.obj_pub = rospy.Publisher("/sim/objects", SceneObjects, queue_size=2)
         self.deadline = time.time() + float(rospy.get_param("~timeout", 30))
         self.skeleton_on = True
+        self.frozen = False
 
     def wait_for(self, what, cond):
         while time.time() < self.deadline and not rospy.is_shutdown():
@@ -102,12 +111,16 @@ class SyntheticInputs(unittest.TestCase):
 
     def publisher_loop(self, pts):
         names = list(self.joints().keys())
-        pos = [Point(*self.joints()[n]) for n in names]
+        rng = random.Random(7)
+        still = [Point(*self.joints()[n]) for n in names]
         rate = rospy.Rate(100)
         k = 0
         while not rospy.is_shutdown() and not self.stop:
             now = rospy.Time.now()
             if self.skeleton_on:
+                # a live tracker's noise, or, frozen, the same joints re-stamped
+                pos = still if self.frozen else [Point(*(c + rng.gauss(0.0, NOISE) for c in self.joints()[n]))
+                                                 for n in names]
                 self.skel_pub.publish(HumanSkeleton(header=Header(stamp=now, frame_id="world"), names=names,
                                                     positions=pos, velocities=[Vector3()] * len(names)))
             if k % 4 == 0:
@@ -173,7 +186,15 @@ class SyntheticInputs(unittest.TestCase):
             self.assertEqual(st["weight_1"], SceneObject.STATUS_DAMAGED)
             self.assertEqual(sum(1 for s in st.values() if s != SceneObject.STATUS_OK), 3)
             self.wait_for("scene events", lambda: len(self.events) >= 3)
-            # 4. stale skeleton
+            # 4. frozen tracker: the third identical sample (frozen_samples 3) makes the shells invalid
+            self.wait_for("valid human shells before the freeze", lambda: self.human is not None and self.human.valid)
+            self.frozen = True
+            self.wait_for("invalid human shells (frozen)",
+                          lambda: self.human is not None and not self.human.valid and "frozen" in self.human.reason)
+            self.assertIn("skeleton frozen", self.human.reason)
+            self.frozen = False
+            self.wait_for("valid human shells after the freeze", lambda: self.human is not None and self.human.valid)
+            # 5. stale skeleton
             self.wait_for("valid HumanState", lambda: self.state is not None and self.state.valid)
             self.skeleton_on = False
             self.wait_for("invalid human shells", lambda: self.human is not None and not self.human.valid)

@@ -6,6 +6,7 @@ cluster_tolerance: 0.09     # [m] PCL Euclidean clustering (> sqrt(3) * resoluti
 min_cluster_size: 15        # [voxels]
 background_frames: 10       # updates of the EMPTY cell learned as background (the monitor stops meanwhile)
 background_dilation: 2      # [voxels] dilation of the learned background (depth noise)
+frozen_frames: 3            # identical clouds in a row with new stamps that make a camera frozen (not fused); 0: off
 speed_time_constant: 0.2    # [s] human speed filter
 reference_robot_speed: 1.0  # [m/s] delta_s = min(1, v_max / reference_robot_speed)
 ssm_preset: table4_3        # rossini_core::ssmPreset: table4_3 | fig3_2 | prbt_sec3_5

@@ -47,6 +47,7 @@ void MonitorParams::validate() const {
   require(background_dilation >= 0, "background_dilation must be >= 0");
   require(speed_time_constant >= 0.0, "speed_time_constant must be >= 0");
   require(reference_robot_speed > 0.0, "reference_robot_speed must be > 0");
+  require(frozen_frames == 0 || frozen_frames >= 2, "frozen_frames must be 0 (off) or >= 2");
   ssm.validate();
 }
 
@@ -301,9 +302,28 @@ namespace {
 void append(std::ostringstream& reason, const std::string& what) { reason << (reason.tellp() > 0 ? "; " : "") << what; }
 }  // namespace
 
+bool SeparationMonitor::frozen(const CameraCloud& c, std::ostringstream& reason) {
+  if (params_.frozen_frames == 0) return false;
+  auto it = history_.find(c.camera);
+  if (it == history_.end())
+    it = history_.emplace(c.camera, rossini_core::FrozenInputDetector(params_.frozen_frames)).first;
+  rossini_core::FrozenInputDetector& detector = it->second;
+  const bool any_finite = std::any_of(c.points.begin(), c.points.end(), [](const auto& p) { return p.allFinite(); });
+  // A cloud with no finite point tells nothing either way (fingerprint 0 restarts the count).
+  const std::uint64_t f = any_finite ? rossini_core::FrozenInputDetector::fingerprint(
+                                           c.points.data(), c.points.size() * sizeof(c.points[0]))
+                                     : 0;
+  if (!detector.observe(c.stamp, f)) return false;
+  std::ostringstream why;
+  why << "camera " << c.camera << ": frozen, " << detector.repeats()
+      << " clouds in a row with new stamps and identical points (frozen_frames " << params_.frozen_frames
+      << "), not fused";
+  append(reason, why.str());
+  return true;
+}
+
 std::vector<const CameraCloud*> SeparationMonitor::freshClouds(const std::vector<CameraCloud>& clouds, double stamp,
-                                                               SeparationResult* res,
-                                                               std::ostringstream& reason) const {
+                                                               SeparationResult* res, std::ostringstream& reason) {
   std::vector<const CameraCloud*> use;
   double newest = -std::numeric_limits<double>::infinity();
   for (const auto& c : clouds) {
@@ -314,6 +334,7 @@ std::vector<const CameraCloud*> SeparationMonitor::freshClouds(const std::vector
       append(reason, why.str());
       continue;
     }
+    if (frozen(c, reason)) continue;
     use.push_back(&c);
     newest = std::max(newest, c.stamp);
   }

@@ -42,6 +42,8 @@ class Rs4Inputs : public ::testing::Test {
     spec_ = cell_.cameras.front();  // cam_nw
     ASSERT_EQ(spec_.name, "cam_nw");
     rossini_sim::DepthCameraConfig config = rossini_sim::DepthCameraConfig::fromSpec(spec_);
+    config.noise_stddev = 0.002;  // rossini_sim/config/depth_camera.yaml's noise: a live camera never repeats a frame
+    config.noise_quadratic = 0.0025;
     camera_.emplace(config, cell_.static_geometry);
     camera_->setCapsules(robot_caps_);
 
@@ -195,6 +197,22 @@ TEST_F(Rs4Inputs, FailSafeRulesAndRecovery) {
     std::lock_guard<std::mutex> lock(mutex_);
     ASSERT_TRUE(stop_.has_value());
     EXPECT_FALSE(*stop_);
+  }
+
+  // The camera freezes: its driver re-stamps one cloud. The third identical cloud in a row (frozen_frames 3 in
+  // rs4.yaml), two frame periods after the first, is refused; a cloud with new data is fused again.
+  {
+    const std::vector<std::uint8_t> still = render()->data;
+    const double first_frozen = now_ + 1.0 / 24.0;
+    bad = waitFor(
+        [](const rossini_msgs::Separation& m) {
+          return !m.valid && m.stop && m.reason.find("frozen") != std::string::npos;
+        },
+        10, [&still](sensor_msgs::PointCloud2& c) { c.data = still; });
+    ASSERT_TRUE(bad) << lastReason();
+    EXPECT_NE(bad->second.reason.find("camera cam_nw"), std::string::npos) << bad->second.reason;
+    EXPECT_LE(bad->first - first_frozen, 2.0 / 24.0 + 1e-6) << bad->second.reason;
+    ASSERT_TRUE(waitFor(kValid, 20)) << "no recovery after the frozen camera: " << lastReason();
   }
 
   // The camera falls silent: stop within the watchdog time (2 frame periods = 0.0833 s) plus one watchdog

@@ -84,6 +84,7 @@ MonitorParams params() {
   p.bounds.max = Vec3(1.5, 1.5, 2.0);
   p.background_frames = 2;
   p.min_cluster_size = 10;
+  p.frozen_frames = 0;  // these cameras are noise-free: a static scene repeats its frames exactly
   return p;
 }
 
@@ -304,11 +305,60 @@ TEST(SeparationMonitor, OctreeHoldsTheOccupiedVoxels) {
   EXPECT_GT(m.memoryUsage(), 0u);
 }
 
+TEST(SeparationMonitor, FrozenCameraIsNotFusedUntilItsDataChanges) {
+  MonitorParams p = params();
+  p.frozen_frames = 3;
+  SeparationMonitor m(p);
+  double t = 0.0;
+  learn(m, kBehindRobot, t);  // two identical frames: below frozen_frames
+  const Scene empty{{kFloor}, {kRobot}};
+  const auto& walked_in = m.update(renderAll(Scene{{kFloor, human(0.6)}, {kRobot}}, kBehindRobot, t), {kRobot}, t);
+  EXPECT_TRUE(walked_in.valid) << walked_in.reason;
+  t += 1.0 / 24.0;
+  const auto still = renderAll(empty, kBehindRobot, t);  // he left: the first of the clouds that will repeat
+  EXPECT_TRUE(m.update(still, {kRobot}, t).valid);
+  // The same clouds fused again at a later update (same stamps, no new frame) are not a repeat.
+  EXPECT_TRUE(m.update(still, {kRobot}, t + 0.01).valid);
+  // cam_a's driver re-stamps that frame; cam_b is alive (in a real camera, its depth noise changes every frame).
+  auto restamped = [&](double stamp, float jitter) {
+    auto c = renderAll(empty, kBehindRobot, stamp);
+    c[0].points = still[0].points;
+    c[1].points[0].x() += jitter;
+    return c;
+  };
+  t += 1.0 / 24.0;
+  const auto& second = m.update(restamped(t, 1e-3f), {kRobot}, t);
+  EXPECT_TRUE(second.valid) << "two identical clouds are below frozen_frames: " << second.reason;
+  t += 1.0 / 24.0;
+  const auto& r = m.update(restamped(t, 2e-3f), {kRobot}, t);
+  EXPECT_FALSE(r.valid);
+  EXPECT_TRUE(r.stop);
+  EXPECT_NE(r.reason.find("camera cam_a: frozen, 3 clouds in a row"), std::string::npos) << r.reason;
+  EXPECT_EQ(r.reason.find("cam_b"), std::string::npos) << r.reason;
+  // The human walks in again: cam_a's data change, it is fused again and sees him.
+  t += 1.0 / 24.0;
+  const auto& back = m.update(renderAll(Scene{{kFloor, human(0.6)}, {kRobot}}, kBehindRobot, t), {kRobot}, t);
+  EXPECT_TRUE(back.valid) << back.reason;
+  EXPECT_GT(back.human_voxels, 0u);
+  // Off (params()' 0): repeated clouds with new stamps are fused.
+  SeparationMonitor m_off(params());
+  double t_off = 0.0;
+  learn(m_off, kBehindRobot, t_off);
+  for (int i = 0; i < 5; ++i, t_off += 1.0 / 24.0) {
+    auto same = still;
+    for (auto& c : same) c.stamp = t_off;
+    EXPECT_TRUE(m_off.update(same, {kRobot}, t_off).valid);
+  }
+}
+
 TEST(SeparationMonitor, InvalidParametersAreRejected) {
   MonitorParams p = params();
   p.resolution = 0.0;
   EXPECT_THROW(SeparationMonitor{p}, std::invalid_argument);
   p = params();
   p.bounds.max.x() = p.bounds.min.x();
+  EXPECT_THROW(SeparationMonitor{p}, std::invalid_argument);
+  p = params();
+  p.frozen_frames = 1;  // every cloud would be "frozen"
   EXPECT_THROW(SeparationMonitor{p}, std::invalid_argument);
 }

@@ -6,6 +6,7 @@
 
 #include <nodelet/nodelet.h>
 #include <ros/ros.h>
+#include <rossini_core/frozen_input.h>
 #include <rossini_msgs/HumanSkeleton.h>
 #include <rossini_ros/topics.h>
 #include <sensor_msgs/JointState.h>
@@ -68,6 +69,7 @@ class SafetyShellsNodelet : public nodelet::Nodelet {
     check_rate_ = optionalParam(pnh, "check_rate", 50.0);
     if (!(skeleton_timeout_ > 0 && voxel_timeout_ > 0 && check_rate_ > 0))
       throw std::runtime_error("skeleton_timeout, voxel_timeout and check_rate must be > 0");
+    skeleton_frozen_ = rossini_core::FrozenInputDetector(optionalParam(pnh, "frozen_samples", 3));
     human_ = std::make_unique<HumanShells>(rossini_core::loadHumanModel(model_file), hp);
     RobotShells::Params rp;
     rp.latency = optionalParam(pnh, "robot_latency", rp.latency);
@@ -121,6 +123,13 @@ class SafetyShellsNodelet : public nodelet::Nodelet {
     }
     if (!msg->header.frame_id.empty() && msg->header.frame_id != "world")
       NODELET_WARN_THROTTLE(5.0, "safety shells: skeleton frame '%s' is not 'world'", msg->header.frame_id.c_str());
+    // A tracker re-stamping its last sample: not fresh, whatever its stamp says (the timer reports it).
+    if (skeleton_frozen_.observe(
+            s.stamp.toSec(), rossini_core::FrozenInputDetector::fingerprint(s.p.data(), s.p.size() * sizeof(Vec3)))) {
+      NODELET_WARN_THROTTLE(5.0, "safety shells: skeleton on %s frozen (%d identical samples with new stamps)",
+                            topics::kHumanSkeleton.c_str(), skeleton_frozen_.repeats());
+      return;
+    }
     history_.push_back(s);
     while (history_.size() > 2 && (history_.back().stamp - history_.front().stamp).toSec() > 1.0) history_.pop_front();
     last_skeleton_ = s.stamp;
@@ -210,13 +219,18 @@ class SafetyShellsNodelet : public nodelet::Nodelet {
     const ros::Time now = ros::Time::now();
     if (now.isZero()) return;
     const double age = last_skeleton_.isZero() ? -1.0 : (now - last_skeleton_).toSec();
-    if (age >= 0.0 && age <= skeleton_timeout_) return;  // fresh: onSkeleton publishes
+    const bool frozen = skeleton_frozen_.frozen();
+    if (!frozen && age >= 0.0 && age <= skeleton_timeout_) return;  // fresh: onSkeleton publishes
     auto out = boost::make_shared<rossini_msgs::CapsuleArray>();
     out->header.stamp = now;
     out->header.frame_id = "world";
     out->valid = false;
-    char buf[160];
-    if (age < 0.0)
+    char buf[200];
+    if (frozen)
+      std::snprintf(buf, sizeof buf,
+                    "skeleton frozen: %d samples in a row with new stamps and identical joints (frozen_samples %d)",
+                    skeleton_frozen_.repeats(), skeleton_frozen_.frozenAfter());
+    else if (age < 0.0)
       std::snprintf(buf, sizeof buf, "no skeleton received on %s", topics::kHumanSkeleton.c_str());
     else
       std::snprintf(buf, sizeof buf, "skeleton stale (%.3f s > %.3f s)", age, skeleton_timeout_);
@@ -246,6 +260,7 @@ class SafetyShellsNodelet : public nodelet::Nodelet {
   std::vector<Eigen::VectorXd> robot_q_, robot_qdot_;
   std::vector<bool> robot_seen_;
   double skeleton_timeout_ = 0.1, voxel_timeout_ = 0.5, check_rate_ = 50.0;
+  rossini_core::FrozenInputDetector skeleton_frozen_;
   std::vector<std::string> last_names_;
   std::vector<std::size_t> index_;
   std::deque<SkeletonSample> history_;

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <rossini_core/description.h>
+#include <rossini_core/frozen_input.h>
 #include <rossini_core/geometry.h>
 #include <rossini_core/ssm.h>
 
@@ -19,6 +20,7 @@
 #include <Eigen/Core>
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -52,6 +54,11 @@ struct MonitorParams {
   double speed_time_constant = 0.2;    ///< [s] first-order filter of the human speed toward the robot
   double reference_robot_speed = 1.0;  ///< [m/s] delta_s = min(1, v_max / reference_robot_speed)
   bool octree_free_space = false;      ///< also store the observed free voxels in the OcTree (slower)
+  /// A camera whose cloud arrives this many times in a row with a new stamp and bit-identical points is frozen
+  /// (a hung driver re-stamping its last frame): it is not fused, so RS4 is invalid and stops, until a cloud
+  /// differs again. A real depth sensor never repeats a frame exactly (depth noise); a noise-free simulation of a
+  /// static scene does, so tests that render one set 0 (off). Clouds with no finite point are not checked.
+  int frozen_frames = 3;
   rossini_core::SsmParameters ssm = rossini_core::ssmPreset("table4_3");
 
   /// Throws std::invalid_argument naming the offending field.
@@ -140,7 +147,9 @@ class SeparationMonitor {
   void accumulateBackground();
   // The steps of update(), in order; each fills its part of the result.
   std::vector<const CameraCloud*> freshClouds(const std::vector<CameraCloud>& clouds, double stamp,
-                                              SeparationResult* res, std::ostringstream& reason) const;
+                                              SeparationResult* res, std::ostringstream& reason);
+  /// Tracks each camera's repeated clouds (MonitorParams::frozen_frames); true while the camera is frozen.
+  bool frozen(const CameraCloud& cloud, std::ostringstream& reason);
   void labelVoxels(SeparationResult* res);
   void clusterHumans(SeparationResult* res);
   void addShadowedVoxels(SeparationResult* res);
@@ -172,6 +181,7 @@ class SeparationMonitor {
   double previous_stamp_ = 0.0;
   double filtered_speed_ = 0.0;
   bool contact_latched_ = false;
+  std::map<std::string, rossini_core::FrozenInputDetector> history_;  ///< by camera name (frozen_frames)
 };
 
 }  // namespace rossini_rs4

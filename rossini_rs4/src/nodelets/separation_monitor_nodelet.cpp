@@ -173,6 +173,7 @@ class SeparationMonitorNodelet : public nodelet::Nodelet {
     m.min_cluster_size = optionalParam(pnh, "min_cluster_size", m.min_cluster_size);
     m.background_frames = optionalParam(pnh, "background_frames", m.background_frames);
     m.background_dilation = optionalParam(pnh, "background_dilation", m.background_dilation);
+    m.frozen_frames = optionalParam(pnh, "frozen_frames", m.frozen_frames);
     m.contact_distance = optionalParam(pnh, "contact_distance", m.contact_distance);
     m.speed_time_constant = optionalParam(pnh, "speed_time_constant", m.speed_time_constant);
     m.reference_robot_speed = optionalParam(pnh, "reference_robot_speed", m.reference_robot_speed);
