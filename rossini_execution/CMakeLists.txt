@@ -6,7 +6,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra)
 
 find_package(catkin REQUIRED COMPONENTS rossini_core rossini_msgs rossini_ros rossini_description roscpp roslib nodelet pluginlib actionlib
-  std_msgs sensor_msgs)
+  std_msgs std_srvs sensor_msgs)
 find_package(ompl REQUIRED)
 find_package(fcl REQUIRED)
 include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${OMPL_INCLUDE_DIRS})
@@ -14,7 +14,7 @@ include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${OMPL_INCLUDE_DIRS})
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES rossini_execution_core
-  CATKIN_DEPENDS rossini_core rossini_msgs rossini_ros roscpp nodelet actionlib sensor_msgs std_msgs
+  CATKIN_DEPENDS rossini_core rossini_msgs rossini_ros roscpp nodelet actionlib sensor_msgs std_msgs std_srvs
 )
 
 # ROS-free core

@@ -22,6 +22,7 @@
   <depend>pluginlib</depend>
   <depend>actionlib</depend>
   <depend>std_msgs</depend>
+  <depend>std_srvs</depend>
   <depend>sensor_msgs</depend>
   <depend>ompl</depend>
   <depend>fcl</depend>

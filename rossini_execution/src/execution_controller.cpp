@@ -337,6 +337,10 @@ ControlOutput ExecutionController::step(const ControlInputs& in) {
     why = "idle: no trajectory";
     cause = HoldCause::Idle;
   }
+  if (why.empty() && !external_hold_.empty()) {
+    why = external_hold_;
+    cause = HoldCause::External;
+  }
   if (why.empty() && !hold_.empty()) {
     why = hold_;
     cause = HoldCause::Held;

@@ -196,6 +196,8 @@ TaskStep TaskExecution::follow(const TaskInputs& in) {
   if (end_time - c.s <= best_remaining_ - options_.min_progress) {
     best_remaining_ = end_time - c.s;
     progress_time_ = now();
+  } else if (c.hold_cause == HoldCause::External) {
+    progress_time_ = now();  // a pause someone asked for is not a robot that cannot go on
   } else if (now() - progress_time_ > options_.give_up_timeout) {
     const std::string why = !c.hold_reason.empty() ? c.hold_reason
                             : c.protective_stop    ? "the human stays within the protective separation distance"

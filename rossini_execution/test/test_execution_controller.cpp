@@ -495,6 +495,18 @@ TEST(ExecutionController, ReplaceKeepsTheTrajectoryTimeAndClearHolds) {
   loop.controller.hold("replanning failed: test");
   EXPECT_EQ(loop.cycle().hold_reason, "replanning failed: test");
   loop.controller.hold("");
+  // An external hold (the hold service) is independent of hold(""): it holds until released, keeping s.
+  loop.controller.externalHold("held by the test");
+  loop.controller.hold("");
+  const double s_held = loop.controller.s();
+  ControlOutput held = loop.cycle();
+  EXPECT_EQ(held.hold_cause, HoldCause::External);
+  EXPECT_EQ(held.hold_reason, "held by the test");
+  EXPECT_EQ(held.q_dot_cmd.norm(), 0.0);
+  EXPECT_EQ(loop.controller.s(), s_held);
+  loop.controller.releaseExternalHold();
+  EXPECT_FALSE(loop.controller.externallyHeld());
+  EXPECT_EQ(loop.cycle().hold_cause, HoldCause::None);
   loop.controller.clear();
   const ControlOutput out = loop.cycle();
   EXPECT_EQ(out.q_dot_cmd.norm(), 0.0);

@@ -1,17 +1,24 @@
 /// rostest (execution_inputs.test): the execution nodelet refuses what it cannot do and fails safe on bad
 /// input, driven in lock step by LockstepCell on test/cells/bench_bad_goal.yaml (give_up_timeout 1 s):
 /// unknown and robot-incapable tasks, a goal in collision, NaN joint states, stale shells, a persistent
-/// RS4 stop, and preemption.
+/// RS4 stop, and preemption; the hold / unhold services and the speed-override outputs.
 #include "lockstep_cell.h"
 
 #include <rossini_execution/execution_controller.h>
 
 #include <gtest/gtest.h>
 #include <ros/package.h>
+#include <ros/service.h>
+#include <std_msgs/Float64.h>
+#include <std_msgs/Int64.h>
+#include <std_srvs/Trigger.h>
 
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <functional>
 #include <memory>
+#include <thread>
 
 namespace {
 
@@ -197,6 +204,54 @@ TEST_F(ExecutionInputs, PreemptionBringsTheRobotToASafeStop) {
   const Eigen::VectorXd q = cell_->sim->position();
   ASSERT_TRUE(idle(0.2));
   EXPECT_LT((cell_->sim->position() - q).norm(), 1e-9);
+}
+
+TEST_F(ExecutionInputs, HoldServicePausesTheTaskAndTheOverrideOutputsCarryAlpha) {
+  ros::NodeHandle nh;
+  std::atomic<double> scaling_out{-1.0};
+  std::atomic<long> override_out{-1};
+  ros::Subscriber a = nh.subscribe<std_msgs::Float64>(
+      rossini_ros::topics::kSpeedScaling, 10, [&](const std_msgs::Float64::ConstPtr& m) { scaling_out = m->data; });
+  ros::Subscriber b = nh.subscribe<std_msgs::Int64>(
+      rossini_ros::topics::kSpeedOverride, 10, [&](const std_msgs::Int64::ConstPtr& m) { override_out = m->data; });
+  for (int i = 0; i < 200 && (a.getNumPublishers() == 0 || b.getNumPublishers() == 0); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  ASSERT_GT(a.getNumPublishers() * b.getNumPublishers(), 0u) << "no speed-override publisher";
+  /// The outputs of the last cycle (they travel on their own connections: wait up to 1 s wall for them).
+  const auto outputsMatch = [&] {
+    const double alpha = cell_->scaling->alpha;
+    for (int i = 0; i < 100; ++i) {
+      if (scaling_out == alpha && override_out == static_cast<long>(std::floor(100.0 * alpha + 1e-9))) return true;
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    return false;
+  };
+  restAtHome();
+  send("free");
+  ASSERT_TRUE(cycleUntil([] { return speed() > 0.2 && cell_->scaling->alpha > 0.5; }, 2.0));
+  EXPECT_TRUE(outputsMatch()) << "alpha " << cell_->scaling->alpha << ", outputs " << scaling_out << " / "
+                              << override_out;
+  std_srvs::Trigger hold;
+  ASSERT_TRUE(ros::service::call(rossini_ros::topics::kHoldService, hold));
+  EXPECT_TRUE(hold.response.success);
+  ASSERT_TRUE(cycleUntil([] { return zeroCommand(); }, 0.1));
+  EXPECT_NE(cell_->scaling->hold_reason.find("held by " + rossini_ros::topics::kHoldService), std::string::npos)
+      << cell_->scaling->hold_reason;
+  EXPECT_TRUE(outputsMatch());
+  EXPECT_EQ(override_out, 0);
+  // Held for twice give_up_timeout: a pause someone asked for does not abort the task.
+  ASSERT_TRUE(idle(2 * kGiveUp));
+  EXPECT_FALSE(cell_->client->getState().isDone()) << cell_->client->getResult()->reason;
+  EXPECT_TRUE(zeroCommand());
+  EXPECT_LT(speed(), 1e-9) << "the robot must have braked to a stop";
+  std_srvs::Trigger unhold;
+  ASSERT_TRUE(ros::service::call(rossini_ros::topics::kUnholdService, unhold));
+  EXPECT_TRUE(unhold.response.success) << unhold.response.message;
+  ASSERT_TRUE(cycleUntil([] { return cell_->client->getState().isDone(); }, 5.0));
+  EXPECT_EQ(cell_->client->getState(), State::SUCCEEDED) << cell_->client->getResult()->reason;
+  std_srvs::Trigger again;
+  ASSERT_TRUE(ros::service::call(rossini_ros::topics::kUnholdService, again));
+  EXPECT_FALSE(again.response.success) << "unhold without a hold says so";
 }
 
 }  // namespace

@@ -197,6 +197,34 @@ TEST(TaskExecution, NoProgressGivesUpWithTheCauseOfTheHold) {
   }
 }
 
+TEST(TaskExecution, AnExternalHoldIsNotALackOfProgress) {
+  seedPlanner(1);
+  Fixture f;
+  TaskInputs in = f.atRest(f.lab.arm.home);
+  TaskStep s = f.task.start("4", {}, in);
+  s = f.task.tick(in);
+  ASSERT_EQ(s.command, TaskStep::Command::Follow);
+  in.controller.hold_cause = HoldCause::External;
+  in.controller.hold_reason = "held by /execution/hold";
+  const double held = f.time;
+  while (f.time < held + 3.0 * kTimeout) {
+    f.time += 0.05;
+    s = f.task.tick(in);
+    ASSERT_EQ(s.outcome, TaskOutcome::Running) << s.reason;
+  }
+  // Released, and still no progress: the give-up rule counts from the release.
+  in.controller.hold_cause = HoldCause::None;
+  in.controller.hold_reason.clear();
+  const double released = f.time;
+  while (s.outcome == TaskOutcome::Running && f.time < released + 3.0 * kTimeout) {
+    f.time += 0.05;
+    s = f.task.tick(in);
+  }
+  EXPECT_EQ(s.outcome, TaskOutcome::Stopped) << s.reason;
+  EXPECT_GT(f.time - released, kTimeout);
+  EXPECT_LT(f.time - released, kTimeout + 0.2);
+}
+
 TEST(TaskExecution, ProgressAlongTheTrajectoryKeepsTheTaskAlive) {
   // s advances by a tenth of min_progress per tick but steadily: progress, no give-up; then it stalls.
   seedPlanner(1);

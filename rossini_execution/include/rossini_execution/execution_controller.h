@@ -148,6 +148,7 @@ enum class HoldCause {
   Shells,      ///< human shells missing, stale, invalid or non-finite
   Idle,        ///< no trajectory
   Held,        ///< the caller's hold() (e.g. replanning failed)
+  External,    ///< externalHold(): an operator or the cell's PLC paused the robot (the nodelet's hold service)
 };
 
 /// [s] of trajectory time that counts as progress when a task is watched for being stuck (the nodelet's
@@ -187,6 +188,12 @@ class ExecutionController {
   void clear();
   /// Forces alpha = 0 with `reason` until release() (e.g. replanning failed); empty reason releases.
   void hold(const std::string& reason) { hold_ = reason; }
+  /// A pause requested from outside the execution layer (Pilz-style hold / unhold): alpha = 0 with `reason`
+  /// until releaseExternalHold(); independent of hold(), which the task execution sets and clears itself. The
+  /// trajectory is kept, so the robot resumes where it stopped.
+  void externalHold(const std::string& reason) { external_hold_ = reason.empty() ? "external hold" : reason; }
+  void releaseExternalHold() { external_hold_.clear(); }
+  bool externallyHeld() const { return !external_hold_.empty(); }
 
   ControlOutput step(const ControlInputs& in);
 
@@ -221,6 +228,7 @@ class ExecutionController {
   double s_ = 0.0;
   bool last_beta_ = false;
   std::string hold_;
+  std::string external_hold_;
 };
 
 /// Human capsules and velocities in `world` expressed in the frame of `root_in_world`.

@@ -26,13 +26,17 @@
 #include <nodelet/nodelet.h>
 #include <ros/ros.h>
 #include <sensor_msgs/JointState.h>
+#include <std_msgs/Float64.h>
 #include <std_msgs/Float64MultiArray.h>
+#include <std_msgs/Int64.h>
+#include <std_srvs/Trigger.h>
 #include <pluginlib/class_list_macros.hpp>
 
 #include <boost/make_shared.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -118,6 +122,10 @@ class ExecutionNodelet : public nodelet::Nodelet {
                                           : rossini_ros::topics::positionCommand(params_.robot);
     command_pub_ = nh.advertise<std_msgs::Float64MultiArray>(command_topic, 1);
     scaling_pub_ = nh.advertise<rossini_msgs::ScalingState>(rossini_ros::topics::kScalingState, 50);
+    speed_scaling_pub_ = nh.advertise<std_msgs::Float64>(rossini_ros::topics::kSpeedScaling, 10);
+    speed_override_pub_ = nh.advertise<std_msgs::Int64>(rossini_ros::topics::kSpeedOverride, 10);
+    hold_srv_ = nh.advertiseService(rossini_ros::topics::kHoldService, &ExecutionNodelet::onHold, this);
+    unhold_srv_ = nh.advertiseService(rossini_ros::topics::kUnholdService, &ExecutionNodelet::onUnhold, this);
     joint_sub_ = nh.subscribe(rossini_ros::topics::kJointStates, 1, &ExecutionNodelet::onJointState, this,
                               ros::TransportHints().tcpNoDelay());
     shells_sub_ = nh.subscribe(rossini_ros::topics::kHumanShells, 1, &ExecutionNodelet::onShells, this,
@@ -267,6 +275,43 @@ class ExecutionNodelet : public nodelet::Nodelet {
     if (in.q.allFinite()) last_q_ = in.q;
     publishCommand(out.q_dot_cmd, in.q);
     publishScaling(msg->header.stamp, out, in);
+    publishOverride(out.scaling.alpha);
+  }
+
+  /// alpha for stacks that keep their own controller: Float64 in [0, 1] and Int64 floor(100 alpha) (never
+  /// rounded up). Only while someone listens: two more messages per control cycle cost CPU.
+  void publishOverride(double alpha) {
+    const double a = std::isfinite(alpha) ? std::clamp(alpha, 0.0, 1.0) : 0.0;
+    if (speed_scaling_pub_.getNumSubscribers() > 0) {
+      auto m = boost::make_shared<std_msgs::Float64>();
+      m->data = a;
+      speed_scaling_pub_.publish(m);
+    }
+    if (speed_override_pub_.getNumSubscribers() > 0) {
+      auto m = boost::make_shared<std_msgs::Int64>();
+      m->data = static_cast<std::int64_t>(std::floor(100.0 * a + 1e-9));
+      speed_override_pub_.publish(m);
+    }
+  }
+
+  bool onHold(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    controller_->externalHold("held by " + rossini_ros::topics::kHoldService + " (call " +
+                              rossini_ros::topics::kUnholdService + " to resume)");
+    NODELET_WARN("execution %s: held by %s", params_.robot.c_str(), rossini_ros::topics::kHoldService.c_str());
+    res.success = true;
+    res.message = "holding: alpha = 0 from the next control cycle";
+    return true;
+  }
+
+  bool onUnhold(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    res.success = controller_->externallyHeld();
+    res.message = res.success ? "resumed" : "was not held";
+    controller_->releaseExternalHold();
+    NODELET_INFO("execution %s: %s by %s", params_.robot.c_str(), res.message.c_str(),
+                 rossini_ros::topics::kUnholdService.c_str());
+    return true;
   }
 
   void publishCommand(const Eigen::VectorXd& q_dot_cmd, const Eigen::VectorXd& q) {
@@ -441,7 +486,8 @@ class ExecutionNodelet : public nodelet::Nodelet {
   std::unique_ptr<MotionSupervisor> supervisor_;  ///< used by the action thread only (through task_)
   std::unique_ptr<TaskExecution> task_;           ///< the action thread's
   std::unique_ptr<Server> server_;
-  ros::Publisher command_pub_, scaling_pub_;
+  ros::Publisher command_pub_, scaling_pub_, speed_scaling_pub_, speed_override_pub_;
+  ros::ServiceServer hold_srv_, unhold_srv_;
   ros::Subscriber joint_sub_, shells_sub_, separation_sub_;
   ros::WallTimer watchdog_;
 

@@ -64,6 +64,14 @@ inline const std::string kActorCommand = "/cognitive/actor_command";
 // ---- execution (/execution/*)
 inline const std::string kExecuteTaskAction = "/execution/execute_task";  ///< rossini_msgs/ExecuteTask action
 inline const std::string kScalingState = "/execution/scaling_state";      ///< rossini_msgs/ScalingState
+/// Speed-override outputs for a stack that keeps its own controller (each control cycle, while subscribed):
+/// alpha as std_msgs/Float64 in [0, 1] (ur_robot_driver's speed_scaling_factor convention) and as
+/// std_msgs/Int64 floor(100 alpha) in [0, 100] (CNR ssm_safety's /safe_ovr_1 convention).
+inline const std::string kSpeedScaling = "/execution/speed_scaling";
+inline const std::string kSpeedOverride = "/execution/speed_override";
+/// std_srvs/Trigger: pause the robot (alpha = 0, the trajectory kept) and resume it (Pilz hold / unhold style).
+inline const std::string kHoldService = "/execution/hold";
+inline const std::string kUnholdService = "/execution/unhold";
 
 // ---- snapshots (rossini_snapshot); config/default.rviz and the Python test checkers spell these out
 inline const std::string kSnapshotService = "/snapshot/render";  ///< rossini_msgs/Snapshot
