@@ -14,6 +14,7 @@
   <arg name="human_durations" default="{'1': 28.0, '5': 17.0}" doc="YAML map task -> the operator's real duration [s]"/>
   <arg name="human_script" default="$(dirname)/datalogic/human_start.yaml"/>
   <arg name="real_time_factor" default="1.0"/>
+  <arg name="clock_step" default="0.004" doc="[s] one /clock message per 250 Hz control cycle (the 1 ms default sends every process 4x as many)"/>
   <arg name="snapshots" default="true"/>
   <arg name="snapshot_times" default="[8.0, 24.0, 33.0, 45.0]" doc="the snapshots show RS4's voxel map (cf. Fig. 4.8 and 4.20)"/>
   <arg name="bag" default=""/>
@@ -28,6 +29,7 @@
     <arg name="human_script" value="$(arg human_script)"/>
     <arg name="scheduler" value="$(arg scheduler)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
+    <arg name="clock_step" value="$(arg clock_step)"/>
     <arg name="snapshots" value="$(arg snapshots)"/>
     <arg name="snapshot_times" value="$(arg snapshot_times)"/>
     <arg name="snapshot_config" value="$(find rossini_rs4)/config/rs4_snapshot.rviz"/>

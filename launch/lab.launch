@@ -12,6 +12,7 @@
   <arg name="human_slowdown" default="1.4"/>
   <arg name="human_script" default="$(dirname)/lab/human_start.yaml"/>
   <arg name="real_time_factor" default="1.0"/>
+  <arg name="clock_step" default="0.002" doc="[s] one /clock message per 500 Hz control cycle of the UR10e (the 1 ms default sends every process twice as many)"/>
   <arg name="snapshots" default="true"/>
   <arg name="snapshot_times" default="[3.0, 20.0, 45.0, 70.0]"/>
   <arg name="bag" default=""/>
@@ -31,6 +32,7 @@
     <arg name="scheduler" value="$(arg scheduler)"/>
     <arg name="human_slowdown" value="$(arg human_slowdown)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
+    <arg name="clock_step" value="$(arg clock_step)"/>
     <arg name="snapshots" value="$(arg snapshots)"/>
     <arg name="snapshot_times" value="$(arg snapshot_times)"/>
     <arg name="bag" value="$(arg bag)"/>

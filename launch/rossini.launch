@@ -19,6 +19,7 @@
   <arg name="scheduler" default="penalty" doc="baseline | rescheduling | penalty"/>
   <arg name="human_slowdown" default="1.0" doc="the operator's task times = nominal t_H x slowdown"/>
   <arg name="real_time_factor" default="1.0"/>
+  <arg name="clock_step" default="" doc="[s] sim time per /clock message (rossini_sim/launch/sim.launch); empty: 1 ms"/>
   <arg name="human_state" default="monitor" doc="monitor: perception's OE-DTW human_monitor gives the scheduler t_res and the occupied areas | model: human_agent's task model (a stand-in)"/>
   <arg name="references" default="$(find rossini_perception)/data/references/$(arg cell)" doc="OE-DTW references of the cell's tasks"/>
   <arg name="rs4" default="true" doc="run RS4 (false: the tracked skeleton alone gives the shells, as in thesis 4.3.1)"/>
@@ -45,6 +46,7 @@
     <arg name="robot" value="$(arg robot)"/>
     <arg name="human_script" value="$(arg human_script)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
+    <arg name="clock_step" value="$(arg clock_step)"/>
     <arg name="camera_1" value="$(arg camera_1)"/>
     <arg name="camera_2" value="$(arg camera_2)"/>
     <arg name="camera_3" value="$(arg camera_3)"/>

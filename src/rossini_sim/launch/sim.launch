@@ -5,6 +5,7 @@
   <arg name="robot" default="arm"/>
   <arg name="human_script" default="$(find rossini_sim)/humans/lab_walk_in.yaml"/>
   <arg name="real_time_factor" default="1.0"/>
+  <arg name="clock_step" default="" doc="[s] simulated time per /clock message; empty: config/sim_clock.yaml (1 ms). Every node of the simulation receives each one: keep it no finer than the fastest control period needs"/>
   <arg name="manager" default="sim_sensing_manager"/>
   <arg name="start_manager" default="true"/>
   <arg name="camera_1" default="cam_nw"/>
@@ -20,6 +21,7 @@
   <node pkg="rossini_sim" type="sim_clock" name="sim_clock" required="true">
     <rosparam command="load" file="$(find rossini_sim)/config/sim_clock.yaml"/>
     <param name="real_time_factor" value="$(arg real_time_factor)"/>
+    <param if="$(eval clock_step != '')" name="step" value="$(arg clock_step)"/>
   </node>
 
   <node pkg="rossini_sim" type="robot_sim" name="robot_sim_$(arg robot)" required="true">
