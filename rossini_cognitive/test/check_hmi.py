@@ -1,5 +1,6 @@
 #!/usr/bin/python3
-"""rostest for the hmi command line: refusals with reasons, an accepted delegate, and a completed job."""
+"""rostest for the hmi command line: refusals with reasons, an accepted delegate, a flood of commands refused by
+the scheduler's rate limit, and a completed job."""
 import subprocess
 import sys
 import time
@@ -8,7 +9,7 @@ import unittest
 import rospy
 import rostest
 import yaml
-from rossini_msgs.msg import Schedule, TaskEvent
+from rossini_msgs.msg import HumanCommand, Schedule, TaskEvent
 
 
 def hmi(*args):
@@ -21,8 +22,14 @@ class Hmi(unittest.TestCase):
         self.schedule = None
         self.finished = None
         rospy.Subscriber("/cognitive/schedule", Schedule, lambda s: setattr(self, "schedule", s))
-        rospy.Subscriber("/cognitive/task_events", TaskEvent,
-                         lambda e: setattr(self, "finished", e) if e.event == TaskEvent.JOB_FINISHED else None)
+        self.refusals = []
+        rospy.Subscriber("/cognitive/task_events", TaskEvent, self.on_event)
+
+    def on_event(self, e):
+        if e.event == TaskEvent.JOB_FINISHED:
+            self.finished = e
+        elif e.event == TaskEvent.REFUSED:
+            self.refusals.append(e.detail)
 
     def wait(self, what, timeout=30.0):
         deadline = time.time() + timeout
@@ -47,6 +54,25 @@ class Hmi(unittest.TestCase):
         rc, out = hmi("delegate", "7")
         self.assertEqual(rc, 1, out)
         self.assertIn("robot cannot execute", out)
+        # A flood: 50 commands in a quarter of a second. The scheduler takes at most 5 per wall second (its
+        # default) and refuses the rest with a reason; the job goes on. (Its subscriber queue may drop a few.)
+        flood = rospy.Publisher("/cognitive/human_command", HumanCommand, queue_size=100)
+        deadline = time.time() + 5.0
+        while flood.get_num_connections() == 0 and time.time() < deadline:
+            time.sleep(0.05)
+        before = len(self.refusals)
+        for _ in range(50):
+            flood.publish(HumanCommand(command=HumanCommand.DELEGATE, task_id="42"))
+            time.sleep(0.005)
+        deadline = time.time() + 10.0
+        while len(self.refusals) - before < 50 and time.time() < deadline:
+            time.sleep(0.05)
+        time.sleep(0.5)
+        got = self.refusals[before:]
+        self.assertGreaterEqual(len(got), 40, "the flood's commands are answered: %d" % len(got))
+        limited = [d for d in got if d.startswith("rate limit")]
+        self.assertGreaterEqual(len(limited), len(got) - 5, "at most 5 commands pass the rate limit: %s" % got[:8])
+        self.assertTrue(all(d.startswith("rate limit") or "unknown task '42'" in d for d in got), got)
         self.wait("finished", timeout=75.0)
         self.assertTrue(self.finished.detail.startswith("completed"), self.finished.detail)
         record_path = dict(kv.split("=", 1) for kv in self.finished.detail.split()[1:])["record"]

@@ -50,7 +50,7 @@ install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_
 
 if(CATKIN_ENABLE_TESTING)
   include(cmake/rossini_core-extras.cmake)
-  foreach(t geometry ssm kinematics path solvers description_loaders frozen_input)
+  foreach(t geometry ssm kinematics path solvers description_loaders input_guards)
     rossini_add_gtest(test_${t} test/test_${t}.cpp LIBRARIES rossini_core)
   endforeach()
 endif()

@@ -8,6 +8,7 @@
 #include "rossini_cognitive/run_record.h"
 
 #include <ros/ros.h>
+#include <rossini_core/input_guards.h>
 #include <rossini_msgs/AssignJob.h>
 #include <rossini_msgs/HumanCommand.h>
 #include <rossini_msgs/HumanState.h>
@@ -36,6 +37,8 @@ struct Params {
   double homing_time = 5.0;          ///< [s]
   std::string output_dir;            ///< run records go here; empty = none
   bool shutdown_when_done = false;
+  int max_human_commands = 5;         ///< HumanCommands accepted per human_command_window; more are refused
+  double human_command_window = 1.0;  ///< [s] of wall time (a flood is a network property, not a sim one)
 };
 
 Params readParameters(const ros::NodeHandle& pnh) {
@@ -58,6 +61,11 @@ Params readParameters(const ros::NodeHandle& pnh) {
   if (pnh.hasParam("gantt"))
     ROS_WARN("scheduler: ~gantt is not read any more; draw a run record with `rosrun rossini_cognitive gantt.py`");
   pnh.param("shutdown_when_done", p.shutdown_when_done, p.shutdown_when_done);
+  pnh.param("max_human_commands", p.max_human_commands, p.max_human_commands);
+  pnh.param("human_command_window", p.human_command_window, p.human_command_window);
+  if (p.max_human_commands < 1 || !(p.human_command_window > 0.0))
+    throw std::runtime_error(
+        "parameters ~max_human_commands (>= 1) and ~human_command_window (> 0 s) are out of range");
   if (p.levels < 0) throw std::runtime_error("parameter ~levels must be >= 0");
   if (!(p.tick_rate > 0.0)) throw std::runtime_error("parameter ~tick_rate must be > 0");
   schedulerVariantFromString(p.scheduler);  // throws with the known names
@@ -72,7 +80,8 @@ class SchedulerNode {
         variant_(schedulerVariantFromString(params_.scheduler)),
         events_(nh_),
         human_task_(nh_),
-        robot_(nh_, "scheduler") {
+        robot_(nh_, "scheduler"),
+        command_limit_(params_.max_human_commands, params_.human_command_window) {
     schedule_pub_ = nh_.advertise<rossini_msgs::Schedule>(topics::kSchedule, 1, true);
     command_sub_ = nh_.subscribe(topics::kHumanCommand, 10, &SchedulerNode::onHumanCommand, this);
     state_sub_ = nh_.subscribe(topics::kHumanState, 10, &SchedulerNode::onHumanState, this);
@@ -188,6 +197,14 @@ class SchedulerNode {
   }
 
   void onHumanCommand(const rossini_msgs::HumanCommand& cmd) {
+    if (!command_limit_.allow(ros::WallTime::now().toSec())) {
+      ROS_WARN_THROTTLE(1.0, "scheduler: more than %d human commands in %.1f s: refused", params_.max_human_commands,
+                        params_.human_command_window);
+      publishEvent(cmd.task_id, Agent::Human, Event::REFUSED, 0,
+                   "rate limit: more than " + std::to_string(params_.max_human_commands) + " commands in " +
+                       std::to_string(params_.human_command_window) + " s");
+      return;
+    }
     if (!scheduler_ || done_) {
       publishEvent(cmd.task_id, Agent::Human, Event::REFUSED, 0, "no job is running");
       return;
@@ -329,6 +346,7 @@ class SchedulerNode {
   RobotTaskClient robot_;
   ros::Publisher schedule_pub_;
   ros::Subscriber command_sub_, state_sub_;
+  rossini_core::RateLimiter command_limit_;
   ros::ServiceServer assign_srv_;
   ros::Timer timer_;
 };

@@ -6,7 +6,7 @@
 
 #include <nodelet/nodelet.h>
 #include <ros/ros.h>
-#include <rossini_core/frozen_input.h>
+#include <rossini_core/input_guards.h>
 #include <rossini_msgs/HumanSkeleton.h>
 #include <rossini_ros/topics.h>
 #include <sensor_msgs/JointState.h>

@@ -11,8 +11,8 @@
 #pragma once
 
 #include <rossini_core/description.h>
-#include <rossini_core/frozen_input.h>
 #include <rossini_core/geometry.h>
+#include <rossini_core/input_guards.h>
 #include <rossini_core/ssm.h>
 
 #include <octomap/OcTree.h>

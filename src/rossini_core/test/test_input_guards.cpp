@@ -1,11 +1,13 @@
-// gtests of FrozenInputDetector: identical samples with new stamps, the same sample seen again, off, bad counts.
-#include "rossini_core/frozen_input.h"
+// gtests of the input guards: FrozenInputDetector (identical samples with new stamps, the same sample seen again,
+// off, bad counts) and RateLimiter (the sliding window).
+#include "rossini_core/input_guards.h"
 
 #include <gtest/gtest.h>
 
 #include <vector>
 
 using rossini_core::FrozenInputDetector;
+using rossini_core::RateLimiter;
 
 namespace {
 
@@ -56,4 +58,18 @@ TEST(FrozenInputDetector, FingerprintSeesOneBitAndTheLength) {
   EXPECT_NE(FrozenInputDetector::fingerprint(a.data(), 16), FrozenInputDetector::fingerprint(a.data(), 20));
   EXPECT_EQ(print(a), print(std::vector<float>(a)));
   EXPECT_NE(print(a), 0u);
+}
+
+TEST(RateLimiter, AtMostMaxEventsInAnyWindow) {
+  RateLimiter r(3, 1.0);
+  EXPECT_TRUE(r.allow(0.0));
+  EXPECT_TRUE(r.allow(0.1));
+  EXPECT_TRUE(r.allow(0.2));
+  EXPECT_FALSE(r.allow(0.3));  // a fourth within 1 s
+  EXPECT_FALSE(r.allow(0.9));
+  EXPECT_TRUE(r.allow(1.05));  // 0.0 left the window; the refused ones never counted
+  EXPECT_FALSE(r.allow(1.08));
+  EXPECT_TRUE(r.allow(1.15));
+  EXPECT_THROW(RateLimiter(0, 1.0), std::invalid_argument);
+  EXPECT_THROW(RateLimiter(5, 0.0), std::invalid_argument);
 }

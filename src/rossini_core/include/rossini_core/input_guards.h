@@ -1,5 +1,7 @@
-/// @file frozen_input.h
-/// Detection of a frozen sensor: a driver that hangs and keeps re-stamping its last sample delivers data that
+/// @file input_guards.h
+/// Guards on inputs that come from outside the safety stack: a frozen sensor and a flood of commands.
+///
+/// FrozenInputDetector, a frozen sensor: a driver that hangs and keeps re-stamping its last sample delivers data that
 /// look fresh by their stamps but carry no new measurement. A live depth camera or tracker never repeats a
 /// sample bit for bit (its noise changes every sample), so a run of identical samples with new stamps is the
 /// signature (issue 21 item 2). ROS-free; RS4 keeps one detector per camera, the safety shells one per tracker.
@@ -7,6 +9,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <deque>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -58,6 +61,31 @@ class FrozenInputDetector {
   double stamp_ = -std::numeric_limits<double>::infinity();
   std::uint64_t fingerprint_ = 0;
   int repeats_ = 0;
+};
+
+/// At most `max_events` accepted in any `window` seconds (a sliding window): the scheduler's guard against a
+/// flood of HMI commands (issue 21 item 6). Times must not go backwards; refused events do not count.
+class RateLimiter {
+ public:
+  /// Throws std::invalid_argument unless max_events >= 1 and window > 0.
+  RateLimiter(int max_events, double window) : max_events_(max_events), window_(window) {
+    if (max_events < 1 || !(window > 0.0))
+      throw std::invalid_argument("rate limit needs max_events >= 1 and window > 0 s");
+  }
+  /// True (and counted) when an event at `now` [s] is within the limit.
+  bool allow(double now) {
+    while (!accepted_.empty() && accepted_.front() <= now - window_) accepted_.pop_front();
+    if (static_cast<int>(accepted_.size()) >= max_events_) return false;
+    accepted_.push_back(now);
+    return true;
+  }
+  int maxEvents() const { return max_events_; }
+  double window() const { return window_; }
+
+ private:
+  int max_events_;
+  double window_;
+  std::deque<double> accepted_;
 };
 
 }  // namespace rossini_core
