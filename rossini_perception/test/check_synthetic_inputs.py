@@ -7,6 +7,7 @@ time, an RS4-like human voxel cloud (the true body offset by 3 cm from the track
 - human shells valid and containing every voxel (fusion), one extra capsule for the far cluster;
 - a frozen tracker (the same joints re-stamped): shells valid=false with a 'frozen' reason within 3 samples,
   valid again when the joints move;
+- a skeleton in another frame: refused, shells valid=false naming the frame, valid again in `world`;
 - once the skeleton stops: shells valid=false with a 'stale' reason, every voxel inside the envelope,
   and HumanState valid=false (areas: the last known, here none);
 - robot shells for every link capsule of the arm, ids 'arm/<link>';
@@ -66,6 +67,7 @@ class SyntheticInputs(unittest.TestCase):
         self.deadline = time.time() + float(rospy.get_param("~timeout", 30))
         self.skeleton_on = True
         self.frozen = False
+        self.skeleton_frame = "world"
 
     def wait_for(self, what, cond):
         while time.time() < self.deadline and not rospy.is_shutdown():
@@ -121,7 +123,7 @@ class SyntheticInputs(unittest.TestCase):
                 # a live tracker's noise, or, frozen, the same joints re-stamped
                 pos = still if self.frozen else [Point(*(c + rng.gauss(0.0, NOISE) for c in self.joints()[n]))
                                                  for n in names]
-                self.skel_pub.publish(HumanSkeleton(header=Header(stamp=now, frame_id="world"), names=names,
+                self.skel_pub.publish(HumanSkeleton(header=Header(stamp=now, frame_id=self.skeleton_frame), names=names,
                                                     positions=pos, velocities=[Vector3()] * len(names)))
             if k % 4 == 0:
                 self.vox_pub.publish(self.cloud(pts, now))
@@ -194,7 +196,14 @@ class SyntheticInputs(unittest.TestCase):
             self.assertIn("skeleton frozen", self.human.reason)
             self.frozen = False
             self.wait_for("valid human shells after the freeze", lambda: self.human is not None and self.human.valid)
-            # 5. stale skeleton
+            # 5. a skeleton in another frame is refused (not relabelled): the shells go invalid and say why
+            self.skeleton_frame = "kinect_link"
+            self.wait_for("invalid human shells (frame)",
+                          lambda: self.human is not None and not self.human.valid and "kinect_link" in self.human.reason)
+            self.assertIn("expected 'world'", self.human.reason)
+            self.skeleton_frame = "world"
+            self.wait_for("valid human shells in world again", lambda: self.human is not None and self.human.valid)
+            # 6. stale skeleton
             self.wait_for("valid HumanState", lambda: self.state is not None and self.state.valid)
             self.skeleton_on = False
             self.wait_for("invalid human shells", lambda: self.human is not None and not self.human.valid)

@@ -121,8 +121,13 @@ class SafetyShellsNodelet : public nodelet::Nodelet {
                             topics::kHumanSkeleton.c_str());
       return;
     }
-    if (!msg->header.frame_id.empty() && msg->header.frame_id != "world")
-      NODELET_WARN_THROTTLE(5.0, "safety shells: skeleton frame '%s' is not 'world'", msg->header.frame_id.c_str());
+    if (msg->header.frame_id != "world") {
+      // Refused, not relabelled: a skeleton in another frame is somewhere else. The shells go stale and say why.
+      frame_error_ = "skeleton in frame '" + msg->header.frame_id + "', expected 'world'";
+      NODELET_ERROR_THROTTLE(5.0, "safety shells: %s; ignored", frame_error_.c_str());
+      return;
+    }
+    frame_error_.clear();
     // A tracker re-stamping its last sample: not fresh, whatever its stamp says (the timer reports it).
     if (skeleton_frozen_.observe(
             s.stamp.toSec(), rossini_core::FrozenInputDetector::fingerprint(s.p.data(), s.p.size() * sizeof(Vec3)))) {
@@ -153,8 +158,11 @@ class SafetyShellsNodelet : public nodelet::Nodelet {
       NODELET_ERROR_THROTTLE(5.0, "safety shells: bad cloud on %s: %s", topics::kHumanVoxels.c_str(), e.what());
       return;
     }
-    if (msg->header.frame_id != "world")
-      NODELET_WARN_THROTTLE(5.0, "safety shells: voxel cloud frame '%s' is not 'world'", msg->header.frame_id.c_str());
+    if (msg->header.frame_id != "world") {
+      NODELET_ERROR_THROTTLE(5.0, "safety shells: voxel cloud on %s in frame '%s', expected 'world'; ignored",
+                             topics::kHumanVoxels.c_str(), msg->header.frame_id.c_str());
+      return;
+    }
     std::lock_guard<std::mutex> lock(mutex_);
     voxels_ = pts;
     voxel_stamp_ = msg->header.stamp;
@@ -235,6 +243,7 @@ class SafetyShellsNodelet : public nodelet::Nodelet {
     else
       std::snprintf(buf, sizeof buf, "skeleton stale (%.3f s > %.3f s)", age, skeleton_timeout_);
     out->reason = buf;
+    if (!frame_error_.empty()) out->reason += "; " + frame_error_;
     const double voxel_age = voxel_stamp_.isZero() ? -1.0 : (now - voxel_stamp_).toSec();
     if (voxel_age >= 0.0 && voxel_age <= voxel_timeout_) {
       out->reason += "; shells = envelope of the RS4 human voxels";
@@ -261,6 +270,7 @@ class SafetyShellsNodelet : public nodelet::Nodelet {
   std::vector<bool> robot_seen_;
   double skeleton_timeout_ = 0.1, voxel_timeout_ = 0.5, check_rate_ = 50.0;
   rossini_core::FrozenInputDetector skeleton_frozen_;
+  std::string frame_error_;  ///< why the last skeleton was refused for its frame; empty when it was not
   std::vector<std::string> last_names_;
   std::vector<std::size_t> index_;
   std::deque<SkeletonSample> history_;
