@@ -175,6 +175,16 @@ SeparationInput toInput(const rossini_rs4::SeparationResult& r, const rossini_co
   return s;
 }
 
+/// The controller with RS4 as its only channel (shells off), at the cameras' frame period.
+ExecutionControllerOptions rs4OnlyOptions(const rossini_execution_test::Lab& lab) {
+  ExecutionControllerOptions o = lab.controllerOptions(kPeriod);
+  o.use_shells = false;
+  o.use_separation = true;
+  o.input_timeout = 0.2;
+  o.separation_frame_period = kFramePeriod;
+  return o;
+}
+
 /// The lab's four depth cameras (built once: the simulators precompute their rays).
 std::vector<Camera>& labCameras(const rossini_execution_test::Lab& lab) {
   static std::vector<Camera> cameras;
@@ -231,11 +241,7 @@ void runEpisode(unsigned seed, Tally& T) {
   const std::size_t from = std::uniform_int_distribution<std::size_t>(0, goals.size() - 1)(rng);
   std::size_t to = std::uniform_int_distribution<std::size_t>(0, goals.size() - 2)(rng);
   if (to >= from) ++to;
-  ExecutionControllerOptions o = lab.controllerOptions(kPeriod);
-  o.use_shells = false;
-  o.use_separation = true;
-  o.input_timeout = 0.2;
-  o.separation_frame_period = kFramePeriod;
+  const ExecutionControllerOptions o = rs4OnlyOptions(lab);
   ExecutionController controller(chain, base, o);
   rossini_sim::RobotSimulator robot(
       rossini_sim::RobotSimulatorConfig::fromModel(lab.model, lab.checker.chain(), 1.0 / kPeriod, 25), goals[from]);
@@ -457,11 +463,7 @@ TEST(Rs4Detection, NoHumanNoStopOverTheLabJob) {
   const rossini_execution_test::Lab lab;
   const rossini_core::KinematicChain chain = lab.model.chain();
   const Eigen::Isometry3d base = lab.arm.base_pose.isometry();
-  ExecutionControllerOptions o = lab.controllerOptions(kPeriod);
-  o.use_shells = false;
-  o.use_separation = true;
-  o.input_timeout = 0.2;
-  o.separation_frame_period = kFramePeriod;
+  const ExecutionControllerOptions o = rs4OnlyOptions(lab);
   ExecutionController controller(chain, base, o);
   rossini_sim::RobotSimulator robot(
       rossini_sim::RobotSimulatorConfig::fromModel(lab.model, lab.checker.chain(), 1.0 / kPeriod, 25), lab.arm.home);
