@@ -4,7 +4,8 @@
 // nearest in time, moved by their velocity to the cycle's stamp, and the command the cycle sent, and checks every
 // link of the robot. A cycle whose joint state or ground truth has not arrived 0.2 s (sim) later is counted as
 // unchecked. Writes the tally as JSON to ~out every 2 s and at shutdown.
-// Parameters: ~cell_file, ~robot (required), ~description_dir, ~ssm_preset (default table4_3), ~out (required).
+// Parameters: ~cell_file, ~robot (required), ~description_dir, ~ssm_preset (default table4_3), ~rate (the execution
+// layer's control rate [Hz]; default: the model's), ~out (required).
 #include "rossini_execution/ground_truth_check.h"
 
 #include <ros/ros.h>
@@ -46,14 +47,19 @@ class GroundTruthMonitor {
     const auto model = rossini_core::loadRobotModel(description_dir, instance.model);
     auto chain = model.chain();
     joint_names_ = chain.jointNames();
-    check_ = std::make_unique<GroundTruthCheck>(std::move(chain), instance.base_pose.isometry(),
-                                                rossini_core::ssmPreset(preset));
+    // The execution layer's rule (ssmForCommandPeriod): T_r is at least the command period, read from the same
+    // parameter file (launch/rossini.launch loads the execution overrides here too).
+    const double rate = optionalParam(pnh, "rate", 0.0);
+    const double period = 1.0 / (rate > 0.0 ? rate : model.control_rate);
+    check_ =
+        std::make_unique<GroundTruthCheck>(std::move(chain), instance.base_pose.isometry(),
+                                           rossini_core::ssmForCommandPeriod(rossini_core::ssmPreset(preset), period));
     joint_sub_ = nh.subscribe(rossini_ros::topics::kJointStates, 200, &GroundTruthMonitor::onJoints, this);
     human_sub_ = nh.subscribe(rossini_ros::topics::kGroundTruthHuman, 50, &GroundTruthMonitor::onHuman, this);
     scaling_sub_ = nh.subscribe(rossini_ros::topics::kScalingState, 500, &GroundTruthMonitor::onScaling, this);
     timer_ = nh.createWallTimer(ros::WallDuration(2.0), [this](const ros::WallTimerEvent&) { write(); });
-    ROS_INFO("ground_truth_monitor: robot %s, eq. 3.14 with ssm preset %s, tally in %s", robot_.c_str(), preset.c_str(),
-             out_.c_str());
+    ROS_INFO("ground_truth_monitor: robot %s, eq. 3.14 with ssm preset %s and T_r %.3f s, tally in %s", robot_.c_str(),
+             preset.c_str(), std::max(rossini_core::ssmPreset(preset).reaction_time, period), out_.c_str());
   }
   ~GroundTruthMonitor() { write(); }
 

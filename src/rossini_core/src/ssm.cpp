@@ -54,6 +54,13 @@ SsmParameters ssmPreset(const std::string& name) {
   throw std::invalid_argument("unknown SSM preset '" + name + "' (known: " + known + ")");
 }
 
+SsmParameters ssmForCommandPeriod(SsmParameters p, double command_period) {
+  if (!(std::isfinite(command_period) && command_period > 0.0))
+    throw std::invalid_argument("command period must be > 0 s, not " + std::to_string(command_period));
+  p.reaction_time = std::max(p.reaction_time, command_period);
+  return p;
+}
+
 double protectiveSeparationDistance(double human_speed, double robot_speed, const SsmParameters& p) {
   const double vh = std::max(0.0, human_speed);
   const double vr = std::max(0.0, robot_speed);

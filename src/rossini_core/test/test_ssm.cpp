@@ -43,6 +43,22 @@ TEST(Ssm, PrbtSection35Preset) {
   EXPECT_GT(maxRobotSpeed(0.32, 0.0, ssmPreset("table4_3")), 0.8);
 }
 
+TEST(Ssm, ReactionTimeIsAtLeastTheCommandPeriod) {
+  const auto t43 = ssmPreset("table4_3");  // T_r = 2 ms
+  // Schindler (position set-points every 20 ms): T_r becomes 20 ms, the rest of Table 4.3 stays.
+  const auto p = rossini_core::ssmForCommandPeriod(t43, 0.02);
+  EXPECT_DOUBLE_EQ(p.reaction_time, 0.02);
+  EXPECT_DOUBLE_EQ(p.max_deceleration, t43.max_deceleration);
+  EXPECT_DOUBLE_EQ(p.constantTerms(), t43.constantTerms());
+  // The longer reaction allows less speed at the same distance: v_h T_r and a T_r grow (eq. 3.14).
+  EXPECT_LT(maxRobotSpeed(0.6, 1.6, p), maxRobotSpeed(0.6, 1.6, t43));
+  // A preset T_r longer than the period is kept (the PRBT's 50 ms at a 500 Hz loop); the UR10e's 2 ms at 500 Hz too.
+  EXPECT_DOUBLE_EQ(rossini_core::ssmForCommandPeriod(ssmPreset("prbt_sec3_5"), 0.002).reaction_time, 0.05);
+  EXPECT_DOUBLE_EQ(rossini_core::ssmForCommandPeriod(t43, 0.002).reaction_time, 0.002);
+  EXPECT_THROW(rossini_core::ssmForCommandPeriod(t43, 0.0), std::invalid_argument);
+  EXPECT_THROW(rossini_core::ssmForCommandPeriod(t43, std::nan("")), std::invalid_argument);
+}
+
 TEST(Ssm, MaxSpeedInvertsTheProtectiveDistance) {
   // v_max is the robot speed at which S_p equals the separation (eq. 3.4 = separation).
   for (const auto& name : rossini_core::ssmPresetNames()) {

@@ -47,6 +47,12 @@ SsmParameters ssmPreset(const std::string& name);
 /// Names accepted by ssmPreset().
 std::vector<std::string> ssmPresetNames();
 
+/// The parameters for a robot that takes a new command every `command_period` [s]: T_r is at least that
+/// period, since such a robot cannot react to a new speed limit sooner (thesis 4.3.3: the Schindler arm is
+/// position controlled at T_r = 20 ms, the Whirlpool CR-35iA at T_r = 100 ms). A shorter preset T_r is
+/// raised to the period, a longer one is kept. Throws std::invalid_argument for a period that is not > 0.
+SsmParameters ssmForCommandPeriod(SsmParameters p, double command_period);
+
 /// Protective separation distance S_p [m] (eq. 3.4 with 3.11-3.13) for a human speed v_h [m/s] toward
 /// the robot and a robot speed v_r [m/s] toward the human. Negative speeds (moving apart) count as 0,
 /// which is the conservative reading of the standard.
