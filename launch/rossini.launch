@@ -36,6 +36,8 @@
   <arg name="camera_3" default="cam_sw"/>
   <arg name="camera_4" default="cam_se"/>
   <arg name="execution_overrides" default=""/>
+  <arg name="record_decimation" default="10" doc="run_recorder stores one control cycle in this many in execution.csv (every cycle is checked)"/>
+  <arg name="position_period" default="0.0" doc="[s] the simulated robot reaches each position set-point after this period (a robot that streams set-points: the execution layer's T_r); 0: at once"/>
   <arg name="beta" default="false" doc="beta replans (alpha at alpha_min asks for a new trajectory): off in the chapter 4 compositions, as thesis 4.2.4 runs them"/>
   <arg name="cell_file" default="$(find rossini_description)/cells/$(arg cell).yaml"/>
 
@@ -52,6 +54,7 @@
     <arg name="camera_3" value="$(arg camera_3)"/>
     <arg name="camera_4" value="$(arg camera_4)"/>
     <arg name="follow_tasks" value="true"/>
+    <arg name="position_period" value="$(arg position_period)"/>
   </include>
   <include if="$(arg rs4)" file="$(find rossini_rs4)/launch/rs4.launch">
     <arg name="manager" value="sim_sensing_manager"/>
@@ -106,6 +109,9 @@
     </include>
   </group>
   <node if="$(arg ground_truth_check)" pkg="rossini_execution" type="ground_truth_monitor" name="ground_truth_monitor" output="screen">
+    <!-- the execution layer's parameter files: the monitor takes ssm_preset and rate (T_r) from them -->
+    <rosparam command="load" file="$(find rossini_execution)/config/execution.yaml"/>
+    <rosparam if="$(eval execution_overrides != '')" command="load" file="$(arg execution_overrides)"/>
     <param name="cell_file" value="$(arg cell_file)"/>
     <param name="robot" value="$(arg robot)"/>
     <param name="out" value="$(arg out)/ground_truth.json"/>
@@ -113,6 +119,7 @@
   <node pkg="rossini_snapshot" type="run_recorder.py" name="run_recorder" output="screen">
     <param name="out" value="$(arg out)"/>
     <param name="snapshots" value="$(arg snapshots)"/>
+    <param name="decimation" value="$(arg record_decimation)"/>
   </node>
   <node if="$(eval bag != '')" pkg="rosbag" type="record" name="rosbag_record"
         args="-O $(arg bag) /cognitive/task_events /cognitive/schedule /cognitive/human_task /perception/human_state /sim/ground_truth/human_state /execution/scaling_state /rs4/separation /perception/human_capsules /joint_states /sim/ground_truth/human_capsules /tf /tf_static"/>

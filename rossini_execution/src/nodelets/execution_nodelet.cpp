@@ -37,6 +37,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -97,7 +98,7 @@ class ExecutionNodelet : public nodelet::Nodelet {
       co.limits.qdd_max = model_.accelerationLimits();
       co.limits.qdd_min = -co.limits.qdd_max;
       co.limits.T_r = 1.0 / rate;
-      co.ssm = rossini_core::ssmPreset(params_.ssm_preset);
+      co.ssm = rossini_core::ssmForCommandPeriod(rossini_core::ssmPreset(params_.ssm_preset), co.limits.T_r);
       MotionSupervisorOptions& so = params_.supervisor;
       so.dynamic.qd_max = co.limits.qd_max * params_.speed_scale;
       so.dynamic.qdd_max = co.limits.qdd_max;
@@ -139,12 +140,13 @@ class ExecutionNodelet : public nodelet::Nodelet {
         [this](const rossini_msgs::ExecuteTaskGoalConstPtr& goal) { execute(goal); }, false);
     server_->start();
     NODELET_INFO(
-        "execution %s: %s (%zu joints), %s commands on %s at %.0f Hz, SSM %s, alpha_min %.2f, beta %s, RS4 %s, shells "
-        "%s",
+        "execution %s: %s (%zu joints), %s commands on %s at %.0f Hz, SSM %s with T_r %.3f s, alpha_min %.2f, beta %s, "
+        "RS4 %s, shells %s",
         params_.robot.c_str(), model_.model.c_str(), joint_names_.size(), params_.control_interface.c_str(),
         command_topic.c_str(), 1.0 / controller_->options().limits.T_r, params_.ssm_preset.c_str(),
-        params_.controller.limits.alpha_min, params_.supervisor.beta_enabled ? "on" : "off",
-        params_.controller.use_separation ? "required" : "off", params_.controller.use_shells ? "required" : "off");
+        controller_->options().ssm.reaction_time, params_.controller.limits.alpha_min,
+        params_.supervisor.beta_enabled ? "on" : "off", params_.controller.use_separation ? "required" : "off",
+        params_.controller.use_shells ? "required" : "off");
   }
 
  private:
@@ -259,8 +261,15 @@ class ExecutionNodelet : public nodelet::Nodelet {
       joints.q = joints.q_dot = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(joint_names_.size()), std::nan(""));
     }
     std::lock_guard<std::mutex> lock(mutex_);
+    // One control cycle per T_r (~rate) of joint-state time: a driver may publish joint states faster than the
+    // robot takes commands (the Schindler arm: set-points every 20 ms). 10 % slack for the stamps' jitter; a stamp
+    // that goes back (a restarted clock) starts a cycle.
+    const double stamp = msg->header.stamp.toSec();
+    const double T_r = controller_->options().limits.T_r;
+    if (stamp >= last_cycle_stamp_ && stamp - last_cycle_stamp_ < 0.9 * T_r) return;
+    last_cycle_stamp_ = stamp;
     ControlInputs in;
-    in.time = msg->header.stamp.toSec();
+    in.time = stamp;
     in.q = joints.q;
     in.q_dot = joints.q_dot;
     in.shells = shells_;
@@ -495,6 +504,7 @@ class ExecutionNodelet : public nodelet::Nodelet {
   std::optional<HumanShells> shells_;
   std::optional<SeparationInput> separation_;
   ControlOutput last_output_;
+  double last_cycle_stamp_ = -std::numeric_limits<double>::infinity();  ///< [s] joint-state stamp of the last cycle
   bool have_output_ = false;
   bool last_protective_stop_ = false;
   Eigen::VectorXd last_q_;
