@@ -15,6 +15,7 @@
   <arg name="cell_file" default="$(find rossini_description)/cells/$(arg cell).yaml"/>
   <arg name="follow_tasks" default="false" doc="the human walks to and works at the scheduler's current human task"/>
   <arg name="tracker_noise" default="" doc="[m] skeleton noise standard deviation; empty: config/human_sim.yaml"/>
+  <arg name="position_period" default="0.0" doc="[s] robot_sim: a position set-point is reached after this period (a streaming interpolator); 0: at once"/>
 
   <param name="/use_sim_time" value="true"/>
 
@@ -28,6 +29,7 @@
     <rosparam command="load" file="$(find rossini_sim)/config/robot_sim.yaml"/>
     <param name="cell_file" value="$(arg cell_file)"/>
     <param name="robot" value="$(arg robot)"/>
+    <param name="position_period" value="$(arg position_period)"/>
   </node>
 
   <node pkg="rossini_sim" type="human_sim" name="human_sim">

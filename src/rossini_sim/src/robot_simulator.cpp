@@ -59,6 +59,8 @@ RobotSimulator::RobotSimulator(RobotSimulatorConfig config, const Eigen::VectorX
   if ((config_.max_velocity.array() <= 0.0).any() || (config_.max_acceleration.array() <= 0.0).any())
     throw std::invalid_argument("robot simulator: velocity and acceleration limits must be > 0");
   if (!(config_.period > 0.0)) throw std::invalid_argument("robot simulator: period must be > 0 s");
+  if (!(config_.position_period >= 0.0) || !std::isfinite(config_.position_period))
+    throw std::invalid_argument("robot simulator: position_period must be >= 0 s");
   if (config_.watchdog_cycles < 1) throw std::invalid_argument("robot simulator: watchdog_cycles must be >= 1");
   if (!q0.allFinite()) throw std::invalid_argument("robot simulator: initial configuration is not finite");
   if (isMobile()) {
@@ -150,11 +152,18 @@ void RobotSimulator::step() {
     if (fresh && mode_ == Mode::Velocity) {
       v_ref = velocity_ref_(k);
     } else if (fresh && mode_ == Mode::Position) {
-      // Arrive on the target: the stoppable speed over the remaining error, or the exact landing speed.
       const double e = position_ref_(k) - q_(k);
-      const double bound = stoppableSpeed(std::abs(e), config_.max_acceleration(k), dt);
-      const double landing = std::abs(e) / dt;
-      v_ref = std::copysign(bound > 0.0 ? std::min(bound, landing) : landing, e);
+      const double left = config_.position_period - static_cast<double>(joint_age_) * dt;
+      if (left > 0.5 * dt) {
+        // Interpolating a streamed set-point: the constant speed that reaches it when the period ends (the next
+        // set-point is due then; if it does not come, the rule below brakes onto this one).
+        v_ref = e / std::max(dt, left);
+      } else {
+        // Arrive on the target: the stoppable speed over the remaining error, or the exact landing speed.
+        const double bound = stoppableSpeed(std::abs(e), config_.max_acceleration(k), dt);
+        const double landing = std::abs(e) / dt;
+        v_ref = std::copysign(bound > 0.0 ? std::min(bound, landing) : landing, e);
+      }
     }
     qd_(k) = limitedVelocity(j, v_ref);
     q_(k) = std::clamp(q_(k) + qd_(k) * dt, config_.lower(k), config_.upper(k));

@@ -96,6 +96,37 @@ TEST(RobotSimulator, PositionCommandArrivesAndStopsOnTarget) {
   EXPECT_NEAR(sim.velocity().norm(), 0.0, 1e-6);
 }
 
+TEST(RobotSimulator, StreamedSetPointsMoveSmoothlyWithAPositionPeriod) {
+  // The execution layer's position interface (eq. 3.20): q + qdot T_r every T_r = 20 ms (10 steps of 2 ms), qdot
+  // ramped up to 0.3 rad/s in 0.2 s. Returns the joint's slowest and fastest speed over the last 0.6 s.
+  const auto stream = [](double position_period) {
+    RobotSimulatorConfig c = tightConfig();
+    c.position_period = position_period;
+    RobotSimulator sim(c, Eigen::Vector2d(-0.4, 0.0));
+    double slowest = std::numeric_limits<double>::infinity(), fastest = 0.0;
+    for (int k = 0; k < 50; ++k) {
+      const double qdot = 0.3 * std::min(1.0, k / 10.0);
+      EXPECT_TRUE(sim.commandPosition({sim.position()(0) + qdot * 0.02, 0.0}).accepted);
+      for (int i = 0; i < 10; ++i) {
+        stepAndCheckLimits(sim);
+        if (k >= 20) {
+          slowest = std::min(slowest, sim.velocity()(0));
+          fastest = std::max(fastest, sim.velocity()(0));
+        }
+      }
+    }
+    return std::make_pair(slowest, fastest);
+  };
+  // Interpolated over the period: the commanded speed, constant.
+  const auto smooth = stream(0.02);
+  EXPECT_NEAR(smooth.first, 0.3, 1e-6);
+  EXPECT_NEAR(smooth.second, 0.3, 1e-6);
+  // Point to point: every set-point is approached so that the joint can stop on it (sqrt(2 a e) with e = 6 mm
+  // is 0.24 rad/s), so the joint never reaches the commanded speed.
+  const auto slow = stream(0.0);
+  EXPECT_LT(slow.second, 0.25);
+}
+
 TEST(RobotSimulator, PositionCommandOutsideTheLimitsIsRefused) {
   RobotSimulator sim(tightConfig(), Eigen::Vector2d::Zero());
   const auto result = sim.commandPosition({0.6, 0.0});

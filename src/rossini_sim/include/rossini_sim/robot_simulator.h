@@ -28,6 +28,10 @@ struct RobotSimulatorConfig {
   rossini_core::BaseSpec base;  ///< only for DiffDrive / Omni
   double period = 0.002;        ///< [s] integration step, 1 / rate
   int watchdog_cycles = 25;     ///< steps without a fresh command after which the robot stops
+  /// [s] a position set-point is reached this long after it arrived, at constant speed within the limits: the
+  /// interpolator of a robot that streams set-points (thesis 4.3.3, the Schindler arm at T_r = 20 ms). 0: as
+  /// fast as the limits allow, then the joints stop on it (a point-to-point command).
+  double position_period = 0.0;
 
   /// Limits from a model and its chain; period = 1 / rate [Hz].
   static RobotSimulatorConfig fromModel(const rossini_core::RobotModel& model,
@@ -57,7 +61,8 @@ class RobotSimulator {
   /// only their component along the current heading (it cannot move sideways).
   CommandResult commandVelocity(const std::vector<double>& velocity);
   /// Joint position command [rad | m], one value per chain joint, within the position limits. The
-  /// joints move toward it as fast as the velocity and acceleration limits allow and stop on it.
+  /// joints move toward it as fast as the velocity and acceleration limits allow and stop on it, or, with
+  /// config().position_period > 0, at the constant speed that reaches it after that period.
   /// For a mobile model the base entries must equal the current base position (the base is commanded
   /// through commandBaseVelocity); otherwise the command is refused.
   CommandResult commandPosition(const std::vector<double>& position);

@@ -10,7 +10,8 @@
 /// the operator's plan says the task ends (topics::kGroundTruthHumanState, human_agent's true remaining time); until
 /// that plan arrives the wrists move sideways periodically.
 /// The script's `interrupts` (follow_tasks only) fire on the scheduler's TaskEvents: when the robot first starts
-/// the named task, the human plays the interrupt's segments, then resumes his current task.
+/// the named task, the human plays the interrupt's segments, then resumes his current task (if the scheduler has not
+/// reported it done: then he stays where the interrupt leaves him).
 #include "rossini_sim/human_script.h"
 #include "rossini_sim/human_simulator.h"
 #include "rossini_sim/ros_params.h"
@@ -230,6 +231,13 @@ class HumanSimNode {
   }
 
   void onTaskEvent(const rossini_msgs::TaskEvent::ConstPtr& e) {
+    // His task is over: an interrupt played later must not send him back to it (he stays where it leaves him).
+    if (e->agent == rossini_msgs::TaskEvent::AGENT_HUMAN && e->task_id == task_ &&
+        (e->event == rossini_msgs::TaskEvent::SUCCEEDED || e->event == rossini_msgs::TaskEvent::FAILED)) {
+      task_.clear();
+      plan_.reset();
+      return;
+    }
     if (e->event != rossini_msgs::TaskEvent::STARTED || e->agent != rossini_msgs::TaskEvent::AGENT_ROBOT) return;
     for (auto it = interrupts_.begin(); it != interrupts_.end(); ++it) {
       if (it->when_robot_starts != e->task_id) continue;

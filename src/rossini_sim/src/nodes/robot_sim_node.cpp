@@ -32,12 +32,13 @@ namespace rossini_sim {
 class RobotSimNode {
  public:
   struct Params {
-    std::string cell_file;        ///< required: cells/<cell>.yaml
-    std::string description_dir;  ///< rossini_description directory
-    std::string robot;            ///< required: robot instance name in the cell
-    double rate = 0.0;            ///< [Hz] integration rate; <= 0: the model's control.rate
-    int watchdog_cycles = 25;     ///< steps without a fresh command before the robot stops
-    double tf_rate = 50.0;        ///< [Hz] TF publication rate
+    std::string cell_file;         ///< required: cells/<cell>.yaml
+    std::string description_dir;   ///< rossini_description directory
+    std::string robot;             ///< required: robot instance name in the cell
+    double rate = 0.0;             ///< [Hz] integration rate; <= 0: the model's control.rate
+    int watchdog_cycles = 25;      ///< steps without a fresh command before the robot stops
+    double tf_rate = 50.0;         ///< [Hz] TF publication rate
+    double position_period = 0.0;  ///< [s] RobotSimulatorConfig::position_period
   };
 
   RobotSimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh) {
@@ -47,7 +48,9 @@ class RobotSimNode {
     model_ = rossini_core::loadRobotModel(params_.description_dir, instance.model);
     chain_.emplace(model_.chain());
     const double rate = params_.rate > 0.0 ? params_.rate : model_.control_rate;
-    sim_.emplace(RobotSimulatorConfig::fromModel(model_, *chain_, rate, params_.watchdog_cycles), instance.home);
+    RobotSimulatorConfig config = RobotSimulatorConfig::fromModel(model_, *chain_, rate, params_.watchdog_cycles);
+    config.position_period = params_.position_period;
+    sim_.emplace(std::move(config), instance.home);
     prefix_ = instance.name + "/";
 
     geometry_msgs::TransformStamped base = tf2::eigenToTransform(instance.base_pose.isometry());
@@ -65,8 +68,11 @@ class RobotSimNode {
       base_sub_ = nh_.subscribe(rossini_ros::topics::baseVelocityCommand(params_.robot), 1, &RobotSimNode::onTwist,
                                 this, ros::TransportHints().tcpNoDelay());
     timer_ = nh_.createTimer(ros::Duration(1.0 / rate), &RobotSimNode::onTimer, this);
-    ROS_INFO("robot_sim %s: %s (%zu joints) at %.1f Hz, watchdog %d cycles, cell %s", params_.robot.c_str(),
-             model_.model.c_str(), sim_->dof(), rate, params_.watchdog_cycles, cell.name.c_str());
+    ROS_INFO(
+        "robot_sim %s: %s (%zu joints) at %.1f Hz, watchdog %d cycles, position set-points reached in %.3f s (0: "
+        "at once), cell %s",
+        params_.robot.c_str(), model_.model.c_str(), sim_->dof(), rate, params_.watchdog_cycles,
+        params_.position_period, cell.name.c_str());
   }
 
  private:
@@ -78,6 +84,9 @@ class RobotSimNode {
     p.rate = optionalParam(pnh, "rate", p.rate);
     p.watchdog_cycles = optionalParam(pnh, "watchdog_cycles", p.watchdog_cycles);
     p.tf_rate = optionalParam(pnh, "tf_rate", p.tf_rate);
+    p.position_period = optionalParam(pnh, "position_period", p.position_period);
+    if (!(p.position_period >= 0.0))
+      throw std::runtime_error("parameter " + pnh.resolveName("position_period") + " must be >= 0 s");
     if (p.watchdog_cycles < 1)
       throw std::runtime_error("parameter " + pnh.resolveName("watchdog_cycles") + " must be >= 1");
     if (!(p.tf_rate > 0.0)) throw std::runtime_error("parameter " + pnh.resolveName("tf_rate") + " must be > 0");
