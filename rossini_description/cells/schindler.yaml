@@ -14,7 +14,12 @@
 #     so shoulder_pan = 0 points the arm along base_link -x = world -y, toward the operator.
 #   - the panel board (0.9 x 0.25 m) lies flat in the middle, with its barcode near its +x end. On the robot's right
 #     (+x) is the button preparation station: 3D-printed button container, mirror, button casing and frame feeder.
-#     On the operator's left (-x) is the display storage.
+#     On the operator's left (-x) is the display storage, where he also fits the display and does the wiring
+#     (T7, T8: area 3). Why there and not at the panel's centre: the ISO/TS 15066 rows of the RS4 channel allow no
+#     speed toward the operator within about 0.53 m of his voxels (C + Z_r = 0.22 m, v_h = 2 m/s over T_r = 20 ms +
+#     RS4's frame period and age, about 0.11 s, and RS4's 0.087 m quantisation margin, eq. 3.14). With his hands at
+#     the panel's centre the robot, scanning the barcode in T2 in front of him, was held at alpha = 0 for as long as
+#     he stood there (every try of T2 ended "alpha is held at 0 by iso:rs4:<link>").
 #   - gripper TCP 0.15 m beyond tool0. Goals have the tool pointing down. The screwing in T6 is modelled as
 #     approach / screw poses at two screw positions on the frame.
 #   - the thesis has no zoning for Schindler, so all areas are shared (rescheduling is disabled anyway).
@@ -40,12 +45,13 @@ static_geometry:
 areas:   # (assumed) farthest bottom corner from the robot base (0, 0.35): area 1 0.94 m, area 2 1.00 m
   - {id: 1, name: "panel assembly", access: shared, min: [-0.50, -0.45, 0.85], max: [0.50, 0.05, 1.35]}
   - {id: 2, name: "button preparation", access: shared, min: [0.55, -0.17, 0.85], max: [0.86, 0.45, 1.35]}
-  - {id: 3, name: "display storage", access: shared, min: [-0.88, -0.45, 0.85], max: [-0.55, 0.20, 1.35]}
+  - {id: 3, name: "display storage", access: shared, min: [-0.95, -0.45, 0.85], max: [-0.55, 0.05, 1.35]}
 
-cameras:   # ASSUMED placement
-  - {name: cam_nw, position: [-1.5, 1.3, 2.5], look_at: [0.1, -0.1, 0.9], width: 320, height: 240, horizontal_fov: 1.2, rate: 24.0, min_range: 0.3, max_range: 6.0}
-  - {name: cam_ne, position: [1.5, 1.3, 2.5], look_at: [0.1, -0.1, 0.9], width: 320, height: 240, horizontal_fov: 1.2, rate: 24.0, min_range: 0.3, max_range: 6.0}
-  - {name: cam_s, position: [0.0, -1.5, 2.5], look_at: [0.1, -0.1, 0.9], width: 320, height: 240, horizontal_fov: 1.2, rate: 24.0, min_range: 0.3, max_range: 6.0}
+cameras:   # ASSUMED placement, as in datalogic.yaml: two on the robot's side and one above the table, so that the
+           # operator's shadows (occluded voxels, counted as possibly human by RS4) fall away from the robot
+  - {name: cam_nw, position: [-1.5, 1.3, 2.5], look_at: [0.1, -0.1, 0.9], width: 320, height: 240, horizontal_fov: 1.5, rate: 24.0, min_range: 0.3, max_range: 6.0}
+  - {name: cam_ne, position: [1.5, 1.3, 2.5], look_at: [0.1, -0.1, 0.9], width: 320, height: 240, horizontal_fov: 1.5, rate: 24.0, min_range: 0.3, max_range: 6.0}
+  - {name: cam_top, position: [0.0, -0.6, 2.55], look_at: [0.0, -0.15, 0.85], width: 320, height: 240, horizontal_fov: 1.5, rate: 24.0, min_range: 0.3, max_range: 6.0}
 
 objects:   # sizes assumed
   - {id: panel_board, type: box, size: [0.90, 0.25, 0.03], pose: {xyz: [0.0, -0.20, 0.865], rpy: [0, 0, 0]}, area: 1}   # shown after T1 (placed by the operator)
@@ -108,15 +114,15 @@ tasks:   # Table 4.8/4.9. S_H = {T1, T7, T8}, S_R = {T2..T6}. Robot tasks cost w
       - [0.082, -1.400, 2.329, -2.500, -1.571, 0.000]
       - [-0.044, -1.744, 2.135, -1.962, -1.571, 0.000]
     human_location: [0.15, -0.85, 0.0]
-  - task: 7   # pick and place of the display: from the display storage into the panel (human only)
+  - task: 7   # pick and place of the display: from the display storage onto the panel's top end (human only)
     robot: arm
-    area: 1
+    area: 3
     robot_capable: false
     goals: []
-    human_location: [-0.40, -0.85, 0.0]
-  - task: 8   # wiring of the electronic parts (human only)
+    human_location: [-0.75, -0.85, 0.0]
+  - task: 8   # wiring of the electronic parts, at the display end (human only)
     robot: arm
-    area: 1
+    area: 3
     robot_capable: false
     goals: []
-    human_location: [0.0, -0.85, 0.0]
+    human_location: [-0.75, -0.85, 0.0]

@@ -7,7 +7,7 @@
 // (AreaMonitor with its default rule), i.e. after the wrists have reached into the area box.
 //
 // usage: make_dtw_references <job.yaml> <cell.yaml> <description_dir> <out_dir> [amplitude 0.12] [rate 50]
-// (amplitude = human_sim's ~motion_amplitude)
+// (amplitude = human_sim's ~motion_amplitude). Tasks with t_H >= 999 s get no reference.
 #include "rossini_perception/human_monitor.h"
 
 #include <rossini_sim/human_simulator.h>
@@ -22,6 +22,8 @@
 #include <string>
 
 using rossini_perception::JointMap;
+
+constexpr double kNeverHumanTime = 999.0;  ///< [s] t_H that marks a task the operator never does
 
 int main(int argc, char** argv) {
   if (argc < 5) {
@@ -42,6 +44,12 @@ int main(int argc, char** argv) {
     for (const auto& t : job["tasks"]) {
       const std::string id = t["id"].as<std::string>();
       const double t_h = t["human"]["time"].as<double>();
+      // The thesis' tables give t_H = 999 s for a task the operator is never to do (the Schindler buttons): the
+      // monitor is never asked to follow it, and its area may be out of the operator's reach.
+      if (t_h >= kNeverHumanTime) {
+        std::cout << "task " << id << ": skipped (t_H " << t_h << " s: not an operator's task)\n";
+        continue;
+      }
       const auto& goals = cell.task(id);
       rossini_sim::HumanScript script;
       script.file = "<make_dtw_references>";

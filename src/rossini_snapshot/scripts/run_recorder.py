@@ -43,6 +43,8 @@ class RunRecorder:
         self.lock = threading.Lock()
         self.execution, self.separation, self.events = [], [], []
         self.cycles = 0
+        self.last_cycle_stamp = None  # [s] ScalingState stamp of the last cycle
+        self.cycle_periods = []       # [s] between consecutive cycles' stamps
         self.rows_checked = 0
         self.row_violations = 0
         self.max_ratio = 0.0
@@ -87,6 +89,9 @@ class RunRecorder:
         dmin = math.inf
         with self.lock:
             self.cycles += 1
+            if self.last_cycle_stamp is not None and t > self.last_cycle_stamp:
+                self.cycle_periods.append(t - self.last_cycle_stamp)
+            self.last_cycle_stamp = t
             self.rs4_row_cycles += int(any(n.startswith("rs4:") for n in m.control_points))
             for v, lim, d in zip(m.velocities_toward_human, m.velocity_limits, m.distances):
                 self.rows_checked += 1
@@ -240,6 +245,7 @@ class RunRecorder:
                 return {"n": len(v), "median_s": v[len(v) // 2], "p95_s": v[min(len(v) - 1, int(0.95 * len(v)))], "max_s": v[-1]}
             summary = {
                 "control_cycles": self.cycles,
+                "control_period": stats(self.cycle_periods),
                 "iso_rows_checked": self.rows_checked,
                 "iso_row_violations": self.row_violations,
                 "max_speed_ratio": self.max_ratio,

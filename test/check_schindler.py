@@ -1,0 +1,112 @@
+#!/usr/bin/python3
+"""rostest checker of the Schindler use case (test/schindler.test, thesis section 4.3.3): runs launch/schindler.launch
+once (the thesis allows no rescheduling: baseline scheduler) in a roslaunch of its own on a loopback port. Every
+layer of Fig. 4.1 runs: three depth cameras, RS4, the perception shells and the OE-DTW monitor, the scheduler, the
+execution layer position controlled at T_r = 20 ms. It asserts on the run record and run_recorder's files:
+  - every task of the job was done once, precedences kept (check_job_run.check_record); no process died other than
+    the scheduler's clean exit;
+  - the schedule of the thesis: S_H = {T1, T7, T8}, S_R = {T2, ..., T6}, no reassignment;
+  - the execution layer ran at T_r = 20 ms (the median stamp difference of consecutive cycles, within 10 %);
+  - RS4 ran: valid in > 80 % of its frames, its rows reached the execution layer;
+  - the safety invariant: no ISO/TS 15066 row exceeded, no cycle that used an RS4 stop moved the robot, and
+    against the simulator's true human no link faster than eq. 3.14 allows (with T_r = 20 ms), no contact;
+  - Fig. 4.17: alpha falls as RS4's d_min falls. Over the moving control cycles (tools/alpha_distance.py): the
+    rank correlation of d_min and alpha is > MIN_SPEARMAN; the mean alpha of no 0.1 m bin of d_min exceeds that of
+    a farther bin by more than MONOTONE_TOLERANCE (the noise: within a bin alpha also depends on the robot's
+    direction and on the operator's speed); and the operator's approaches slowed the robot (a bin with mean
+    alpha < SLOWED_ALPHA), so that the relation is not a flat alpha = 1.
+
+Parameters (private): ~launch, ~runner (tools/launch_runner.py), ~job, ~out, ~real_time_factor, ~timeout (wall s),
+~port.
+"""
+import csv
+import json
+import os
+import sys
+import time
+import unittest
+
+import rospkg
+import rospy
+import rostest
+import yaml
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+sys.path.insert(0, os.path.join(HERE, "..", "tools"))
+sys.path.insert(0, os.path.join(rospkg.RosPack().get_path("rossini_cognitive"), "test"))
+import alpha_distance  # noqa: E402
+from check_job_run import check_record  # noqa: E402
+from system_run import assert_ground_truth, run_launch  # noqa: E402
+
+THESIS_SCHEDULE = {"human": ["1", "7", "8"], "robot": ["2", "3", "4", "5", "6"]}  # section 4.3.3
+CONTROL_PERIOD_S = 0.02  # T_r (launch/schindler/execution.yaml: rate 50 Hz)
+MIN_SPEARMAN = 0.3
+MONOTONE_TOLERANCE = 0.15
+SLOWED_ALPHA = 0.8
+
+
+class SchindlerUseCase(unittest.TestCase):
+    def test_schindler(self):
+        launch = rospy.get_param("~launch")
+        runner = rospy.get_param("~runner")
+        out = rospy.get_param("~out")
+        rtf = float(rospy.get_param("~real_time_factor", 1.0))
+        timeout = float(rospy.get_param("~timeout", 400.0))
+        port = int(rospy.get_param("~port", 11495))
+        with open(rospy.get_param("~job")) as f:
+            job = yaml.safe_load(f)
+        t0 = time.time()
+        args = ["out:=" + out, "real_time_factor:=%s" % rtf, "snapshots:=false"]
+        ended, died = run_launch(runner, launch, out, port, timeout, "scheduler", args)
+        records = [f for f in os.listdir(out) if f.startswith("schindler_") and f.endswith(".yaml")]
+        self.assertTrue(ended != "timeout" and records,
+                        "the job did not finish within %.0f s wall; see %s/launch.log" % (timeout, out))
+        self.assertEqual(died, [], "processes died; see %s/launch.log" % out)
+        with open(os.path.join(out, records[0])) as f:
+            record = yaml.safe_load(f)
+        done = check_record(self, record, job)
+        with open(os.path.join(out, "recorder.json")) as f:
+            rec = json.load(f)
+        samples = alpha_distance.pairs(out)
+        binned = alpha_distance.bins(samples)
+        rho = alpha_distance.spearman(samples)
+        rospy.loginfo("check_schindler: makespan %.1f s in %.0f s wall, %d control cycles, %d RS4 frames (%d valid), "
+                      "min RS4 d_min %.3f m, max v/v_max %.3f, %d robot task failures, %d held cycles; alpha against "
+                      "d_min: %d moving cycles, Spearman %s, bins %s", record["kpis"]["makespan"], time.time() - t0,
+                      rec["control_cycles"], rec["separation_frames"], rec["separation_valid_frames"],
+                      rec["min_rs4_separation_m"], rec["max_speed_ratio"],
+                      sum(1 for r in rec["robot_task_results"] if r["error"] != 0), rec["held_cycles"], len(samples),
+                      "-" if rho is None else "%.2f" % rho,
+                      ", ".join("[%.1f, %.1f) n %d alpha %.2f" % b for b in binned))
+
+        for agent, tasks in THESIS_SCHEDULE.items():
+            for t in tasks:
+                self.assertEqual(done[t]["agent"], agent, "T%s should be done by the %s (thesis 4.3.3)" % (t, agent))
+        with open(os.path.join(out, "events.csv")) as f:
+            reassigned = [row for row in csv.DictReader(f) if row["event"] == "reassigned"]
+        self.assertEqual(reassigned, [], "no rescheduling in this use case")
+
+        self.assertGreater(rec["control_cycles"], 1000, "the execution layer hardly ran")
+        period = rec["control_period"]["median_s"]
+        self.assertLess(abs(period - CONTROL_PERIOD_S), 0.1 * CONTROL_PERIOD_S,
+                        "the execution layer's cycles were %.4f s apart (median), not T_r = 20 ms" % period)
+
+        self.assertGreater(rec["separation_valid_frames"], 0.8 * rec["separation_frames"],
+                           "RS4 was invalid in more than 20 % of its frames")
+        self.assertGreater(rec["rs4_row_cycles"], 0, "no control cycle had an RS4 row")
+        self.assertEqual(rec["iso_row_violations"], 0, "commanded speed toward the human above v_max")
+        self.assertEqual(rec["rs4_stop_violations"], 0, "a cycle that used an RS4 stop moved the robot")
+        assert_ground_truth(self, out, "schindler", rec["control_cycles"], "check_schindler")
+
+        self.assertGreater(len(samples), 200, "too few moving control cycles with an RS4 distance")
+        self.assertIsNotNone(rho)
+        self.assertGreater(rho, MIN_SPEARMAN, "alpha does not fall with d_min (Spearman %.2f)" % rho)
+        self.assertEqual(alpha_distance.monotonicity_violations(binned, MONOTONE_TOLERANCE), [],
+                         "alpha rises as the operator comes closer")
+        self.assertLess(min(b[3] for b in binned), SLOWED_ALPHA, "the operator's approaches never slowed the robot")
+
+
+if __name__ == "__main__":
+    rospy.init_node("check_schindler")
+    rostest.rosrun("rossini_system", "check_schindler", SchindlerUseCase, sys.argv)

@@ -1,0 +1,167 @@
+#!/usr/bin/python3
+"""Report of a chapter 4 industrial use case run once, without rescheduling: Schindler (thesis section 4.3.3).
+
+usage: use_case_report.py --use-case schindler --run DIR --out DIR [--performance FILE]
+
+DIR is the output of one run of launch/<use case>.launch: the scheduler's run record (<job>_<scheduler>.yaml) and
+run_recorder's files (recorder.json, execution.csv, separation.csv, events.csv). The thesis gives schedules and
+behaviours rather than timings for these use cases, so the report compares them point by point. Writes into --out:
+  report.md          the schedule against the thesis', the safety figures, alpha against d_min (the thesis' figure)
+  metrics.json       the same figures (field names in docs/metrics.md)
+  gantt.png          nominal and executed schedule
+  alpha_dmin.png     alpha(t) and d_min(t) over the run
+  alpha_vs_dmin.png  alpha against RS4's d_min, every recorded moving control cycle, with the mean per 0.1 m bin
+"""
+import argparse
+import json
+import os
+import subprocess
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import alpha_distance  # noqa: E402
+import lab_report  # noqa: E402
+
+USE_CASES = {
+    "schindler": {
+        "title": "Schindler use case (thesis section 4.3.3): elevator panel, no rescheduling",
+        "job": "schindler",
+        "schedule": {"human": ["1", "7", "8"], "robot": ["2", "3", "4", "5", "6"]},
+        "schedule_source": "section 4.3.3, from Table 4.9",
+        "alpha_figure": "Fig. 4.17",
+        "snapshot_figure": "Fig. 4.16",
+        "assumptions": [
+            "The SUPSI arm is modelled by the ur10e model with every goal within 1.0 m of the shoulder; layout, "
+            "sizes, cameras and goals are assumed (rossini_description/cells/schindler.yaml).",
+            "Position control at T_r = 20 ms (eq. 3.20), and the ISO/TS 15066 rows with T_r = 20 ms and Table 4.3's "
+            "other values (a = 3.71 m/s^2, C = 0.21 m, Z_r = 0.01 m): the thesis gives no SSM values for this arm.",
+            "Task times: the operator takes Table 4.9's t_H = 20 s per task; the robot's time is that of its motions.",
+            "The operator's approaches are scripted (launch/schindler/human_start.yaml): the thesis does not say "
+            "what he did during Fig. 4.17.",
+        ],
+    },
+}
+
+
+def plot_alpha_vs_distance(samples, binned, path, title):
+    fig, ax = plt.subplots(figsize=(8, 5))
+    ax.scatter([s[2] for s in samples], [s[1] for s in samples], s=6, alpha=0.35, color="#dd8452",
+               label="moving control cycles")
+    if binned:
+        ax.plot([(b[0] + b[1]) / 2 for b in binned], [b[3] for b in binned], "o-", color="#4c72b0",
+                label="mean per 0.1 m of d_min")
+    ax.set_xlabel("RS4 d_min [m]")
+    ax.set_ylabel("alpha [-]")
+    ax.set_ylim(-0.05, 1.05)
+    ax.grid(alpha=0.3)
+    ax.legend(loc="lower right")
+    ax.set_title(title + ": trajectory scaling against the human-robot distance")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--use-case", required=True, choices=sorted(USE_CASES))
+    ap.add_argument("--run", required=True)
+    ap.add_argument("--out", required=True)
+    ap.add_argument("--performance", help="JSON with rtf and per-process CPU (from ./rossini demo)")
+    a = ap.parse_args()
+    uc = USE_CASES[a.use_case]
+    run = lab_report.load_run(a.run, uc["job"])
+    fig = lab_report.figures(run)
+    done = {str(e["task"]): e["agent"] for e in run["record"]["executed"] if e["success"] and e["task"] != "home"}
+    schedule = {agent: sorted((t for t, who in done.items() if who == agent), key=int) for agent in ("human", "robot")}
+    samples = alpha_distance.pairs(a.run)
+    binned = alpha_distance.bins(samples)
+    rho = alpha_distance.spearman(samples)
+    with open(os.path.join(a.run, "ground_truth.json")) as f:
+        truth = json.load(f)
+    perf = {}
+    if a.performance and os.path.exists(a.performance):
+        with open(a.performance) as f:
+            perf = json.load(f)
+    metrics = {"use_case": a.use_case, "run": fig, "schedule": schedule, "thesis_schedule": uc["schedule"],
+               "schedule_matches": schedule == uc["schedule"],
+               "alpha_vs_dmin": {"moving_cycles": len(samples), "spearman": rho,
+                                 "bins": [{"d_min_from_m": b[0], "d_min_to_m": b[1], "cycles": b[2], "mean_alpha": b[3]}
+                                          for b in binned]},
+               "ground_truth": truth, "performance": perf}
+    os.makedirs(a.out, exist_ok=True)
+    with open(os.path.join(a.out, "metrics.json"), "w") as f:
+        json.dump(metrics, f, indent=2)
+    short = uc["title"].split(" (")[0]
+    gantt = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "rossini_cognitive", "tools", "gantt.py")
+    subprocess.run(["/usr/bin/python3", gantt, run["record_file"], "--out", os.path.join(a.out, "gantt.png"),
+                    "--title", "%s: nominal and executed" % short], check=True)
+    lab_report.plot_signals([run], os.path.join(a.out, "alpha_dmin.png"), short)
+    plot_alpha_vs_distance(samples, binned, os.path.join(a.out, "alpha_vs_dmin.png"), short)
+
+    def tasks(ts):
+        return "{" + ", ".join("T" + t for t in ts) + "}"
+
+    lines = [
+        "# " + uc["title"], "",
+        "Generated by `tools/use_case_report.py` from `%s`." % os.path.relpath(a.run, a.out), "",
+        "## Schedule", "",
+        "| | rossini (this run) | thesis (%s) |" % uc["schedule_source"], "|---|---|---|",
+        "| S_H | %s | %s |" % (tasks(schedule["human"]), tasks(uc["schedule"]["human"])),
+        "| S_R | %s | %s |" % (tasks(schedule["robot"]), tasks(uc["schedule"]["robot"])),
+        "| same schedule | %s | |" % ("yes" if metrics["schedule_matches"] else "NO"),
+        "| reassignments | %d | 0 (rescheduling not allowed) |" % fig["reassignments"],
+        "| makespan [s] | %.1f | not given |" % fig["makespan_s"],
+        "| nominal makespan (assignment) [s] | %.1f | not given |" % fig["nominal_makespan_s"],
+        "| robot idle / human idle [s] | %.1f / %.1f | not given |" % (fig["robot_idle_s"], fig["human_idle_s"]),
+        "",
+        "## Speed scaling against the distance (cf. thesis %s)" % uc["alpha_figure"], "",
+        "The thesis: \"the flexible execution layer scales the robot velocity based on the minimum human-robot",
+        "distance\". Over the %d recorded control cycles with a trajectory, each paired with RS4's latest" % len(samples),
+        "valid d_min: Spearman rank correlation of d_min and alpha %s." % ("-" if rho is None else "%.2f" % rho), "",
+        "| d_min [m] | cycles | mean alpha |", "|---|---|---|",
+    ] + ["| %.1f - %.1f | %d | %.2f |" % b for b in binned] + [
+        "",
+        "Within a bin alpha also depends on the direction of the robot's motion (away from the operator it is not",
+        "scaled) and on the operator's speed (eq. 3.14).", "",
+        "## Safety", "",
+        "| figure | this run |", "|---|---|",
+        "| control cycles | %d |" % fig["control_cycles"],
+        "| control period, median / max [ms] | %s |" % ("-" if not run["recorder"].get("control_period") else "%.1f / %.1f" % (
+            1e3 * run["recorder"]["control_period"]["median_s"], 1e3 * run["recorder"]["control_period"]["max_s"])),
+        "| ISO/TS 15066 rows checked / violations | %d / %d |" % (fig["iso_rows_checked"], fig["iso_row_violations"]),
+        "| max commanded speed toward the human / v_max | %.3f |" % fig["max_speed_ratio"],
+        "| minimum RS4 separation [m] | %.3f |" % fig["min_rs4_separation_m"],
+        "| protective stop cycles | %d |" % fig["protective_stop_cycles"],
+        "| robot task failures | %d %s |" % (fig["robot_task_failures"], fig["robot_task_failure_reasons"] or ""),
+        "| against the true human: cycles checked / violations / contacts | %d / %d / %d |" % (
+            truth["cycles"], truth["violations"], truth["contacts"]),
+        "| minimum true distance [m] | %s |" % truth["min_distance_m"],
+        "",
+    ]
+    for sensor, field in (("tracker", "latency_tracker_to_command"), ("RS4 frame", "latency_rs4_frame_to_command")):
+        stats = fig[field]
+        if stats:
+            lines.append("Latency %s to command: median %.1f ms, p95 %.1f ms, max %.1f ms." % (
+                sensor, 1e3 * stats["median_s"], 1e3 * stats["p95_s"], 1e3 * stats["max_s"]))
+    lines += ["", "## Assumptions (not given by the thesis)", ""] + ["- " + s for s in uc["assumptions"]] + [""]
+    for name, p in perf.items():
+        lines += ["## Performance", "", "%s: %.0f s wall, rtf achieved %.2f; CPU in %% of one core: %s." % (
+            name, p["wall_s"], p["rtf_achieved"], ", ".join("%s %.1f" % kv for kv in sorted(
+                p["cpu_percent_of_one_core"].items(), key=lambda kv: -kv[1])[:6])), ""]
+    lines += ["## Pictures", "", "![Gantt](gantt.png)", "", "![alpha and d_min](alpha_dmin.png)", "",
+              "![alpha against d_min](alpha_vs_dmin.png)", ""]
+    shots = sorted(s for s in os.listdir(a.run) if s.endswith(".png") and "gantt" not in s)
+    if shots:
+        lines += ["Snapshots of RS4's voxel map (cf. thesis %s): " % uc["snapshot_figure"] + ", ".join(
+            "[%s](%s)" % (s, os.path.relpath(os.path.join(a.run, s), a.out)) for s in shots), ""]
+    with open(os.path.join(a.out, "report.md"), "w") as f:
+        f.write("\n".join(lines))
+    print("\n".join(lines[4:14]))
+
+
+if __name__ == "__main__":
+    main()
