@@ -42,10 +42,18 @@ def bins(samples, width=0.1, min_count=10):
     return [(k * width, (k + 1) * width, len(v), sum(v) / len(v)) for k, v in sorted(groups.items()) if len(v) >= min_count]
 
 
-def monotonicity_violations(binned, tolerance):
-    """Pairs of bins (nearer, farther) in which the nearer bin's mean alpha exceeds the farther one's by more than
-    `tolerance`: alpha should not rise as the operator comes closer."""
-    return [(near, far) for i, near in enumerate(binned) for far in binned[i + 1:] if near[3] > far[3] + tolerance]
+BAND_EDGES = (0.5, 1.0)  # [m] near: inside the RS4 rows' no-speed radius (about 0.53 m); far: beyond 1 m
+
+
+def bands(samples, edges=BAND_EDGES):
+    """[(lo, hi, n, mean alpha or None)] over the d_min bands [0, e1), [e1, e2), ..., [e_last, inf), nearest first:
+    coarse enough that each mean is over many cycles (a 0.1 m bin's mean moves by 0.1 between runs)."""
+    limits = (0.0,) + tuple(edges) + (math.inf,)
+    out = []
+    for lo, hi in zip(limits[:-1], limits[1:]):
+        a = [s[1] for s in samples if lo <= s[2] < hi]
+        out.append((lo, hi, len(a), sum(a) / len(a) if a else None))
+    return out
 
 
 def spearman(samples):

@@ -14,6 +14,7 @@ behaviours rather than timings for these use cases, so the report compares them 
 """
 import argparse
 import json
+import math
 import os
 import subprocess
 import sys
@@ -79,6 +80,7 @@ def main():
     schedule = {agent: sorted((t for t, who in done.items() if who == agent), key=int) for agent in ("human", "robot")}
     samples = alpha_distance.pairs(a.run)
     binned = alpha_distance.bins(samples)
+    bands = alpha_distance.bands(samples)
     rho = alpha_distance.spearman(samples)
     with open(os.path.join(a.run, "ground_truth.json")) as f:
         truth = json.load(f)
@@ -90,7 +92,9 @@ def main():
                "schedule_matches": schedule == uc["schedule"],
                "alpha_vs_dmin": {"moving_cycles": len(samples), "spearman": rho,
                                  "bins": [{"d_min_from_m": b[0], "d_min_to_m": b[1], "cycles": b[2], "mean_alpha": b[3]}
-                                          for b in binned]},
+                                          for b in binned],
+                                 "bands": [{"d_min_from_m": b[0], "d_min_to_m": b[1] if math.isfinite(b[1]) else None,
+                                            "cycles": b[2], "mean_alpha": b[3]} for b in bands]},
                "ground_truth": truth, "performance": perf}
     os.makedirs(a.out, exist_ok=True)
     with open(os.path.join(a.out, "metrics.json"), "w") as f:
@@ -122,6 +126,12 @@ def main():
         "The thesis: \"the flexible execution layer scales the robot velocity based on the minimum human-robot",
         "distance\". Over the %d recorded control cycles with a trajectory, each paired with RS4's latest" % len(samples),
         "valid d_min: Spearman rank correlation of d_min and alpha %s." % ("-" if rho is None else "%.2f" % rho), "",
+        "| d_min band [m] | cycles | mean alpha |", "|---|---|---|",
+    ] + ["| %.1f - %s | %d | %s |" % (b[0], "%.1f" % b[1] if math.isfinite(b[1]) else "", b[2],
+                                      "-" if b[3] is None else "%.2f" % b[3]) for b in bands] + [
+        "",
+        "(`test/schindler.test` asserts that the mean rises from band to band by at least 0.1, and a rank correlation",
+        "above 0.3.) Per 0.1 m of d_min (bins with at least 10 cycles):", "",
         "| d_min [m] | cycles | mean alpha |", "|---|---|---|",
     ] + ["| %.1f - %.1f | %d | %.2f |" % b for b in binned] + [
         "",
