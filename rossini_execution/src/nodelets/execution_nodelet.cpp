@@ -67,8 +67,10 @@ class ExecutionNodelet : public nodelet::Nodelet {
     std::string control_interface;  ///< "velocity" | "position"; empty: the model's
     double rate = 0.0;              ///< [Hz] control rate, T_r = 1 / rate; <= 0: the model's control.rate
     std::string ssm_preset = "table4_3";
-    double horizon_rate = 20.0;             ///< [Hz] Alg. 4 horizon checks
-    double speed_scale = 1.0;               ///< nominal trajectories use this fraction of the joint velocity limits
+    double ssm_reaction_time =
+        0.0;                     ///< [s] > 0: the ISO rows' T_r is at least this (ssmForCommandPeriod); 0: the preset's
+    double horizon_rate = 20.0;  ///< [Hz] Alg. 4 horizon checks
+    double speed_scale = 1.0;    ///< nominal trajectories use this fraction of the joint velocity limits
     ExecutionControllerOptions controller;  ///< limits and ssm are filled from the robot model and ssm_preset
     MotionSupervisorOptions supervisor;     ///< joint limits are filled from the robot model
     TaskExecutionOptions task;
@@ -98,7 +100,14 @@ class ExecutionNodelet : public nodelet::Nodelet {
       co.limits.qdd_max = model_.accelerationLimits();
       co.limits.qdd_min = -co.limits.qdd_max;
       co.limits.T_r = 1.0 / rate;
-      co.ssm = rossini_core::ssmForCommandPeriod(rossini_core::ssmPreset(params_.ssm_preset), co.limits.T_r);
+      co.ssm = rossini_core::ssmPreset(params_.ssm_preset);
+      if (params_.ssm_reaction_time > 0.0)
+        co.ssm = rossini_core::ssmForCommandPeriod(co.ssm, params_.ssm_reaction_time);
+      if (co.ssm.reaction_time < co.limits.T_r)
+        NODELET_WARN(
+            "execution %s: the ISO rows' reaction time T_r = %.3f s (ssm_preset %s) is shorter than the command "
+            "period %.3f s; set ssm_reaction_time to the robot's real reaction time",
+            params_.robot.c_str(), co.ssm.reaction_time, params_.ssm_preset.c_str(), co.limits.T_r);
       MotionSupervisorOptions& so = params_.supervisor;
       so.dynamic.qd_max = co.limits.qd_max * params_.speed_scale;
       so.dynamic.qdd_max = co.limits.qdd_max;
@@ -160,6 +169,9 @@ class ExecutionNodelet : public nodelet::Nodelet {
     p.control_interface = optionalParam(pnh, "control_interface", p.control_interface);
     p.rate = optionalParam(pnh, "rate", p.rate);
     p.ssm_preset = optionalParam(pnh, "ssm_preset", p.ssm_preset);
+    p.ssm_reaction_time = optionalParam(pnh, "ssm_reaction_time", p.ssm_reaction_time);
+    if (!(p.ssm_reaction_time >= 0.0))
+      throw std::runtime_error("parameter " + pnh.resolveName("ssm_reaction_time") + " must be >= 0 s");
     p.horizon_rate = optionalParam(pnh, "horizon_rate", p.horizon_rate);
     p.speed_scale = optionalParam(pnh, "speed_scale", p.speed_scale);
     if (!(p.horizon_rate > 0.0))

@@ -4,8 +4,8 @@
 // nearest in time, moved by their velocity to the cycle's stamp, and the command the cycle sent, and checks every
 // link of the robot. A cycle whose joint state or ground truth has not arrived 0.2 s (sim) later is counted as
 // unchecked. Writes the tally as JSON to ~out every 2 s and at shutdown.
-// Parameters: ~cell_file, ~robot (required), ~description_dir, ~ssm_preset (default table4_3), ~rate (the execution
-// layer's control rate [Hz]; default: the model's), ~out (required).
+// Parameters: ~cell_file, ~robot (required), ~description_dir, ~ssm_preset (default table4_3), ~ssm_reaction_time
+// (the execution layer's: T_r at least this [s]; 0: the preset's), ~out (required).
 #include "rossini_execution/ground_truth_check.h"
 
 #include <ros/ros.h>
@@ -47,19 +47,18 @@ class GroundTruthMonitor {
     const auto model = rossini_core::loadRobotModel(description_dir, instance.model);
     auto chain = model.chain();
     joint_names_ = chain.jointNames();
-    // The execution layer's rule (ssmForCommandPeriod): T_r is at least the command period, read from the same
-    // parameter file (launch/rossini.launch loads the execution overrides here too).
-    const double rate = optionalParam(pnh, "rate", 0.0);
-    const double period = 1.0 / (rate > 0.0 ? rate : model.control_rate);
-    check_ =
-        std::make_unique<GroundTruthCheck>(std::move(chain), instance.base_pose.isometry(),
-                                           rossini_core::ssmForCommandPeriod(rossini_core::ssmPreset(preset), period));
+    // The execution layer's T_r (ssm_reaction_time, from the same parameter files: launch/rossini.launch loads them
+    // here).
+    const double reaction_time = optionalParam(pnh, "ssm_reaction_time", 0.0);
+    rossini_core::SsmParameters ssm = rossini_core::ssmPreset(preset);
+    if (reaction_time > 0.0) ssm = rossini_core::ssmForCommandPeriod(ssm, reaction_time);
+    check_ = std::make_unique<GroundTruthCheck>(std::move(chain), instance.base_pose.isometry(), ssm);
     joint_sub_ = nh.subscribe(rossini_ros::topics::kJointStates, 200, &GroundTruthMonitor::onJoints, this);
     human_sub_ = nh.subscribe(rossini_ros::topics::kGroundTruthHuman, 50, &GroundTruthMonitor::onHuman, this);
     scaling_sub_ = nh.subscribe(rossini_ros::topics::kScalingState, 500, &GroundTruthMonitor::onScaling, this);
     timer_ = nh.createWallTimer(ros::WallDuration(2.0), [this](const ros::WallTimerEvent&) { write(); });
     ROS_INFO("ground_truth_monitor: robot %s, eq. 3.14 with ssm preset %s and T_r %.3f s, tally in %s", robot_.c_str(),
-             preset.c_str(), std::max(rossini_core::ssmPreset(preset).reaction_time, period), out_.c_str());
+             preset.c_str(), ssm.reaction_time, out_.c_str());
   }
   ~GroundTruthMonitor() { write(); }
 
