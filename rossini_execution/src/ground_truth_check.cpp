@@ -9,6 +9,28 @@ namespace rossini_execution {
 using rossini_core::Capsule;
 using rossini_core::Vec3;
 
+void GroundTruthCheck::checkZones(double t, const Eigen::VectorXd& q) {
+  if (zones_.empty()) return;
+  const auto links = chain_.capsules(q);
+  bool inside = false;
+  for (std::size_t k = 0; k < links.size(); ++k) {
+    const Capsule world{base_ * links[k].a, base_ * links[k].b, links[k].radius};
+    for (const auto& z : zones_) {
+      const double d = rossini_core::capsuleBoxDistance(world, z.min, z.max);
+      tally_.min_zone_clearance = std::min(tally_.min_zone_clearance, d);
+      if (d > 0.0 || inside) continue;
+      inside = true;
+      if (tally_.first_intrusions.size() < kKeptViolations) {
+        char line[200];
+        std::snprintf(line, sizeof line, "t %.3f s %s: %.3f m into zone %s", t, chain_.linkCapsules()[k].link.c_str(),
+                      -d, z.name.c_str());
+        tally_.first_intrusions.emplace_back(line);
+      }
+    }
+  }
+  if (inside) ++tally_.zone_intrusions;
+}
+
 GroundTruthCheck::GroundTruthCheck(rossini_core::KinematicChain chain, Eigen::Isometry3d base,
                                    rossini_core::SsmParameters ssm)
     : chain_(std::move(chain)), base_(base), ssm_(ssm) {}
@@ -20,6 +42,7 @@ void GroundTruthCheck::check(double t, const Eigen::VectorXd& q, const Eigen::Ve
     throw std::invalid_argument("GroundTruthCheck: q and q_dot must have " + std::to_string(chain_.dof()) +
                                 " finite entries");
   ++tally_.cycles;
+  checkZones(t, q);
   if (human.empty() || q_dot.cwiseAbs().maxCoeff() <= kMoving) return;
   ++tally_.moving;
   // Everything in the chain's root frame, as the controller's rows are.

@@ -7,6 +7,8 @@
 
 #include <Eigen/QR>
 
+#include <cmath>
+
 using rossini_core::Vec3;
 using rossini_execution::GroundTruthCheck;
 using rossini_execution::TrueHumanCapsule;
@@ -88,4 +90,29 @@ TEST(GroundTruthCheck, AMalformedCycleIsRefused) {
   bad[0] = std::nan("");
   EXPECT_THROW(check.check(0.0, bad, Eigen::VectorXd::Zero(bad.size()), {}), std::invalid_argument);
   EXPECT_THROW(check.check(0.0, f.q, Eigen::VectorXd::Zero(2), {}), std::invalid_argument);
+}
+
+TEST(GroundTruthCheck, ALinkInAForbiddenZoneIsAnIntrusionMovingOrNot) {
+  Fixture f;
+  GroundTruthCheck check(f.chain, f.base, rossini_core::ssmPreset("table4_3"));
+  const Eigen::VectorXd still = Eigen::VectorXd::Zero(f.q.size());
+  check.check(0.0, f.q, still, {});
+  EXPECT_EQ(check.tally().zone_intrusions, 0);
+  EXPECT_FALSE(std::isfinite(check.tally().min_zone_clearance)) << "no zone yet";
+  // a zone 0.3 m beyond the tool along world x (the tool capsule's surface is nearer than 0.3 m)
+  const Vec3 far_lo = f.tool + Vec3(0.3, -0.5, -0.5), far_hi = f.tool + Vec3(1.3, 0.5, 0.5);
+  check.setForbiddenZones({{"beyond", far_lo, far_hi}});
+  check.check(0.1, f.q, still, {});
+  EXPECT_EQ(check.tally().zone_intrusions, 0);
+  EXPECT_GT(check.tally().min_zone_clearance, 0.0);
+  EXPECT_LT(check.tally().min_zone_clearance, 0.3);
+  // a zone around the tool: an intrusion although the robot stands still and no human is seen
+  check.setForbiddenZones(
+      {{"beyond", far_lo, far_hi}, {"cyan", f.tool - Vec3::Constant(0.05), f.tool + Vec3::Constant(0.05)}});
+  check.check(0.2, f.q, still, {});
+  EXPECT_EQ(check.tally().zone_intrusions, 1);
+  EXPECT_LT(check.tally().min_zone_clearance, 0.0);
+  ASSERT_EQ(check.tally().first_intrusions.size(), 1u);
+  EXPECT_NE(check.tally().first_intrusions[0].find("zone cyan"), std::string::npos)
+      << check.tally().first_intrusions[0];
 }

@@ -2,6 +2,8 @@
 // The safety invariant of a composed run against the simulator's ground truth (issue 14): in every control
 // cycle in which the robot moves, the commanded speed of each link toward the true human is at most v_max of
 // eq. 3.14 at the true separation, with the true human speed toward it, and no link touches the true human.
+// Besides, no link ever reaches into a zone the robot may not enter (a cell's human_only areas, e.g. the cyan zone
+// of the Whirlpool cell, thesis Fig. 4.11b), whether it moves or not.
 // No roscpp: the node ground_truth_monitor feeds it from /execution/scaling_state, /joint_states and
 // /sim/ground_truth/human_capsules.
 #include <rossini_core/geometry.h>
@@ -22,6 +24,13 @@ struct TrueHumanCapsule {
   rossini_core::Vec3 velocity = rossini_core::Vec3::Zero();
 };
 
+/// An axis-aligned zone of `world` that no robot link may reach into [m].
+struct ForbiddenZone {
+  std::string name;
+  rossini_core::Vec3 min = rossini_core::Vec3::Zero();
+  rossini_core::Vec3 max = rossini_core::Vec3::Zero();
+};
+
 /// Counts over the checked cycles.
 struct GroundTruthTally {
   long cycles = 0;         ///< cycles checked
@@ -32,6 +41,10 @@ struct GroundTruthTally {
   double max_ratio = 0.0;  ///< largest speed toward the true human / v_max over rows with v_max > 1e-9 m/s
   double min_distance = std::numeric_limits<double>::infinity();  ///< [m] smallest true link-human distance (moving)
   std::vector<std::string> first_violations;                      ///< the first few violations, described
+  long zone_intrusions = 0;  ///< cycles in which a link reached into a forbidden zone
+  /// [m] smallest distance of a link's surface to a forbidden zone over all cycles (< 0: inside); +inf: no zone
+  double min_zone_clearance = std::numeric_limits<double>::infinity();
+  std::vector<std::string> first_intrusions;  ///< the first few intrusions, described
 };
 
 class GroundTruthCheck {
@@ -49,12 +62,18 @@ class GroundTruthCheck {
   void check(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& q_dot,
              const std::vector<TrueHumanCapsule>& human);
 
+  /// The zones that check() watches from now on (none by default).
+  void setForbiddenZones(std::vector<ForbiddenZone> zones) { zones_ = std::move(zones); }
+
   const GroundTruthTally& tally() const { return tally_; }
 
  private:
+  void checkZones(double t, const Eigen::VectorXd& q);
+
   rossini_core::KinematicChain chain_;
   Eigen::Isometry3d base_;
   rossini_core::SsmParameters ssm_;
+  std::vector<ForbiddenZone> zones_;
   GroundTruthTally tally_;
 };
 

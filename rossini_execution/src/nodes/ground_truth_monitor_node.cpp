@@ -53,6 +53,12 @@ class GroundTruthMonitor {
     rossini_core::SsmParameters ssm = rossini_core::ssmPreset(preset);
     if (reaction_time > 0.0) ssm = rossini_core::ssmForCommandPeriod(ssm, reaction_time);
     check_ = std::make_unique<GroundTruthCheck>(std::move(chain), instance.base_pose.isometry(), ssm);
+    // The zones the robot may never enter: the cell's human_only areas.
+    std::vector<rossini_execution::ForbiddenZone> zones;
+    for (const auto& a : cell.areas)
+      if (a.access == rossini_core::AreaSpec::Access::HumanOnly) zones.push_back({a.id, a.box.min, a.box.max});
+    zone_count_ = zones.size();
+    check_->setForbiddenZones(std::move(zones));
     joint_sub_ = nh.subscribe(rossini_ros::topics::kJointStates, 200, &GroundTruthMonitor::onJoints, this);
     human_sub_ = nh.subscribe(rossini_ros::topics::kGroundTruthHuman, 50, &GroundTruthMonitor::onHuman, this);
     scaling_sub_ = nh.subscribe(rossini_ros::topics::kScalingState, 500, &GroundTruthMonitor::onScaling, this);
@@ -148,14 +154,22 @@ class GroundTruthMonitor {
       << ",\n  \"violations\": " << T.violations << ",\n  \"contacts\": " << T.contacts
       << ",\n  \"max_ratio\": " << T.max_ratio << ",\n  \"min_distance_m\": "
       << (std::isfinite(T.min_distance) ? std::to_string(T.min_distance) : std::string("null"))
-      << ",\n  \"first_violations\": [";
-    for (std::size_t i = 0; i < T.first_violations.size(); ++i) {
-      std::string s = T.first_violations[i];
-      for (auto& ch : s)
-        if (ch == '"' || ch == '\\') ch = '\'';
-      f << (i ? ", " : "") << "\"" << s << "\"";
-    }
-    f << "]\n}\n";
+      << ",\n  \"forbidden_zones\": " << zone_count_ << ",\n  \"zone_intrusions\": " << T.zone_intrusions
+      << ",\n  \"min_zone_clearance_m\": "
+      << (std::isfinite(T.min_zone_clearance) ? std::to_string(T.min_zone_clearance) : std::string("null"));
+    const auto list = [&f](const char* key, const std::vector<std::string>& lines) {
+      f << ",\n  \"" << key << "\": [";
+      for (std::size_t i = 0; i < lines.size(); ++i) {
+        std::string s = lines[i];
+        for (auto& ch : s)
+          if (ch == '"' || ch == '\\') ch = '\'';
+        f << (i ? ", " : "") << "\"" << s << "\"";
+      }
+      f << "]";
+    };
+    list("first_violations", T.first_violations);
+    list("first_intrusions", T.first_intrusions);
+    f << "\n}\n";
   }
 
   std::string robot_, out_;
@@ -165,6 +179,7 @@ class GroundTruthMonitor {
   std::deque<rossini_msgs::CapsuleArray::ConstPtr> humans_;
   std::deque<rossini_msgs::ScalingState::ConstPtr> pending_;
   long unchecked_ = 0;
+  std::size_t zone_count_ = 0;
   ros::Subscriber joint_sub_, human_sub_, scaling_sub_;
   ros::WallTimer timer_;
 };

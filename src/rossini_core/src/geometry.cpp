@@ -111,4 +111,35 @@ CapsuleSetDistance minimumDistance(const std::vector<Capsule>& first, const std:
   return best;
 }
 
+double pointBoxDistance(const Vec3& p, const Vec3& box_min, const Vec3& box_max) {
+  const Vec3 outside = (box_min - p).cwiseMax(p - box_max).cwiseMax(Vec3::Zero());
+  return outside.norm();
+}
+
+double capsuleBoxDistance(const Capsule& capsule, const Vec3& box_min, const Vec3& box_max) {
+  const auto at = [&](double t) { return pointBoxDistance(capsule.a + t * (capsule.b - capsule.a), box_min, box_max); };
+  // golden-section search of the convex f(t) on [0, 1]
+  constexpr double kRatio = 0.6180339887498949;
+  double lo = 0.0, hi = 1.0;
+  double x1 = hi - kRatio * (hi - lo), x2 = lo + kRatio * (hi - lo);
+  double f1 = at(x1), f2 = at(x2);
+  for (int i = 0; i < 45 && hi - lo > 1e-9; ++i) {
+    if (f1 <= f2) {
+      hi = x2;
+      x2 = x1;
+      f2 = f1;
+      x1 = hi - kRatio * (hi - lo);
+      f1 = at(x1);
+    } else {
+      lo = x1;
+      x1 = x2;
+      f1 = f2;
+      x2 = lo + kRatio * (hi - lo);
+      f2 = at(x2);
+    }
+  }
+  const double best = std::min({at(0.0), at(1.0), f1, f2});
+  return best - capsule.radius;
+}
+
 }  // namespace rossini_core

@@ -163,3 +163,36 @@ TEST(CapsuleSets, FindsTheClosestPair) {
   EXPECT_NEAR(d.closest.distance, 0.5 - 0.05 - 0.04, 1e-12);
   EXPECT_FALSE(rossini_core::minimumDistance(robot, {}).valid);
 }
+
+TEST(CapsuleBox, PointDistanceIsZeroInsideAndEuclideanOutside) {
+  const Vec3 lo(0, 0, 0), hi(1, 2, 3);
+  EXPECT_DOUBLE_EQ(rossini_core::pointBoxDistance({0.5, 1.0, 1.0}, lo, hi), 0.0);
+  EXPECT_DOUBLE_EQ(rossini_core::pointBoxDistance({1.0, 2.0, 3.0}, lo, hi), 0.0);
+  EXPECT_NEAR(rossini_core::pointBoxDistance({2.0, 1.0, 1.0}, lo, hi), 1.0, 1e-12);
+  EXPECT_NEAR(rossini_core::pointBoxDistance({-3.0, -4.0, 1.0}, lo, hi), 5.0, 1e-12);
+}
+
+TEST(CapsuleBox, RandomCapsulesMatchDenseSamplingOfTheAxis) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-3.0, 3.0), r(0.0, 0.5);
+  const Vec3 lo(-0.5, -1.0, 0.0), hi(0.5, 1.0, 2.0);
+  for (int k = 0; k < 300; ++k) {
+    const Capsule c{{u(rng), u(rng), u(rng)}, {u(rng), u(rng), u(rng)}, r(rng)};
+    double sampled = std::numeric_limits<double>::infinity();
+    const int n = 4000;
+    for (int i = 0; i <= n; ++i)
+      sampled = std::min(sampled, rossini_core::pointBoxDistance(c.a + (c.b - c.a) * (double(i) / n), lo, hi));
+    const double d = rossini_core::capsuleBoxDistance(c, lo, hi);
+    EXPECT_LE(d, sampled - c.radius + 1e-9);
+    EXPECT_GE(d, sampled - c.radius - (c.b - c.a).norm() / n);
+  }
+}
+
+TEST(CapsuleBox, ACapsuleReachingIntoTheBoxHasANegativeDistance) {
+  const Vec3 lo(0, 0, 0), hi(1, 1, 1);
+  // axis 0.1 m outside the face x = 1, radius 0.15: 0.05 m into the box
+  EXPECT_NEAR(rossini_core::capsuleBoxDistance({{1.1, 0.2, 0.5}, {1.1, 0.8, 0.5}, 0.15}, lo, hi), -0.05, 1e-9);
+  // passing through the box
+  EXPECT_NEAR(rossini_core::capsuleBoxDistance({{-1, 0.5, 0.5}, {2, 0.5, 0.5}, 0.1}, lo, hi), -0.1, 1e-9);
+  EXPECT_NEAR(rossini_core::capsuleBoxDistance({{2, 2, 0.5}, {3, 2, 0.5}, 0.1}, lo, hi), std::sqrt(2.0) - 0.1, 1e-9);
+}

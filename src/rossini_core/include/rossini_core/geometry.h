@@ -67,4 +67,12 @@ struct CapsuleSetDistance {
 /// O(n m); the sets are tens of capsules).
 CapsuleSetDistance minimumDistance(const std::vector<Capsule>& first, const std::vector<Capsule>& second);
 
+/// Distance from the point p to the axis-aligned box [box_min, box_max] (0 inside or on it) [m].
+double pointBoxDistance(const Vec3& p, const Vec3& box_min, const Vec3& box_max);
+
+/// Distance from a capsule's surface to the axis-aligned box [box_min, box_max] [m]: the axis' distance to the box
+/// minus the radius, so <= 0 when the capsule reaches into the box. The distance of a point moving along the axis
+/// is convex, so its minimum is found by golden-section search (to 1e-9 of the axis length).
+double capsuleBoxDistance(const Capsule& capsule, const Vec3& box_min, const Vec3& box_max);
+
 }  // namespace rossini_core
