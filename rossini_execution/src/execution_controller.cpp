@@ -46,6 +46,13 @@ void ExecutionControllerOptions::validate(std::size_t dof) const {
   if (!(l.alpha_min >= 0.0 && l.alpha_min < 1.0)) throw std::invalid_argument("alpha_min must be in [0, 1)");
   if (!(input_timeout > 0.0)) throw std::invalid_argument("input_timeout must be > 0 s");
   if (!(tracking_gain >= 0.0)) throw std::invalid_argument("tracking_gain must be >= 0 1/s");
+  if (!(l.T_r > 0.0)) throw std::invalid_argument("T_r (the control period, 1 / rate) must be > 0 s");
+  // One cycle of the position feedback takes the error e to (1 - K T_r) e: beyond K T_r = 1 every cycle overshoots
+  // (at 2 a position-controlled robot oscillates about its goal for ever).
+  if (tracking_gain * l.T_r > 1.0)
+    throw std::invalid_argument("tracking_gain x T_r must be <= 1 (got " + std::to_string(tracking_gain) + " 1/s x " +
+                                std::to_string(l.T_r) +
+                                " s): the position feedback would overshoot q(s) every control cycle");
   if (!(goal_tolerance > 0.0)) throw std::invalid_argument("goal_tolerance must be > 0");
   if (!(speed_limit_margin >= 0.0 && speed_limit_margin < 0.1))
     throw std::invalid_argument("speed_limit_margin must be in [0, 0.1) m");

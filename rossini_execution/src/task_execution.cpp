@@ -82,26 +82,35 @@ TaskStep TaskExecution::start(const std::string& task_id, const std::vector<std:
     const std::string why = supervisor_.checkGoal(goals_[i]);
     if (!why.empty()) return end(TaskOutcome::NoPlan, "goal " + std::to_string(i) + " of task " + task_id + ": " + why);
   }
-  // avoid_areas: the planner keeps every link out of the areas the human occupies, for this task only.
+  // The planner keeps every link out of the cell's human_only areas (always) and out of avoid_areas, the areas the
+  // human occupies (for this task only).
   std::vector<KeepOutBox> keep_out;
+  const auto why_kept_out = [&](const std::string& id) {
+    const auto area = std::find_if(cell_.areas.begin(), cell_.areas.end(), [&](const auto& a) { return a.id == id; });
+    return area != cell_.areas.end() && area->access == rossini_core::AreaSpec::Access::HumanOnly
+               ? std::string(", which is human only (cell ") + cell_.name + ")"
+               : std::string(", which the human occupies (avoid_areas)");
+  };
+  for (const auto& a : cell_.areas)
+    if (a.access == rossini_core::AreaSpec::Access::HumanOnly) keep_out.push_back({a.id, a.box});
   for (const auto& id : avoid_areas) {
     const auto area = std::find_if(cell_.areas.begin(), cell_.areas.end(), [&](const auto& a) { return a.id == id; });
     if (area == cell_.areas.end())
       return end(TaskOutcome::InvalidInput,
                  "avoid_areas names area '" + id + "', which cell " + cell_.name + " does not have");
-    keep_out.push_back({area->id, area->box});
+    if (area->access != rossini_core::AreaSpec::Access::HumanOnly) keep_out.push_back({area->id, area->box});
   }
   TaskStep step;
   if (!keep_out.empty()) {
     keep_out_set_ = true;
     for (const auto& left_out : supervisor_.setKeepOutAreas(keep_out, in.controller.q))
       step.warnings.push_back("task " + task_id + ": the robot is already in area " + left_out +
-                              ", which the human occupies: planning may pass through it");
+                              why_kept_out(left_out) + ": planning may pass through it");
     for (std::size_t i = 0; i < goals_.size(); ++i) {
       const auto inside = supervisor_.keepOutViolations(goals_[i]);
       if (!inside.empty())
         return end(TaskOutcome::NoPlan, "goal " + std::to_string(i) + " of task " + task_id + " is in area " +
-                                            inside.front() + ", which the human occupies (avoid_areas)");
+                                            inside.front() + why_kept_out(inside.front()));
     }
   }
   plan_start_ = now();

@@ -73,6 +73,29 @@ struct Loop {
 
 }  // namespace
 
+// Position feedback that overshoots every cycle (K T_r > 1) is refused: at K T_r = 2 (20 1/s at the Whirlpool arm's
+// T_r = 100 ms) the arm oscillated about each goal and never reached it.
+TEST(ExecutionController, RefusesAFeedbackGainThatOvershootsAtTheControlPeriod) {
+  Lab lab;
+  ExecutionControllerOptions o = lab.controllerOptions(0.1);
+  o.tracking_gain = 20.0;
+  try {
+    o.validate(lab.model.chain().dof());
+    ADD_FAILURE() << "K T_r = 2 accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("tracking_gain", 0), 0u) << e.what();
+  }
+  o.tracking_gain = 10.0;
+  EXPECT_NO_THROW(o.validate(lab.model.chain().dof()));
+  EXPECT_THROW(ExecutionController(lab.model.chain(), lab.arm.base_pose.isometry(),
+                                   [&] {
+                                     ExecutionControllerOptions bad = o;
+                                     bad.tracking_gain = 11.0;
+                                     return bad;
+                                   }()),
+               std::invalid_argument);
+}
+
 TEST(ExecutionController, FollowsThePlannedTrajectoryToTheGoal) {
   seedPlanner(3);
   Loop loop;

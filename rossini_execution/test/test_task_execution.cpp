@@ -79,6 +79,28 @@ TEST(TaskExecution, RefusesTasksItCannotDo) {
   EXPECT_NE(s.reason.find("is in area 2"), std::string::npos) << s.reason;
 }
 
+// The cell's human_only areas (the Whirlpool cell's cyan zone) are kept out of every task, without avoid_areas.
+TEST(TaskExecution, HumanOnlyAreasAreAlwaysKeptOut) {
+  seedPlanner(1);
+  Fixture f;
+  const TaskInputs in = f.atRest(f.lab.arm.home);
+  ASSERT_EQ(f.task.start("4", {}, in).outcome, TaskOutcome::Running) << "area 2 is shared in the lab cell";
+  f.task.tick([&] {
+    TaskInputs p = in;
+    p.preempt_requested = true;
+    return p;
+  }());
+  ASSERT_FALSE(f.task.running());
+  for (auto& a : f.lab.cell.areas)
+    if (a.id == "2") a.access = rossini_core::AreaSpec::Access::HumanOnly;
+  TaskStep s = f.task.start("4", {}, in);
+  EXPECT_EQ(s.outcome, TaskOutcome::NoPlan);
+  EXPECT_NE(s.reason.find("is in area 2, which is human only"), std::string::npos) << s.reason;
+  s = f.task.start("4", {"2"}, in);  // named again in avoid_areas: the same refusal
+  EXPECT_EQ(s.outcome, TaskOutcome::NoPlan);
+  EXPECT_NE(s.reason.find("human only"), std::string::npos) << s.reason;
+}
+
 TEST(TaskExecution, GoalsComeFromTheCellOrTheHomeConfiguration) {
   seedPlanner(1);
   Fixture f;

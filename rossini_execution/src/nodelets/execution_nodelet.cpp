@@ -273,12 +273,15 @@ class ExecutionNodelet : public nodelet::Nodelet {
       joints.q = joints.q_dot = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(joint_names_.size()), std::nan(""));
     }
     std::lock_guard<std::mutex> lock(mutex_);
-    // One control cycle per T_r (~rate) of joint-state time: a driver may publish joint states faster than the
-    // robot takes commands (the Schindler arm: set-points every 20 ms). 10 % slack for the stamps' jitter; a stamp
-    // that goes back (a restarted clock) starts a cycle.
+    // One control cycle per T_r (~rate) of joint-state time, on a grid of period T_r: a driver may publish joint
+    // states faster than the robot takes commands (the Schindler arm: set-points every 20 ms, the Whirlpool arm
+    // every 100 ms). A cycle is due from 5 % of T_r before its grid time (the stamps' jitter); after a gap of more
+    // than a period the grid restarts at the stamp, and so does a stamp that goes back (a restarted clock).
     const double stamp = msg->header.stamp.toSec();
     const double T_r = controller_->options().limits.T_r;
-    if (stamp >= last_cycle_stamp_ && stamp - last_cycle_stamp_ < 0.9 * T_r) return;
+    if (stamp >= last_cycle_stamp_ && stamp < next_cycle_stamp_ - 0.05 * T_r) return;
+    next_cycle_stamp_ =
+        stamp < last_cycle_stamp_ || stamp > next_cycle_stamp_ + T_r ? stamp + T_r : next_cycle_stamp_ + T_r;
     last_cycle_stamp_ = stamp;
     ControlInputs in;
     in.time = stamp;
@@ -517,6 +520,7 @@ class ExecutionNodelet : public nodelet::Nodelet {
   std::optional<SeparationInput> separation_;
   ControlOutput last_output_;
   double last_cycle_stamp_ = -std::numeric_limits<double>::infinity();  ///< [s] joint-state stamp of the last cycle
+  double next_cycle_stamp_ = -std::numeric_limits<double>::infinity();  ///< [s] grid time of the next cycle
   bool have_output_ = false;
   bool last_protective_stop_ = false;
   Eigen::VectorXd last_q_;
