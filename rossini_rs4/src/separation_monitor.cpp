@@ -74,6 +74,33 @@ SeparationMonitor::SeparationMonitor(const MonitorParams& params) : params_(para
   label_.assign(total, 0);
   background_.assign(total, 0);
   ray_mark_.assign(2 * total, 0);
+  static_.assign(total, 0);
+  const double grow = 0.0;  // the learned background, static voxels included, is dilated (accumulateBackground)
+  for (const auto& g : params_.static_geometry) {
+    const Eigen::Isometry3d pose = g.pose.isometry();
+    const Eigen::Isometry3d inverse = pose.inverse();
+    const bool box = g.type == rossini_core::GeometrySpec::Type::Box;
+    const Vec3 half = box ? Vec3(0.5 * g.size) : Vec3(g.radius, g.radius, 0.5 * g.length);
+    // the voxels of the grown shape's bounding box in `world`
+    Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+    for (int k = 0; k < 8; ++k) {
+      const Vec3 corner((k & 1 ? 1 : -1) * (half.x() + grow), (k & 2 ? 1 : -1) * (half.y() + grow),
+                        (k & 4 ? 1 : -1) * (half.z() + grow));
+      lo = lo.cwiseMin(pose * corner);
+      hi = hi.cwiseMax(pose * corner);
+    }
+    const Eigen::Vector3i l = ((lo - origin_) / r).array().floor().cast<int>().max(0);
+    const Eigen::Vector3i h =
+        ((hi - origin_) / r).array().floor().cast<int>().min(Eigen::Array3i(nx_ - 1, ny_ - 1, nz_ - 1));
+    for (int z = l.z(); z <= h.z(); ++z)
+      for (int y = l.y(); y <= h.y(); ++y)
+        for (int x = l.x(); x <= h.x(); ++x) {
+          const Vec3 c = inverse * (origin_ + (Vec3(x, y, z) + Vec3::Constant(0.5)) * r);
+          const bool inside = box ? ((c.cwiseAbs() - half).array() <= grow).all()
+                                  : c.head<2>().norm() <= half.x() + grow && std::abs(c.z()) <= half.z() + grow;
+          if (inside) static_[index(x, y, z)] = 1;
+        }
+  }
   tree_ = std::make_unique<octomap::OcTree>(r);
   result_.reason = "no update yet";
 }
@@ -226,11 +253,14 @@ void SeparationMonitor::fuse(const std::vector<const CameraCloud*>& clouds) {
   }
 }
 
-void SeparationMonitor::markRobot(const std::vector<rossini_core::Capsule>& robot) {
+void SeparationMonitor::markRobot(const std::vector<rossini_core::Capsule>& robot,
+                                  const std::vector<rossini_core::Capsule>& swept) {
   const double r = params_.resolution;
   impl_->robot_lo = Eigen::Vector3i(nx_, ny_, nz_);
   impl_->robot_hi = Eigen::Vector3i(-1, -1, -1);
-  for (const auto& cap : robot) {
+  std::vector<rossini_core::Capsule> all(robot);
+  all.insert(all.end(), swept.begin(), swept.end());
+  for (const auto& cap : all) {
     const double radius = cap.radius + params_.robot_padding;
     const Vec3 lo = cap.a.cwiseMin(cap.b) - Vec3::Constant(radius);
     const Vec3 hi = cap.a.cwiseMax(cap.b) + Vec3::Constant(radius);
@@ -252,7 +282,7 @@ void SeparationMonitor::accumulateBackground() {
   const bool first = background_count_ == 0;
   for (std::size_t i = 0; i < flags_.size(); ++i) {
     const std::uint8_t f = flags_[i];
-    const bool occupied = (f & kOccupied) && !(f & kRobot);
+    const bool occupied = ((f & kOccupied) && !(f & kRobot)) || static_[i];
     const bool occluded = !(f & (kFree | kOccupied));
     std::uint8_t& b = background_[i];
     if (occupied) b |= kBgOccupied;
@@ -569,7 +599,8 @@ void SeparationMonitor::decide(SeparationResult* res, bool all_fused, bool learn
 }
 
 const SeparationResult& SeparationMonitor::update(const std::vector<CameraCloud>& clouds,
-                                                  const std::vector<rossini_core::Capsule>& robot, double stamp) {
+                                                  const std::vector<rossini_core::Capsule>& robot, double stamp,
+                                                  const std::vector<rossini_core::Capsule>& swept) {
   SeparationResult res;
   res.stamp = stamp;
   std::ostringstream reason;
@@ -577,7 +608,7 @@ const SeparationResult& SeparationMonitor::update(const std::vector<CameraCloud>
   std::fill(flags_.begin(), flags_.end(), 0);
   std::fill(label_.begin(), label_.end(), 0);
   fuse(use);
-  markRobot(robot);
+  markRobot(robot, swept);
   const bool learning = !backgroundReady();
   if (learning && !use.empty() && use.size() == clouds.size()) accumulateBackground();
   labelVoxels(&res);

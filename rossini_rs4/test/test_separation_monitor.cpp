@@ -193,6 +193,68 @@ TEST(SeparationMonitor, EveryLinkGetsItsClosestHumanVoxel) {
   EXPECT_TRUE(std::isinf(none.links[0].distance) && std::isinf(none.links[1].distance));
 }
 
+// A moving arm is rendered where it was when each cloud was taken. With only the latest joint state its points lie
+// outside the padded capsules: a "human" touching the robot, and RS4 stopped it (the Whirlpool arm, 15 % of
+// frames). The capsules where it was while the clouds were taken (`swept`) make those voxels robot voxels.
+TEST(SeparationMonitor, TheSweptRobotKeepsAFastArmsOwnPointsFromBeingHuman) {
+  const MonitorParams p = params();
+  const Capsule arm_then{{0.1, 0.0, 1.2}, {0.7, 0.0, 1.2}, 0.08};  // where the clouds saw the arm
+  const Capsule arm_now{{0.1, 0.0, 1.2}, {0.7, 0.35, 1.2}, 0.08};  // where the latest joint state puts it
+  SeparationMonitor m(p);
+  double t = 0.0;
+  for (int i = 0; i < p.background_frames; ++i) {
+    m.update(renderAll(Scene{{kFloor}, {kRobot, arm_then}}, kBehindRobot, t), {kRobot, arm_then}, t);
+    t += 1.0 / 24.0;
+  }
+  ASSERT_TRUE(m.backgroundReady());
+  const auto clouds = renderAll(Scene{{kFloor}, {kRobot, arm_then}}, kBehindRobot, t);
+  const auto& latest_only = m.update(clouds, {kRobot, arm_now}, t);
+  ASSERT_TRUE(latest_only.valid) << latest_only.reason;
+  EXPECT_GT(latest_only.human_voxels, 0u) << "the premise: the arm's own points are taken for a human";
+  EXPECT_TRUE(latest_only.stop) << "and they touch the robot";
+  const auto& swept = m.update(clouds, {kRobot, arm_now}, t, {kRobot, arm_then});
+  ASSERT_TRUE(swept.valid) << swept.reason;
+  EXPECT_EQ(swept.human_voxels, 0u);
+  EXPECT_FALSE(swept.stop) << swept.reason;
+  ASSERT_EQ(swept.links.size(), 2u) << "the per-link clearances are those of the robot itself";
+  // a real human 0.6 m from the column is still seen with the swept arm
+  const auto& human_there = m.update(renderAll(Scene{{kFloor, human(-0.9)}, {kRobot, arm_then}}, kBehindRobot, t + 0.1),
+                                     {kRobot, arm_now}, t + 0.1, {kRobot, arm_then});
+  EXPECT_GT(human_there.human_voxels, 50u);
+  EXPECT_TRUE(std::isfinite(human_there.min_distance));
+}
+
+// A surface that no camera saw while the background was learned (the robot hid it) is no human when the cell's
+// geometry has it: here a crate 0.6 m from the column, absent from the learning frames.
+TEST(SeparationMonitor, TheCellsStaticGeometryIsBackgroundEvenWhereItWasNotSeen) {
+  const Box crate{{0.5, -0.3, 0.0}, {0.9, 0.3, 0.6}};
+  rossini_core::GeometrySpec crate_spec;
+  crate_spec.id = "crate";
+  crate_spec.type = rossini_core::GeometrySpec::Type::Box;
+  crate_spec.size = crate.max - crate.min;
+  crate_spec.pose.xyz = 0.5 * (crate.min + crate.max);
+  for (const bool known : {false, true}) {
+    SCOPED_TRACE(known ? "crate in the static geometry" : "crate unknown");
+    MonitorParams p = params();
+    if (known) p.static_geometry = {crate_spec};
+    SeparationMonitor m(p);
+    double t = 0.0;
+    learn(m, kBehindRobot, t);
+    const auto& r = m.update(renderAll(Scene{{kFloor, crate}, {kRobot}}, kBehindRobot, t), {kRobot}, t);
+    ASSERT_TRUE(r.valid) << r.reason;
+    if (known) {
+      EXPECT_EQ(r.human_voxels, 0u);
+      EXPECT_TRUE(std::isinf(r.min_distance));
+    } else {
+      EXPECT_GT(r.human_voxels, 20u) << "the premise: a surface not seen while learning is a human";
+    }
+    // a human on the other side is seen either way
+    const auto& h =
+        m.update(renderAll(Scene{{kFloor, crate, human(-0.9)}, {kRobot}}, kBehindRobot, t + 0.1), {kRobot}, t + 0.1);
+    EXPECT_GT(h.human_voxels, 50u);
+  }
+}
+
 TEST(SeparationMonitor, HumanOccludingPartOfTheRobot) {
   // Camera A looks at the robot through the human; camera B sees the gap from the side and camera C the far
   // side of the robot (without C, the voxels behind the robot for B in A's human shadow are seen by no camera

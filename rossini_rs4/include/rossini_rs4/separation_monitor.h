@@ -60,6 +60,11 @@ struct MonitorParams {
   /// static scene does, so tests that render one set 0 (off). Clouds with no finite point are not checked.
   int frozen_frames = 3;
   rossini_core::SsmParameters ssm = rossini_core::ssmPreset("table4_3");
+  /// The cell's static geometry (`world`): its voxels (dilated with the rest) are background whatever the
+  /// cameras saw while the background was learned. The robot stands in the cell while it learns, and a surface it
+  /// hides from every camera then (the Whirlpool machine's side, with the arm at home) was otherwise taken for a
+  /// human as soon as the arm moved away.
+  std::vector<rossini_core::GeometrySpec> static_geometry;
 
   /// Throws std::invalid_argument naming the offending field.
   void validate() const;
@@ -117,8 +122,13 @@ class SeparationMonitor {
   /// Fuses the clouds and computes the separation from `robot` (link capsules in `world`, unpadded) at
   /// time `stamp` [s]. Clouds older than decay_time are skipped (reported in reason, valid = false).
   /// While the background is being learned the result is valid = false, stop = true.
+  /// `swept`: further robot capsules (`world`, unpadded), the links where they were while the clouds were taken
+  /// (a moving robot is rendered where it was at each cloud's stamp, not where the latest joint state puts it):
+  /// their voxels are robot voxels too, so that a fast arm's own points do not become a "human" touching it. The
+  /// per-link clearances stay those of `robot`.
   const SeparationResult& update(const std::vector<CameraCloud>& clouds,
-                                 const std::vector<rossini_core::Capsule>& robot, double stamp);
+                                 const std::vector<rossini_core::Capsule>& robot, double stamp,
+                                 const std::vector<rossini_core::Capsule>& swept = {});
 
   /// Uses `frames` of the given (empty-cell) clouds as the background immediately.
   void learnBackground(const std::vector<CameraCloud>& clouds, const std::vector<rossini_core::Capsule>& robot);
@@ -143,7 +153,8 @@ class SeparationMonitor {
  private:
   struct Impl;
   void fuse(const std::vector<const CameraCloud*>& clouds);
-  void markRobot(const std::vector<rossini_core::Capsule>& robot);
+  /// Labels the voxels within robot_padding of the capsules robot (and of swept) as robot.
+  void markRobot(const std::vector<rossini_core::Capsule>& robot, const std::vector<rossini_core::Capsule>& swept = {});
   void accumulateBackground();
   // The steps of update(), in order; each fills its part of the result.
   std::vector<const CameraCloud*> freshClouds(const std::vector<CameraCloud>& clouds, double stamp,
@@ -168,6 +179,7 @@ class SeparationMonitor {
   std::vector<std::uint8_t> flags_;       ///< per voxel, this update
   std::vector<std::uint8_t> label_;       ///< VoxelLabel per voxel, this update
   std::vector<std::uint8_t> background_;  ///< bit 0 occupied, bit 1 occluded in every learning frame
+  std::vector<std::uint8_t> static_;      ///< 1: in MonitorParams::static_geometry (grown), always background
   std::vector<std::uint32_t> ray_mark_;   ///< dedup of the discretized rays
   std::uint32_t ray_epoch_ = 0;
   int background_count_ = 0;

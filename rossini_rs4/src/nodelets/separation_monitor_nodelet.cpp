@@ -32,6 +32,7 @@
 #include <chrono>
 #include <cmath>
 #include <deque>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -163,6 +164,7 @@ class SeparationMonitorNodelet : public nodelet::Nodelet {
     if (p.watchdog_time <= 0.0) p.watchdog_time = 2.0 / slowest;
     MonitorParams& m = p.monitor;
     m.bounds = cell.bounds;
+    m.static_geometry = cell.static_geometry;
     m.max_range = max_range;
     m.resolution = optionalParam(pnh, "resolution", m.resolution);
     m.max_range = optionalParam(pnh, "max_range", m.max_range);
@@ -198,6 +200,30 @@ class SeparationMonitorNodelet : public nodelet::Nodelet {
     std::lock_guard<std::mutex> lock(mutex_);
     q_ = joints.q;
     have_joints_ = true;
+    const double t = msg->header.stamp.toSec();
+    if (!joint_history_.empty() && t < joint_history_.back().first) joint_history_.clear();  // a restarted clock
+    joint_history_.emplace_back(t, joints.q);
+    while (joint_history_.size() > 1 && t - joint_history_[1].first > kJointHistory) joint_history_.pop_front();
+  }
+
+  /// The robot's capsules (`world`) at the joint states from the last one at or before `since` [s] on, except
+  /// the latest (that is the robot of the update itself): where the arm was while the clouds were taken. At most
+  /// kSweptConfigurations configurations, evenly spread, the first and the last kept.
+  std::vector<rossini_core::Capsule> sweptRobot(double since) const {
+    std::vector<const Eigen::VectorXd*> configs;
+    std::size_t first = 0;
+    for (std::size_t i = 0; i < joint_history_.size(); ++i)
+      if (joint_history_[i].first <= since) first = i;
+    for (std::size_t i = first; i + 1 < joint_history_.size(); ++i) configs.push_back(&joint_history_[i].second);
+    std::vector<rossini_core::Capsule> swept;
+    const std::size_t n = configs.size();
+    const std::size_t keep = std::min(n, kSweptConfigurations);
+    for (std::size_t k = 0; k < keep; ++k) {
+      const std::size_t i = keep == 1 ? 0 : k * (n - 1) / (keep - 1);
+      for (const auto& cap : chain_->capsules(*configs[i]))
+        swept.push_back({world_from_root_ * cap.a, world_from_root_ * cap.b, cap.radius});
+    }
+    return swept;
   }
 
   void onCloud(std::size_t i, const sensor_msgs::PointCloud2::ConstPtr& msg) {
@@ -265,8 +291,10 @@ class SeparationMonitorNodelet : public nodelet::Nodelet {
     std::vector<rossini_core::Capsule> robot;
     for (const auto& cap : chain_->capsules(q_))
       robot.push_back({world_from_root_ * cap.a, world_from_root_ * cap.b, cap.radius});
+    double oldest = std::numeric_limits<double>::infinity();
+    for (const auto& c : clouds) oldest = std::min(oldest, c.stamp);
     const auto t0 = std::chrono::steady_clock::now();
-    const SeparationResult& r = monitor_->update(clouds, robot, ros::Time::now().toSec());
+    const SeparationResult& r = monitor_->update(clouds, robot, ros::Time::now().toSec(), sweptRobot(oldest));
     last_compute_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     update_times_.push_back(ros::Time::now());
     while (update_times_.size() > 1 && (update_times_.back() - update_times_.front()).toSec() > 2.0)
@@ -476,6 +504,9 @@ class SeparationMonitorNodelet : public nodelet::Nodelet {
   Eigen::Isometry3d world_from_root_ = Eigen::Isometry3d::Identity();
   Eigen::VectorXd q_;
   bool have_joints_ = false;
+  static constexpr double kJointHistory = 1.0;                    ///< [s] of joint states kept for sweptRobot()
+  static constexpr std::size_t kSweptConfigurations = 8;          ///< configurations of sweptRobot() at most
+  std::deque<std::pair<double, Eigen::VectorXd>> joint_history_;  ///< (stamp [s], q), oldest first
   std::unique_ptr<SeparationMonitor> monitor_;
   std::vector<Camera> cameras_;
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
