@@ -38,6 +38,7 @@
   <arg name="execution_overrides" default=""/>
   <arg name="record_decimation" default="10" doc="run_recorder stores one control cycle in this many in execution.csv (every cycle is checked)"/>
   <arg name="position_period" default="0.0" doc="[s] the simulated robot reaches each position set-point after this period (a robot that streams set-points: the execution layer's T_r); 0: at once"/>
+  <arg name="robot_rate" default="" doc="[Hz] the simulated robot's integration and joint-state rate; empty: its model's control rate"/>
   <arg name="beta" default="false" doc="beta replans (alpha at alpha_min asks for a new trajectory): off in the chapter 4 compositions, as thesis 4.2.4 runs them"/>
   <arg name="cell_file" default="$(find rossini_description)/cells/$(arg cell).yaml"/>
 
@@ -55,6 +56,7 @@
     <arg name="camera_4" value="$(arg camera_4)"/>
     <arg name="follow_tasks" value="true"/>
     <arg name="position_period" value="$(arg position_period)"/>
+    <arg name="robot_rate" value="$(arg robot_rate)"/>
   </include>
   <include if="$(arg rs4)" file="$(find rossini_rs4)/launch/rs4.launch">
     <arg name="manager" value="sim_sensing_manager"/>

@@ -14,7 +14,7 @@
 #   - gripper TCP 0.35 m beyond tool0, on the top face of the counterweight. Every goal has the tool pointing down.
 #   - the counterweight goes into the machine 0.1 m off its centre, on the operator side (TCP (0, -0.1, 1.21)).
 #     The operator works across the conveyor (-y side), in the cyan zone, and reaches into the machine in the blue zone.
-#   - four depth cameras at the corners, 3.0 m high (the thesis gives no number).
+#   - four depth cameras within about 3 m of the arm (the thesis gives no number; see cameras: below).
 cell:
   name: whirlpool
   description: "Whirlpool use case (thesis 4.3.3): Fanuc CR-35iA inserts a counterweight into a washing machine on the line; the operator screws it while the robot holds it. Red = robot only, blue = collaborative, cyan = human only."
@@ -29,6 +29,13 @@ robots:
 
 static_geometry:
   - {id: conveyor, type: box, size: [6.0, 0.8, 0.50], pose: {xyz: [0.0, 0.0, 0.25], rpy: [0, 0, 0]}}
+  # the washing machine standing at the insertion station (the line is not simulated: see README "Whirlpool"):
+  # its body up to z = 1.0 m (drum), then the four walls of the open cabinet up to 1.35 m
+  - {id: machine_body, type: box, size: [0.6, 0.6, 0.50], pose: {xyz: [0.0, 0.0, 0.75], rpy: [0, 0, 0]}}
+  - {id: machine_wall_operator, type: box, size: [0.6, 0.02, 0.35], pose: {xyz: [0.0, -0.29, 1.175], rpy: [0, 0, 0]}}
+  - {id: machine_wall_robot, type: box, size: [0.6, 0.02, 0.35], pose: {xyz: [0.0, 0.29, 1.175], rpy: [0, 0, 0]}}
+  - {id: machine_wall_upstream, type: box, size: [0.02, 0.56, 0.35], pose: {xyz: [-0.29, 0.0, 1.175], rpy: [0, 0, 0]}}
+  - {id: machine_wall_downstream, type: box, size: [0.02, 0.56, 0.35], pose: {xyz: [0.29, 0.0, 1.175], rpy: [0, 0, 0]}}
   - {id: counterweight_container, type: box, size: [0.8, 0.6, 0.45], pose: {xyz: [1.2, 1.35, 0.225], rpy: [0, 0, 0]}}
 
 areas:   # the three zones of Fig. 4.11b (extents assumed)
@@ -36,11 +43,15 @@ areas:   # the three zones of Fig. 4.11b (extents assumed)
   - {id: 2, name: "blue", access: shared, min: [-1.0, -0.55, 0.0], max: [1.0, 0.65, 3.0]}     # conveyor section at the insertion station
   - {id: 3, name: "cyan", access: human_only, min: [-1.6, -2.0, 0.0], max: [1.6, -0.55, 3.0]} # operator side of the line
 
-cameras:   # ASSUMED placement
-  - {name: cam_ne, position: [3.0, 2.4, 3.0], look_at: [0.0, 0.3, 1.2], width: 320, height: 240, horizontal_fov: 1.2, rate: 24.0, min_range: 0.3, max_range: 6.0}
-  - {name: cam_nw, position: [-3.0, 2.4, 3.0], look_at: [0.0, 0.3, 1.2], width: 320, height: 240, horizontal_fov: 1.2, rate: 24.0, min_range: 0.3, max_range: 6.0}
-  - {name: cam_se, position: [3.0, -2.0, 3.0], look_at: [0.0, 0.0, 1.2], width: 320, height: 240, horizontal_fov: 1.2, rate: 24.0, min_range: 0.3, max_range: 6.0}
-  - {name: cam_sw, position: [-3.0, -2.0, 3.0], look_at: [0.0, 0.0, 1.2], width: 320, height: 240, horizontal_fov: 1.2, rate: 24.0, min_range: 0.3, max_range: 6.0}
+cameras:   # ASSUMED placement. Depth noise grows with the square of the range (rossini_sim depth_camera.yaml: 4.2 cm at
+           # 4 m), and RS4 pads the robot's capsules by 8 cm: at the corners of the cell (4-5 m from the arm) the arm's
+           # own noisy points fell outside its padded capsules and RS4 took them for a human touching it. So the
+           # cameras are within about 3 m of the arm: two above the robot's side, one above the station looking down
+           # (it sees the operator, the machine and the arm over it), and one on the operator's side.
+  - {name: cam_ne, position: [1.8, 2.5, 2.8], look_at: [0.6, 0.6, 1.0], width: 320, height: 240, horizontal_fov: 1.3, rate: 24.0, min_range: 0.3, max_range: 6.0}
+  - {name: cam_nw, position: [-1.0, 2.5, 2.8], look_at: [0.3, 0.5, 1.0], width: 320, height: 240, horizontal_fov: 1.3, rate: 24.0, min_range: 0.3, max_range: 6.0}
+  - {name: cam_top, position: [0.0, -0.4, 2.9], look_at: [0.0, -0.5, 0.8], width: 320, height: 240, horizontal_fov: 1.5, rate: 24.0, min_range: 0.3, max_range: 6.0}
+  - {name: cam_s, position: [0.0, -2.1, 2.6], look_at: [0.0, -0.2, 1.0], width: 320, height: 240, horizontal_fov: 1.3, rate: 24.0, min_range: 0.3, max_range: 6.0}
 
 objects:
   - {id: washing_machine, type: box, size: [0.6, 0.6, 0.85], pose: {xyz: [0.0, 0.0, 0.925], rpy: [0, 0, 0]}, area: 2}   # at the insertion station; it moves along +x on the line

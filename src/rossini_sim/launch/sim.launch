@@ -16,6 +16,7 @@
   <arg name="follow_tasks" default="false" doc="the human walks to and works at the scheduler's current human task"/>
   <arg name="tracker_noise" default="" doc="[m] skeleton noise standard deviation; empty: config/human_sim.yaml"/>
   <arg name="position_period" default="0.0" doc="[s] robot_sim: a position set-point is reached after this period (a streaming interpolator); 0: at once"/>
+  <arg name="robot_rate" default="" doc="[Hz] robot_sim's integration and joint-state rate; empty: the model's control rate"/>
 
   <param name="/use_sim_time" value="true"/>
 
@@ -30,6 +31,7 @@
     <param name="cell_file" value="$(arg cell_file)"/>
     <param name="robot" value="$(arg robot)"/>
     <param name="position_period" value="$(arg position_period)"/>
+    <param if="$(eval robot_rate != '')" name="rate" value="$(arg robot_rate)"/>
   </node>
 
   <node pkg="rossini_sim" type="human_sim" name="human_sim">

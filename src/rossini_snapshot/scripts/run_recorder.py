@@ -6,7 +6,8 @@ Subscribes the execution layer's ScalingState (every message is checked for the 
 progress line every ~progress_period sim seconds (sim time, current tasks, alpha, d_min, replans; the same
 fields in ~out/progress.json, which tools/launch_runner.py prints), asks the
 snapshot renderer for a picture at key events (a robot task that fails, a reassignment, the first protective
-stop) when ~snapshots is true, and on shutdown writes into ~out:
+stop, the first time in each robot task that the robot has stood stopped for STOPPED_FOR s with a trajectory: the
+Whirlpool robot stopped in T6, thesis Fig. 4.13) when ~snapshots is true, and on shutdown writes into ~out:
 
   execution.csv   t, alpha, beta, protective_stop, min_distance, max_ratio, hold_reason
   separation.csv  t, valid, stop, min_distance, delta_s, human_speed
@@ -29,6 +30,8 @@ from rossini_msgs.msg import ExecuteTaskActionResult, HumanState, ScalingState, 
 from rossini_msgs.srv import Snapshot
 from std_msgs.msg import String
 
+STOPPED_ALPHA = 1e-3  # rossini_execution's kAtRestAlpha
+STOPPED_FOR = 1.0     # [s]
 EVENT_NAMES = {0: "started", 1: "succeeded", 2: "failed", 3: "reassigned", 4: "refused", 5: "job_finished"}
 AGENTS = {0: "human", 1: "robot"}
 
@@ -66,6 +69,7 @@ class RunRecorder:
         self.replans = 0
         self.results = []
         self.robot_task = ""
+        self.stopped_since = None   # [s] first cycle of the current stop (alpha <= STOPPED_ALPHA, a trajectory)
         self.human_task = ""
         self.last_alpha = float("nan")
         self.last_progress = None
@@ -122,6 +126,13 @@ class RunRecorder:
         if m.protective_stop and "protective_stop" not in self.snapshot_done:
             self.snapshot_done.add("protective_stop")
             self.snapshot("protective_stop_%.1f" % t)
+        stopped = m.alpha <= STOPPED_ALPHA and not m.hold_reason.startswith("idle")
+        self.stopped_since = (self.stopped_since if self.stopped_since is not None else t) if stopped else None
+        key = "stopped_in_%s" % self.robot_task
+        if (self.robot_task and self.stopped_since is not None and t - self.stopped_since >= STOPPED_FOR and
+                key not in self.snapshot_done):
+            self.snapshot_done.add(key)
+            self.snapshot("stopped_in_T%s_%.1f" % (self.robot_task, t))
         self.progress(t)
 
     def on_separation(self, m):

@@ -1,0 +1,122 @@
+#!/usr/bin/python3
+"""rostest checker of the Whirlpool use case (test/whirlpool.test, thesis section 4.3.3): runs launch/whirlpool.launch
+once (the thesis allows no rescheduling: baseline scheduler) in a roslaunch of its own on a loopback port. Every
+layer of Fig. 4.1 runs: three depth cameras, RS4, the perception shells and the OE-DTW monitor, the scheduler, the
+execution layer position controlled at T_r = 100 ms. It asserts on the run record and run_recorder's files:
+  - every task of the job was done once, precedences kept (check_job_run.check_record); no process died other than
+    the scheduler's clean exit;
+  - the schedule of the thesis: S_H = {T5}, S_R = {T1, T2, T3, T4, T6}, no reassignment;
+  - the execution layer ran at T_r = 100 ms (the median stamp difference of consecutive cycles, within 10 %);
+  - RS4 ran: valid in > 80 % of its frames, its rows reached the execution layer;
+  - the safety invariant: no ISO/TS 15066 row exceeded, no cycle that used an RS4 stop moved the robot, and
+    against the simulator's true human no link faster than eq. 3.14 allows (with T_r = 100 ms), no contact;
+  - the cyan zone (human only, Fig. 4.11b): in no control cycle did a link of the true robot reach into it;
+  - Fig. 4.13: the robot stopped in T6 while the operator was still at the gripper (he stays 4 s after screwing,
+    launch/whirlpool/human_start.yaml): a stop (tools/task_stop.py) of at least MIN_STOP_S starting within
+    STOP_WITHIN_S of T6's start, with RS4's d_min median below STOP_NEAR_M, after which the robot went on and T6
+    succeeded. Session 13: 6.1 s from T6's start, d_min median 0.10 m.
+
+Parameters (private): ~launch, ~runner (tools/launch_runner.py), ~job, ~out, ~real_time_factor, ~timeout (wall s),
+~port.
+"""
+import csv
+import json
+import os
+import sys
+import time
+import unittest
+
+import rospkg
+import rospy
+import rostest
+import yaml
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+sys.path.insert(0, os.path.join(HERE, "..", "tools"))
+sys.path.insert(0, os.path.join(rospkg.RosPack().get_path("rossini_cognitive"), "test"))
+import task_stop  # noqa: E402
+from check_job_run import check_record  # noqa: E402
+from system_run import assert_ground_truth, run_launch  # noqa: E402
+
+THESIS_SCHEDULE = {"human": ["5"], "robot": ["1", "2", "3", "4", "6"]}  # section 4.3.3
+CONTROL_PERIOD_S = 0.1  # T_r (launch/whirlpool/execution.yaml: rate 10 Hz)
+MIN_STOP_S = 2.0        # [s] the operator stays 4 s at the machine when T6 starts
+STOP_WITHIN_S = 1.0     # [s] from T6's start
+STOP_NEAR_M = 0.5       # [m] RS4's d_min during the stop: he is at the gripper
+
+
+class WhirlpoolUseCase(unittest.TestCase):
+    def test_whirlpool(self):
+        launch = rospy.get_param("~launch")
+        runner = rospy.get_param("~runner")
+        out = rospy.get_param("~out")
+        rtf = float(rospy.get_param("~real_time_factor", 1.0))
+        timeout = float(rospy.get_param("~timeout", 300.0))
+        port = int(rospy.get_param("~port", 11496))
+        with open(rospy.get_param("~job")) as f:
+            job = yaml.safe_load(f)
+        t0 = time.time()
+        args = ["out:=" + out, "real_time_factor:=%s" % rtf, "snapshots:=false"]
+        ended, died = run_launch(runner, launch, out, port, timeout, "scheduler", args)
+        records = [f for f in os.listdir(out) if f.startswith("whirlpool_") and f.endswith(".yaml")]
+        self.assertTrue(ended != "timeout" and records,
+                        "the job did not finish within %.0f s wall; see %s/launch.log" % (timeout, out))
+        self.assertEqual(died, [], "processes died; see %s/launch.log" % out)
+        with open(os.path.join(out, records[0])) as f:
+            record = yaml.safe_load(f)
+        done = check_record(self, record, job)
+        with open(os.path.join(out, "recorder.json")) as f:
+            rec = json.load(f)
+        with open(os.path.join(out, "ground_truth.json")) as f:
+            truth = json.load(f)
+        window = task_stop.task_window(record, "6")
+        stop = task_stop.longest_stop(out, window[0], window[1]) if window else None
+        rospy.loginfo("check_whirlpool: makespan %.1f s in %.0f s wall, %d control cycles (period median %.3f s), %d RS4 "
+                      "frames (%d valid), max v/v_max %.3f, %d robot task failures; cyan zone: %d intrusions, closest "
+                      "link %.3f m; T6 %s, its stop %s", record["kpis"]["makespan"], time.time() - t0,
+                      rec["control_cycles"], rec["control_period"]["median_s"], rec["separation_frames"],
+                      rec["separation_valid_frames"], rec["max_speed_ratio"],
+                      sum(1 for r in rec["robot_task_results"] if r["error"] != 0), truth["zone_intrusions"],
+                      truth["min_zone_clearance_m"] if truth["min_zone_clearance_m"] is not None else float("nan"),
+                      window, stop)
+
+        for agent, tasks in THESIS_SCHEDULE.items():
+            for t in tasks:
+                self.assertEqual(done[t]["agent"], agent, "T%s should be done by the %s (thesis 4.3.3)" % (t, agent))
+        with open(os.path.join(out, "events.csv")) as f:
+            reassigned = [row for row in csv.DictReader(f) if row["event"] == "reassigned"]
+        self.assertEqual(reassigned, [], "no rescheduling in this use case")
+
+        self.assertGreater(rec["control_cycles"], 200, "the execution layer hardly ran")
+        period = rec["control_period"]["median_s"]
+        self.assertLess(abs(period - CONTROL_PERIOD_S), 0.1 * CONTROL_PERIOD_S,
+                        "the execution layer's cycles were %.4f s apart (median), not T_r = 100 ms" % period)
+
+        self.assertGreater(rec["separation_valid_frames"], 0.8 * rec["separation_frames"],
+                           "RS4 was invalid in more than 20 % of its frames")
+        self.assertGreater(rec["rs4_row_cycles"], 0, "no control cycle had an RS4 row")
+        self.assertEqual(rec["iso_row_violations"], 0, "commanded speed toward the human above v_max")
+        self.assertEqual(rec["rs4_stop_violations"], 0, "a cycle that used an RS4 stop moved the robot")
+        assert_ground_truth(self, out, "whirlpool", rec["control_cycles"], "check_whirlpool")
+
+        self.assertEqual(truth["forbidden_zones"], 1, "the cell's cyan zone was not watched")
+        self.assertEqual(truth["zone_intrusions"], 0,
+                         "a link reached into the cyan zone: %s" % "; ".join(truth["first_intrusions"]))
+        self.assertGreater(truth["min_zone_clearance_m"], 0.0)
+
+        self.assertIsNotNone(window, "T6 was not run")
+        self.assertTrue(window[2], "T6 did not succeed")
+        self.assertIsNotNone(stop, "the robot never stopped in T6 (thesis Fig. 4.13)")
+        self.assertGreaterEqual(stop["duration_s"], MIN_STOP_S, "the stop in T6 was short: %s" % stop)
+        self.assertLessEqual(stop["start_s"] - window[0], STOP_WITHIN_S,
+                             "the stop came %.1f s into T6, not while the operator was at the gripper" % (
+                                 stop["start_s"] - window[0]))
+        self.assertIsNotNone(stop["rs4_d_min_median_m"])
+        self.assertLess(stop["rs4_d_min_median_m"], STOP_NEAR_M, "the operator was not near while it stopped: %s" % stop)
+        self.assertTrue(stop["moved_after"], "the robot did not go on after the stop")
+
+
+if __name__ == "__main__":
+    rospy.init_node("check_whirlpool")
+    rostest.rosrun("rossini_system", "check_whirlpool", WhirlpoolUseCase, sys.argv)
