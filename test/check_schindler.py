@@ -19,25 +19,20 @@ execution layer position controlled at T_r = 20 ms. It asserts on the run record
 Parameters (private): ~launch, ~runner (tools/launch_runner.py), ~job, ~out, ~real_time_factor, ~timeout (wall s),
 ~port.
 """
-import csv
-import json
 import os
 import sys
-import time
 import unittest
 
 import rospkg
 import rospy
 import rostest
-import yaml
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 sys.path.insert(0, os.path.join(HERE, "..", "tools"))
 sys.path.insert(0, os.path.join(rospkg.RosPack().get_path("rossini_cognitive"), "test"))
 import alpha_distance  # noqa: E402
-from check_job_run import check_record  # noqa: E402
-from system_run import assert_ground_truth, run_launch  # noqa: E402
+from system_run import assert_fixed_allocation, assert_ground_truth, run_fixed_allocation_use_case  # noqa: E402
 
 THESIS_SCHEDULE = {"human": ["1", "7", "8"], "robot": ["2", "3", "4", "5", "6"]}  # section 4.3.3
 CONTROL_PERIOD_S = 0.02  # T_r (launch/schindler/execution.yaml: rate 50 Hz)
@@ -48,33 +43,14 @@ BAND_STEP = 0.1
 
 class SchindlerUseCase(unittest.TestCase):
     def test_schindler(self):
-        launch = rospy.get_param("~launch")
-        runner = rospy.get_param("~runner")
-        out = rospy.get_param("~out")
-        rtf = float(rospy.get_param("~real_time_factor", 1.0))
-        timeout = float(rospy.get_param("~timeout", 400.0))
-        port = int(rospy.get_param("~port", 11495))
-        with open(rospy.get_param("~job")) as f:
-            job = yaml.safe_load(f)
-        t0 = time.time()
-        args = ["out:=" + out, "real_time_factor:=%s" % rtf, "snapshots:=false"]
-        ended, died = run_launch(runner, launch, out, port, timeout, "scheduler", args)
-        records = [f for f in os.listdir(out) if f.startswith("schindler_") and f.endswith(".yaml")]
-        self.assertTrue(ended != "timeout" and records,
-                        "the job did not finish within %.0f s wall; see %s/launch.log" % (timeout, out))
-        self.assertEqual(died, [], "processes died; see %s/launch.log" % out)
-        with open(os.path.join(out, records[0])) as f:
-            record = yaml.safe_load(f)
-        done = check_record(self, record, job)
-        with open(os.path.join(out, "recorder.json")) as f:
-            rec = json.load(f)
+        out, record, done, rec, wall = run_fixed_allocation_use_case(self, "schindler", 11495, 400.0)
         samples = alpha_distance.pairs(out)
         binned = alpha_distance.bins(samples)
         bands = alpha_distance.bands(samples)
         rho = alpha_distance.spearman(samples)
         rospy.loginfo("check_schindler: makespan %.1f s in %.0f s wall, %d control cycles, %d RS4 frames (%d valid), "
                       "min RS4 d_min %.3f m, max v/v_max %.3f, %d robot task failures, %d held cycles; alpha against "
-                      "d_min: %d moving cycles, Spearman %s, bands %s, bins %s", record["kpis"]["makespan"], time.time() - t0,
+                      "d_min: %d moving cycles, Spearman %s, bands %s, bins %s", record["kpis"]["makespan"], wall,
                       rec["control_cycles"], rec["separation_frames"], rec["separation_valid_frames"],
                       rec["min_rs4_separation_m"], rec["max_speed_ratio"],
                       sum(1 for r in rec["robot_task_results"] if r["error"] != 0), rec["held_cycles"], len(samples),
@@ -83,23 +59,7 @@ class SchindlerUseCase(unittest.TestCase):
                                 for b in bands),
                       ", ".join("[%.1f, %.1f) n %d alpha %.2f" % b for b in binned))
 
-        for agent, tasks in THESIS_SCHEDULE.items():
-            for t in tasks:
-                self.assertEqual(done[t]["agent"], agent, "T%s should be done by the %s (thesis 4.3.3)" % (t, agent))
-        with open(os.path.join(out, "events.csv")) as f:
-            reassigned = [row for row in csv.DictReader(f) if row["event"] == "reassigned"]
-        self.assertEqual(reassigned, [], "no rescheduling in this use case")
-
-        self.assertGreater(rec["control_cycles"], 1000, "the execution layer hardly ran")
-        period = rec["control_period"]["median_s"]
-        self.assertLess(abs(period - CONTROL_PERIOD_S), 0.1 * CONTROL_PERIOD_S,
-                        "the execution layer's cycles were %.4f s apart (median), not T_r = 20 ms" % period)
-
-        self.assertGreater(rec["separation_valid_frames"], 0.8 * rec["separation_frames"],
-                           "RS4 was invalid in more than 20 % of its frames")
-        self.assertGreater(rec["rs4_row_cycles"], 0, "no control cycle had an RS4 row")
-        self.assertEqual(rec["iso_row_violations"], 0, "commanded speed toward the human above v_max")
-        self.assertEqual(rec["rs4_stop_violations"], 0, "a cycle that used an RS4 stop moved the robot")
+        assert_fixed_allocation(self, out, done, rec, THESIS_SCHEDULE, CONTROL_PERIOD_S, 1000)
         assert_ground_truth(self, out, "schindler", rec["control_cycles"], "check_schindler")
 
         self.assertGreater(len(samples), 200, "too few moving control cycles with an RS4 distance")

@@ -1,11 +1,15 @@
-"""One run of a system launch for the checkers of this directory (check_lab.py, check_flexible.py), through
+"""One run of a system launch for the checkers of this directory (check_lab.py, check_flexible.py, ...), through
 tools/launch_runner.py: a roslaunch of its own on its own loopback port, its log in OUT/launch.log and its
-status in OUT/status.json; and the assertions on a run's ground-truth tally."""
+status in OUT/status.json; the assertions on a run's ground-truth tally; and the run and the common assertions of
+a use case without rescheduling (check_schindler.py, check_whirlpool.py)."""
+import csv
 import json
 import os
 import subprocess
+import time
 
 import rospy
+import yaml
 
 
 def run_launch(runner, launch, out, port, timeout, expect_exit, launch_args, outputs=()):
@@ -41,3 +45,56 @@ def assert_ground_truth(test, out, name, control_cycles, checker):
     test.assertGreater(truth["cycles"], 0.9 * control_cycles, "%s: the ground-truth check saw too few control cycles" % name)
     test.assertEqual(truth["violations"], 0, "%s: too fast toward the true human: %s" % (name, truth["first_violations"]))
     test.assertEqual(truth["contacts"], 0, "%s: the moving robot touched the true human: %s" % (name, truth["first_violations"]))
+
+
+def run_fixed_allocation_use_case(test, name, default_port, default_timeout):
+    """One run of launch/<name>.launch with the checker's private parameters (~launch, ~runner, ~job, ~out,
+    ~real_time_factor, ~timeout [wall s], ~port), no snapshots, until the scheduler exits. Asserts that the job
+    finished, that no process died, and that every task was done once with its precedences kept (check_record; the
+    checker has put rossini_cognitive/test on sys.path). Returns (out, record, done, recorder, wall): the run
+    directory, the run record, check_record's tasks, run_recorder's recorder.json and the wall time [s]."""
+    from check_job_run import check_record
+    launch = rospy.get_param("~launch")
+    runner = rospy.get_param("~runner")
+    out = rospy.get_param("~out")
+    rtf = float(rospy.get_param("~real_time_factor", 1.0))
+    timeout = float(rospy.get_param("~timeout", default_timeout))
+    port = int(rospy.get_param("~port", default_port))
+    with open(rospy.get_param("~job")) as f:
+        job = yaml.safe_load(f)
+    t0 = time.time()
+    args = ["out:=" + out, "real_time_factor:=%s" % rtf, "snapshots:=false"]
+    ended, died = run_launch(runner, launch, out, port, timeout, "scheduler", args)
+    records = [f for f in os.listdir(out) if f.startswith(name + "_") and f.endswith(".yaml")]
+    test.assertTrue(ended != "timeout" and records,
+                    "the job did not finish within %.0f s wall; see %s/launch.log" % (timeout, out))
+    test.assertEqual(died, [], "processes died; see %s/launch.log" % out)
+    with open(os.path.join(out, records[0])) as f:
+        record = yaml.safe_load(f)
+    done = check_record(test, record, job)
+    with open(os.path.join(out, "recorder.json")) as f:
+        recorder = json.load(f)
+    return out, record, done, recorder, time.time() - t0
+
+
+def assert_fixed_allocation(test, out, done, recorder, schedule, control_period, min_cycles):
+    """The assertions every use case without rescheduling shares: the thesis' `schedule` ({agent: [task ids]}), no
+    reassignment, at least `min_cycles` control cycles at a median period within 10 % of `control_period` [s] (the
+    arm's T_r), RS4 in the loop (valid in > 80 % of its frames, its rows in some cycle), no ISO/TS 15066 row
+    exceeded and no cycle that used an RS4 stop moving the robot."""
+    for agent, tasks in schedule.items():
+        for t in tasks:
+            test.assertEqual(done[t]["agent"], agent, "T%s should be done by the %s (thesis 4.3.3)" % (t, agent))
+    with open(os.path.join(out, "events.csv")) as f:
+        reassigned = [row for row in csv.DictReader(f) if row["event"] == "reassigned"]
+    test.assertEqual(reassigned, [], "no rescheduling in this use case")
+    test.assertGreater(recorder["control_cycles"], min_cycles, "the execution layer hardly ran")
+    period = recorder["control_period"]["median_s"]
+    test.assertLess(abs(period - control_period), 0.1 * control_period,
+                    "the execution layer's cycles were %.4f s apart (median), not T_r = %.0f ms" % (
+                        period, 1e3 * control_period))
+    test.assertGreater(recorder["separation_valid_frames"], 0.8 * recorder["separation_frames"],
+                       "RS4 was invalid in more than 20 % of its frames")
+    test.assertGreater(recorder["rs4_row_cycles"], 0, "no control cycle had an RS4 row")
+    test.assertEqual(recorder["iso_row_violations"], 0, "commanded speed toward the human above v_max")
+    test.assertEqual(recorder["rs4_stop_violations"], 0, "a cycle that used an RS4 stop moved the robot")
