@@ -6,39 +6,74 @@ extern "C" {
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
+#include <utility>
 #include <vector>
 
 namespace rossini_core {
 namespace {
 
-/// Column-compressed copy of a dense matrix (optionally upper triangle only).
+c_float clampInf(double v) { return std::isinf(v) ? (v > 0 ? OSQP_INFTY : -OSQP_INFTY) : v; }
+
+/// Column-compressed storage of a fixed pattern (optionally its upper triangle only); values() refills it.
 struct Csc {
   std::vector<c_float> x;
   std::vector<c_int> i, p;
+  std::vector<std::pair<Eigen::Index, Eigen::Index>> entries;  ///< (row, column) of x[k]
+  Eigen::Index rows = 0, cols = 0;
+  bool upper = false;
   csc matrix{};
-  Csc(const Eigen::MatrixXd& m, bool upper) {
+
+  Csc(const QpWorkspace::Pattern& pattern, bool upper_only)
+      : rows(pattern.rows()), cols(pattern.cols()), upper(upper_only) {
     p.push_back(0);
-    for (Eigen::Index c = 0; c < m.cols(); ++c) {
-      for (Eigen::Index r = 0; r < m.rows(); ++r) {
-        if (upper && r > c) break;
-        if (m(r, c) != 0.0) {
-          x.push_back(m(r, c));
-          i.push_back(static_cast<c_int>(r));
-        }
+    for (Eigen::Index c = 0; c < cols; ++c) {
+      for (Eigen::Index r = 0; r < rows && !(upper && r > c); ++r) {
+        if (!pattern(r, c)) continue;
+        entries.emplace_back(r, c);
+        i.push_back(static_cast<c_int>(r));
       }
-      p.push_back(static_cast<c_int>(x.size()));
+      p.push_back(static_cast<c_int>(entries.size()));
     }
-    matrix.m = static_cast<c_int>(m.rows());
-    matrix.n = static_cast<c_int>(m.cols());
+    x.assign(entries.size(), 0.0);
+    matrix.m = static_cast<c_int>(rows);
+    matrix.n = static_cast<c_int>(cols);
     matrix.nzmax = static_cast<c_int>(x.size());
     matrix.x = x.data();
     matrix.i = i.data();
     matrix.p = p.data();
     matrix.nz = -1;
   }
+
+  /// Copies m's values at the pattern into x; returns whether any changed. Throws naming an entry outside it.
+  bool load(const Eigen::MatrixXd& m, const char* name, const QpWorkspace::Pattern& pattern) {
+    for (Eigen::Index c = 0; c < cols; ++c)
+      for (Eigen::Index r = 0; r < rows && !(upper && r > c); ++r)
+        if (m(r, c) != 0.0 && !pattern(r, c))
+          throw std::invalid_argument(std::string("QP: ") + name + "(" + std::to_string(r) + ", " + std::to_string(c) +
+                                      ") is non-zero outside the workspace's sparsity pattern");
+    bool changed = false;
+    for (std::size_t k = 0; k < entries.size(); ++k) {
+      const double v = m(entries[k].first, entries[k].second);
+      changed = changed || v != x[k];
+      x[k] = v;
+    }
+    return changed;
+  }
 };
 
-c_float clampInf(double v) { return std::isinf(v) ? (v > 0 ? OSQP_INFTY : -OSQP_INFTY) : v; }
+void checkProblem(Eigen::Index n, Eigen::Index m, const Eigen::MatrixXd& P, const Eigen::VectorXd& q,
+                  const Eigen::MatrixXd& A, const Eigen::VectorXd& l, const Eigen::VectorXd& u) {
+  if (q.size() != n || P.rows() != n || P.cols() != n)
+    throw std::invalid_argument("QP: P must be n x n with n = size of q");
+  if (A.cols() != n || A.rows() != m || l.size() != m || u.size() != m)
+    throw std::invalid_argument("QP: A must be m x n, l and u of size m");
+  if (!P.allFinite() || !q.allFinite() || !A.allFinite()) throw std::invalid_argument("QP: P, q and A must be finite");
+  for (Eigen::Index k = 0; k < m; ++k) {
+    if (std::isnan(l(k)) || std::isnan(u(k))) throw std::invalid_argument("QP: NaN bound in row " + std::to_string(k));
+    if (l(k) > u(k)) throw std::invalid_argument("QP: l > u in row " + std::to_string(k));
+  }
+}
 
 }  // namespace
 
@@ -53,54 +88,93 @@ const char* toString(QpResult::Status status) {
   return "unknown";
 }
 
-QpResult solveQuadraticProgram(const Eigen::MatrixXd& P, const Eigen::VectorXd& q, const Eigen::MatrixXd& A,
-                               const Eigen::VectorXd& l, const Eigen::VectorXd& u, const QpSettings& settings) {
-  const Eigen::Index n = q.size(), m = l.size();
-  if (P.rows() != n || P.cols() != n) throw std::invalid_argument("QP: P must be n x n with n = size of q");
-  if (A.cols() != n || A.rows() != m || u.size() != m)
-    throw std::invalid_argument("QP: A must be m x n, l and u of size m");
-  if (!P.allFinite() || !q.allFinite() || !A.allFinite()) throw std::invalid_argument("QP: P, q and A must be finite");
-  for (Eigen::Index k = 0; k < m; ++k) {
-    if (std::isnan(l(k)) || std::isnan(u(k))) throw std::invalid_argument("QP: NaN bound in row " + std::to_string(k));
-    if (l(k) > u(k)) throw std::invalid_argument("QP: l > u in row " + std::to_string(k));
-  }
-
-  Csc p_csc(P, true), a_csc(A, false);
-  std::vector<c_float> qv(q.data(), q.data() + n), lv(m), uv(m);
-  for (Eigen::Index k = 0; k < m; ++k) {
-    lv[static_cast<std::size_t>(k)] = clampInf(l(k));
-    uv[static_cast<std::size_t>(k)] = clampInf(u(k));
-  }
+struct QpWorkspace::Impl {
+  Pattern p_pattern, a_pattern;
+  QpSettings settings;
+  Csc p_csc, a_csc;
+  std::vector<c_float> q, l, u;
   OSQPData data{};
-  data.n = static_cast<c_int>(n);
-  data.m = static_cast<c_int>(m);
-  data.P = &p_csc.matrix;
-  data.A = &a_csc.matrix;
-  data.q = qv.data();
-  data.l = lv.data();
-  data.u = uv.data();
+  OSQPWorkspace* work = nullptr;
 
-  OSQPSettings s{};
-  osqp_set_default_settings(&s);
-  s.verbose = 0;
-  s.eps_abs = settings.eps_abs;
-  s.eps_rel = settings.eps_rel;
-  s.max_iter = settings.max_iterations;
-  s.polish = settings.polish ? 1 : 0;
-  s.time_limit = settings.time_limit_seconds;
+  Impl(const Pattern& pp, const Pattern& ap, const QpSettings& s)
+      : p_pattern(pp), a_pattern(ap), settings(s), p_csc(pp, true), a_csc(ap, false) {}
+  ~Impl() { clear(); }
+  void clear() {
+    if (work) osqp_cleanup(work);
+    work = nullptr;
+  }
+  Eigen::Index n() const { return p_pattern.cols(); }
+  Eigen::Index m() const { return a_pattern.rows(); }
+};
+
+QpWorkspace::QpWorkspace(const Pattern& p_pattern, const Pattern& a_pattern, const QpSettings& settings) {
+  if (p_pattern.rows() != p_pattern.cols() || a_pattern.cols() != p_pattern.cols())
+    throw std::invalid_argument("QP workspace: P's pattern must be n x n and A's m x n");
+  impl_ = std::make_unique<Impl>(p_pattern, a_pattern, settings);
+}
+
+QpWorkspace::~QpWorkspace() = default;
+
+void QpWorkspace::reset() { impl_->clear(); }
+
+QpResult QpWorkspace::solve(const Eigen::MatrixXd& P, const Eigen::VectorXd& q, const Eigen::MatrixXd& A,
+                            const Eigen::VectorXd& l, const Eigen::VectorXd& u) {
+  Impl& w = *impl_;
+  const Eigen::Index n = w.n(), m = w.m();
+  checkProblem(n, m, P, q, A, l, u);
+  const bool p_changed = w.p_csc.load(P, "P", w.p_pattern);
+  const bool a_changed = w.a_csc.load(A, "A", w.a_pattern);
+  w.q.assign(q.data(), q.data() + n);
+  w.l.resize(static_cast<std::size_t>(m));
+  w.u.resize(static_cast<std::size_t>(m));
+  for (Eigen::Index k = 0; k < m; ++k) {
+    w.l[static_cast<std::size_t>(k)] = clampInf(l(k));
+    w.u[static_cast<std::size_t>(k)] = clampInf(u(k));
+  }
 
   QpResult result;
-  OSQPWorkspace* work = nullptr;
-  const c_int setup = osqp_setup(&work, &data, &s);
-  if (setup != 0 || !work) {
-    result.status = QpResult::Status::Error;
-    result.message = "osqp_setup failed with code " + std::to_string(setup) + " (is P positive semidefinite?)";
-    if (work) osqp_cleanup(work);
-    return result;
+  c_int code = 0;
+  if (!w.work) {
+    w.data.n = static_cast<c_int>(n);
+    w.data.m = static_cast<c_int>(m);
+    w.data.P = &w.p_csc.matrix;
+    w.data.A = &w.a_csc.matrix;
+    w.data.q = w.q.data();
+    w.data.l = w.l.data();
+    w.data.u = w.u.data();
+    OSQPSettings s{};
+    osqp_set_default_settings(&s);
+    s.verbose = 0;
+    s.eps_abs = w.settings.eps_abs;
+    s.eps_rel = w.settings.eps_rel;
+    s.max_iter = w.settings.max_iterations;
+    s.polish = w.settings.polish ? 1 : 0;
+    s.time_limit = w.settings.time_limit_seconds;
+    code = osqp_setup(&w.work, &w.data, &s);
+    if (code != 0 || !w.work) {
+      w.clear();
+      result.message = "osqp_setup failed with code " + std::to_string(code) + " (is P positive semidefinite?)";
+      return result;
+    }
+  } else {
+    // Values only: the patterns, and so the symbolic factorisation, stay those of the first solve.
+    if (p_changed && a_changed)
+      code = osqp_update_P_A(w.work, w.p_csc.x.data(), OSQP_NULL, static_cast<c_int>(w.p_csc.x.size()),
+                             w.a_csc.x.data(), OSQP_NULL, static_cast<c_int>(w.a_csc.x.size()));
+    else if (p_changed)
+      code = osqp_update_P(w.work, w.p_csc.x.data(), OSQP_NULL, static_cast<c_int>(w.p_csc.x.size()));
+    else if (a_changed)
+      code = osqp_update_A(w.work, w.a_csc.x.data(), OSQP_NULL, static_cast<c_int>(w.a_csc.x.size()));
+    if (code == 0) code = osqp_update_lin_cost(w.work, w.q.data());
+    if (code == 0) code = osqp_update_bounds(w.work, w.l.data(), w.u.data());
+    if (code != 0) {
+      w.clear();
+      result.message = "OSQP update failed with code " + std::to_string(code);
+      return result;
+    }
   }
-  osqp_solve(work);
-  const c_int st = work->info->status_val;
-  switch (st) {
+  osqp_solve(w.work);
+  switch (w.work->info->status_val) {
     case OSQP_SOLVED: result.status = QpResult::Status::Solved; break;
     case OSQP_SOLVED_INACCURATE: result.status = QpResult::Status::SolvedInaccurate; break;
     case OSQP_PRIMAL_INFEASIBLE:
@@ -109,14 +183,23 @@ QpResult solveQuadraticProgram(const Eigen::MatrixXd& P, const Eigen::VectorXd& 
     case OSQP_TIME_LIMIT_REACHED: result.status = QpResult::Status::MaxIterations; break;
     default: result.status = QpResult::Status::Error; break;
   }
-  result.message = work->info->status;
-  result.iterations = static_cast<int>(work->info->iter);
+  result.message = w.work->info->status;
+  result.iterations = static_cast<int>(w.work->info->iter);
   if (result.ok()) {
-    result.x = Eigen::Map<const Eigen::VectorXd>(work->solution->x, n);
-    result.objective = work->info->obj_val;
+    result.x = Eigen::Map<const Eigen::VectorXd>(w.work->solution->x, n);
+    result.y = Eigen::Map<const Eigen::VectorXd>(w.work->solution->y, m);
+    result.objective = w.work->info->obj_val;
+  } else {
+    w.clear();  // an infeasible or unfinished iterate is no start for the next cycle
   }
-  osqp_cleanup(work);
   return result;
+}
+
+QpResult solveQuadraticProgram(const Eigen::MatrixXd& P, const Eigen::VectorXd& q, const Eigen::MatrixXd& A,
+                               const Eigen::VectorXd& l, const Eigen::VectorXd& u, const QpSettings& settings) {
+  checkProblem(q.size(), l.size(), P, q, A, l, u);
+  QpWorkspace workspace(P.array() != 0.0, A.array() != 0.0, settings);
+  return workspace.solve(P, q, A, l, u);
 }
 
 }  // namespace rossini_core

@@ -3,7 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
+#include <random>
+#include <string>
 
 using rossini_core::LinearProgram;
 
@@ -82,4 +86,101 @@ TEST(QuadraticProgram, DetectsInfeasibilityAndBadDimensions) {
   const auto r = rossini_core::solveQuadraticProgram(P, q, A, l, u);
   EXPECT_EQ(r.status, rossini_core::QpResult::Status::Infeasible);
   EXPECT_THROW(rossini_core::solveQuadraticProgram(P, Eigen::VectorXd::Zero(2), A, l, u), std::invalid_argument);
+}
+
+namespace {
+
+/// A random strictly convex QP of 6 variables and 8 rows with the fixed pattern of QpWorkspaceTest: box rows
+/// on every variable and two dense rows, some bounds infinite.
+struct RandomQp {
+  Eigen::MatrixXd P, A;
+  Eigen::VectorXd q, l, u;
+};
+
+RandomQp randomQp(std::mt19937& rng, double scale) {
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  RandomQp p;
+  Eigen::MatrixXd M = Eigen::MatrixXd::NullaryExpr(6, 6, [&]() { return U(rng); });
+  p.P = M.transpose() * M + 0.5 * Eigen::MatrixXd::Identity(6, 6);
+  p.q = scale * Eigen::VectorXd::NullaryExpr(6, [&]() { return U(rng); });
+  p.A = Eigen::MatrixXd::Zero(8, 6);
+  p.A.topRows(6).setIdentity();
+  p.A.bottomRows(2) = Eigen::MatrixXd::NullaryExpr(2, 6, [&]() { return U(rng); });
+  p.l = Eigen::VectorXd::Constant(8, -0.6);
+  p.u = Eigen::VectorXd::Constant(8, 0.6);
+  p.l(6) = -std::numeric_limits<double>::infinity();
+  p.u(7) = 0.1 * U(rng);
+  return p;
+}
+
+/// Largest violation of the KKT conditions of min 1/2 x'Px + q'x s.t. l <= Ax <= u at (x, y).
+double kktResidual(const RandomQp& p, const Eigen::VectorXd& x, const Eigen::VectorXd& y) {
+  double r = (p.P * x + p.q + p.A.transpose() * y).cwiseAbs().maxCoeff();
+  const Eigen::VectorXd ax = p.A * x;
+  for (Eigen::Index i = 0; i < ax.size(); ++i) {
+    r = std::max({r, p.l(i) - ax(i), ax(i) - p.u(i)});
+    if (y(i) < 0) r = std::max(r, std::abs(y(i)) * std::min(1.0, std::abs(ax(i) - p.l(i))));  // y < 0 only at l
+    if (y(i) > 0) r = std::max(r, y(i) * std::min(1.0, std::abs(ax(i) - p.u(i))));            // y > 0 only at u
+  }
+  return r;
+}
+
+}  // namespace
+
+TEST(QpWorkspace, RepeatedSolvesMatchTheOneShotSolveAndSatisfyKkt) {
+  std::mt19937 rng(7);
+  RandomQp first = randomQp(rng, 1.0);
+  rossini_core::QpWorkspace workspace(first.P.array() != 0.0, first.A.array() != 0.0);
+  for (int k = 0; k < 50; ++k) {
+    const RandomQp p = randomQp(rng, 1.0 + k % 3);
+    const auto warm = workspace.solve(p.P, p.q, p.A, p.l, p.u);
+    const auto cold = rossini_core::solveQuadraticProgram(p.P, p.q, p.A, p.l, p.u);
+    ASSERT_TRUE(warm.ok()) << k << ": " << warm.message;
+    ASSERT_TRUE(cold.ok()) << k << ": " << cold.message;
+    EXPECT_LT((warm.x - cold.x).cwiseAbs().maxCoeff(), 1e-4) << k;
+    EXPECT_LT(kktResidual(p, warm.x, warm.y), 1e-4) << k;
+  }
+}
+
+TEST(QpWorkspace, WarmStartTakesFewerIterationsOnSlowlyChangingProblems) {
+  std::mt19937 rng(11);
+  RandomQp p = randomQp(rng, 1.0);
+  rossini_core::QpSettings no_polish;
+  no_polish.polish = false;
+  rossini_core::QpWorkspace workspace(p.P.array() != 0.0, p.A.array() != 0.0, no_polish);
+  long warm_iterations = 0, cold_iterations = 0;
+  for (int k = 0; k < 100; ++k) {
+    p.q(0) += 0.01;  // a control cycle: the data move a little
+    p.A(7, 1) += 0.005;
+    const auto warm = workspace.solve(p.P, p.q, p.A, p.l, p.u);
+    const auto cold = rossini_core::solveQuadraticProgram(p.P, p.q, p.A, p.l, p.u, no_polish);
+    ASSERT_TRUE(warm.ok() && cold.ok()) << k;
+    if (k > 0) {
+      warm_iterations += warm.iterations;
+      cold_iterations += cold.iterations;
+    }
+  }
+  EXPECT_LT(warm_iterations, cold_iterations);
+}
+
+TEST(QpWorkspace, RefusesValuesOutsideThePatternAndRecoversAfterInfeasibility) {
+  std::mt19937 rng(3);
+  RandomQp p = randomQp(rng, 1.0);
+  rossini_core::QpWorkspace workspace(p.P.array() != 0.0, p.A.array() != 0.0);
+  ASSERT_TRUE(workspace.solve(p.P, p.q, p.A, p.l, p.u).ok());
+  Eigen::MatrixXd A = p.A;
+  A(0, 3) = 1.0;  // the box row of x0 has no x3 entry in the pattern
+  try {
+    workspace.solve(p.P, p.q, A, p.l, p.u);
+    FAIL() << "a value outside the pattern was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("A(0, 3)"), std::string::npos) << e.what();
+  }
+  Eigen::VectorXd l = p.l, u = p.u;
+  l(6) = 1e3;  // a dense row of entries |a| <= 1 cannot reach 1e3 inside the boxes |x| <= 0.6
+  u(6) = 1e3;
+  EXPECT_EQ(workspace.solve(p.P, p.q, p.A, l, u).status, rossini_core::QpResult::Status::Infeasible);
+  const auto again = workspace.solve(p.P, p.q, p.A, p.l, p.u);
+  ASSERT_TRUE(again.ok()) << again.message;
+  EXPECT_LT(kktResidual(p, again.x, again.y), 1e-4);
 }

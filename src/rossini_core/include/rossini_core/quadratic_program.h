@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 
+#include <memory>
 #include <string>
 
 namespace rossini_core {
@@ -22,6 +23,9 @@ struct QpResult {
   enum class Status { Solved, SolvedInaccurate, Infeasible, MaxIterations, Error };
   Status status = Status::Error;
   Eigen::VectorXd x;
+  /// Multipliers of l <= A x <= u (OSQP's sign: y_i < 0 where row i is at its lower bound, > 0 at its upper
+  /// bound, 0 where it is inactive), so that P x + q + A^T y = 0 at the optimum.
+  Eigen::VectorXd y;
   double objective = 0.0;
   int iterations = 0;
   std::string message;
@@ -34,5 +38,33 @@ QpResult solveQuadraticProgram(const Eigen::MatrixXd& P, const Eigen::VectorXd& 
                                const Eigen::VectorXd& l, const Eigen::VectorXd& u, const QpSettings& settings = {});
 
 const char* toString(QpResult::Status status);
+
+/// A QP of fixed dimensions and sparsity solved again and again, one control cycle each (the CBF controller
+/// of section 6.2 at 500 Hz): OSQP's workspace and the KKT factorisation are set up once, and each solve()
+/// updates the values in place and starts from the previous solution (warm start).
+/// The sparsity patterns are given once: entries outside them must be zero in every solve (an entry inside
+/// may be zero in some solves). Not thread-safe.
+class QpWorkspace {
+ public:
+  using Pattern = Eigen::Matrix<bool, Eigen::Dynamic, Eigen::Dynamic>;
+  /// n variables, P's pattern n x n (its upper triangle is used), A's pattern m x n. Throws
+  /// std::invalid_argument for inconsistent dimensions.
+  QpWorkspace(const Pattern& p_pattern, const Pattern& a_pattern, const QpSettings& settings = {});
+  ~QpWorkspace();
+  QpWorkspace(const QpWorkspace&) = delete;
+  QpWorkspace& operator=(const QpWorkspace&) = delete;
+
+  /// Solves with these values; the same checks as solveQuadraticProgram(), and std::invalid_argument naming the
+  /// entry when a non-zero lies outside the pattern.
+  QpResult solve(const Eigen::MatrixXd& P, const Eigen::VectorXd& q, const Eigen::MatrixXd& A, const Eigen::VectorXd& l,
+                 const Eigen::VectorXd& u);
+
+  /// Forgets the previous solution: the next solve() starts cold (e.g. after the controller was off).
+  void reset();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 }  // namespace rossini_core

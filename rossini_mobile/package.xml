@@ -1,0 +1,19 @@
+<?xml version="1.0"?>
+<package format="2">
+  <name>rossini_mobile</name>
+  <version>0.1.0</version>
+  <description>
+    Controllers of rossini for mobile manipulators (thesis chapter 6): the CBF-QP controller of section 6.2
+    for a differential-drive base with an arm (human follow, safety, base orientation and manipulability
+    control barrier functions in one OSQP problem per control cycle), as a ROS-free library.
+  </description>
+  <maintainer email="rossini@example.org">rossini developers</maintainer>
+  <license>BSD-3-Clause</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+  <depend>rossini_core</depend>
+  <depend>rossini_description</depend>
+  <depend>eigen</depend>
+  <test_depend>gtest</test_depend>
+  <test_depend>rossini_sim</test_depend>
+</package>
