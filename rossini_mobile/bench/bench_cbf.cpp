@@ -41,7 +41,8 @@ int main() {
     in.q = q;
     in.u_act = u;
     in.u_des = Eigen::VectorXd::Zero(8);
-    in.human = rossini_mobile_test::operatorState(human, joints, before, T, std::fmod(t, 30.0) < 15.0 ? 0.8 : 0.65, 0.0);
+    in.human =
+        rossini_mobile_test::operatorState(human, joints, before, T, std::fmod(t, 30.0) < 15.0 ? 0.8 : 0.65, 0.0);
     const auto t0 = std::chrono::steady_clock::now();
     const rossini_mobile::CbfOutput out = controller.step(in);
     const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();

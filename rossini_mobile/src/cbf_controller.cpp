@@ -28,7 +28,8 @@ bool finite(const Vec3& v) { return v.allFinite(); }
 
 void CbfOptions::validate() const {
   auto positive = [](double v, const char* name) {
-    if (!(v > 0.0) || !std::isfinite(v)) throw std::invalid_argument(std::string("CBF option ") + name + " must be > 0 and finite");
+    if (!(v > 0.0) || !std::isfinite(v))
+      throw std::invalid_argument(std::string("CBF option ") + name + " must be > 0 and finite");
   };
   positive(period, "period");
   positive(xi_follow, "xi_follow");
@@ -54,7 +55,8 @@ CbfController::CbfController(const rossini_core::RobotModel& model, CbfOptions o
     throw std::invalid_argument("CBF controller: model " + model.model +
                                 " is not a differential-drive mobile manipulator (kind diff_drive with a base)");
   options_.validate();
-  if (chain_.dof() < 5) throw std::invalid_argument("CBF controller: model " + model.model + " has fewer than 2 arm joints");
+  if (chain_.dof() < 5)
+    throw std::invalid_argument("CBF controller: model " + model.model + " has fewer than 2 arm joints");
   na_ = chain_.dof() - 3;
   nu_ = 2 + na_;
   nlinks_ = chain_.linkCapsules().size();
@@ -85,7 +87,7 @@ CbfController::CbfController(const rossini_core::RobotModel& model, CbfOptions o
   a_task.block(kManipulability, 3, 1, static_cast<Eigen::Index>(na_) - 2).setConstant(true);
   a_task.block(kFirstSafety, 0, nl, nu).setConstant(true);
   for (Eigen::Index k = 0; k < ns; ++k) {
-    a_task(k, nu + k) = true;                // the CBF row's own slack
+    a_task(k, nu + k) = true;                      // the CBF row's own slack
     a_task(kFirstSafety + nl + k, nu + k) = true;  // delta_k >= 0
   }
   for (Eigen::Index i = 0; i < nu; ++i) a_task(kFirstSafety + nl + ns + i, i) = true;
@@ -154,8 +156,10 @@ std::string CbfController::checkInputs(const CbfInputs& in) const {
   if (e.empty()) e = finiteVector(in.u_des, nu_, "u_des");
   if (!e.empty()) return e;
   const CbfHuman& h = in.human;
-  if (!finite(h.follow_center) || !finite(h.follow_velocity)) return "human follow_center or follow_velocity is not finite";
-  if (!(h.radius > 0.0) || !std::isfinite(h.radius)) return "human radius R(t) = " + std::to_string(h.radius) + " must be > 0";
+  if (!finite(h.follow_center) || !finite(h.follow_velocity))
+    return "human follow_center or follow_velocity is not finite";
+  if (!(h.radius > 0.0) || !std::isfinite(h.radius))
+    return "human radius R(t) = " + std::to_string(h.radius) + " must be > 0";
   if (!std::isfinite(h.radius_rate)) return "human radius_rate is not finite";
   const bool moving = !h.velocity_a.empty() || !h.velocity_b.empty();
   if (moving && (h.velocity_a.size() != h.capsules.size() || h.velocity_b.size() != h.capsules.size()))
@@ -222,7 +226,8 @@ void CbfController::safetyRows(const CbfInputs& in, CbfOutput& out, Eigen::Matri
     const std::size_t segment = chain_.linkCapsules()[k].segment;
     if (segment != rossini_core::LinkCapsule::kRoot)
       a.row(static_cast<Eigen::Index>(k)) =
-          away.transpose() * inputJacobian(in.q, chain_.pointJacobian(in.q, segment, poses[segment].inverse() * d.on_first));
+          away.transpose() *
+          inputJacobian(in.q, chain_.pointJacobian(in.q, segment, poses[segment].inverse() * d.on_first));
     Vec3 v_h = Vec3::Zero();
     if (!h.velocity_a.empty()) {
       // The operator's point: on his capsule's axis, moving with its end points.
@@ -335,7 +340,8 @@ CbfOutput CbfController::step(const CbfInputs& in) {
     Eigen::Matrix2d T_BI;
     T_BI << c, -options_.sfl_offset * s, s, options_.sfl_offset * c;
     p.A.block(kOrientation, 0, 1, 2) = -n.transpose() * T_BI;
-    p.l(kOrientation) = -options_.xi_orientation * out.orientation.h - h.radius_rate - n.dot(h.follow_velocity.head<2>());
+    p.l(kOrientation) =
+        -options_.xi_orientation * out.orientation.h - h.radius_rate - n.dot(h.follow_velocity.head<2>());
   }
 
   // Manipulability (6.32-6.33): mu_sim - mu_min >= 0.

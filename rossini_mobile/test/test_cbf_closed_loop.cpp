@@ -1,7 +1,8 @@
 /// Closed loop of the CBF controller with the simulated MiR100 + UR10e (rossini_sim::RobotSimulator at 500 Hz)
 /// and randomized operators who lead it: each seed scripts an operator who walks to three random floor points
 /// on his side of the robot at a random pace (0.3-1.0 m/s), always facing the robot's end effector with his
-/// right arm held out, while R(t) changes once (0.6-1.0 m). Asserted in every cycle of every seed, on the simulator's true state:
+/// right arm held out, while R(t) changes once (0.6-1.0 m). Asserted in every cycle of every seed, on the simulator's
+/// true state:
 ///  - safety: no link capsule closer to the operator's capsules than d_safe (6.24), with a 5 mm margin for the
 ///    discrete-time cycle (a safety slack, which the limits may force, is reported, not refused);
 ///  - human follow: the end effector within R(t) of his wrist (6.22), 2 cm margin, wherever the follow slack
@@ -30,8 +31,8 @@ using rossini_mobile::CbfController;
 using rossini_mobile::CbfInputs;
 using rossini_mobile::CbfOutput;
 
-constexpr double kPeriod = 0.002;     // [s] 500 Hz (section 6.2.5)
-constexpr double kDuration = 8.0;     // [s] per seed
+constexpr double kPeriod = 0.002;        // [s] 500 Hz (section 6.2.5)
+constexpr double kDuration = 8.0;        // [s] per seed
 constexpr double kSafetyMargin = 0.005;  // [m]
 constexpr double kFollowMargin = 0.02;   // [m]
 
@@ -62,7 +63,8 @@ SeedResult runSeed(unsigned seed) {
   Vec3 at(ee0.x() + 0.9, ee0.y() - 0.21, 0.0);
   double yaw = M_PI;
   auto hMin = [&](const Vec3& p) {
-    const auto d = controller.linkDistances(sim.position(), human.capsulesAt(rossini_mobile_test::operatorJoints(human, p, yaw)));
+    const auto d =
+        controller.linkDistances(sim.position(), human.capsulesAt(rossini_mobile_test::operatorJoints(human, p, yaw)));
     return *std::min_element(d.begin(), d.end()) - controller.options().safety_distance;
   };
   while (hMin(at) < 0.05) at.x() += 0.01;
@@ -118,14 +120,16 @@ SeedResult runSeed(unsigned seed) {
 
     // The truth at this cycle's state.
     const auto d = controller.linkDistances(in.q, in.human.capsules);
-    result.min_safety_h = std::min(result.min_safety_h, *std::min_element(d.begin(), d.end()) - controller.options().safety_distance);
+    result.min_safety_h =
+        std::min(result.min_safety_h, *std::min_element(d.begin(), d.end()) - controller.options().safety_distance);
     for (const auto& row : out.safety) result.max_safety_slack = std::max(result.max_safety_slack, row.slack);
     if (out.follow.slack > 1e-6) last_follow_slack_time = t;
     result.max_follow_slack = std::max(result.max_follow_slack, out.follow.slack);
     if (t - last_follow_slack_time > 1.0)
       result.max_follow_excess = std::max(result.max_follow_excess, (ee - in.human.follow_center).norm() - R);
     const double theta = in.q(2);
-    result.max_lateral = std::max(result.max_lateral, std::abs(-std::sin(theta) * out.q_dot(0) + std::cos(theta) * out.q_dot(1)));
+    result.max_lateral =
+        std::max(result.max_lateral, std::abs(-std::sin(theta) * out.q_dot(0) + std::cos(theta) * out.q_dot(1)));
 
     const std::vector<double> command(out.q_dot.data(), out.q_dot.data() + out.q_dot.size());
     if (!sim.commandVelocity(command).accepted) ++result.failures;
@@ -152,9 +156,10 @@ TEST(CbfClosedLoop, RandomizedLeadingOperatorsNeverViolateSafetyAndAreFollowed) 
     max_safety_slack = std::max(max_safety_slack, r.max_safety_slack);
     travel += r.base_travel;
   }
-  std::printf("%d operators, %.0f s each: min (distance - d_safe) %.4f m, max (|ee - wrist| - R) without follow slack "
-              "%.4f m, largest follow slack %.4f m/s, largest safety slack %.4f m/s, mean base travel %.2f m\n",
-              seeds, kDuration, worst_safety, worst_follow, max_follow_slack, max_safety_slack, travel / seeds);
+  std::printf(
+      "%d operators, %.0f s each: min (distance - d_safe) %.4f m, max (|ee - wrist| - R) without follow slack "
+      "%.4f m, largest follow slack %.4f m/s, largest safety slack %.4f m/s, mean base travel %.2f m\n",
+      seeds, kDuration, worst_safety, worst_follow, max_follow_slack, max_safety_slack, travel / seeds);
   EXPECT_GT(travel / seeds, 0.5) << "the operators hardly led the robot anywhere";
 }
 

@@ -51,7 +51,8 @@ CbfInputs randomInputs(std::mt19937& rng, const CbfController& controller) {
   const double dt = 0.01;
   const auto now = rossini_mobile_test::operatorJoints(humanModel(), at, yaw);
   const auto before = rossini_mobile_test::operatorJoints(humanModel(), at - dt * walk, yaw);
-  in.human = rossini_mobile_test::operatorState(humanModel(), now, before, dt, 0.6 + 0.3 * (U(rng) + 1.0), 0.1 * U(rng));
+  in.human =
+      rossini_mobile_test::operatorState(humanModel(), now, before, dt, 0.6 + 0.3 * (U(rng) + 1.0), 0.1 * U(rng));
   (void)controller;
   return in;
 }
@@ -62,7 +63,8 @@ struct RowH {
   double h, xi;
 };
 std::vector<RowH> cbfRows(const CbfOutput& out, const CbfOptions& o) {
-  std::vector<RowH> rows{{0, out.follow.h, o.xi_follow}, {1, out.orientation.h, o.xi_orientation},
+  std::vector<RowH> rows{{0, out.follow.h, o.xi_follow},
+                         {1, out.orientation.h, o.xi_orientation},
                          {2, out.manipulability.h, o.xi_manipulability}};
   for (std::size_t k = 0; k < out.safety.size(); ++k)
     rows.push_back({static_cast<Eigen::Index>(3 + k), out.safety[k].h, o.xi_safety});
@@ -206,8 +208,8 @@ TEST(CbfController, ALinkTheOperatorWalksTowardMovesAway) {
   // He walks toward the platform's front at 0.5 m/s, 0.05 m beyond d_safe from it: xi h = 0.2 m/s < 0.5 m/s.
   double x = 3.0;
   auto h_min = [&](double at) {
-    const auto d = controller.linkDistances(in.q, humanModel().capsulesAt(
-                                                      rossini_mobile_test::operatorJoints(humanModel(), Vec3(at, 0.6, 0.0), M_PI)));
+    const auto d = controller.linkDistances(
+        in.q, humanModel().capsulesAt(rossini_mobile_test::operatorJoints(humanModel(), Vec3(at, 0.6, 0.0), M_PI)));
     return *std::min_element(d.begin(), d.end()) - controller.options().safety_distance;
   };
   while (h_min(x) > 0.05) x -= 0.002;

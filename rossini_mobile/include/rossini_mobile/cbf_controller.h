@@ -38,30 +38,30 @@ using rossini_core::Vec3;
 /// Tuning of (6.34). The defaults are the values the thesis gives where it gives one (beta = 1 for the
 /// tasks, section 6.2.5); the others are assumptions stated in rossini_mobile/README.md.
 struct CbfOptions {
-  double period = 0.002;              ///< [s] T of (6.34), the control period (500 Hz, section 6.2.5)
-  double xi_follow = 4.0;             ///< [1/s] alpha_Hf(h) = xi h
-  double xi_safety = 4.0;             ///< [1/s] alpha_si
-  double xi_orientation = 2.0;        ///< [1/s] alpha_o
-  double xi_manipulability = 2.0;     ///< [1/s] alpha_m
-  double safety_distance = 0.3;       ///< [m] d_safe of (6.24), between a link's capsule and the operator's
-  double sfl_offset = 0.8;            ///< [m] b of (6.27): the controlled point I ahead of the wheel axis
-  double min_manipulability = 0.2;    ///< [-] mu_min of (6.31) for mu_sim of (6.32)
-  double beta_follow = 1.0;           ///< [-] slack weights of (6.34) (safety: first, see above)
-  double beta_orientation = 1.0;      ///< [-]
-  double beta_manipulability = 1.0;   ///< [-]
-  double base_weight = 1.0;           ///< [-] w_b of W = diag(w_b, w_m), on v and omega
-  double arm_weight = 1.0;            ///< [-] w_m, on every arm joint (w_m >> w_b: the base moves, the arm waits)
-  Vec3 tcp = Vec3::Zero();            ///< [m] the controlled end-effector point in the tip link's frame
+  double period = 0.002;             ///< [s] T of (6.34), the control period (500 Hz, section 6.2.5)
+  double xi_follow = 4.0;            ///< [1/s] alpha_Hf(h) = xi h
+  double xi_safety = 4.0;            ///< [1/s] alpha_si
+  double xi_orientation = 2.0;       ///< [1/s] alpha_o
+  double xi_manipulability = 2.0;    ///< [1/s] alpha_m
+  double safety_distance = 0.3;      ///< [m] d_safe of (6.24), between a link's capsule and the operator's
+  double sfl_offset = 0.8;           ///< [m] b of (6.27): the controlled point I ahead of the wheel axis
+  double min_manipulability = 0.2;   ///< [-] mu_min of (6.31) for mu_sim of (6.32)
+  double beta_follow = 1.0;          ///< [-] slack weights of (6.34) (safety: first, see above)
+  double beta_orientation = 1.0;     ///< [-]
+  double beta_manipulability = 1.0;  ///< [-]
+  double base_weight = 1.0;          ///< [-] w_b of W = diag(w_b, w_m), on v and omega
+  double arm_weight = 1.0;           ///< [-] w_m, on every arm joint (w_m >> w_b: the base moves, the arm waits)
+  Vec3 tcp = Vec3::Zero();           ///< [m] the controlled end-effector point in the tip link's frame
   /// Throws std::invalid_argument naming the first bad field.
   void validate() const;
 };
 
 /// The operator as the controller sees him at one cycle.
 struct CbfHuman {
-  Vec3 follow_center = Vec3::Zero();    ///< [m] x_H of (6.22): the sphere's centre (e.g. the wrist)
-  Vec3 follow_velocity = Vec3::Zero();  ///< [m/s] its velocity
-  double radius = 0.5;                  ///< [m] R(t) > 0
-  double radius_rate = 0.0;             ///< [m/s] dR/dt
+  Vec3 follow_center = Vec3::Zero();            ///< [m] x_H of (6.22): the sphere's centre (e.g. the wrist)
+  Vec3 follow_velocity = Vec3::Zero();          ///< [m/s] its velocity
+  double radius = 0.5;                          ///< [m] R(t) > 0
+  double radius_rate = 0.0;                     ///< [m/s] dR/dt
   std::vector<rossini_core::Capsule> capsules;  ///< [m] the operator's body (empty: no safety rows)
   /// [m/s] velocity of each capsule's end points a and b (same size as capsules, or empty: at rest).
   std::vector<Vec3> velocity_a, velocity_b;
@@ -77,9 +77,9 @@ struct CbfTasks {
 
 /// One cycle's measurements and wishes.
 struct CbfInputs {
-  Eigen::VectorXd q;        ///< [m, m, rad, rad...] the chain's joints, 3 + n_a
-  Eigen::VectorXd u_act;    ///< [m/s, rad/s, rad/s...] the actual input [v, omega, qdot_a], 2 + n_a
-  Eigen::VectorXd u_des;    ///< the desired input (the task's; zero: stay, let the CBFs move the robot)
+  Eigen::VectorXd q;      ///< [m, m, rad, rad...] the chain's joints, 3 + n_a
+  Eigen::VectorXd u_act;  ///< [m/s, rad/s, rad/s...] the actual input [v, omega, qdot_a], 2 + n_a
+  Eigen::VectorXd u_des;  ///< the desired input (the task's; zero: stay, let the CBFs move the robot)
   CbfHuman human;
   CbfTasks tasks;
 };
@@ -92,15 +92,15 @@ struct CbfRow {
 };
 
 struct CbfOutput {
-  bool ok = false;              ///< false: the input or the solve failed; u brakes at the acceleration limits
-  std::string error;            ///< why, naming the input
-  Eigen::VectorXd u;            ///< [v, omega, qdot_a] to command
-  Eigen::VectorXd q_dot;        ///< the same as chain-joint velocities (base_x, base_y in the root frame, ...)
+  bool ok = false;        ///< false: the input or the solve failed; u brakes at the acceleration limits
+  std::string error;      ///< why, naming the input
+  Eigen::VectorXd u;      ///< [v, omega, qdot_a] to command
+  Eigen::VectorXd q_dot;  ///< the same as chain-joint velocities (base_x, base_y in the root frame, ...)
   CbfRow follow, orientation, manipulability;
-  std::vector<CbfRow> safety;   ///< one per link capsule, in the chain's linkCapsules() order
-  double min_safety_h = 0.0;    ///< [m] min over the safety rows (capsule distance - d_safe); +inf without human
-  bool safety_stage = false;    ///< the safety QP was solved this cycle (no candidate input kept every safety row)
-  int iterations = 0;           ///< OSQP's, both QPs
+  std::vector<CbfRow> safety;  ///< one per link capsule, in the chain's linkCapsules() order
+  double min_safety_h = 0.0;   ///< [m] min over the safety rows (capsule distance - d_safe); +inf without human
+  bool safety_stage = false;   ///< the safety QP was solved this cycle (no candidate input kept every safety row)
+  int iterations = 0;          ///< OSQP's, both QPs
 };
 
 /// The controller of (6.34). Rows of the task QP over z = [u, delta_Hf, delta_o, delta_m]: the three soft CBF
@@ -121,7 +121,7 @@ class CbfController {
   std::size_t inputs() const { return nu_; }     ///< 2 + n_a
   std::size_t armJoints() const { return na_; }  ///< n_a
   const CbfOptions& options() const { return options_; }
-  void setOptions(const CbfOptions& options);   ///< e.g. w_m >> w_b while approaching; validated
+  void setOptions(const CbfOptions& options);  ///< e.g. w_m >> w_b while approaching; validated
   const rossini_core::KinematicChain& chain() const { return chain_; }
 
   /// u -> chain-joint velocities at heading theta [rad]: (6.26) for the base, identity for the arm.
@@ -164,8 +164,8 @@ class CbfController {
   rossini_core::KinematicChain chain_;
   CbfOptions options_;
   std::size_t na_ = 0, nu_ = 0, nlinks_ = 0, rows_ = 0;  ///< rows_: of the task QP
-  Eigen::VectorXd u_min_, u_max_, a_max_;  ///< per input: velocity limits and acceleration limits
-  Eigen::VectorXd q_lower_, q_upper_;      ///< chain-joint position limits
+  Eigen::VectorXd u_min_, u_max_, a_max_;                ///< per input: velocity limits and acceleration limits
+  Eigen::VectorXd q_lower_, q_upper_;                    ///< chain-joint position limits
   Problem problem_, safety_problem_;
   rossini_core::QpResult solution_, safety_solution_;
   std::unique_ptr<rossini_core::QpWorkspace> qp_, safety_qp_;
