@@ -4,13 +4,22 @@
   <version>0.1.0</version>
   <description>
     System suites of rossini: rostests of the whole architecture (launch/rossini.launch) at the repository root's
-    test/ directory. They are not registered with catkin's run_tests: ./rossini test runs them after the package
+    test/ directory, and the fuzzer of every layer's parsers (bench/bench_parsers.cpp, run by ./rossini bench). They are not registered with catkin's run_tests: ./rossini test runs them after the package
     suites (./rossini test --only system runs only them).
   </description>
   <maintainer email="rossini@example.org">rossini developers</maintainer>
   <license>BSD-3-Clause</license>
 
   <buildtool_depend>catkin</buildtool_depend>
+  <!-- bench/bench_parsers.cpp fuzzes the loaders and conversions of these -->
+  <build_depend>rossini_core</build_depend>
+  <build_depend>rossini_cognitive</build_depend>
+  <build_depend>rossini_perception</build_depend>
+  <build_depend>rossini_sim</build_depend>
+  <build_depend>rossini_ros</build_depend>
+  <build_depend>rossini_msgs</build_depend>
+  <build_depend>sensor_msgs</build_depend>
+  <build_depend>yaml-cpp</build_depend>
   <test_depend>rostest</test_depend>
   <test_depend>rossini_cognitive</test_depend>
   <test_depend>rossini_sim</test_depend>
