@@ -5,13 +5,13 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra)
 
-find_package(catkin REQUIRED COMPONENTS roscpp roslib sensor_msgs visualization_msgs rossini_msgs rossini_core)
+find_package(catkin REQUIRED COMPONENTS roscpp roslib nodelet sensor_msgs visualization_msgs rossini_msgs rossini_core)
 include_directories(include SYSTEM ${catkin_INCLUDE_DIRS})
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES rossini_ros
-  CATKIN_DEPENDS roscpp roslib sensor_msgs visualization_msgs rossini_msgs rossini_core
+  CATKIN_DEPENDS roscpp roslib nodelet sensor_msgs visualization_msgs rossini_msgs rossini_core
 )
 
 add_library(rossini_ros src/joint_state.cpp src/capsules.cpp src/point_cloud.cpp)

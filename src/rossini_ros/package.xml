@@ -13,6 +13,7 @@
   <buildtool_depend>catkin</buildtool_depend>
   <depend>roscpp</depend>
   <depend>roslib</depend>
+  <depend>nodelet</depend>           <!-- nodelet_main.h -->
   <depend>sensor_msgs</depend>
   <depend>visualization_msgs</depend>
   <depend>rossini_msgs</depend>

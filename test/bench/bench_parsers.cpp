@@ -95,9 +95,30 @@ void runChild(const std::function<void()>& load, Tally& t, const std::string& in
 
 // ------------------------------------------------------------------ mutations
 
-const char* const kOddScalars[] = {"nan", ".nan", "-.inf", ".inf", "-1", "0", "1e308", "-1e308", "", "~", "null",
-                                   "true", "abc", "[]", "{}", "0x10", "1.5.2", "999999999999999999999", "-0", "\"\"",
-                                   "[1, 2]", "{a: 1}", "[[0, 0, 0], [1]]", "'x'"};
+const char* const kOddScalars[] = {"nan",
+                                   ".nan",
+                                   "-.inf",
+                                   ".inf",
+                                   "-1",
+                                   "0",
+                                   "1e308",
+                                   "-1e308",
+                                   "",
+                                   "~",
+                                   "null",
+                                   "true",
+                                   "abc",
+                                   "[]",
+                                   "{}",
+                                   "0x10",
+                                   "1.5.2",
+                                   "999999999999999999999",
+                                   "-0",
+                                   "\"\"",
+                                   "[1, 2]",
+                                   "{a: 1}",
+                                   "[[0, 0, 0], [1]]",
+                                   "'x'"};
 
 struct TreeMutation {
   std::mt19937& rng;
@@ -184,7 +205,8 @@ std::string mutateText(std::string s, std::mt19937& rng) {
     case 0: s[at] = static_cast<char>(rng() % 256); break;
     case 1: {  // drop a line
       const std::size_t b = s.rfind('\n', at), e = s.find('\n', at);
-      s.erase(b == std::string::npos ? 0 : b, e == std::string::npos ? std::string::npos : e - (b == std::string::npos ? 0 : b));
+      s.erase(b == std::string::npos ? 0 : b,
+              e == std::string::npos ? std::string::npos : e - (b == std::string::npos ? 0 : b));
       break;
     }
     case 2: {  // repeat a line
@@ -194,7 +216,8 @@ std::string mutateText(std::string s, std::mt19937& rng) {
       break;
     }
     case 3: {
-      const char* const syntax[] = {":", "[", "]", "{", "}", "\t", "&a", "*a", "!!binary ", "- ", "#", "\"", "'", ",", "\n  "};
+      const char* const syntax[] = {":",         "[",  "]", "{",  "}", "\t", "&a",  "*a",
+                                    "!!binary ", "- ", "#", "\"", "'", ",",  "\n  "};
       s.insert(at, syntax[rng() % 15]);
       break;
     }
@@ -245,8 +268,9 @@ Tally fuzzFiles(const std::string& name, const std::vector<std::string>& seeds,
 // ------------------------------------------------------------------ messages
 
 double oddNumber(std::mt19937& rng) {
-  const double v[] = {0.0, -1.0, 1.0, 1e308, -1e308, std::numeric_limits<double>::quiet_NaN(),
-                      std::numeric_limits<double>::infinity(), 0.5, -0.5, 3.0};
+  const double v[] = {
+      0.0, -1.0, 1.0, 1e308, -1e308, std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
+      0.5, -0.5, 3.0};
   return v[rng() % 10];
 }
 
@@ -266,7 +290,8 @@ Tally fuzzMessages(const std::function<Outcome(std::mt19937&)>& one, double budg
           std::mt19937 r(batch_seed);
           long counts[3] = {0, 0, 0};
           for (int k = 0; k < 200; ++k) ++counts[one(r)];
-          if (write(fd[1], counts, sizeof counts) != static_cast<ssize_t>(sizeof counts)) throw std::runtime_error("pipe");
+          if (write(fd[1], counts, sizeof counts) != static_cast<ssize_t>(sizeof counts))
+            throw std::runtime_error("pipe");
         },
         b, "", "");
     close(fd[1]);
@@ -307,85 +332,116 @@ int main(int argc, char** argv) {
     for (const auto& f : filesIn(d.path().string(), ".txt")) references.push_back(f);
 
   std::vector<std::pair<std::string, Tally>> rows;
-  rows.emplace_back("cell (loadCell)", fuzzFiles("cell", cells, [](const std::string& p, const std::string&) {
-    rossini_core::loadCell(p, kDescription);
-  }, budget, keep_dir, rng));
-  rows.emplace_back("robot model (loadRobotModelFile)", fuzzFiles("robot", robots, [](const std::string& p, const std::string&) {
-    rossini_core::loadRobotModelFile(p, kDescription);
-  }, budget, keep_dir, rng));
-  rows.emplace_back("human model (loadHumanModel)", fuzzFiles("human", {kDescription + "/human/human.yaml"},
-                                                              [](const std::string& p, const std::string&) {
-    rossini_core::loadHumanModel(p);
-  }, budget, keep_dir, rng));
-  rows.emplace_back("job (loadJob)", fuzzFiles("job", jobs, [](const std::string& p, const std::string&) {
-    rossini_cognitive::loadJob(p);
-  }, budget, keep_dir, rng));
-  rows.emplace_back("AND/OR job (loadAndOrJob)", fuzzFiles("andor", andor, [](const std::string& p, const std::string&) {
-    rossini_cognitive::loadAndOrJob(p);
-  }, budget, keep_dir, rng));
-  rows.emplace_back("human script (HumanScript::load)", fuzzFiles("script", scripts, [](const std::string& p, const std::string& seed) {
-    const std::string use_case = fs::path(seed).parent_path().filename().string();
-    const auto cell = rossini_core::loadCell(kDescription + "/cells/" + use_case + ".yaml", kDescription);
-    rossini_sim::HumanScript::load(p, rossini_sim::HumanScriptContext::fromCell(cell, kDescription));
-  }, budget, keep_dir, rng));
-  rows.emplace_back("OE-DTW reference (loadTaskReference)", fuzzFiles("reference", references, [](const std::string& p, const std::string&) {
-    rossini_perception::loadTaskReference(p);
-  }, budget, keep_dir, rng));
+  rows.emplace_back(
+      "cell (loadCell)",
+      fuzzFiles(
+          "cell", cells, [](const std::string& p, const std::string&) { rossini_core::loadCell(p, kDescription); },
+          budget, keep_dir, rng));
+  rows.emplace_back("robot model (loadRobotModelFile)", fuzzFiles(
+                                                            "robot", robots,
+                                                            [](const std::string& p, const std::string&) {
+                                                              rossini_core::loadRobotModelFile(p, kDescription);
+                                                            },
+                                                            budget, keep_dir, rng));
+  rows.emplace_back(
+      "human model (loadHumanModel)",
+      fuzzFiles(
+          "human", {kDescription + "/human/human.yaml"},
+          [](const std::string& p, const std::string&) { rossini_core::loadHumanModel(p); }, budget, keep_dir, rng));
+  rows.emplace_back("job (loadJob)",
+                    fuzzFiles(
+                        "job", jobs, [](const std::string& p, const std::string&) { rossini_cognitive::loadJob(p); },
+                        budget, keep_dir, rng));
+  rows.emplace_back(
+      "AND/OR job (loadAndOrJob)",
+      fuzzFiles(
+          "andor", andor, [](const std::string& p, const std::string&) { rossini_cognitive::loadAndOrJob(p); }, budget,
+          keep_dir, rng));
+  rows.emplace_back(
+      "human script (HumanScript::load)",
+      fuzzFiles(
+          "script", scripts,
+          [](const std::string& p, const std::string& seed) {
+            const std::string use_case = fs::path(seed).parent_path().filename().string();
+            const auto cell = rossini_core::loadCell(kDescription + "/cells/" + use_case + ".yaml", kDescription);
+            rossini_sim::HumanScript::load(p, rossini_sim::HumanScriptContext::fromCell(cell, kDescription));
+          },
+          budget, keep_dir, rng));
+  rows.emplace_back("OE-DTW reference (loadTaskReference)",
+                    fuzzFiles(
+                        "reference", references,
+                        [](const std::string& p, const std::string&) { rossini_perception::loadTaskReference(p); },
+                        budget, keep_dir, rng));
 
   const std::vector<std::string> joint_names{"shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint",
-                                             "wrist_1_joint", "wrist_2_joint", "wrist_3_joint"};
-  rows.emplace_back("JointState -> q (readJoints)", fuzzMessages([&](std::mt19937& r) {
-    sensor_msgs::JointState m;
-    const std::size_t n = r() % 9;
-    for (std::size_t i = 0; i < n; ++i) m.name.push_back(r() % 4 ? joint_names[r() % 6] : "other_" + std::to_string(r() % 3));
-    for (std::size_t i = 0, k = r() % 10; i < k; ++i) m.position.push_back(r() % 3 ? 0.1 * static_cast<double>(r() % 30) : oddNumber(r));
-    for (std::size_t i = 0, k = r() % 10; i < k; ++i) m.velocity.push_back(r() % 3 ? 0.0 : oddNumber(r));
-    const auto reading = rossini_ros::readJoints(m, joint_names);
-    if (reading.status != rossini_ros::JointReading::Status::Malformed) return kAccepted;
-    return reading.error.empty() ? kNoMessage : kRejected;
-  }, budget, rng));
-  rows.emplace_back("CapsuleArray -> capsules (capsulesOf)", fuzzMessages([&](std::mt19937& r) {
-    rossini_msgs::CapsuleArray a;
-    for (std::size_t i = 0, n = r() % 12; i < n; ++i) {
-      rossini_msgs::Capsule c;
-      c.owner = static_cast<std::uint8_t>(r() % 4);
-      c.a.x = r() % 4 ? 0.1 : oddNumber(r);
-      c.b.z = r() % 4 ? 1.0 : oddNumber(r);
-      c.radius = r() % 4 ? 0.05 : oddNumber(r);
-      c.velocity.x = r() % 4 ? 0.0 : oddNumber(r);
-      a.capsules.push_back(c);
-    }
-    rossini_ros::capsulesOf(a, static_cast<std::uint8_t>(r() % 4));  // converts; the consumers judge the values
-    return kAccepted;
-  }, budget, rng));
-  rows.emplace_back("PointCloud2 -> points (toWorldPoints)", fuzzMessages([&](std::mt19937& r) {
-    sensor_msgs::PointCloud2 c;
-    c.header.frame_id = "cam";
-    c.height = r() % 3;
-    c.width = r() % 50;
-    for (const char* f : {"x", "y", "z", "rgb"}) {
-      if (r() % 5 == 0) continue;
-      sensor_msgs::PointField pf;
-      pf.name = f;
-      pf.offset = static_cast<std::uint32_t>(r() % 5 == 0 ? r() % 64 : 4 * c.fields.size());
-      pf.datatype = static_cast<std::uint8_t>(r() % 5 == 0 ? r() % 9 : unsigned{sensor_msgs::PointField::FLOAT32});
-      pf.count = r() % 6 == 0 ? static_cast<std::uint32_t>(r() % 3) : 1u;
-      c.fields.push_back(pf);
-    }
-    c.point_step = static_cast<std::uint32_t>(r() % 4 == 0 ? r() % 40 : 16);
-    c.row_step = static_cast<std::uint32_t>(r() % 4 == 0 ? r() % 2000 : c.point_step * c.width);
-    c.data.resize(r() % 4 == 0 ? r() % 3000 : static_cast<std::size_t>(c.row_step) * c.height);
-    for (auto& byte : c.data) byte = static_cast<std::uint8_t>(r());
-    try {
-      rossini_ros::toWorldPoints(c, Eigen::Isometry3d::Identity(), "fuzz");
-      return kAccepted;
-    } catch (const rossini_ros::CloudError& e) {
-      return std::string(e.what()).empty() ? kNoMessage : kRejected;
-    }
-  }, budget, rng));
+                                             "wrist_1_joint",      "wrist_2_joint",       "wrist_3_joint"};
+  rows.emplace_back("JointState -> q (readJoints)",
+                    fuzzMessages(
+                        [&](std::mt19937& r) {
+                          sensor_msgs::JointState m;
+                          const std::size_t n = r() % 9;
+                          for (std::size_t i = 0; i < n; ++i)
+                            m.name.push_back(r() % 4 ? joint_names[r() % 6] : "other_" + std::to_string(r() % 3));
+                          for (std::size_t i = 0, k = r() % 10; i < k; ++i)
+                            m.position.push_back(r() % 3 ? 0.1 * static_cast<double>(r() % 30) : oddNumber(r));
+                          for (std::size_t i = 0, k = r() % 10; i < k; ++i)
+                            m.velocity.push_back(r() % 3 ? 0.0 : oddNumber(r));
+                          const auto reading = rossini_ros::readJoints(m, joint_names);
+                          if (reading.status != rossini_ros::JointReading::Status::Malformed) return kAccepted;
+                          return reading.error.empty() ? kNoMessage : kRejected;
+                        },
+                        budget, rng));
+  rows.emplace_back("CapsuleArray -> capsules (capsulesOf)",
+                    fuzzMessages(
+                        [&](std::mt19937& r) {
+                          rossini_msgs::CapsuleArray a;
+                          for (std::size_t i = 0, n = r() % 12; i < n; ++i) {
+                            rossini_msgs::Capsule c;
+                            c.owner = static_cast<std::uint8_t>(r() % 4);
+                            c.a.x = r() % 4 ? 0.1 : oddNumber(r);
+                            c.b.z = r() % 4 ? 1.0 : oddNumber(r);
+                            c.radius = r() % 4 ? 0.05 : oddNumber(r);
+                            c.velocity.x = r() % 4 ? 0.0 : oddNumber(r);
+                            a.capsules.push_back(c);
+                          }
+                          rossini_ros::capsulesOf(
+                              a, static_cast<std::uint8_t>(r() % 4));  // converts; the consumers judge the values
+                          return kAccepted;
+                        },
+                        budget, rng));
+  rows.emplace_back("PointCloud2 -> points (toWorldPoints)",
+                    fuzzMessages(
+                        [&](std::mt19937& r) {
+                          sensor_msgs::PointCloud2 c;
+                          c.header.frame_id = "cam";
+                          c.height = r() % 3;
+                          c.width = r() % 50;
+                          for (const char* f : {"x", "y", "z", "rgb"}) {
+                            if (r() % 5 == 0) continue;
+                            sensor_msgs::PointField pf;
+                            pf.name = f;
+                            pf.offset = static_cast<std::uint32_t>(r() % 5 == 0 ? r() % 64 : 4 * c.fields.size());
+                            pf.datatype = static_cast<std::uint8_t>(
+                                r() % 5 == 0 ? r() % 9 : unsigned{sensor_msgs::PointField::FLOAT32});
+                            pf.count = r() % 6 == 0 ? static_cast<std::uint32_t>(r() % 3) : 1u;
+                            c.fields.push_back(pf);
+                          }
+                          c.point_step = static_cast<std::uint32_t>(r() % 4 == 0 ? r() % 40 : 16);
+                          c.row_step = static_cast<std::uint32_t>(r() % 4 == 0 ? r() % 2000 : c.point_step * c.width);
+                          c.data.resize(r() % 4 == 0 ? r() % 3000 : static_cast<std::size_t>(c.row_step) * c.height);
+                          for (auto& byte : c.data) byte = static_cast<std::uint8_t>(r());
+                          try {
+                            rossini_ros::toWorldPoints(c, Eigen::Isometry3d::Identity(), "fuzz");
+                            return kAccepted;
+                          } catch (const rossini_ros::CloudError& e) {
+                            return std::string(e.what()).empty() ? kNoMessage : kRejected;
+                          }
+                        },
+                        budget, rng));
 
-  std::printf("| target | inputs | accepted | of them with an unknown key | rejected with a message | without a message | "
-              "crashes | hangs |\n");
+  std::printf(
+      "| target | inputs | accepted | of them with an unknown key | rejected with a message | without a message | "
+      "crashes | hangs |\n");
   std::printf("|---|---|---|---|---|---|---|---|\n");
   long bad = 0;
   for (const auto& [name, t] : rows) {

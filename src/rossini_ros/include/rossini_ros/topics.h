@@ -73,6 +73,11 @@ inline const std::string kSpeedOverride = "/execution/speed_override";
 inline const std::string kHoldService = "/execution/hold";
 inline const std::string kUnholdService = "/execution/unhold";
 
+// ---- mobile manipulators (/mobile/*): the CBF controller of section 6.2 (rossini_mobile/CbfNodelet)
+inline const std::string kCbfState = "/mobile/cbf_state";    ///< rossini_msgs/CbfState, one per control cycle
+inline const std::string kCbfRadius = "/mobile/cbf_radius";  ///< std_msgs/Float64 [m]: the R(t) wanted
+inline const std::string kCbfEnable = "/mobile/cbf_enable";  ///< std_srvs/SetBool: switch the controller on/off
+
 // ---- snapshots (rossini_snapshot); config/default.rviz and the Python test checkers spell these out
 inline const std::string kSnapshotService = "/snapshot/render";  ///< rossini_msgs/Snapshot
 inline const std::string kCellMarkers =
