@@ -106,7 +106,8 @@ class Lockstep {
       arr.valid = true;
       const auto capsules = human_.capsulesAt(joints_);
       for (std::size_t k = 0; k < capsules.size(); ++k)
-        arr.capsules.push_back(rossini_ros::toMsg(capsules[k], walk, human_.capsules[k].name, rossini_msgs::Capsule::OWNER_HUMAN));
+        arr.capsules.push_back(
+            rossini_ros::toMsg(capsules[k], walk, human_.capsules[k].name, rossini_msgs::Capsule::OWNER_HUMAN));
       shells_pub_.publish(arr);
       rossini_msgs::HumanSkeleton sk;
       sk.header = arr.header;

@@ -15,12 +15,12 @@
 #include <rossini_ros/topics.h>
 
 #include <nodelet/nodelet.h>
-#include <pluginlib/class_list_macros.hpp>
 #include <ros/ros.h>
 #include <sensor_msgs/JointState.h>
 #include <std_msgs/Float64.h>
 #include <std_msgs/Float64MultiArray.h>
 #include <std_srvs/SetBool.h>
+#include <pluginlib/class_list_macros.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -39,15 +39,15 @@ using rossini_ros::requiredParam;
 class CbfNodelet : public nodelet::Nodelet {
  public:
   struct Params {
-    std::string cell_file;                ///< required: cells/<cell>.yaml
-    std::string description_dir;          ///< rossini_description directory
-    std::string robot;                    ///< required: robot instance name (a diff_drive model)
+    std::string cell_file;                 ///< required: cells/<cell>.yaml
+    std::string description_dir;           ///< rossini_description directory
+    std::string robot;                     ///< required: robot instance name (a diff_drive model)
     std::string follow_joint = "r_wrist";  ///< skeleton joint x_H of (6.22)
-    double radius = 0.8;                  ///< [m] R(t) at the start, until the radius topic says otherwise
-    double radius_rate_limit = 0.2;       ///< [m/s] R(t) moves toward the wanted value at most this fast
-    double input_timeout = 0.1;           ///< [s] capsules or skeleton older than this (sim time): brake
+    double radius = 0.8;                   ///< [m] R(t) at the start, until the radius topic says otherwise
+    double radius_rate_limit = 0.2;        ///< [m/s] R(t) moves toward the wanted value at most this fast
+    double input_timeout = 0.1;            ///< [s] capsules or skeleton older than this (sim time): brake
     bool start_enabled = true;
-    CbfOptions cbf;                       ///< period from the model's control rate unless ~period is set
+    CbfOptions cbf;  ///< period from the model's control rate unless ~period is set
   };
 
   void onInit() override {
@@ -158,7 +158,8 @@ class CbfNodelet : public nodelet::Nodelet {
   std::string humanAt(const ros::Time& now, CbfHuman& h) const {
     if (!shells_) return "no human capsules on " + rossini_ros::topics::kHumanShells + " yet";
     if (!skeleton_) return "no skeleton on " + rossini_ros::topics::kHumanSkeleton + " yet";
-    const double shells_age = (now - shells_->header.stamp).toSec(), skeleton_age = (now - skeleton_->header.stamp).toSec();
+    const double shells_age = (now - shells_->header.stamp).toSec(),
+                 skeleton_age = (now - skeleton_->header.stamp).toSec();
     if (shells_age > params_.input_timeout)
       return "human capsules are stale (" + std::to_string(shells_age) + " s old, more than " +
              std::to_string(params_.input_timeout) + " s)";
@@ -201,7 +202,8 @@ class CbfNodelet : public nodelet::Nodelet {
     const double dt = last_stamp_.isZero() ? params_.cbf.period : std::clamp((now - last_stamp_).toSec(), 0.0, 0.1);
     last_stamp_ = now;
     // R(t) follows the wanted radius at a bounded rate, so that dR/dt in (6.23) and (6.29) is known.
-    const double step = std::clamp(radius_wanted_ - radius_, -params_.radius_rate_limit * dt, params_.radius_rate_limit * dt);
+    const double step =
+        std::clamp(radius_wanted_ - radius_, -params_.radius_rate_limit * dt, params_.radius_rate_limit * dt);
     radius_ += step;
     const double radius_rate = dt > 0.0 ? step / dt : 0.0;
 
