@@ -175,12 +175,12 @@ std::string CbfController::checkInputs(const CbfInputs& in) const {
   return "";
 }
 
-Eigen::VectorXd CbfController::brake(const CbfInputs& in) const {
+Eigen::VectorXd CbfController::brakingInput(const Eigen::VectorXd& u_act) const {
   Eigen::VectorXd u = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(nu_));
-  if (in.u_act.size() != u.size() || !in.u_act.allFinite()) return u;
+  if (u_act.size() != u.size() || !u_act.allFinite()) return u;
   for (Eigen::Index i = 0; i < u.size(); ++i) {
     const double step = a_max_(i) * options_.period;
-    u(i) = in.u_act(i) - std::clamp(in.u_act(i), -step, step);
+    u(i) = u_act(i) - std::clamp(u_act(i), -step, step);
   }
   return u;
 }
@@ -290,7 +290,7 @@ CbfOutput CbfController::step(const CbfInputs& in) {
   auto fail = [&](const std::string& error) {
     out.ok = false;
     out.error = error;
-    out.u = brake(in);
+    out.u = brakingInput(in.u_act);
     out.q_dot = in.q.size() == static_cast<Eigen::Index>(3 + na_) && std::isfinite(in.q(2))
                     ? jointVelocities(out.u, in.q(2))
                     : Eigen::VectorXd::Zero(static_cast<Eigen::Index>(3 + na_));

@@ -124,6 +124,9 @@ class CbfController {
   void setOptions(const CbfOptions& options);  ///< e.g. w_m >> w_b while approaching; validated
   const rossini_core::KinematicChain& chain() const { return chain_; }
 
+  /// The fail-safe input: every entry of u_act toward zero by its acceleration limit over one period, never past
+  /// zero (zero when u_act has the wrong size or a non-finite entry).
+  Eigen::VectorXd brakingInput(const Eigen::VectorXd& u_act) const;
   /// u -> chain-joint velocities at heading theta [rad]: (6.26) for the base, identity for the arm.
   Eigen::VectorXd jointVelocities(const Eigen::VectorXd& u, double theta) const;
   /// The end-effector point (tip link + options.tcp) [m].
@@ -152,7 +155,6 @@ class CbfController {
 
  private:
   std::string checkInputs(const CbfInputs& in) const;
-  Eigen::VectorXd brake(const CbfInputs& in) const;
   void inputBounds(const CbfInputs& in, Eigen::VectorXd& lo, Eigen::VectorXd& hi) const;
   Eigen::MatrixXd inputJacobian(const Eigen::VectorXd& q, const rossini_core::Matrix6X& J) const;
   /// The safety rows a_s' u >= l_s (one per link capsule; l_s = -inf without an operator).

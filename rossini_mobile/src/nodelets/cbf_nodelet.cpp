@@ -234,12 +234,12 @@ class CbfNodelet : public nodelet::Nodelet {
     state->radius_rate = radius_rate;
     CbfOutput out;
     if (!enabled_ || !error.empty()) {
-      // Braking: the core's fail-safe command (in.q may be bad: pass what is known).
-      CbfInputs brake = in;
-      brake.q = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(joint_names_.size()), std::nan(""));
-      if (joints.ok()) brake.q(2) = joints.q(2);
-      out = controller_->step(brake);
-      out.ok = enabled_ && error.empty();
+      // Braking: the core's fail-safe input; without a heading (a bad joint state) a zero command, which the
+      // robot's own deceleration limits then follow.
+      out.u = controller_->brakingInput(in.u_act);
+      out.q_dot = joints.ok() ? controller_->jointVelocities(out.u, joints.q(2))
+                              : Eigen::VectorXd::Zero(static_cast<Eigen::Index>(joint_names_.size()));
+      out.min_safety_h = std::numeric_limits<double>::infinity();
       out.error = enabled_ ? error : "disabled";
       if (!error.empty()) NODELET_WARN_THROTTLE(1.0, "cbf %s: %s: braking", params_.robot.c_str(), error.c_str());
     } else {

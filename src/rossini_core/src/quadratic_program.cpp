@@ -15,7 +15,7 @@ namespace {
 
 c_float clampInf(double v) { return std::isinf(v) ? (v > 0 ? OSQP_INFTY : -OSQP_INFTY) : v; }
 
-/// Column-compressed storage of a fixed pattern (optionally its upper triangle only); values() refills it.
+/// Column-compressed storage of a fixed pattern (optionally its upper triangle only); load() refills its values.
 struct Csc {
   std::vector<c_float> x;
   std::vector<c_int> i, p;
