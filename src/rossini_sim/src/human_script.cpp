@@ -42,6 +42,15 @@ double optionalPositive(const Field& f, const char* key, double fallback) {
   return fallback;
 }
 
+/// walk_to and stand: `arms: relax` (default, they hang) or `hold` (the wrists keep their place on the body).
+bool readHoldArms(const Field& f) {
+  const auto arms = f.optional("arms");
+  if (!arms) return false;
+  const std::string v = arms->str();
+  if (v != "hold" && v != "relax") arms->fail("must be hold or relax (got '" + v + "')");
+  return v == "hold";
+}
+
 HumanSegment readSegment(const Field& f, std::size_t index, const HumanScriptContext& context) {
   HumanSegment s;
   s.index = index;
@@ -60,9 +69,10 @@ HumanSegment readSegment(const Field& f, std::size_t index, const HumanScriptCon
   switch (s.type) {
     case Type::WalkTo:
     case Type::Leave:
-      f.allowKeys({"type", "point", "speed"});
+      f.allowKeys({"type", "point", "speed", "arms"});
       s.point = floorPoint(f["point"]);
       s.speed = f["speed"].positive();
+      s.hold_arms = readHoldArms(f);
       break;
     case Type::Reach: {
       f.allowKeys({"type", "wrist", "point", "speed"});
@@ -95,8 +105,9 @@ HumanSegment readSegment(const Field& f, std::size_t index, const HumanScriptCon
       break;
     }
     case Type::Stand:
-      f.allowKeys({"type", "duration"});
+      f.allowKeys({"type", "duration", "arms"});
       s.duration = f["duration"].positive();
+      s.hold_arms = readHoldArms(f);
       break;
     case Type::Approach:
       f.allowKeys({"type", "link", "speed", "stop_distance"});

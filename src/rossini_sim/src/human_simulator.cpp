@@ -143,8 +143,10 @@ void HumanSimulator::step(double dt, const LinkLookup& links) {
   switch (seg.type) {
     case Type::WalkTo:
     case Type::Leave:
-      relaxWrist(left, dt);
-      relaxWrist(right, dt);
+      if (!seg.hold_arms) {
+        relaxWrist(left, dt);
+        relaxWrist(right, dt);
+      }
       if (walkToward(seg.point, seg.speed, 0.0, dt)) finishSegment();
       break;
     case Type::Reach: {
@@ -186,8 +188,10 @@ void HumanSimulator::step(double dt, const LinkLookup& links) {
       break;
     }
     case Type::Stand:
-      relaxWrist(left, dt);
-      relaxWrist(right, dt);
+      if (!seg.hold_arms) {
+        relaxWrist(left, dt);
+        relaxWrist(right, dt);
+      }
       segment_time_ += dt;
       if (segment_time_ >= seg.duration) finishSegment();
       break;

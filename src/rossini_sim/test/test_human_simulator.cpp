@@ -189,6 +189,33 @@ TEST(HumanSimulator, ReachMovesTheWristAndKeepsLimbLengths) {
   EXPECT_EQ(sim.capsules().size(), model.capsules.size());
 }
 
+TEST(HumanSimulator, HeldArmsKeepTheWristOnTheBodyWhileStandingAndWalking) {
+  // Reach, hold 1 s, carry 1 m along +x (facing it), then stand with the arms relaxed.
+  const std::string path = writeScript("hold",
+                                       "start: {position: [0.0, 0.0], yaw: 0.0}\nsegments:\n"
+                                       "  - {type: reach, wrist: r, point: [0.35, -0.2, 1.15], speed: 0.5}\n"
+                                       "  - {type: stand, duration: 1.0, arms: hold}\n"
+                                       "  - {type: walk_to, point: [1.0, 0.0], speed: 0.5, arms: hold}\n"
+                                       "  - {type: stand, duration: 2.0}\n");
+  HumanSimulator sim(humanModel(), HumanScript::load(path, context()), context().areas);
+  const std::size_t wrist = sim.model().jointIndex("r_wrist");
+  for (int i = 0; i < 240 * 6 && sim.segmentIndex() < 3; ++i) {
+    sim.step(1.0 / 240.0, kNoLinks);
+    if (sim.segmentIndex() >= 1) {
+      const Vec3 w = sim.jointPositions()[wrist];
+      ASSERT_NEAR(w.z(), 1.15, 1e-9) << "held wrist dropped at t " << sim.time();
+      ASSERT_NEAR(w.y(), -0.2, 1e-9);
+      ASSERT_NEAR(w.x() - sim.position().x(), 0.35, 1e-9) << "held wrist left the body at t " << sim.time();
+    }
+  }
+  ASSERT_EQ(sim.segmentIndex(), 3u);
+  EXPECT_NEAR(sim.position().x(), 1.0, 1e-9);
+  playToEnd(sim, kNoLinks);
+  EXPECT_LT(sim.jointPositions()[wrist].z(), 1.0) << "relaxed, the wrist should hang again";
+  const auto bad = writeScript("bad_arms", std::string(kHeader) + "  - {type: stand, duration: 1, arms: up}\n");
+  EXPECT_THROW(HumanScript::load(bad, context()), rossini_core::DescriptionError);
+}
+
 TEST(HumanSimulator, ApproachStopsAtTheStopDistanceAndTouchReachesTheLink) {
   const Vec3 link(0.3, 0.0, 1.2);
   const HumanSimulator::LinkLookup links = [&](const std::string& name) {

@@ -54,6 +54,7 @@ struct HumanSegment {
   WristMotion motion;              ///< work_at
   std::string link;                ///< approach, touch: robot link frame "<robot>/<link>"
   double stop_distance = 0.0;      ///< [m] approach: horizontal distance to the link at which the human stops
+  bool hold_arms = false;          ///< walk_to, leave, stand: the wrists keep their place on the body (carrying)
 };
 
 /// Segments the human plays when the robot starts a given task (only with human_sim's ~follow_tasks, where the

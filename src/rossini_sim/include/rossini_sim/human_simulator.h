@@ -48,6 +48,7 @@ class HumanSimulator {
 
   double time() const { return time_; }  ///< [s] since the start of the script
   bool finished() const { return segment_ >= script_.segments.size(); }
+  const HumanScript& script() const { return script_; }  ///< the script being played (after any replacement)
   std::size_t segmentIndex() const { return segment_; }  ///< current segment (== size when finished)
   /// Time [s] at which each finished segment ended, in script order.
   const std::vector<double>& segmentEndTimes() const { return end_times_; }

@@ -266,7 +266,17 @@ class HumanSimNode {
     const auto lookup = [this](const std::string& link) { return linkPosition(link); };
     // One tracker measurement per simulated step, stamped with its own measurement time.
     for (long i = 0; i < steps; ++i) {
+      const std::size_t segment = sim_->segmentIndex();
       sim_->step(dt, lookup);
+      if (sim_->segmentIndex() != segment) {
+        // Progress for people and for the command scripts timed against the human script (launch/cbf/).
+        const double t = (last_step_ + ros::Duration((i + 1) * dt)).toSec();
+        if (sim_->finished())
+          ROS_INFO("human_sim: t %.3f s: the script has ended", t);
+        else
+          ROS_INFO("human_sim: t %.3f s: segment %zu (%s) starts", t, sim_->segmentIndex(),
+                   rossini_sim::segmentTypeName(sim_->script().segments[sim_->segmentIndex()].type).c_str());
+      }
       Measurement m;
       m.stamp = last_step_ + ros::Duration((i + 1) * dt);
       m.positions = sim_->jointPositions();
