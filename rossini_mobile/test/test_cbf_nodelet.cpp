@@ -1,11 +1,13 @@
 /// rostest (cbf_nodelet.test): the CBF nodelet on ROS, driven in lock step (this node is the clock) with a
 /// simulated MiR100 + UR10e (rossini_sim::RobotSimulator at 500 Hz) and a scripted operator who leads it, on the
 /// mobile_cbf cell: it follows him within R(t) and keeps every link d_safe from him; R follows its topic at the
-/// bounded rate; stale capsules, a NaN joint state and the enable service make it brake, and it resumes.
+/// bounded rate; stale capsules, a NaN joint state and the enable service make it brake, and it resumes; a CbfMode
+/// centres the sphere on the end effector (the operator guides it) and sets the weights, a bad one is refused.
 #include "cbf_operator.h"
 
 #include <rossini_core/description.h>
 #include <rossini_msgs/CapsuleArray.h>
+#include <rossini_msgs/CbfMode.h>
 #include <rossini_msgs/CbfState.h>
 #include <rossini_msgs/HumanSkeleton.h>
 #include <rossini_ros/capsules.h>
@@ -24,6 +26,8 @@
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
+#include <cstdint>
+#include <cstdio>
 #include <limits>
 #include <memory>
 #include <mutex>
@@ -52,6 +56,7 @@ class Lockstep {
     shells_pub_ = nh_.advertise<rossini_msgs::CapsuleArray>(rossini_ros::topics::kHumanShells, 10);
     skeleton_pub_ = nh_.advertise<rossini_msgs::HumanSkeleton>(rossini_ros::topics::kHumanSkeleton, 10);
     radius_pub = nh_.advertise<std_msgs::Float64>(rossini_ros::topics::kCbfRadius, 10, true);
+    mode_pub = nh_.advertise<rossini_msgs::CbfMode>(rossini_ros::topics::kCbfMode, 10, true);
     command_sub_ = nh_.subscribe<std_msgs::Float64MultiArray>(
         rossini_ros::topics::velocityCommand("arm"), 100,
         [this](const std_msgs::Float64MultiArray::ConstPtr& m) {
@@ -155,7 +160,7 @@ class Lockstep {
 
   std::optional<rossini_sim::RobotSimulator> sim;
   rossini_msgs::CbfState::ConstPtr state;  ///< the last cycle's
-  ros::Publisher radius_pub;
+  ros::Publisher radius_pub, mode_pub;
   Vec3 at = Vec3::Zero();  ///< [m] the operator's floor point
 
  private:
@@ -278,6 +283,84 @@ TEST_F(CbfNodelet, TheEnableServiceStopsAndResumesIt) {
   ASSERT_TRUE(ros::service::call(rossini_ros::topics::kCbfEnable, on));
   ASSERT_TRUE(c.cycle());
   EXPECT_TRUE(c.state->enabled && c.state->ok) << c.state->error;
+}
+
+rossini_msgs::CbfMode mode(const std::string& name, std::uint8_t centre, double base_weight, double arm_weight,
+                           bool orientation) {
+  rossini_msgs::CbfMode m;
+  m.orientation = orientation;
+  m.name = name;
+  m.centre = centre;
+  m.base_weight = base_weight;
+  m.arm_weight = arm_weight;
+  return m;
+}
+
+Vec3 vec(const geometry_msgs::Point& p) { return Vec3(p.x, p.y, p.z); }
+
+TEST_F(CbfNodelet, AModeCentresTheSphereOnTheEndEffectorAndTheOperatorGuidesIt) {
+  Lockstep& c = *cell_;
+  std_msgs::Float64 radius;
+  radius.data = 0.15;
+  c.radius_pub.publish(radius);
+  c.mode_pub.publish(mode("guide", rossini_msgs::CbfMode::CENTRE_END_EFFECTOR, 1.0, 0.01, false));
+  bool anchored = false;
+  for (int k = 0; k < 100 && !anchored; ++k) {
+    ASSERT_TRUE(c.cycle());
+    anchored = c.state->mode == "guide";
+  }
+  ASSERT_TRUE(anchored) << "the mode did not arrive within 100 cycles";
+  EXPECT_EQ(c.state->centre, rossini_msgs::CbfMode::CENTRE_END_EFFECTOR);
+  EXPECT_LT(c.state->follow_distance, 1e-9) << "the sphere is not centred on the end effector when the mode starts";
+  const Vec3 offset = vec(c.state->follow_center) - vec(c.state->follow_joint);
+  for (int k = 0; k < 3000 && std::abs(c.state->radius - 0.15) > 1e-9; ++k) ASSERT_TRUE(c.cycle());
+  ASSERT_NEAR(c.state->radius, 0.15, 1e-9);
+  // He moves his hand (he steps 0.3 m away along +x in 1.5 s): the end effector goes with it, the base (w_b >> w_m)
+  // stays. W is small against the slack weights (beta = 1): with w_m = 1 the follow slack was as cheap as moving the
+  // arm and the end effector trailed 5 cm outside R.
+  const Vec3 ee0 = vec(c.state->end_effector);
+  double worst_follow = -1e9, max_base = 0.0, worst_safety = 1e9;
+  for (int k = 0; k < 1000; ++k) {
+    ASSERT_TRUE(c.cycle(k < 750 ? Vec3(0.2, 0.0, 0.0) : Vec3::Zero())) << "cycle " << k;
+    ASSERT_TRUE(c.state->ok) << c.state->error;
+    ASSERT_LT((vec(c.state->follow_center) - vec(c.state->follow_joint) - offset).norm(), 1e-9)
+        << "the centre does not move with the follow joint";
+    worst_follow = std::max(worst_follow, c.state->follow_distance - c.state->radius);
+    max_base = std::max(max_base, c.baseSpeed());
+    worst_safety = std::min(worst_safety, c.safetyMargin());
+  }
+  const double moved = (vec(c.state->end_effector) - ee0).norm();
+  std::printf(
+      "guided: end effector moved %.3f m, max |ee - centre| - R %.4f m, max base speed %.4f, min distance - "
+      "d_safe %.4f m\n",
+      moved, worst_follow, max_base, worst_safety);
+  EXPECT_GT(moved, 0.3 - 0.15 - 0.02) << "the end effector did not follow his hand (0.3 m, R 0.15 m)";
+  EXPECT_LE(worst_follow, 0.02);
+  EXPECT_LT(max_base, 0.02) << "the base moved with w_b >> w_m";
+  EXPECT_GE(worst_safety, -0.005);
+  // A mode with a weight of 0 is refused: the mode stays.
+  c.mode_pub.publish(mode("bad", rossini_msgs::CbfMode::CENTRE_FOLLOW_JOINT, 0.0, 1.0, true));
+  for (int k = 0; k < 50; ++k) ASSERT_TRUE(c.cycle());
+  EXPECT_EQ(c.state->mode, "guide");
+  // Switched off and on again, guiding resumes from where the end effector is.
+  std_srvs::SetBool off, on;
+  off.request.data = false;
+  on.request.data = true;
+  ASSERT_TRUE(ros::service::call(rossini_ros::topics::kCbfEnable, off));
+  for (int k = 0; k < 250; ++k) ASSERT_TRUE(c.cycle(Vec3(0.2, 0.0, 0.0)));
+  EXPECT_GT(c.state->follow_distance, 0.03) << "off, the end effector should have stayed behind his hand";
+  ASSERT_TRUE(ros::service::call(rossini_ros::topics::kCbfEnable, on));
+  ASSERT_TRUE(c.cycle());
+  EXPECT_TRUE(c.state->enabled && c.state->ok) << c.state->error;
+  EXPECT_LT(c.state->follow_distance, 1e-9) << "not re-centred on the end effector after switching on";
+  // Back to the wrist, R 0.8.
+  radius.data = 0.8;
+  c.radius_pub.publish(radius);
+  for (int k = 0; k < 2000 && std::abs(c.state->radius - 0.8) > 1e-9; ++k) ASSERT_TRUE(c.cycle());
+  c.mode_pub.publish(mode("follow", rossini_msgs::CbfMode::CENTRE_FOLLOW_JOINT, 1.0, 1.0, true));
+  for (int k = 0; k < 50; ++k) ASSERT_TRUE(c.cycle());
+  EXPECT_EQ(c.state->mode, "follow");
+  EXPECT_LT((vec(c.state->follow_center) - vec(c.state->follow_joint)).norm(), 1e-12);
 }
 
 }  // namespace

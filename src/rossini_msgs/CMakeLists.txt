@@ -5,6 +5,7 @@ find_package(catkin REQUIRED COMPONENTS message_generation std_msgs geometry_msg
 
 add_message_files(FILES
   Capsule.msg
+  CbfMode.msg
   CbfState.msg
   CapsuleArray.msg
   HumanCommand.msg

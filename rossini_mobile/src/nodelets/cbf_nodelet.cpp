@@ -1,12 +1,14 @@
 /// rossini_mobile/CbfNodelet: the CBF-QP controller of thesis section 6.2 (rossini_mobile::CbfController) on ROS.
 /// One control cycle per joint state of its robot: it reads the operator's capsules (the perception shells), the
 /// joint of his skeleton the follow sphere is centred on, and R(t) (a topic, followed at a bounded rate), steps the
-/// controller and publishes the chain-joint velocity command and a CbfState. Stale or bad input, a failed QP, or
-/// the controller switched off (service): the robot brakes at its acceleration limits (the core's braking
-/// command) and CbfState says why. Parameters: rossini_mobile/README.md.
+/// controller and publishes the chain-joint velocity command and a CbfState. A CbfMode (topic) moves the sphere's
+/// centre to the end effector (the operator guides it: the centre then moves with his joint) and sets the weights
+/// W. Stale or bad input, a failed QP, or the controller switched off (service): the robot brakes at its
+/// acceleration limits (the core's braking command) and CbfState says why. Parameters: rossini_mobile/README.md.
 #include <rossini_core/description.h>
 #include <rossini_mobile/cbf_controller.h>
 #include <rossini_msgs/CapsuleArray.h>
+#include <rossini_msgs/CbfMode.h>
 #include <rossini_msgs/CbfState.h>
 #include <rossini_msgs/HumanSkeleton.h>
 #include <rossini_ros/capsules.h>
@@ -25,6 +27,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <memory>
 #include <mutex>
@@ -60,7 +63,8 @@ class CbfNodelet : public nodelet::Nodelet {
       const rossini_core::RobotModel model = rossini_core::loadRobotModel(params_.description_dir, instance.model);
       if (!pnh.hasParam("period")) params_.cbf.period = 1.0 / model.control_rate;
       controller_ = std::make_unique<CbfController>(model, params_.cbf);
-      root_from_world_ = instance.base_pose.isometry().inverse();
+      world_from_root_ = instance.base_pose.isometry();
+      root_from_world_ = world_from_root_.inverse();
       frame_ = cell.frame;
       joint_names_ = controller_->chain().jointNames();
     } catch (const std::exception& e) {
@@ -73,6 +77,7 @@ class CbfNodelet : public nodelet::Nodelet {
     state_pub_ = nh.advertise<rossini_msgs::CbfState>(rossini_ros::topics::kCbfState, 50);
     enable_srv_ = nh.advertiseService(rossini_ros::topics::kCbfEnable, &CbfNodelet::onEnable, this);
     radius_sub_ = nh.subscribe(rossini_ros::topics::kCbfRadius, 10, &CbfNodelet::onRadius, this);
+    mode_sub_ = nh.subscribe(rossini_ros::topics::kCbfMode, 10, &CbfNodelet::onMode, this);
     shells_sub_ = nh.subscribe(rossini_ros::topics::kHumanShells, 1, &CbfNodelet::onShells, this,
                                ros::TransportHints().tcpNoDelay());
     skeleton_sub_ = nh.subscribe(rossini_ros::topics::kHumanSkeleton, 1, &CbfNodelet::onSkeleton, this,
@@ -127,7 +132,11 @@ class CbfNodelet : public nodelet::Nodelet {
 
   bool onEnable(std_srvs::SetBool::Request& req, std_srvs::SetBool::Response& res) {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (req.data && !enabled_) controller_->reset();  // warm starts from before the pause are no start
+    if (req.data && !enabled_) {
+      controller_->reset();  // warm starts from before the pause are no start
+      // Guiding resumes from where the end effector is now, not from where the operator's hand moved meanwhile.
+      if (centre_ == rossini_msgs::CbfMode::CENTRE_END_EFFECTOR) anchor_pending_ = true;
+    }
     enabled_ = req.data;
     res.success = true;
     res.message = enabled_ ? "CBF controller enabled" : "CBF controller disabled: the robot brakes and holds";
@@ -142,6 +151,33 @@ class CbfNodelet : public nodelet::Nodelet {
       return;
     }
     radius_wanted_ = msg->data;
+  }
+
+  void onMode(const rossini_msgs::CbfMode::ConstPtr& msg) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const auto refuse = [&](const std::string& why) {
+      NODELET_ERROR("cbf %s: refused mode '%s' on %s: %s; the mode stays '%s'", params_.robot.c_str(),
+                    msg->name.c_str(), rossini_ros::topics::kCbfMode.c_str(), why.c_str(), mode_.c_str());
+    };
+    if (msg->centre != rossini_msgs::CbfMode::CENTRE_FOLLOW_JOINT &&
+        msg->centre != rossini_msgs::CbfMode::CENTRE_END_EFFECTOR)
+      return refuse("unknown centre " + std::to_string(msg->centre));
+    CbfOptions options = controller_->options();
+    options.base_weight = msg->base_weight;
+    options.arm_weight = msg->arm_weight;
+    try {
+      controller_->setOptions(options);
+    } catch (const std::invalid_argument& e) {
+      return refuse(e.what());
+    }
+    mode_ = msg->name;
+    centre_ = msg->centre;
+    tasks_.orientation = msg->orientation;
+    anchor_pending_ = centre_ == rossini_msgs::CbfMode::CENTRE_END_EFFECTOR;
+    NODELET_INFO("cbf %s: mode '%s': centre %s, w_b %g, w_m %g, orientation CBF %s", params_.robot.c_str(),
+                 mode_.c_str(),
+                 centre_ == rossini_msgs::CbfMode::CENTRE_END_EFFECTOR ? "on the end effector" : "on the follow joint",
+                 options.base_weight, options.arm_weight, tasks_.orientation ? "on" : "off");
   }
 
   void onShells(const rossini_msgs::CapsuleArray::ConstPtr& msg) {
@@ -223,13 +259,32 @@ class CbfNodelet : public nodelet::Nodelet {
       }
       in.human.radius = radius_;
       in.human.radius_rate = radius_rate;
+      in.tasks = tasks_;
       error = humanAt(now, in.human);
     }
 
     rossini_msgs::CbfState::Ptr state(new rossini_msgs::CbfState);
+    state->follow_distance = std::numeric_limits<double>::quiet_NaN();
+    if (error.empty()) {
+      const Vec3 joint = in.human.follow_center, ee = controller_->endEffector(in.q);
+      if (centre_ == rossini_msgs::CbfMode::CENTRE_END_EFFECTOR) {
+        if (anchor_pending_) {
+          anchor_offset_ = ee - joint;
+          anchor_pending_ = false;
+        }
+        in.human.follow_center = joint + anchor_offset_;  // moves with the joint (its velocity stays the joint's)
+      }
+      state->end_effector = rossini_ros::toPoint(world_from_root_ * ee);
+      state->follow_center = rossini_ros::toPoint(world_from_root_ * in.human.follow_center);
+      state->follow_joint = rossini_ros::toPoint(world_from_root_ * joint);
+      state->follow_distance = (ee - in.human.follow_center).norm();
+    }
+
     state->header.stamp = now;
     state->header.frame_id = frame_;
     state->enabled = enabled_;
+    state->mode = mode_;
+    state->centre = centre_;
     state->radius = radius_;
     state->radius_rate = radius_rate;
     CbfOutput out;
@@ -247,15 +302,6 @@ class CbfNodelet : public nodelet::Nodelet {
       out = controller_->step(in);
       state->solve_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       if (!out.ok) NODELET_WARN_THROTTLE(1.0, "cbf %s: %s: braking", params_.robot.c_str(), out.error.c_str());
-      const Vec3 ee = root_from_world_.inverse() * controller_->endEffector(in.q);
-      const Vec3 centre = root_from_world_.inverse() * in.human.follow_center;
-      state->end_effector.x = ee.x();
-      state->end_effector.y = ee.y();
-      state->end_effector.z = ee.z();
-      state->follow_center.x = centre.x();
-      state->follow_center.y = centre.y();
-      state->follow_center.z = centre.z();
-      state->follow_distance = (ee - centre).norm();
     }
     last_u_ = out.u;
     state->ok = out.ok;
@@ -280,7 +326,7 @@ class CbfNodelet : public nodelet::Nodelet {
 
   Params params_;
   std::unique_ptr<CbfController> controller_;
-  Eigen::Isometry3d root_from_world_ = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d root_from_world_ = Eigen::Isometry3d::Identity(), world_from_root_ = Eigen::Isometry3d::Identity();
   std::string frame_;
   std::vector<std::string> joint_names_;
   std::mutex mutex_;
@@ -288,10 +334,15 @@ class CbfNodelet : public nodelet::Nodelet {
   rossini_msgs::HumanSkeleton::ConstPtr skeleton_;
   double radius_ = 0.8, radius_wanted_ = 0.8;
   bool enabled_ = true;
+  std::string mode_;  ///< the CbfMode in force ("" : the parameters' weights, centred on the follow joint)
+  std::uint8_t centre_ = rossini_msgs::CbfMode::CENTRE_FOLLOW_JOINT;
+  CbfTasks tasks_;                     ///< the mode's (orientation); follow and manipulability always on
+  bool anchor_pending_ = false;        ///< the next cycle with valid input takes the end effector as the centre
+  Vec3 anchor_offset_ = Vec3::Zero();  ///< [m] centre - follow joint, in the root frame
   ros::Time last_stamp_;
   Eigen::VectorXd last_u_;
   ros::Publisher command_pub_, state_pub_;
-  ros::Subscriber radius_sub_, shells_sub_, skeleton_sub_, joint_sub_;
+  ros::Subscriber radius_sub_, mode_sub_, shells_sub_, skeleton_sub_, joint_sub_;
   ros::ServiceServer enable_srv_;
 };
 

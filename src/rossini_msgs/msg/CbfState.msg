@@ -4,11 +4,14 @@ Header header                    # stamp = the joint state's
 bool enabled                     # false: switched off (~enable service); the robot brakes and holds
 bool ok                          # false: bad or stale input, or a failed QP; the robot brakes (see error)
 string error
+string mode                      # the CbfMode's name in force ("" until one arrived)
+uint8 centre                     # its CbfMode centre
 float64 radius                   # [m] R(t) of the follow sphere (6.22)
 float64 radius_rate              # [m/s] dR/dt
 geometry_msgs/Point end_effector # [m]
-geometry_msgs/Point follow_center  # [m] the operator's joint the sphere is centred on
-float64 follow_distance          # [m] |end_effector - follow_center|
+geometry_msgs/Point follow_center  # [m] the sphere's centre: the follow joint, or where the mode anchored it
+geometry_msgs/Point follow_joint # [m] the operator's follow joint (x_H of 6.22)
+float64 follow_distance          # [m] |end_effector - follow_center|, also while braking (NaN: no robot or operator)
 float64 h_follow                 # [m] R - follow_distance
 float64 h_orientation            # [m]
 float64 h_manipulability         # [-]

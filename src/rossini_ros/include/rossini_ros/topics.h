@@ -77,6 +77,8 @@ inline const std::string kUnholdService = "/execution/unhold";
 inline const std::string kCbfState = "/mobile/cbf_state";    ///< rossini_msgs/CbfState, one per control cycle
 inline const std::string kCbfRadius = "/mobile/cbf_radius";  ///< std_msgs/Float64 [m]: the R(t) wanted
 inline const std::string kCbfEnable = "/mobile/cbf_enable";  ///< std_srvs/SetBool: switch the controller on/off
+inline const std::string kCbfMode =
+    "/mobile/cbf_mode";  ///< rossini_msgs/CbfMode: centre and weights (latched by the sender)
 
 // ---- snapshots (rossini_snapshot); config/default.rviz and the Python test checkers spell these out
 inline const std::string kSnapshotService = "/snapshot/render";  ///< rossini_msgs/Snapshot
