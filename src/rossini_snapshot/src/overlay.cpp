@@ -28,6 +28,15 @@ std::string join(const std::set<std::string>& items) {
 std::vector<std::string> overlayLines(const OverlayState& state) {
   std::vector<std::string> lines;
   lines.push_back("t = " + fixed(state.sim_time, 3) + " s");
+  if (state.cbf) {
+    const CbfOverlay& c = *state.cbf;
+    lines.push_back(std::string("CBF-QP ") + (c.enabled ? "on" : "off") + " | mode " + (c.mode.empty() ? "-" : c.mode));
+    lines.push_back("R = " + fixed(c.radius, 2) + " m | |x_ee - centre| = " +
+                    (std::isfinite(c.distance) ? fixed(c.distance, 3) + " m" : std::string("n/a")));
+    lines.push_back("min h_s = " +
+                    (std::isfinite(c.min_safety_h) ? fixed(c.min_safety_h, 3) + " m" : std::string("n/a")));
+    if (!state.human_task && state.robot_tasks.empty() && !state.alpha && !state.d_min) return lines;
+  }
 
   std::string human = "n/a";
   if (state.human_task) human = state.human_task->empty() ? "-" : *state.human_task;

@@ -132,6 +132,7 @@ SnapshotRenderer::SnapshotRenderer(const Params& params, ros::NodeHandle nh)
   service_ = nh_.advertiseService(topics::kSnapshotService, &SnapshotRenderer::onSnapshot, this);
   subscribers_.push_back(nh_.subscribe(topics::kScalingState, 10, &SnapshotRenderer::onScalingState, this));
   subscribers_.push_back(nh_.subscribe(topics::kSeparation, 10, &SnapshotRenderer::onSeparation, this));
+  subscribers_.push_back(nh_.subscribe(topics::kCbfState, 1, &SnapshotRenderer::onCbfState, this));
   subscribers_.push_back(nh_.subscribe(topics::kHumanTask, 10, &SnapshotRenderer::onHumanTask, this));
   subscribers_.push_back(nh_.subscribe(topics::kTaskEvents, 100, &SnapshotRenderer::onTaskEvent, this));
   spinner_ = std::make_unique<ros::AsyncSpinner>(1, &queue_);
@@ -235,6 +236,11 @@ void SnapshotRenderer::onSeparation(const rossini_msgs::Separation::ConstPtr& ms
   overlay_.d_min = msg->min_distance;
   overlay_.separation_valid = msg->valid;
   overlay_.stop = msg->stop;
+}
+
+void SnapshotRenderer::onCbfState(const rossini_msgs::CbfState::ConstPtr& msg) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  overlay_.cbf = CbfOverlay{msg->enabled != 0, msg->mode, msg->radius, msg->follow_distance, msg->min_safety_h};
 }
 
 void SnapshotRenderer::onHumanTask(const std_msgs::String::ConstPtr& msg) {

@@ -43,6 +43,27 @@ TEST(Overlay, LinesWithState) {
   EXPECT_EQ(flagged[3], "d_min = inf (no human) [invalid] [STOP]");
 }
 
+TEST(Overlay, LinesOfACbfController) {
+  rs::OverlayState s;
+  s.sim_time = 14.2;
+  s.cbf = rs::CbfOverlay{true, "pick", 0.15, 0.0812, 0.2131};
+  const auto lines = rs::overlayLines(s);
+  ASSERT_EQ(lines.size(), 4u);
+  EXPECT_EQ(lines[1], "CBF-QP on | mode pick");
+  EXPECT_EQ(lines[2], "R = 0.15 m | |x_ee - centre| = 0.081 m");
+  EXPECT_EQ(lines[3], "min h_s = 0.213 m");
+  s.cbf->enabled = false;
+  s.cbf->distance = std::numeric_limits<double>::quiet_NaN();
+  s.cbf->min_safety_h = std::numeric_limits<double>::infinity();
+  s.alpha = 0.5;  // with an execution layer too, both
+  const auto both = rs::overlayLines(s);
+  ASSERT_EQ(both.size(), 7u);
+  EXPECT_EQ(both[1], "CBF-QP off | mode pick");
+  EXPECT_EQ(both[2], "R = 0.15 m | |x_ee - centre| = n/a");
+  EXPECT_EQ(both[3], "min h_s = n/a");
+  EXPECT_EQ(both[5], "alpha = 0.50");
+}
+
 TEST(Overlay, DrawsInTheTopLeftCornerOnly) {
   QImage image(320, 240, QImage::Format_RGB32);
   image.fill(QColor(10, 200, 10));

@@ -9,6 +9,7 @@
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <ros/spinner.h>
+#include <rossini_msgs/CbfState.h>
 #include <rossini_msgs/ScalingState.h>
 #include <rossini_msgs/Separation.h>
 #include <rossini_msgs/Snapshot.h>
@@ -102,6 +103,7 @@ class SnapshotRenderer : public QObject {
   bool onSnapshot(rossini_msgs::Snapshot::Request& req, rossini_msgs::Snapshot::Response& res);
   void onScalingState(const rossini_msgs::ScalingState::ConstPtr& msg);
   void onSeparation(const rossini_msgs::Separation::ConstPtr& msg);
+  void onCbfState(const rossini_msgs::CbfState::ConstPtr& msg);
   void onHumanTask(const std_msgs::String::ConstPtr& msg);
   void onTaskEvent(const rossini_msgs::TaskEvent::ConstPtr& msg);
 
