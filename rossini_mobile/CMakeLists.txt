@@ -15,8 +15,8 @@ catkin_package(
   CATKIN_DEPENDS rossini_core rossini_msgs rossini_ros roscpp nodelet sensor_msgs std_msgs std_srvs
 )
 
-# ROS-free core: the CBF-QP controller of thesis section 6.2
-add_library(rossini_mobile_core src/cbf_controller.cpp)
+# ROS-free core: the CBF-QP controller of thesis section 6.2, the tubes of cubes of section 6.1
+add_library(rossini_mobile_core src/cbf_controller.cpp src/cube_tube.cpp)
 target_include_directories(rossini_mobile_core PUBLIC include)
 target_link_libraries(rossini_mobile_core ${rossini_core_LIBRARIES})
 
@@ -32,16 +32,24 @@ add_dependencies(cbf_controller rossini_mobile_nodelets)
 add_executable(bench_cbf bench/bench_cbf.cpp)
 target_link_libraries(bench_cbf rossini_mobile_core)
 target_compile_definitions(bench_cbf PRIVATE ROSSINI_DESCRIPTION_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../rossini_description")
+add_executable(bench_cube_tube bench/bench_cube_tube.cpp)
+target_link_libraries(bench_cube_tube rossini_mobile_core)
+target_compile_definitions(bench_cube_tube PRIVATE ROSSINI_DESCRIPTION_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../rossini_description")
 
 install(TARGETS rossini_mobile_core rossini_mobile_nodelets ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(TARGETS cbf_controller RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+# The experiment driver of the transport of section 6.2.5 (launch/cbf.launch)
+catkin_install_python(PROGRAMS scripts/cbf_transport.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   set(MOBILE_TEST_DEFINITIONS ROSSINI_DESCRIPTION_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../rossini_description")
   rossini_add_gtest(test_cbf_controller test/test_cbf_controller.cpp LIBRARIES rossini_mobile_core
+    DEFINITIONS ${MOBILE_TEST_DEFINITIONS})
+  rossini_add_gtest(test_cube_tube test/test_cube_tube.cpp LIBRARIES rossini_mobile_core
     DEFINITIONS ${MOBILE_TEST_DEFINITIONS})
   find_package(rossini_sim REQUIRED)  # the closed-loop tests integrate the commands with the simulated robot
   find_package(rostest REQUIRED)

@@ -26,4 +26,5 @@
   <test_depend>rossini_execution</test_depend>
   <test_depend>rossini_perception</test_depend>
   <test_depend>rossini_snapshot</test_depend>
+  <test_depend>rossini_mobile</test_depend>
 </package>

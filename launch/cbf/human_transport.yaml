@@ -1,0 +1,26 @@
+# The operator of the collaborative transport (thesis 6.2.5, launch/cbf.launch; schema: src/rossini_sim/README.md).
+# The thesis gives the phases (Fig. 6.12), not the motions, so these are ASSUMED. launch/cbf/commands.yaml is timed against
+# this script (variation 0: every run is the same; human_sim logs when each segment starts). Reach targets beyond his
+# arm are clamped into reach by the simulator.
+start: {position: [1.5, -0.5], yaw: 0.0}
+seed: 1
+variation: 0.0
+segments:
+  - {type: stand, duration: 2.0}                               # the controller is off
+  - {type: walk_to, point: [2.0, 0.5], speed: 0.6}             # he walks off; the robot stays (off)
+  - {type: stand, duration: 2.5}                               # switched on, the base catches up
+  - {type: walk_to, point: [2.6, 1.15], speed: 0.5}            # to the load: the base follows (Fig. 6.12a) ...
+  - {type: walk_to, point: [3.6, 1.3], speed: 0.5}             # ... along the pick table, so it trails at the load's near end
+  - {type: walk_to, point: [3.6, 1.45], speed: 0.3}            # he faces the table at the load's far end
+  - {type: stand, duration: 1.0}                               # the sphere moves to the end effector (pick)
+  - {type: reach, wrist: r, point: [3.7, 2.05, 0.8], speed: 0.12}     # he guides the gripper toward the load (6.12b)
+  - {type: stand, duration: 1.5, arms: hold}
+  - {type: reach, wrist: r, point: [3.5, 1.8, 0.85], speed: 0.3}     # controller off: he takes his end (6.12c)
+  - {type: stand, duration: 1.5, arms: hold}
+  - {type: reach, wrist: r, point: [3.5, 1.8, 1.05], speed: 0.1}     # both lift (6.12d)
+  - {type: stand, duration: 4.0, arms: hold}                   # R grows, the sphere goes back to his wrist
+  - {type: walk_to, point: [5.95, -1.25], speed: 0.5, arms: hold}     # carry to the place table, the base follows (6.12e-f)
+  - {type: stand, duration: 2.0, arms: hold}
+  - {type: reach, wrist: r, point: [5.9, -1.65, 0.80], speed: 0.1}    # both place (6.12g)
+  - {type: stand, duration: 2.0, arms: hold}                   # placed: the controller goes off
+  - {type: walk_to, point: [6.6, -0.4], speed: 0.6}            # he lets go and steps back (6.12h)
