@@ -5,20 +5,21 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra)
 
-find_package(catkin REQUIRED COMPONENTS rossini_core rossini_msgs rossini_ros rossini_description roscpp nodelet
+find_package(catkin REQUIRED COMPONENTS rossini_core rossini_execution rossini_msgs rossini_ros rossini_description roscpp
+  nodelet
   pluginlib sensor_msgs std_msgs std_srvs)
 include_directories(SYSTEM ${catkin_INCLUDE_DIRS})
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES rossini_mobile_core rossini_mobile_nodelets
-  CATKIN_DEPENDS rossini_core rossini_msgs rossini_ros roscpp nodelet sensor_msgs std_msgs std_srvs
+  CATKIN_DEPENDS rossini_core rossini_execution rossini_msgs rossini_ros roscpp nodelet sensor_msgs std_msgs std_srvs
 )
 
-# ROS-free core: the CBF-QP controller of thesis section 6.2, the tubes of cubes of section 6.1
-add_library(rossini_mobile_core src/cbf_controller.cpp src/cube_tube.cpp)
+# ROS-free core: the CBF-QP controller of thesis section 6.2, the tubes of cubes and the optimizer of section 6.1
+add_library(rossini_mobile_core src/cbf_controller.cpp src/cube_tube.cpp src/predictable_optimizer.cpp)
 target_include_directories(rossini_mobile_core PUBLIC include)
-target_link_libraries(rossini_mobile_core ${rossini_core_LIBRARIES})
+target_link_libraries(rossini_mobile_core ${rossini_core_LIBRARIES} ${rossini_execution_LIBRARIES})
 
 # Nodelet (thin ROS wrapper) and the same in a process of its own
 add_library(rossini_mobile_nodelets src/nodelets/cbf_nodelet.cpp)
@@ -35,6 +36,9 @@ target_compile_definitions(bench_cbf PRIVATE ROSSINI_DESCRIPTION_DIR="${CMAKE_CU
 add_executable(bench_cube_tube bench/bench_cube_tube.cpp)
 target_link_libraries(bench_cube_tube rossini_mobile_core)
 target_compile_definitions(bench_cube_tube PRIVATE ROSSINI_DESCRIPTION_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../rossini_description")
+add_executable(bench_predictable bench/bench_predictable.cpp)
+target_link_libraries(bench_predictable rossini_mobile_core)
+target_compile_definitions(bench_predictable PRIVATE ROSSINI_DESCRIPTION_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../rossini_description")
 
 install(TARGETS rossini_mobile_core rossini_mobile_nodelets ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
@@ -50,6 +54,8 @@ if(CATKIN_ENABLE_TESTING)
   rossini_add_gtest(test_cbf_controller test/test_cbf_controller.cpp LIBRARIES rossini_mobile_core
     DEFINITIONS ${MOBILE_TEST_DEFINITIONS})
   rossini_add_gtest(test_cube_tube test/test_cube_tube.cpp LIBRARIES rossini_mobile_core
+    DEFINITIONS ${MOBILE_TEST_DEFINITIONS})
+  rossini_add_gtest(test_predictable_optimizer test/test_predictable_optimizer.cpp LIBRARIES rossini_mobile_core
     DEFINITIONS ${MOBILE_TEST_DEFINITIONS})
   find_package(rossini_sim REQUIRED)  # the closed-loop tests integrate the commands with the simulated robot
   find_package(rostest REQUIRED)

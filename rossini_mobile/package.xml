@@ -12,6 +12,7 @@
 
   <buildtool_depend>catkin</buildtool_depend>
   <depend>rossini_core</depend>
+  <depend>rossini_execution</depend>
   <depend>rossini_msgs</depend>
   <depend>rossini_ros</depend>
   <depend>rossini_description</depend>
