@@ -9,6 +9,8 @@
 #include <rossini_core/kinematics.h>
 #include <rossini_core/path.h>
 #include <rossini_core/ssm.h>
+#include <rossini_execution/dynamic_planner.h>
+#include <rossini_execution/execution_controller.h>
 #include <rossini_execution/time_parametrization.h>
 
 #include <gtest/gtest.h>
@@ -338,7 +340,19 @@ struct Approach {
   double held_travel = 0.0;  ///< [m] the platform's net displacement while the operator stands, 2.5-5.5 s
   double deviation = 0.0;    ///< [m] the largest distance of a control point from its nominal path
   int relaxed = 0;           ///< cycles whose acceleration rows were dropped
+  double tool_path = 0.0;    ///< [m] the length of tool0's path until the arrival
 };
+
+/// The operator of the approach: walks from (2.0, -2.0) to (2.0, -0.5) in 1 s from t = 0.5 s, stands until 6 s,
+/// walks away in 1 s; returns its position and velocity.
+std::pair<Vec3, Vec3> approachingOperator(double t) {
+  const double in_t = std::clamp(t - 0.5, 0.0, 1.0), out_t = std::clamp(t - 6.0, 0.0, 1.0);
+  return {Vec3(2.0, -2.0 + 1.5 * in_t - 1.5 * out_t, 0.0), Vec3(0.0,
+                                                                (t > 0.5 && t < 1.5)   ? 1.5
+                                                                : (t > 6.0 && t < 7.0) ? -1.5
+                                                                                       : 0.0,
+                                                                0.0)};
+}
 
 Approach runApproach(double lambda_h) {
   const Scene& s = Scene::get();
@@ -347,11 +361,11 @@ Approach runApproach(double lambda_h) {
   Approach r;
   Eigen::Vector2d held_from = Eigen::Vector2d::Zero();
   for (double t = 0.0; t < 15.0; t += dt) {
-    // Walks from (2.0, -2.0) to (2.0, -0.5) in 1 s from t = 0.5 s, stands until 6 s, walks away in 1 s.
-    const double in_t = std::clamp(t - 0.5, 0.0, 1.0), out_t = std::clamp(t - 6.0, 0.0, 1.0);
-    const Vec3 where(2.0, -2.0 + 1.5 * in_t - 1.5 * out_t, 0.0);
-    const Vec3 velocity(0.0, (t > 0.5 && t < 1.5) ? 1.5 : (t > 6.0 && t < 7.0) ? -1.5 : 0.0, 0.0);
+    const auto [where, velocity] = approachingOperator(t);
+    const Eigen::VectorXd q_before = opt.virtualState();
     const PredictableOutput out = opt.step(withHuman(s.reference(t), where, velocity));
+    if (r.arrival < 0.0)
+      r.tool_path += (s.chain.tipPose(out.q_v).translation() - s.chain.tipPose(q_before).translation()).norm();
     EXPECT_FALSE(out.stopped) << "t = " << t << ": " << out.reason;
     r.relaxed += out.acceleration_relaxed ? 1 : 0;
     for (std::size_t i = 0; i < out.points.size(); ++i) {
@@ -367,14 +381,62 @@ Approach runApproach(double lambda_h) {
   return r;
 }
 
-TEST(PredictableOptimizer, AConfidentOperatorIsPassedAnUnconfidentOneWaitedFor) {
-  const Approach confident = runApproach(0.5), unconfident = runApproach(0.05);
+/// The same operator and path with chapter 3's flexible execution layer (ExecutionController: the scaling of (3.16)
+/// with its ISO rows and protective stop, no replanning, the shells as its only human input), on the ideal kinematic
+/// robot that the optimizer assumes (q <- q + dt qd_cmd).
+Approach runChapter3() {
+  const Scene& s = Scene::get();
+  const double dt = 0.002;
+  rossini_execution::ExecutionControllerOptions o;
+  o.limits.qd_max = s.chain.velocityLimits();
+  o.limits.qd_min = -o.limits.qd_max;
+  o.limits.qdd_max = s.qdd_max;
+  o.limits.qdd_min = -s.qdd_max;
+  o.limits.T_r = dt;
+  o.ssm = rossini_core::ssmPreset("table4_3");
+  o.use_separation = false;
+  rossini_execution::ExecutionController controller(s.chain, Eigen::Isometry3d::Identity(), o);
+  rossini_execution::JointTrajectory trajectory;
+  trajectory.mergeAt(0.0, s.plan.trajectory);
+  controller.follow(trajectory);
+  Approach r;
+  Eigen::VectorXd q = s.qi, q_dot = Eigen::VectorXd::Zero(s.qi.size());
+  for (double t = 0.0; t < 15.0; t += dt) {
+    const auto [where, velocity] = approachingOperator(t);
+    const PredictableInput human = withHuman(PredictableInput{}, where, velocity);
+    rossini_execution::ControlInputs in;
+    in.time = t;
+    in.q = q;
+    in.q_dot = q_dot;
+    in.shells = rossini_execution::HumanShells{t, true, "", human.human, human.human_velocities};
+    const rossini_execution::ControlOutput out = controller.step(in);
+    EXPECT_TRUE(out.hold_reason.empty()) << "t = " << t << ": " << out.hold_reason;
+    const Eigen::VectorXd q_next = q + dt * out.q_dot_cmd;
+    if (r.arrival < 0.0)
+      r.tool_path += (s.chain.tipPose(q_next).translation() - s.chain.tipPose(q).translation()).norm();
+    q = q_next;
+    q_dot = out.q_dot_cmd;
+    if (r.arrival < 0.0 && (q - s.qf).cwiseAbs().maxCoeff() < 0.01) r.arrival = t;
+  }
+  return r;
+}
+
+TEST(PredictableOptimizer, AConfidentOperatorIsPassedAnUnconfidentOneAndChapter3WaitFor) {
+  const Approach confident = runApproach(0.5), unconfident = runApproach(0.05), chapter3 = runChapter3();
   for (const auto& [name, r] : {std::pair<const char*, const Approach&>{"confident (lambda_h 0.5 m)", confident},
                                 {"unconfident (lambda_h 0.05 m)", unconfident}})
     std::printf(
-        "%s: within 0.01 of q_f after %.2f s, platform moved %.3f m while the operator stood (2.5-5.5 s), "
-        "largest deviation %.3f m, %d cycles without the acceleration rows\n",
-        name, r.arrival, r.held_travel, r.deviation, r.relaxed);
+        "%s: within 0.01 of q_f after %.2f s, tool0 path %.2f m, platform moved %.3f m while the operator "
+        "stood (2.5-5.5 s), largest deviation %.3f m, %d cycles without the acceleration rows\n",
+        name, r.arrival, r.tool_path, r.held_travel, r.deviation, r.relaxed);
+  std::printf(
+      "chapter 3 (no replanning): within 0.01 of q_f after %.2f s, tool0 path %.2f m (thesis, Table 6.1 with "
+      "its replanning: chapter 3 6.63 m / 19.79 s, proposed 3.83 m / 12.66 s)\n",
+      chapter3.arrival, chapter3.tool_path);
+  ASSERT_GT(chapter3.arrival, 0.0);
+  // Chapter 3 without replanning waits for the operator to leave (6-7 s); the confident operator is passed.
+  EXPECT_GT(chapter3.arrival, 6.0);
+  EXPECT_LT(confident.arrival, chapter3.arrival - 2.0);
   ASSERT_GT(confident.arrival, 0.0);
   ASSERT_GT(unconfident.arrival, 0.0);
   // The confident operator's robot slides past inside its large cubes; the unconfident one's cubes leave no way
