@@ -480,8 +480,11 @@ PredictablePlan makePredictablePlan(const rossini_core::KinematicChain& chain, c
   const double duration = plan.trajectory->duration();
   for (double t = 0.0; t < duration; t += sample_period) samples.push_back(plan.trajectory->position(t));
   samples.push_back(plan.trajectory->position(duration));
-  for (std::size_t c : capsules)
-    plan.points.push_back({c, buildCubeTube(capsuleCentrePath(chain, c, samples), obstacles, tube_options)});
+  for (std::size_t c : capsules) {
+    CubeTubeOptions o = tube_options;
+    o.clearance += chain.linkCapsules().at(c).radius;
+    plan.points.push_back({c, buildCubeTube(capsuleCentrePath(chain, c, samples), obstacles, o)});
+  }
   return plan;
 }
 

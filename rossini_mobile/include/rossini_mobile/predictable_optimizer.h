@@ -207,8 +207,10 @@ struct PredictablePlan {
 
 /// Alg. 9 lines 3-4 for a collision-free joint path (line 2, e.g. the RRT-Connect planner of chapter 3): the
 /// time-optimal trajectory along it (TOPP-RA under the chain's velocity limits and `qdd_max`, corners blended within
-/// `blend` [rad]), sampled every `sample_period` [s], and around each listed capsule's centre path its tube. Throws
-/// what BlendedPath, TimedPath and buildCubeTube throw (a path through an obstacle names it).
+/// `blend` [rad]), sampled every `sample_period` [s], and around each listed capsule's centre path its tube, whose
+/// cubes keep tube_options.clearance + that capsule's radius from the obstacles (so the link, not only its centre,
+/// stays free while its centre is in a cube). Throws what BlendedPath, TimedPath and buildCubeTube throw (a path
+/// through an obstacle names it).
 PredictablePlan makePredictablePlan(const rossini_core::KinematicChain& chain, const std::vector<Eigen::VectorXd>& path,
                                     const Eigen::VectorXd& qdd_max, const std::vector<std::size_t>& capsules,
                                     const std::vector<ObstacleBox>& obstacles, const CubeTubeOptions& tube_options,

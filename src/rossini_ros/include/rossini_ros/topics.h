@@ -79,6 +79,13 @@ inline const std::string kCbfRadius = "/mobile/cbf_radius";  ///< std_msgs/Float
 inline const std::string kCbfEnable = "/mobile/cbf_enable";  ///< std_srvs/SetBool: switch the controller on/off
 inline const std::string kCbfMode =
     "/mobile/cbf_mode";  ///< rossini_msgs/CbfMode: centre and weights (latched by the sender)
+/// sensor_msgs/JointState: the goal q_f of the predictable planner of section 6.1 (rossini_mobile/PredictableNodelet),
+/// every chain joint by name
+inline const std::string kPredictableGoal = "/mobile/predictable_goal";
+inline const std::string kPredictableState =
+    "/mobile/predictable_state";  ///< rossini_msgs/PredictableState, one per control cycle
+/// std_msgs/Float64 [m]: lambda_h for the next plan (the operator's confidence: large = confident)
+inline const std::string kPredictableLambda = "/mobile/predictable_lambda";
 
 // ---- snapshots (rossini_snapshot); config/default.rviz and the Python test checkers spell these out
 inline const std::string kSnapshotService = "/snapshot/render";  ///< rossini_msgs/Snapshot
