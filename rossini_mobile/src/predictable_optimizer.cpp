@@ -280,6 +280,8 @@ void PredictableOptions::validate() const {
   if (!(std::isfinite(cube_margin) && cube_margin >= 0.0)) bad("cube_margin", "must be >= 0 [m]");
   if (!(std::isfinite(cube_horizon) && cube_horizon >= period)) bad("cube_horizon", "must be >= period [s]");
   if (max_qp_solves < 1) bad("max_qp_solves", "must be >= 1");
+  if (velocity_limits.size() && (!velocity_limits.allFinite() || (velocity_limits.array() <= 0.0).any()))
+    bad("velocity_limits", "must be finite and > 0");
   ssm.validate();
 }
 
@@ -302,6 +304,9 @@ PredictableOptimizer::PredictableOptimizer(rossini_core::KinematicChain chain,
       throw std::invalid_argument("predictable optimizer: control point " + std::to_string(i) + " (" +
                                   chain_.linkCapsules()[points_[i].capsule].link + ") has an empty tube");
   }
+  if (options_.velocity_limits.size() == 0) options_.velocity_limits = chain_.velocityLimits();
+  if (static_cast<std::size_t>(options_.velocity_limits.size()) != n)
+    throw std::invalid_argument("predictable optimizer: velocity_limits must have " + std::to_string(n) + " entries");
   if (static_cast<std::size_t>(qdd_max_.size()) != n || !qdd_max_.allFinite() || (qdd_max_.array() <= 0.0).any())
     throw std::invalid_argument("predictable optimizer: " + std::to_string(n) +
                                 " acceleration limits > 0 are required, one per joint");
@@ -360,7 +365,7 @@ PredictableOutput PredictableOptimizer::step(const PredictableInput& in) {
   const std::string refused = checkInput(in);
   if (!refused.empty()) return stop(refused);
   const double dt = options_.period;
-  const Eigen::VectorXd& v_max = chain_.velocityLimits();
+  const Eigen::VectorXd& v_max = options_.velocity_limits;
 
   TubeQp& p = problem_;
   // (6.11) with qd^v = the last input (the model qd = u of (6.1)); the attracting sign, see the header.
@@ -470,12 +475,12 @@ std::size_t capsuleIndex(const rossini_core::KinematicChain& chain, const std::s
 PredictablePlan makePredictablePlan(const rossini_core::KinematicChain& chain, const std::vector<Eigen::VectorXd>& path,
                                     const Eigen::VectorXd& qdd_max, const std::vector<std::size_t>& capsules,
                                     const std::vector<ObstacleBox>& obstacles, const CubeTubeOptions& tube_options,
-                                    double blend, double sample_period) {
+                                    double blend, double sample_period, const Eigen::VectorXd& qd_max) {
   if (!(std::isfinite(sample_period) && sample_period > 0.0))
     throw std::invalid_argument("predictable plan: sample_period must be > 0 [s]");
   PredictablePlan plan;
-  plan.trajectory = std::make_shared<const rossini_execution::TimedPath>(
-      rossini_execution::TimedPath::compute(rossini_core::BlendedPath(path, blend), chain.velocityLimits(), qdd_max));
+  plan.trajectory = std::make_shared<const rossini_execution::TimedPath>(rossini_execution::TimedPath::compute(
+      rossini_core::BlendedPath(path, blend), qd_max.size() ? qd_max : chain.velocityLimits(), qdd_max));
   std::vector<Eigen::VectorXd> samples;
   const double duration = plan.trajectory->duration();
   for (double t = 0.0; t < duration; t += sample_period) samples.push_back(plan.trajectory->position(t));
@@ -494,6 +499,19 @@ PredictableInput nominalInput(const rossini_execution::TimedPath& trajectory, do
   in.q_des = trajectory.position(std::min(std::max(t, 0.0), end));
   in.qd_des = t < end ? trajectory.velocity(std::max(t, 0.0)) : Eigen::VectorXd::Zero(in.q_des.size());
   return in;
+}
+
+BoxLimits boxLimits(const rossini_core::RobotModel& model, const rossini_core::KinematicChain& chain) {
+  BoxLimits b{chain.velocityLimits(), model.accelerationLimits()};
+  if (model.kind == rossini_core::RobotKind::Omni && model.base && b.velocity.size() >= 2) {
+    const double v = model.base->max_linear_velocity / std::sqrt(2.0),
+                 a = model.base->max_linear_acceleration / std::sqrt(2.0);
+    for (Eigen::Index j = 0; j < 2; ++j) {
+      b.velocity(j) = std::min(b.velocity(j), v);
+      b.acceleration(j) = std::min(b.acceleration(j), a);
+    }
+  }
+  return b;
 }
 
 }  // namespace rossini_mobile

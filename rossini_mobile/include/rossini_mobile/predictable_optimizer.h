@@ -120,7 +120,9 @@ struct PredictableOptions {
   /// [s] h >= period: the cube rows hold x_i^v + h J_i u, the position after h at this input (h = period: (6.5) as
   /// printed; see the file comment).
   double cube_horizon = 0.002;
-  int max_qp_solves = 64;                                                 ///< branch-and-bound budget per cycle (QPs)
+  int max_qp_solves = 64;  ///< branch-and-bound budget per cycle (QPs)
+  /// per joint [m/s | rad/s] of the velocity box; empty: the chain's limits (see boxLimits for a mobile base)
+  Eigen::VectorXd velocity_limits;
   rossini_core::SsmParameters ssm = rossini_core::ssmPreset("table4_3");  ///< for beta_rh of (3.14)
   rossini_core::QpSettings qp{1e-7, 1e-7, 4000, 0.0, true};
   /// Throws std::invalid_argument naming the first bad field.
@@ -214,7 +216,18 @@ struct PredictablePlan {
 PredictablePlan makePredictablePlan(const rossini_core::KinematicChain& chain, const std::vector<Eigen::VectorXd>& path,
                                     const Eigen::VectorXd& qdd_max, const std::vector<std::size_t>& capsules,
                                     const std::vector<ObstacleBox>& obstacles, const CubeTubeOptions& tube_options,
-                                    double blend = 0.05, double sample_period = 0.01);
+                                    double blend = 0.05, double sample_period = 0.01,
+                                    const Eigen::VectorXd& qd_max = Eigen::VectorXd());
+
+/// Per-joint limits whose box keeps a robot within all its limits.
+struct BoxLimits {
+  Eigen::VectorXd velocity;      ///< [m/s | rad/s]
+  Eigen::VectorXd acceleration;  ///< [m/s^2 | rad/s^2]
+};
+/// The chain's velocity and the model's acceleration limits, with an omnidirectional base's x and y (the first two
+/// chain joints) each at most its norm bounds / sqrt(2): the base (and rossini_sim::RobotSimulator) bounds the norm
+/// of its linear velocity and acceleration, which a box of the norm per axis exceeds along a diagonal (by sqrt(2)).
+BoxLimits boxLimits(const rossini_core::RobotModel& model, const rossini_core::KinematicChain& chain);
 
 /// The nominal input of one cycle at time t [s] from the start of `trajectory`: q_des(t), qd_des(t) (at rest after
 /// its end), no operator.

@@ -80,6 +80,8 @@ class PredictableNodelet : public nodelet::Nodelet {
         throw std::runtime_error("parameter " + pnh.resolveName("low_level_gain") +
                                  " must be >= 0 and below 1 / period (it would overshoot every cycle)");
       chain_ = std::make_unique<rossini_core::KinematicChain>(model_->chain());
+      limits_ = boxLimits(*model_, *chain_);
+      params_.optimizer.velocity_limits = limits_.velocity;
       for (const std::string& link : params_.control_points) capsules_.push_back(capsuleIndex(*chain_, link));
       world_from_root_ = instance.base_pose.isometry();
       root_from_world_ = world_from_root_.inverse();
@@ -218,8 +220,8 @@ class PredictableNodelet : public nodelet::Nodelet {
       waypoints = path.waypoints.size();
       CubeTubeOptions tubes = params_.tubes;
       tubes.max_edge = lambda_h;
-      plan = makePredictablePlan(*chain_, path.waypoints, model_->accelerationLimits(), capsules_, obstacles_, tubes,
-                                 params_.blend);
+      plan = makePredictablePlan(*chain_, path.waypoints, limits_.acceleration, capsules_, obstacles_, tubes,
+                                 params_.blend, 0.01, limits_.velocity);
       // The blended corners leave the checked polyline: q_des itself is checked (unpadded) every 10 ms.
       const rossini_execution::CollisionChecker unpadded(*chain_, world_from_root_, static_geometry_, 0.0);
       for (double t = 0.0; t <= plan.trajectory->duration() + 0.005; t += 0.01) {
@@ -229,8 +231,7 @@ class PredictableNodelet : public nodelet::Nodelet {
           return refuseGoal("the timed trajectory is not free at t = " + std::to_string(t) + " s: " + why);
         }
       }
-      optimizer =
-          std::make_unique<PredictableOptimizer>(*chain_, plan.points, model_->accelerationLimits(), params_.optimizer);
+      optimizer = std::make_unique<PredictableOptimizer>(*chain_, plan.points, limits_.acceleration, params_.optimizer);
       optimizer->reset(start);
     } catch (const std::exception& e) {
       std::lock_guard<std::mutex> lock(mutex_);
@@ -322,7 +323,7 @@ class PredictableNodelet : public nodelet::Nodelet {
           const double jc = out.iso[k].jacobian.dot(correction);
           if (jc > 1e-12) scale = std::min(scale, std::max(0.0, out.iso[k].v_max - out.toward_human[k]) / jc);
         }
-        const Eigen::VectorXd& limit = chain_->velocityLimits();
+        const Eigen::VectorXd& limit = limits_.velocity;
         command = (out.u + scale * correction).cwiseMax(-limit).cwiseMin(limit);
         state->reference.assign(out.u.data(), out.u.data() + out.u.size());
         finished_ =
@@ -365,6 +366,7 @@ class PredictableNodelet : public nodelet::Nodelet {
   Params params_;
   std::unique_ptr<rossini_core::RobotModel> model_;
   std::unique_ptr<rossini_core::KinematicChain> chain_;
+  BoxLimits limits_;  ///< the velocity and acceleration box (an omni base's x, y: norm bounds / sqrt 2)
   std::unique_ptr<rossini_execution::CollisionChecker> checker_;
   std::vector<rossini_core::GeometrySpec> static_geometry_;
   std::vector<ObstacleBox> obstacles_;
