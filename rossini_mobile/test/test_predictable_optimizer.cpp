@@ -204,9 +204,10 @@ struct Scene {
   }
 };
 
-PredictableOptimizer makeOptimizer(double lambda_h, PredictableOptions o = {}) {
+PredictableOptimizer makeOptimizer(double lambda_h) {
   const Scene& s = Scene::get();
-  PredictableOptimizer opt(s.chain, s.tubes(lambda_h), s.qdd_max, o);
+  static const PredictableOptions defaults;
+  PredictableOptimizer opt(s.chain, s.tubes(lambda_h), s.qdd_max, defaults);
   opt.reset(s.qi);
   return opt;
 }
