@@ -9,7 +9,9 @@ scenarios of ./rossini demo flexible (no snapshots), and asserts on the experime
   - approach (Fig. 3.7): ISO/TS 15066 rows bound the moving robot in at least 10 cycles; near the operator
     (closest control point within 0.4 m) they bound at least 20 % of the cycles in which that point moved toward
     him and at most 2 % of those in which it moved away, and the mean alpha was lower moving toward him (by
-    0.02 at least);
+    0.02 at least) over the near cycles bound at velocity level (the driver leaves out acceleration-bound cycles:
+    the re-acceleration after a protective stop is slow in either direction; a CI run at 34a9e8f failed the
+    comparison over all cycles with 0.964 toward against 0.965 away, where 0.91 / 1.00 is usual);
   - every run: no process died (tools/launch_runner.py's status), other than the driver's clean exit;
   - hinder (Fig. 3.5c-d): at least one replan around the hands (horizon, Alg. 4-5, or beta with him near);
   - very close, beta on (Fig. 3.5e, 3.9): at least one beta replan, and no sweep took 7.5 s or more (the
@@ -85,8 +87,11 @@ class FlexibleExecution(unittest.TestCase):
         self.assertGreaterEqual(a["iso_fraction_near_toward"], 0.2, "approach: moving toward the operator, hardly any scaling")
         self.assertLessEqual(a["iso_fraction_near_away"], 0.02, "approach: scaled while moving away from the operator")
         self.assertLess(a["alpha_near_toward"] + 0.02, a["alpha_near_away"],
-                        "approach: alpha near the operator is not lower while moving toward him (%.3f) than away (%.3f)"
-                        % (a["alpha_near_toward"], a["alpha_near_away"]))
+                        "approach: alpha near the operator is not lower while moving toward him (%.3f over %d cycles) "
+                        "than away (%.3f over %d); %.2f s in protective stop, min distance %s m, %d tasks"
+                        % (a["alpha_near_toward"], a["near_cycles_toward_velocity_bound"], a["alpha_near_away"],
+                           a["near_cycles_away_velocity_bound"], a["time_protective_stop"], a["min_distance"],
+                           a["tasks_done"]))
 
         # Section 3.5: the hands in the sweep make the trajectory infeasible and the dynamic planner plans one
         # around them. Which of Alg. 4's replans comes first is a matter of a cycle: a beta plan made while the

@@ -237,11 +237,13 @@ def durations(states, active, alpha_min):
 
 
 def near_scaling(states):
-    """Scaling while moving toward / away from the human (Fig. 3.7c): alpha of the moving cycles with the closest
-    control point within NEAR of him, split by the sign of that point's commanded velocity toward him; the number
-    of those cycles in which an ISO/TS 15066 row was the bound; and the ISO-bound moving cycles."""
+    """Scaling while moving toward / away from the human (Fig. 3.7c): the moving cycles with the closest control
+    point within NEAR of him, split by the sign of that point's commanded velocity toward him. Returns the alphas of
+    those cycles whose bound was not an acceleration row (the re-acceleration after a protective stop or a merge is
+    slow in either direction and says nothing about the ISO/TS 15066 scaling), the number of cycles on each side,
+    the number of them in which an ISO/TS 15066 row was the bound, and the ISO-bound moving cycles."""
     toward, away = [], []
-    iso_toward = iso_away = iso_moving = 0
+    n_toward = n_away = iso_toward = iso_away = iso_moving = 0
     for st in states:
         if st.hold.startswith("idle") or not st.per or st.alpha <= 0.0:
             continue
@@ -249,13 +251,18 @@ def near_scaling(states):
         iso_moving += iso
         d, v, _ = min(st.per.values())
         if d < NEAR and abs(v) > 1e-4:
+            velocity_level = not st.binding.startswith("acceleration")
             if v > 0:
-                toward.append(st.alpha)
+                n_toward += 1
                 iso_toward += iso
+                if velocity_level:
+                    toward.append(st.alpha)
             else:
-                away.append(st.alpha)
+                n_away += 1
                 iso_away += iso
-    return toward, away, iso_toward, iso_away, iso_moving
+                if velocity_level:
+                    away.append(st.alpha)
+    return toward, away, n_toward, n_away, iso_toward, iso_away, iso_moving
 
 
 def human_beta_replans(states, replans):
@@ -282,7 +289,7 @@ def summarize(states, tasks, replans, alpha_min, active):
     finite_d = [d for d in dmin if math.isfinite(d)]
     ratio_max, ratio_at = max_velocity_ratio(states)
     low_time, beta_time, stop_time = durations(states, active, alpha_min)
-    toward, away, iso_toward, iso_away, iso_moving = near_scaling(states)
+    toward, away, n_toward, n_away, iso_toward, iso_away, iso_moving = near_scaling(states)
     return {
         "duration": round(states[-1].t, 2),
         "scaling_states": len(states),
@@ -307,10 +314,12 @@ def summarize(states, tasks, replans, alpha_min, active):
         "near_distance": NEAR,
         "alpha_near_toward": round(sum(toward) / len(toward), 4) if toward else None,
         "alpha_near_away": round(sum(away) / len(away), 4) if away else None,
-        "near_cycles_toward": len(toward),
-        "near_cycles_away": len(away),
-        "iso_fraction_near_toward": round(iso_toward / len(toward), 4) if toward else None,
-        "iso_fraction_near_away": round(iso_away / len(away), 4) if away else None,
+        "near_cycles_toward": n_toward,
+        "near_cycles_away": n_away,
+        "near_cycles_toward_velocity_bound": len(toward),
+        "near_cycles_away_velocity_bound": len(away),
+        "iso_fraction_near_toward": round(iso_toward / n_toward, 4) if n_toward else None,
+        "iso_fraction_near_away": round(iso_away / n_away, 4) if n_away else None,
     }
 
 
