@@ -12,8 +12,10 @@
 #     goes from (0.87, 0.17, 0.80) to (3.66, 0.97, 0.77), so its z stays about the same, as in Fig. 6.7.
 #     The straight-line distance is 2.9 m,
 #     against the 3.83 m path reported for the proposed method.
-#   - the two OptiTrack-tracked obstacles are 0.4 x 0.4 x 1.2 m boxes next to the straight path. For the Table 6.1
-#     comparison with chapter 3 the thesis removed them: drop static_geometry obstacle_* for that run.
+#   - the two OptiTrack-tracked obstacles are 0.4 x 0.4 x 1.2 m boxes on either side of the straight path, which stays
+#     free with the planner's 0.1 m padding (0.22 m to spare; session 17 moved them there: with obstacle_1 at y = 0.35
+#     the seeded RRT-Connect path went round it via y = 2.4 m, 6.6 m of base travel that the path simplification
+#     kept). They narrow the tubes. For the Table 6.1 comparison with chapter 3 the thesis removed them.
 #   - the operator (right wrist tracked, 7 OptiTrack Prime^x at 240 Hz in the thesis) stands in the "human area"
 #     (dark red ellipse of Fig. 6.7) beside the path. Here the RS4 uses four corner depth cameras.
 #   - UR10e at 500 Hz, MPO-500 at 50 Hz, MILP solved with Gurobi in about 2.5 ms with 4 control points,
@@ -31,8 +33,8 @@ robots:
     home: [0.000, 0.000, 0.000, 0.000, -1.200, 1.600, -1.970, -1.570, 0.000]   # q_i
 
 static_geometry:
-  - {id: obstacle_1, type: box, size: [0.4, 0.4, 1.2], pose: {xyz: [1.6, 0.35, 0.6], rpy: [0, 0, 0]}}
-  - {id: obstacle_2, type: box, size: [0.4, 0.4, 1.2], pose: {xyz: [2.6, -0.9, 0.6], rpy: [0, 0, 0]}}
+  - {id: obstacle_1, type: box, size: [0.4, 0.4, 1.2], pose: {xyz: [1.6, 1.15, 0.6], rpy: [0, 0, 0]}}
+  - {id: obstacle_2, type: box, size: [0.4, 0.4, 1.2], pose: {xyz: [2.2, -1.0, 0.6], rpy: [0, 0, 0]}}
 
 areas:   # (assumed)
   - {id: 1, name: "start (q_i)", access: shared, min: [-0.8, -0.8, 0.0], max: [1.3, 0.9, 2.0]}

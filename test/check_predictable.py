@@ -1,0 +1,73 @@
+#!/usr/bin/python3
+"""rostest checker of the section 6.1.4 experiments (test/predictable.test at the repository root): runs
+launch/predictable.launch twice, with a confident operator (lambda_h 0.3 m, large cubes) and an unconfident one
+(lambda_h 0.05 m), the operator of launch/predictable/operator_approach.yaml, each in a roslaunch of its own on its own
+loopback port, and asserts on the driver's summary.json (rossini_mobile/scripts/predictable_experiment.py):
+  - every run: the robot reached q_f within ~duration, no process died, the ISO/TS 15066 rows (3.14) of every
+    control point were kept on every cycle (the speed toward the operator at most v_max, ratio <= 1 + 1e-3), the
+    operator constrained the robot (at least 5 ISO-bound cycles), no control point farther from its nominal path
+    than a cube's diagonal (sqrt(3) lambda_h), and no cycle stopped for bad input after the goal;
+  - confident against unconfident (Fig. 6.4-6.6): the confident robot deviates from its path and keeps going
+    (arrives at least 0.5 s sooner; measured 5.12 s against 6.59 s in session 17), the unconfident one stays
+    within its small cubes (deviation at most sqrt(3) 0.05 m).
+
+Parameters (private): ~launch, ~runner, ~out, ~duration (sim s after the goal), ~timeout (wall s per run), ~port.
+"""
+import json
+import math
+import os
+import sys
+import unittest
+
+import rospy
+import rostest
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from system_run import run_launch  # noqa: E402
+
+CONFIDENT, UNCONFIDENT = 0.3, 0.05   # [m] lambda_h
+MIN_GAIN = 0.5                       # [s] the confident robot's lead at q_f
+
+
+class Predictable(unittest.TestCase):
+    def run_one(self, name, lambda_h):
+        out = os.path.join(self.out, name)
+        args = ["out:=" + out, "lambda_h:=%s" % lambda_h, "duration:=%s" % self.duration]
+        _, died = run_launch(self.runner, self.launch, out, self.port + self.runs, self.timeout, "predictable_experiment",
+                             args, outputs=("summary.json",))
+        self.runs += 1
+        path = os.path.join(out, "summary.json")
+        self.assertTrue(os.path.exists(path), "%s: no summary.json within %.0f s wall; see %s/launch.log"
+                        % (name, self.timeout, out))
+        with open(path) as f:
+            s = json.load(f)
+        rospy.loginfo("check_predictable: %s: %s", name, json.dumps(s, sort_keys=True))
+        self.assertEqual(died, [], "%s: processes died; see %s/launch.log" % (name, out))
+        self.assertTrue(s["finished"], "%s: q_f not reached within %.0f s after the goal" % (name, self.duration))
+        self.assertLessEqual(s["max_iso_ratio"], 1.0 + 1e-3, "%s: a link faster toward the operator than v_max at "
+                             "t = %s s" % (name, s["max_iso_ratio_at"]))
+        self.assertGreaterEqual(s["iso_bound_cycles"], 5, "%s: the operator hardly constrained the robot" % name)
+        self.assertLessEqual(s["max_path_deviation"], math.sqrt(3.0) * lambda_h + 1e-3,
+                             "%s: a control point left its cubes (deviation %.3f m, lambda_h %.2f m)"
+                             % (name, s["max_path_deviation"], lambda_h))
+        self.assertEqual([e for e in s["errors"] if e != "no goal yet"], [], "%s: stopped for %s" % (name, s["errors"]))
+        return s
+
+    def test_section_6_1_4(self):
+        self.launch = rospy.get_param("~launch")
+        self.runner = rospy.get_param("~runner")
+        self.out = rospy.get_param("~out")
+        self.duration = float(rospy.get_param("~duration", 20.0))
+        self.timeout = float(rospy.get_param("~timeout", 150.0))
+        self.port = int(rospy.get_param("~port", 11520))
+        self.runs = 0
+        c = self.run_one("confident", CONFIDENT)
+        u = self.run_one("unconfident", UNCONFIDENT)
+        self.assertLess(c["time_to_goal"] + MIN_GAIN, u["time_to_goal"],
+                        "the confident robot (%.2f s) is not faster to q_f than the unconfident one (%.2f s)"
+                        % (c["time_to_goal"], u["time_to_goal"]))
+
+
+if __name__ == "__main__":
+    rospy.init_node("check_predictable")
+    rostest.rosrun("rossini_system", "check_predictable", Predictable, sys.argv)
