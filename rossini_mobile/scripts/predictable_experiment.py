@@ -22,24 +22,20 @@ import os
 import sys
 import threading
 import time
-from xml.etree import ElementTree
 
 import rospy
 import yaml
 from sensor_msgs.msg import JointState
 from rossini_msgs.msg import PredictableState
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from cbf_transport import chain_joints  # noqa: E402  (the URDF's moving joints, one rule for both drivers)
+
 # Topic names: rossini_ros/topics.h (kPredictableState, kPredictableGoal, kJointStates).
 STATE_TOPIC = "/mobile/predictable_state"
 GOAL_TOPIC = "/mobile/predictable_goal"
 JOINTS_TOPIC = "/joint_states"
 STILL = 1e-3   # [m/s, rad/s] a command below this on every joint is "stopped"
-
-
-def chain_joints(urdf):
-    """The URDF's moving joints in file order (mpo500_ur10e: base_x, base_y, base_yaw, the arm)."""
-    root = ElementTree.fromstring(urdf)
-    return [j.get("name") for j in root.iter("joint") if j.get("type") != "fixed"]
 
 
 def task_goal(cell_file, task):
