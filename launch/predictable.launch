@@ -11,6 +11,8 @@
      the simulator's skeleton tracker stands in for (tracker_noise 0.5 mm). -->
 <launch>
   <arg name="human_script" default="$(dirname)/predictable/operator_approach.yaml"/>
+  <arg name="controller" default="predictable" doc="predictable (section 6.1) | flexible (chapter 3's execution layer, for Table 6.1)"/>
+  <arg name="obstacles" default="true" doc="false: the planners ignore obstacle_1 and obstacle_2 (the thesis removed them for Table 6.1)"/>
   <arg name="lambda_h" default="0.3" doc="[m] the largest cube edge: 0.3 confident, 0.05 unconfident"/>
   <arg name="duration" default="20.0" doc="[s] sim time after the goal at most (the driver exits at q_f)"/>
   <arg name="real_time_factor" default="1.0"/>
@@ -35,15 +37,31 @@
     <arg name="monitor" value="false"/>
     <arg name="scene" value="false"/>
   </include>
-  <node pkg="nodelet" type="nodelet" name="predictable"
+  <arg name="ignored_geometry" value="$(eval '[]' if str(obstacles).lower() == 'true' else '[obstacle_1, obstacle_2]')"/>
+  <node if="$(eval controller == 'predictable')" pkg="nodelet" type="nodelet" name="predictable"
         args="load rossini_mobile/PredictableNodelet sim_sensing_manager" output="screen">
+    <rosparam param="ignore_static_geometry" subst_value="true">$(arg ignored_geometry)</rosparam>
     <param name="cell_file" value="$(arg cell_file)"/>
     <param name="robot" value="arm"/>
     <param name="lambda_h" value="$(arg lambda_h)"/>
     <param name="planner_seed" value="1"/>
     <param name="planner_time_limit" value="$(arg planner_time_limit)"/>
   </node>
+  <!-- Chapter 3 on the same robot (Table 6.1): the execution layer with its dynamic planner (beta replans) and the
+       trajectory scaling (3.16) of the shells' ISO rows; no RS4 (use_separation false). -->
+  <group if="$(eval controller == 'flexible')">
+    <node pkg="nodelet" type="nodelet" name="execution_manager" args="manager" output="screen"/>
+    <rosparam param="execution/ignore_static_geometry" subst_value="true">$(arg ignored_geometry)</rosparam>
+    <include file="$(find rossini_execution)/launch/execution.launch">
+      <arg name="manager" value="execution_manager"/>
+      <arg name="cell_file" value="$(arg cell_file)"/>
+      <arg name="robot" value="arm"/>
+      <arg name="use_separation" value="false"/>
+      <arg name="beta" value="true"/>
+    </include>
+  </group>
   <node pkg="rossini_mobile" type="predictable_experiment.py" name="predictable_experiment" output="screen" required="true">
+    <param name="controller" value="$(arg controller)"/>
     <param name="out" value="$(arg out)"/>
     <param name="duration" value="$(arg duration)"/>
     <param name="cell_file" value="$(arg cell_file)"/>

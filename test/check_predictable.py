@@ -1,15 +1,21 @@
 #!/usr/bin/python3
 """rostest checker of the section 6.1.4 experiments (test/predictable.test at the repository root): runs
-launch/predictable.launch twice, with a confident operator (lambda_h 0.3 m, large cubes) and an unconfident one
-(lambda_h 0.05 m), the operator of launch/predictable/operator_approach.yaml, each in a roslaunch of its own on its own
-loopback port, and asserts on the driver's summary.json (rossini_mobile/scripts/predictable_experiment.py):
-  - every run: the robot reached q_f within ~duration, no process died, the ISO/TS 15066 rows (3.14) of every
+launch/predictable.launch four times, the operator of launch/predictable/operator_approach.yaml in each, every run in
+a roslaunch of its own on its own loopback port: past the obstacles with a confident operator (lambda_h 0.3 m, large
+cubes) and an unconfident one (lambda_h 0.05 m), then without the obstacles (Table 6.1) the confident one and
+chapter 3's flexible execution layer. Asserts on the driver's summary.json
+(rossini_mobile/scripts/predictable_experiment.py):
+  - every run: the robot reached q_f within ~duration, no process died;
+  - every run of the proposed planner: the ISO/TS 15066 rows (3.14) of every
     control point were kept on every cycle (the speed toward the operator at most v_max, ratio <= 1 + 1e-3), the
     operator constrained the robot (at least 5 ISO-bound cycles), no control point farther from its nominal path
     than a cube's diagonal (sqrt(3) lambda_h), and no cycle stopped for bad input after the goal;
   - confident against unconfident (Fig. 6.4-6.6): the confident robot deviates from its path and keeps going
     (arrives at least 0.5 s sooner; measured 5.12 s against 6.59 s in session 17), the unconfident one stays
-    within its small cubes (deviation at most sqrt(3) 0.05 m).
+    within its small cubes (deviation at most sqrt(3) 0.05 m);
+  - Table 6.1: without the obstacles the proposed planner's end effector path is at least 0.2 m shorter and its time
+    at least 1 s shorter than chapter 3's (measured 2.91 against 3.67 m and 5.37 against 9.58 s in session 17:
+    chapter 3 replanned around the operator 5 times), and chapter 3 replanned at least once.
 
 Parameters (private): ~launch, ~runner, ~out, ~duration (sim s after the goal), ~timeout (wall s per run), ~port.
 """
@@ -27,12 +33,14 @@ from system_run import run_launch  # noqa: E402
 
 CONFIDENT, UNCONFIDENT = 0.3, 0.05   # [m] lambda_h
 MIN_GAIN = 0.5                       # [s] the confident robot's lead at q_f
+MIN_PATH_GAIN, MIN_TIME_GAIN = 0.2, 1.0   # [m], [s] Table 6.1: the proposed planner against chapter 3
 
 
 class Predictable(unittest.TestCase):
-    def run_one(self, name, lambda_h):
+    def run_one(self, name, lambda_h, controller="predictable", obstacles=True):
         out = os.path.join(self.out, name)
-        args = ["out:=" + out, "lambda_h:=%s" % lambda_h, "duration:=%s" % self.duration]
+        args = ["out:=" + out, "lambda_h:=%s" % lambda_h, "duration:=%s" % self.duration, "controller:=" + controller,
+                "obstacles:=%s" % ("true" if obstacles else "false")]
         _, died = run_launch(self.runner, self.launch, out, self.port + self.runs, self.timeout, "predictable_experiment",
                              args, outputs=("summary.json",))
         self.runs += 1
@@ -43,7 +51,10 @@ class Predictable(unittest.TestCase):
             s = json.load(f)
         rospy.loginfo("check_predictable: %s: %s", name, json.dumps(s, sort_keys=True))
         self.assertEqual(died, [], "%s: processes died; see %s/launch.log" % (name, out))
-        self.assertTrue(s["finished"], "%s: q_f not reached within %.0f s after the goal" % (name, self.duration))
+        self.assertTrue(s["finished"], "%s: q_f not reached within %.0f s after the goal (%s)"
+                        % (name, self.duration, s.get("reason", "")))
+        if controller != "predictable":
+            return s
         self.assertLessEqual(s["max_iso_ratio"], 1.0 + 1e-3, "%s: a link faster toward the operator than v_max at "
                              "t = %s s" % (name, s["max_iso_ratio_at"]))
         self.assertGreaterEqual(s["iso_bound_cycles"], 5, "%s: the operator hardly constrained the robot" % name)
@@ -66,6 +77,15 @@ class Predictable(unittest.TestCase):
         self.assertLess(c["time_to_goal"] + MIN_GAIN, u["time_to_goal"],
                         "the confident robot (%.2f s) is not faster to q_f than the unconfident one (%.2f s)"
                         % (c["time_to_goal"], u["time_to_goal"]))
+        o = self.run_one("open", CONFIDENT, obstacles=False)
+        f = self.run_one("chapter3", CONFIDENT, controller="flexible", obstacles=False)
+        self.assertGreaterEqual(f["replans"], 1, "chapter 3 did not replan around the operator")
+        self.assertLess(o["end_effector_path"] + MIN_PATH_GAIN, f["end_effector_path"],
+                        "Table 6.1: the proposed end effector path (%.2f m) is not shorter than chapter 3's (%.2f m)"
+                        % (o["end_effector_path"], f["end_effector_path"]))
+        self.assertLess(o["time_to_goal"] + MIN_TIME_GAIN, f["time_to_goal"],
+                        "Table 6.1: the proposed planner (%.2f s) is not faster than chapter 3 (%.2f s)"
+                        % (o["time_to_goal"], f["time_to_goal"]))
 
 
 if __name__ == "__main__":

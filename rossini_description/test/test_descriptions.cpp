@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <random>
@@ -87,6 +88,32 @@ TEST(RobotModels, JacobiansMatchFiniteDifferences) {
         const Vec3 fd = (chain.linkPoses(qp)[tip] * p - chain.linkPoses(qm)[tip] * p) / (2 * h);
         EXPECT_NEAR((analytic.block<3, 1>(0, k) - fd).norm(), 0.0, 1e-5) << "joint " << chain.jointNames()[k];
       }
+    }
+  }
+}
+
+// The box limits every planner and controller of a model uses: an omnidirectional base's x and y at its norm
+// bounds / sqrt 2 (a diagonal stays within the norm), every other joint and every other model at its own limits.
+TEST(RobotModels, BoxLimitsKeepAnOmniBaseWithinItsNormBounds) {
+  for (const std::string name : {"mpo500_ur10e", "mir100_ur10e", "ur10e"}) {
+    SCOPED_TRACE(name);
+    const auto model = rossini_core::loadRobotModel(kDir, name);
+    const auto chain = model.chain();
+    const rossini_core::BoxLimits box = rossini_core::boxLimits(model, chain);
+    const auto n = static_cast<Eigen::Index>(chain.dof());
+    ASSERT_EQ(box.velocity.size(), n);
+    ASSERT_EQ(box.acceleration.size(), n);
+    for (Eigen::Index j = 0; j < n; ++j) {
+      const bool planar = model.kind == rossini_core::RobotKind::Omni && j < 2;
+      EXPECT_DOUBLE_EQ(box.velocity(j),
+                       planar ? std::min(chain.velocityLimits()(j), model.base->max_linear_velocity / std::sqrt(2.0))
+                              : chain.velocityLimits()(j));
+      EXPECT_DOUBLE_EQ(box.acceleration(j), planar ? std::min(model.accelerationLimits()(j),
+                                                              model.base->max_linear_acceleration / std::sqrt(2.0))
+                                                   : model.accelerationLimits()(j));
+    }
+    if (model.kind == rossini_core::RobotKind::Omni) {  // the diagonal of the box is within the norm bound
+      EXPECT_LE(std::hypot(box.velocity(0), box.velocity(1)), model.base->max_linear_velocity + 1e-12);
     }
   }
 }

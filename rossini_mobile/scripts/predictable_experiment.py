@@ -1,12 +1,15 @@
 #!/usr/bin/python3
 """Experiment driver of thesis section 6.1.4 (launch/predictable.launch): the safe and predictable dynamic planner
-(rossini_mobile/PredictableNodelet) takes the mobile manipulator from q_i to q_f while the scripted operator comes
-close.
+(rossini_mobile/PredictableNodelet, `~controller` predictable) or chapter 3's flexible execution layer
+(rossini_execution/ExecutionNodelet, `~controller` flexible, for Table 6.1) takes the mobile manipulator from q_i to
+q_f while the scripted operator comes close.
 
-Once the nodelet publishes its first rossini_msgs/PredictableState, the driver sends the goal of the cell's task
-`~task` (its first goal vector, joint names from the URDF) at sim time `~start_time`, records every PredictableState
-and joint state, and ends when the state says `finished` or at `~duration` sim seconds after the goal. It writes
-into `~out`:
+predictable: once the nodelet publishes its first rossini_msgs/PredictableState, the driver sends the goal of the
+cell's task `~task` (its first goal vector, joint names from the URDF) at sim time `~start_time`, records every
+PredictableState and joint state, and ends when the state says `finished` or at `~duration` sim seconds after the
+goal. flexible: it sends ExecuteTask `~task` at `~start_time` and ends with its result. In both, the end effector's
+path (tool0, the URDF's forward kinematics of the measured joints) and the base's are measured the same way. It
+writes into `~out`:
   predictable_state.csv  t (since the goal), ok, error, trajectory_time, per control point its position (at q^v),
                          cube and path deviation, the worst ISO row (speed toward the operator, v_max), the measured
                          base x, y, yaw and arm joints, the reference and command velocities, QPs, solve time
@@ -23,10 +26,13 @@ import sys
 import threading
 import time
 
+import actionlib
+import numpy as np
 import rospy
 import yaml
+from xml.etree import ElementTree
 from sensor_msgs.msg import JointState
-from rossini_msgs.msg import PredictableState
+from rossini_msgs.msg import ExecuteTaskAction, ExecuteTaskGoal, PredictableState
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from cbf_transport import chain_joints  # noqa: E402  (the URDF's moving joints, one rule for both drivers)
@@ -35,6 +41,7 @@ from cbf_transport import chain_joints  # noqa: E402  (the URDF's moving joints,
 STATE_TOPIC = "/mobile/predictable_state"
 GOAL_TOPIC = "/mobile/predictable_goal"
 JOINTS_TOPIC = "/joint_states"
+EXECUTE_ACTION = "/execution/execute_task"   # rossini_ros/topics.h kExecuteTaskAction
 STILL = 1e-3   # [m/s, rad/s] a command below this on every joint is "stopped"
 
 
@@ -48,6 +55,53 @@ def task_goal(cell_file, task):
     raise ValueError("%s: no task '%s'" % (cell_file, task))
 
 
+def rpy_matrix(r, p, y):
+    cr, sr, cp, sp, cy, sy = math.cos(r), math.sin(r), math.cos(p), math.sin(p), math.cos(y), math.sin(y)
+    return np.array([[cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
+                     [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
+                     [-sp, cp * sr, cp * cr]])
+
+
+def axis_rotation(axis, angle):
+    k = np.asarray(axis, dtype=float) / np.linalg.norm(axis)
+    kx = np.array([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
+    return np.eye(3) + math.sin(angle) * kx + (1 - math.cos(angle)) * kx @ kx
+
+
+class UrdfChain:
+    """Forward kinematics of a URDF's serial chain from its root to `tip` (for the measured end-effector path: the
+    same figure for both controllers of Table 6.1)."""
+
+    def __init__(self, urdf, tip):
+        joints = {j.find("child").get("link"): j for j in ElementTree.fromstring(urdf).iter("joint")}
+        chain, link = [], tip
+        while link in joints:
+            chain.append(joints[link])
+            link = joints[link].find("parent").get("link")
+        self.joints = []
+        for j in reversed(chain):
+            o = j.find("origin")
+            xyz = [float(v) for v in (o.get("xyz", "0 0 0") if o is not None else "0 0 0").split()]
+            rpy = [float(v) for v in (o.get("rpy", "0 0 0") if o is not None else "0 0 0").split()]
+            a = j.find("axis")
+            axis = [float(v) for v in (a.get("xyz") if a is not None else "1 0 0").split()]
+            self.joints.append((j.get("name"), j.get("type"), np.array(xyz), rpy_matrix(*rpy), axis))
+        if not self.joints:
+            raise ValueError("the URDF has no joint chain to '%s'" % tip)
+
+    def position(self, q):
+        """[m] the tip in the root frame for {joint name: position}."""
+        R, p = np.eye(3), np.zeros(3)
+        for name, kind, xyz, rot, axis in self.joints:
+            p = p + R @ xyz
+            R = R @ rot
+            if kind in ("revolute", "continuous"):
+                R = R @ axis_rotation(axis, q[name])
+            elif kind == "prismatic":
+                p = p + R @ (np.asarray(axis, dtype=float) * q[name])
+        return tuple(p)
+
+
 def path_length(points):
     return sum(math.dist(a, b) for a, b in zip(points, points[1:]))
 
@@ -59,6 +113,7 @@ class Recorder:
         self.index = None
         self.q = None          # last measured chain positions
         self.states = []       # dicts, one per PredictableState after the goal
+        self.joints = []       # (t since the goal, measured chain positions)
         self.first = None      # the first PredictableState
         self.last = None
         self.t_goal = None
@@ -72,6 +127,8 @@ class Recorder:
             return
         with self.lock:
             self.q = [m.position[i] for i in self.index]
+            if self.t_goal is not None:
+                self.joints.append((m.header.stamp.to_sec() - self.t_goal, self.q))
 
     def on_state(self, m):
         with self.lock:
@@ -94,10 +151,24 @@ class Recorder:
                 "solve_time": m.solve_time, "relaxed": m.acceleration_relaxed, "q": list(self.q or [])})
 
 
-def summarize(rec, lambda_h):
+def measured_paths(rec, fk, t_end):
+    """The measured samples up to t_end [s since the goal] as rows (t, q, end effector) and the lengths [m] of the
+    end effector's and the base's paths."""
+    rows = [(t, q, fk.position(dict(zip(rec.joint_names, q)))) for t, q in rec.joints if t <= t_end + 1e-9]
+    return rows, path_length([r[2] for r in rows]), path_length([r[1][:2] for r in rows])
+
+
+def write_joints(path, rows, joint_names):
+    with open(path, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["t"] + ["q_" + n for n in joint_names] + ["ee_x", "ee_y", "ee_z"])
+        for t, q, ee in rows:
+            w.writerow(["%.4f" % t] + ["%.5f" % v for v in q] + ["%.4f" % c for c in ee])
+
+
+def summarize_predictable(rec, lambda_h):
     s = rec.states
     moving = [st for st in s if st["ok"] and any(abs(c) > STILL for c in st["command"])]
-    finished = next((st["t"] for st in s if st["finished"]), None)
     errors = sorted({st["error"].split(":")[0] for st in s if not st["ok"]})
     # Stopped while the plan runs: every commanded velocity ~0 before the end of q_des (Fig. 6.6).
     stopped = longest = run = 0.0
@@ -110,19 +181,13 @@ def summarize(rec, lambda_h):
             longest = max(longest, run)
         else:
             run = 0.0
-    ee = [st["points"][-1] for st in s if st["points"]]
-    base = [st["q"][:2] for st in s if len(st["q"]) >= 2]
     dev = [max(st["deviation"]) for st in s if st["deviation"]]
     worst = max(s, key=lambda st: st["ratio"]) if s else None
     solve = sorted(st["solve_time"] for st in s if st["ok"])
     return {
         "cycles": len(s),
         "lambda_h": lambda_h,
-        "finished": finished is not None,
-        "time_to_goal": round(finished, 3) if finished is not None else None,
         "nominal_duration": round(max(st["duration"] for st in s), 3) if s else None,
-        "end_effector_path": round(path_length(ee), 3),
-        "base_path": round(path_length(base), 3),
         "max_path_deviation": round(max(dev), 4) if dev else None,
         "max_iso_ratio": round(worst["ratio"], 4) if worst else None,
         "max_iso_ratio_at": round(worst["t"], 3) if worst else None,
@@ -162,49 +227,30 @@ def write_csv(path, rec, joint_names, points):
             w.writerow(row)
 
 
-def main():
-    rospy.init_node("predictable_experiment")
-    out = rospy.get_param("~out")
-    duration = float(rospy.get_param("~duration", 30.0))
-    start_time = float(rospy.get_param("~start_time", 2.0))
-    cell_file = rospy.get_param("~cell_file")
-    task = str(rospy.get_param("~task", "1"))
-    lambda_h = float(rospy.get_param("~lambda_h"))
-    os.makedirs(out, exist_ok=True)
-    for name in ("summary.json", "progress.json"):
-        if os.path.exists(os.path.join(out, name)):
-            os.remove(os.path.join(out, name))
-    joint_names = chain_joints(rospy.get_param("/robot_description"))
-    try:
-        goal = task_goal(cell_file, task)
-    except (ValueError, KeyError, IndexError) as e:
-        rospy.logfatal("experiment: %s", e)
-        sys.exit(2)
-    if len(goal) != len(joint_names):
-        rospy.logfatal("experiment: task %s of %s has %d values, the model %d joints", task, cell_file, len(goal),
-                       len(joint_names))
-        sys.exit(2)
-
-    rec = Recorder(joint_names)
-    rospy.Subscriber(STATE_TOPIC, PredictableState, rec.on_state, queue_size=2000, tcp_nodelay=True)
-    rospy.Subscriber(JOINTS_TOPIC, JointState, rec.on_joints, queue_size=2000, tcp_nodelay=True)
-    goal_pub = rospy.Publisher(GOAL_TOPIC, JointState, queue_size=1, latch=True)
+def wait_for_start(rec, controller, start_time):
+    """Waits for the robot's joint state (and the nodelet's first PredictableState), then for sim time start_time.
+    Exits 3 naming what is missing after 60 s wall."""
     deadline = time.time() + 60.0
-    while not rospy.is_shutdown() and (rec.first is None or rec.q is None):
+    while not rospy.is_shutdown() and (rec.q is None or (controller == "predictable" and rec.first is None)):
         if time.time() > deadline:
-            rospy.logfatal("experiment: no rossini_msgs/PredictableState on %s or joint state within 60 s wall: is "
-                           "the PredictableNodelet running and the simulated robot publishing?", STATE_TOPIC)
+            rospy.logfatal("experiment: no joint state on %s%s within 60 s wall: is the simulated robot running%s?",
+                           JOINTS_TOPIC, "" if controller != "predictable" else " or PredictableState on " + STATE_TOPIC,
+                           "" if controller != "predictable" else " and the PredictableNodelet loaded")
             sys.exit(3)
         rospy.sleep(0.02)
     while not rospy.is_shutdown() and rospy.Time.now().to_sec() < start_time:
         rospy.sleep(0.01)
+
+
+def run_predictable(rec, out, joint_names, goal, task, duration, lambda_h):
+    """Sends the goal on GOAL_TOPIC; returns the time [s since the goal] at q_f or None."""
+    goal_pub = rospy.Publisher(GOAL_TOPIC, JointState, queue_size=1, latch=True)
     msg = JointState(name=joint_names, position=goal)
     msg.header.stamp = rospy.Time.now()
     with rec.lock:
         rec.t_goal = msg.header.stamp.to_sec()
     goal_pub.publish(msg)
     rospy.loginfo("experiment: goal of task %s sent at %.3f s, lambda_h %.3f m, out %s", task, rec.t_goal, lambda_h, out)
-
     next_progress = 2.0
     while not rospy.is_shutdown():
         rospy.sleep(0.05)
@@ -214,18 +260,87 @@ def main():
             if rec.states and rec.states[-1]["error"].startswith("goal refused"):
                 rospy.logfatal("experiment: the goal was refused: %s", rec.states[-1]["error"])
                 sys.exit(4)
-            done = bool(rec.states) and rec.states[-1]["finished"]
+            done = next((st["t"] for st in rec.states if st["finished"]), None)
         if elapsed >= next_progress:
             with open(os.path.join(out, "progress.json"), "w") as f:
                 json.dump({"t": round(elapsed, 1), "q_des": "%.1f / %.1f s" % (last.trajectory_time, last.duration),
                            "ok": last.ok, "error": last.error[:40]}, f)
             next_progress += 2.0
-        if done or elapsed >= duration:
-            break
+        if done is not None or elapsed >= duration:
+            return done
+
+
+def run_flexible(rec, out, task, duration):
+    """Sends ExecuteTask `task`; returns (time [s since the goal] at q_f or None, the result's fields)."""
+    client = actionlib.SimpleActionClient(EXECUTE_ACTION, ExecuteTaskAction)
+    if not client.wait_for_server(rospy.Duration(60.0)):
+        rospy.logfatal("experiment: the ExecuteTask action server %s did not come up within 60 s (sim time)",
+                       EXECUTE_ACTION)
+        sys.exit(3)
     with rec.lock:
-        summary = summarize(rec, lambda_h)
-        summary.update({"task": task, "goal": goal, "requested_duration": duration})
-        write_csv(os.path.join(out, "predictable_state.csv"), rec, joint_names, list(rec.last.control_points))
+        rec.t_goal = rospy.Time.now().to_sec()
+    client.send_goal(ExecuteTaskGoal(task_id=task))
+    rospy.loginfo("experiment: ExecuteTask %s sent at %.3f s (chapter 3), out %s", task, rec.t_goal, out)
+    if not client.wait_for_result(rospy.Duration(duration)):
+        client.cancel_goal()
+        client.wait_for_result(rospy.Duration(5.0))
+    r = client.get_result()
+    t = rospy.Time.now().to_sec() - rec.t_goal
+    result = {"error": int(r.error) if r else -1, "reason": r.reason if r else "no result within %.0f s" % duration,
+              "replans": int(r.replans) if r else 0}
+    return (t if r is not None and r.error == 0 else None), result
+
+
+def main():
+    rospy.init_node("predictable_experiment")
+    out = rospy.get_param("~out")
+    controller = rospy.get_param("~controller", "predictable")
+    duration = float(rospy.get_param("~duration", 30.0))
+    start_time = float(rospy.get_param("~start_time", 2.0))
+    cell_file = rospy.get_param("~cell_file")
+    task = str(rospy.get_param("~task", "1"))
+    lambda_h = float(rospy.get_param("~lambda_h"))
+    tip = rospy.get_param("~end_effector", "tool0")
+    if controller not in ("predictable", "flexible"):
+        rospy.logfatal("experiment: ~controller must be predictable or flexible, not '%s'", controller)
+        sys.exit(2)
+    os.makedirs(out, exist_ok=True)
+    for name in ("summary.json", "progress.json"):
+        if os.path.exists(os.path.join(out, name)):
+            os.remove(os.path.join(out, name))
+    urdf = rospy.get_param("/robot_description")
+    joint_names = chain_joints(urdf)
+    try:
+        goal = task_goal(cell_file, task)
+        fk = UrdfChain(urdf, tip)
+    except (ValueError, KeyError, IndexError) as e:
+        rospy.logfatal("experiment: %s", e)
+        sys.exit(2)
+    if len(goal) != len(joint_names):
+        rospy.logfatal("experiment: task %s of %s has %d values, the model %d joints", task, cell_file, len(goal),
+                       len(joint_names))
+        sys.exit(2)
+
+    rec = Recorder(joint_names)
+    rospy.Subscriber(JOINTS_TOPIC, JointState, rec.on_joints, queue_size=2000, tcp_nodelay=True)
+    if controller == "predictable":
+        rospy.Subscriber(STATE_TOPIC, PredictableState, rec.on_state, queue_size=2000, tcp_nodelay=True)
+    wait_for_start(rec, controller, start_time)
+    if controller == "predictable":
+        arrived = run_predictable(rec, out, joint_names, goal, task, duration, lambda_h)
+        result = {}
+    else:
+        arrived, result = run_flexible(rec, out, task, duration)
+    with rec.lock:
+        summary = summarize_predictable(rec, lambda_h) if controller == "predictable" else {"lambda_h": None}
+        rows, ee_path, base_path = measured_paths(rec, fk, arrived if arrived is not None else math.inf)
+        summary.update({"controller": controller, "task": task, "goal": goal, "requested_duration": duration,
+                        "finished": arrived is not None, "time_to_goal": round(arrived, 3) if arrived is not None else None,
+                        "end_effector_path": round(ee_path, 3), "base_path": round(base_path, 3),
+                        "end_effector": tip}, **result)
+        write_joints(os.path.join(out, "joints.csv"), rows, joint_names)
+        if controller == "predictable" and rec.last is not None:
+            write_csv(os.path.join(out, "predictable_state.csv"), rec, joint_names, list(rec.last.control_points))
     with open(os.path.join(out, "summary.json"), "w") as f:
         json.dump(summary, f, indent=2, sort_keys=True)
     rospy.loginfo("experiment: %s", json.dumps(summary, sort_keys=True))

@@ -501,17 +501,4 @@ PredictableInput nominalInput(const rossini_execution::TimedPath& trajectory, do
   return in;
 }
 
-BoxLimits boxLimits(const rossini_core::RobotModel& model, const rossini_core::KinematicChain& chain) {
-  BoxLimits b{chain.velocityLimits(), model.accelerationLimits()};
-  if (model.kind == rossini_core::RobotKind::Omni && model.base && b.velocity.size() >= 2) {
-    const double v = model.base->max_linear_velocity / std::sqrt(2.0),
-                 a = model.base->max_linear_acceleration / std::sqrt(2.0);
-    for (Eigen::Index j = 0; j < 2; ++j) {
-      b.velocity(j) = std::min(b.velocity(j), v);
-      b.acceleration(j) = std::min(b.acceleration(j), a);
-    }
-  }
-  return b;
-}
-
 }  // namespace rossini_mobile

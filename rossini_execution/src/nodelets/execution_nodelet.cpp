@@ -65,7 +65,9 @@ class ExecutionNodelet : public nodelet::Nodelet {
     std::string description_dir;    ///< rossini_description directory
     std::string robot;              ///< required: robot instance name in the cell
     std::string control_interface;  ///< "velocity" | "position"; empty: the model's
-    double rate = 0.0;              ///< [Hz] control rate, T_r = 1 / rate; <= 0: the model's control.rate
+    /// ids of the cell's static geometry to leave out (Table 6.1 without section 6.1.4's obstacles)
+    std::vector<std::string> ignore_static_geometry;
+    double rate = 0.0;  ///< [Hz] control rate, T_r = 1 / rate; <= 0: the model's control.rate
     std::string ssm_preset = "table4_3";
     double ssm_reaction_time =
         0.0;                     ///< [s] > 0: the ISO rows' T_r is at least this (ssmForCommandPeriod); 0: the preset's
@@ -81,23 +83,31 @@ class ExecutionNodelet : public nodelet::Nodelet {
     ros::NodeHandle& pnh = getMTPrivateNodeHandle();
     try {
       params_ = readParameters(pnh);
-      cell_ = rossini_core::loadCell(params_.cell_file, params_.description_dir);
+      cell_ = rossini_core::withoutStaticGeometry(rossini_core::loadCell(params_.cell_file, params_.description_dir),
+                                                  params_.ignore_static_geometry);
+      if (!params_.ignore_static_geometry.empty())
+        NODELET_WARN("execution %s: plans ignore %zu of the cell's static geometry (parameter ignore_static_geometry)",
+                     params_.robot.c_str(), params_.ignore_static_geometry.size());
       const rossini_core::RobotInstance& instance = cell_.robot(params_.robot);
       model_ = rossini_core::loadRobotModel(params_.description_dir, instance.model);
       if (params_.control_interface.empty()) params_.control_interface = model_.control_interface;
       if (params_.control_interface != "velocity" && params_.control_interface != "position")
         throw std::runtime_error("parameter " + pnh.resolveName("control_interface") +
                                  " must be velocity or position, not '" + params_.control_interface + "'");
-      if (model_.kind != rossini_core::RobotKind::Arm)
+      // Chapter 3 is a joint-space method: it drives an arm, or an arm on an omnidirectional base, which is a single
+      // integrator on every joint as well (section 6.1's model (6.1); Table 6.1 compares the two on the MPO-500). A
+      // differential drive cannot follow a joint-space path sideways.
+      if (model_.kind == rossini_core::RobotKind::DiffDrive)
         throw std::runtime_error("robot " + params_.robot + " (" + instance.model +
-                                 ") has a mobile base; this nodelet drives arms");
+                                 ") has a differential-drive base; this nodelet drives arms and omnidirectional bases");
       const rossini_core::KinematicChain chain = model_.chain();
       const double rate = params_.rate > 0.0 ? params_.rate : model_.control_rate;
 
       ExecutionControllerOptions& co = params_.controller;
-      co.limits.qd_max = chain.velocityLimits();
+      const rossini_core::BoxLimits box = rossini_core::boxLimits(model_, chain);
+      co.limits.qd_max = box.velocity;
       co.limits.qd_min = -co.limits.qd_max;
-      co.limits.qdd_max = model_.accelerationLimits();
+      co.limits.qdd_max = box.acceleration;
       co.limits.qdd_min = -co.limits.qdd_max;
       co.limits.T_r = 1.0 / rate;
       co.ssm = rossini_core::ssmPreset(params_.ssm_preset);
@@ -167,6 +177,7 @@ class ExecutionNodelet : public nodelet::Nodelet {
     p.robot = requiredParam<std::string>(pnh, "robot");
     p.description_dir = rossini_ros::packagePathParam(pnh, "description_dir", "rossini_description");
     p.control_interface = optionalParam(pnh, "control_interface", p.control_interface);
+    p.ignore_static_geometry = optionalParam(pnh, "ignore_static_geometry", p.ignore_static_geometry);
     p.rate = optionalParam(pnh, "rate", p.rate);
     p.ssm_preset = optionalParam(pnh, "ssm_preset", p.ssm_preset);
     p.ssm_reaction_time = optionalParam(pnh, "ssm_reaction_time", p.ssm_reaction_time);

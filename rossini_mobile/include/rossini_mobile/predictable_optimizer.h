@@ -121,7 +121,8 @@ struct PredictableOptions {
   /// printed; see the file comment).
   double cube_horizon = 0.002;
   int max_qp_solves = 64;  ///< branch-and-bound budget per cycle (QPs)
-  /// per joint [m/s | rad/s] of the velocity box; empty: the chain's limits (see boxLimits for a mobile base)
+  /// per joint [m/s | rad/s] of the velocity box; empty: the chain's limits (see rossini_core::boxLimits for a mobile
+  /// base)
   Eigen::VectorXd velocity_limits;
   rossini_core::SsmParameters ssm = rossini_core::ssmPreset("table4_3");  ///< for beta_rh of (3.14)
   rossini_core::QpSettings qp{1e-7, 1e-7, 4000, 0.0, true};
@@ -218,16 +219,6 @@ PredictablePlan makePredictablePlan(const rossini_core::KinematicChain& chain, c
                                     const std::vector<ObstacleBox>& obstacles, const CubeTubeOptions& tube_options,
                                     double blend = 0.05, double sample_period = 0.01,
                                     const Eigen::VectorXd& qd_max = Eigen::VectorXd());
-
-/// Per-joint limits whose box keeps a robot within all its limits.
-struct BoxLimits {
-  Eigen::VectorXd velocity;      ///< [m/s | rad/s]
-  Eigen::VectorXd acceleration;  ///< [m/s^2 | rad/s^2]
-};
-/// The chain's velocity and the model's acceleration limits, with an omnidirectional base's x and y (the first two
-/// chain joints) each at most its norm bounds / sqrt(2): the base (and rossini_sim::RobotSimulator) bounds the norm
-/// of its linear velocity and acceleration, which a box of the norm per axis exceeds along a diagonal (by sqrt(2)).
-BoxLimits boxLimits(const rossini_core::RobotModel& model, const rossini_core::KinematicChain& chain);
 
 /// The nominal input of one cycle at time t [s] from the start of `trajectory`: q_des(t), qd_des(t) (at rest after
 /// its end), no operator.

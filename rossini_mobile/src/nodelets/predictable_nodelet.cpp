@@ -51,6 +51,8 @@ class PredictableNodelet : public nodelet::Nodelet {
     std::string robot;            ///< required: robot instance name
     /// links whose capsule centres are the control points (section 6.1.4 used 4)
     std::vector<std::string> control_points{"base_link", "upper_arm_link", "forearm_link", "wrist_3_link"};
+    /// ids of the cell's static geometry to leave out (Table 6.1 without section 6.1.4's obstacles)
+    std::vector<std::string> ignore_static_geometry;
     double lambda_h = 0.3;            ///< [m] the largest cube edge until the lambda topic says otherwise
     CubeTubeOptions tubes;            ///< max_edge is lambda_h (clearance 0: the cubes keep the capsule radius)
     double planner_time_limit = 1.0;  ///< [s] wall time for RRT-Connect
@@ -69,7 +71,12 @@ class PredictableNodelet : public nodelet::Nodelet {
     ros::NodeHandle& pnh = getMTPrivateNodeHandle();
     try {
       params_ = readParameters(pnh);
-      const rossini_core::CellDescription cell = rossini_core::loadCell(params_.cell_file, params_.description_dir);
+      const rossini_core::CellDescription cell = rossini_core::withoutStaticGeometry(
+          rossini_core::loadCell(params_.cell_file, params_.description_dir), params_.ignore_static_geometry);
+      if (!params_.ignore_static_geometry.empty())
+        NODELET_WARN(
+            "predictable %s: plans ignore %zu of the cell's static geometry (parameter ignore_static_geometry)",
+            params_.robot.c_str(), params_.ignore_static_geometry.size());
       const rossini_core::RobotInstance& instance = cell.robot(params_.robot);
       model_ = std::make_unique<rossini_core::RobotModel>(
           rossini_core::loadRobotModel(params_.description_dir, instance.model));
@@ -80,7 +87,7 @@ class PredictableNodelet : public nodelet::Nodelet {
         throw std::runtime_error("parameter " + pnh.resolveName("low_level_gain") +
                                  " must be >= 0 and below 1 / period (it would overshoot every cycle)");
       chain_ = std::make_unique<rossini_core::KinematicChain>(model_->chain());
-      limits_ = boxLimits(*model_, *chain_);
+      limits_ = rossini_core::boxLimits(*model_, *chain_);
       params_.optimizer.velocity_limits = limits_.velocity;
       for (const std::string& link : params_.control_points) capsules_.push_back(capsuleIndex(*chain_, link));
       world_from_root_ = instance.base_pose.isometry();
@@ -122,6 +129,7 @@ class PredictableNodelet : public nodelet::Nodelet {
     p.robot = requiredParam<std::string>(pnh, "robot");
     p.description_dir = rossini_ros::packagePathParam(pnh, "description_dir", "rossini_description");
     p.control_points = optionalParam(pnh, "control_points", p.control_points);
+    p.ignore_static_geometry = optionalParam(pnh, "ignore_static_geometry", p.ignore_static_geometry);
     p.lambda_h = optionalParam(pnh, "lambda_h", p.lambda_h);
     p.tubes.min_edge = optionalParam(pnh, "min_edge", p.tubes.min_edge);
     p.tubes.overlap = optionalParam(pnh, "overlap", p.tubes.overlap);
@@ -366,7 +374,7 @@ class PredictableNodelet : public nodelet::Nodelet {
   Params params_;
   std::unique_ptr<rossini_core::RobotModel> model_;
   std::unique_ptr<rossini_core::KinematicChain> chain_;
-  BoxLimits limits_;  ///< the velocity and acceleration box (an omni base's x, y: norm bounds / sqrt 2)
+  rossini_core::BoxLimits limits_;  ///< the velocity and acceleration box (an omni base's x, y: norm bounds / sqrt 2)
   std::unique_ptr<rossini_execution::CollisionChecker> checker_;
   std::vector<rossini_core::GeometrySpec> static_geometry_;
   std::vector<ObstacleBox> obstacles_;

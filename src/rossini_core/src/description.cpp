@@ -242,6 +242,32 @@ std::vector<std::string> CellDescription::areasContaining(const Vec3& p) const {
   return ids;
 }
 
+BoxLimits boxLimits(const RobotModel& model, const KinematicChain& chain) {
+  BoxLimits b{chain.velocityLimits(), model.accelerationLimits()};
+  if (model.kind == RobotKind::Omni && model.base && b.velocity.size() >= 2) {
+    const double v = model.base->max_linear_velocity / std::sqrt(2.0),
+                 a = model.base->max_linear_acceleration / std::sqrt(2.0);
+    for (Eigen::Index j = 0; j < 2; ++j) {
+      b.velocity(j) = std::min(b.velocity(j), v);
+      b.acceleration(j) = std::min(b.acceleration(j), a);
+    }
+  }
+  return b;
+}
+
+CellDescription withoutStaticGeometry(CellDescription cell, const std::vector<std::string>& ids) {
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    if (std::find(ids.begin(), ids.begin() + static_cast<std::ptrdiff_t>(i), ids[i]) != ids.begin() + i)
+      throw std::invalid_argument(cell.file + ": static geometry '" + ids[i] + "' is listed twice for removal");
+    const auto it = std::find_if(cell.static_geometry.begin(), cell.static_geometry.end(),
+                                 [&](const GeometrySpec& g) { return g.id == ids[i]; });
+    if (it == cell.static_geometry.end())
+      throw std::invalid_argument(cell.file + ": no static geometry '" + ids[i] + "' to remove");
+    cell.static_geometry.erase(it);
+  }
+  return cell;
+}
+
 CellDescription loadCell(const std::string& path, const std::string& description_dir) {
   const Field root = loadYamlFile(path);
   root.allowKeys({"cell", "robots", "static_geometry", "areas", "cameras", "objects", "tasks"});

@@ -118,6 +118,14 @@ TEST_F(DescriptionLoaders, ValidFilesLoad) {
   EXPECT_EQ(c.areasContaining(rossini_core::Vec3(0.5, 0.5, 1.0)), std::vector<std::string>{"1"});
   EXPECT_EQ(c.static_geometry[1].type, rossini_core::GeometrySpec::Type::Cylinder);
   EXPECT_THROW(c.task("9"), std::out_of_range);
+  // Removing static geometry by id (Table 6.1 without section 6.1.4's obstacles): unknown or repeated ids refuse.
+  const std::string first = c.static_geometry[0].id, second = c.static_geometry[1].id;
+  const auto open = rossini_core::withoutStaticGeometry(c, {first});
+  ASSERT_EQ(open.static_geometry.size(), c.static_geometry.size() - 1);
+  EXPECT_EQ(open.static_geometry[0].id, second);
+  EXPECT_EQ(rossini_core::withoutStaticGeometry(c, {}).static_geometry.size(), c.static_geometry.size());
+  EXPECT_THROW(rossini_core::withoutStaticGeometry(c, {"no_such_box"}), std::invalid_argument);
+  EXPECT_THROW(rossini_core::withoutStaticGeometry(c, {first, first}), std::invalid_argument);
   // The optical frame looks at look_at with z, and its x axis is horizontal.
   const auto pose = c.cameras[0].opticalPose();
   const rossini_core::Vec3 dir = (c.cameras[0].look_at - c.cameras[0].position).normalized();

@@ -192,4 +192,21 @@ struct CellDescription {
 /// outside the bounds and out-of-limit goals are errors.
 CellDescription loadCell(const std::string& path, const std::string& description_dir);
 
+/// Per-joint limits whose box keeps a robot within all its limits.
+struct BoxLimits {
+  Eigen::VectorXd velocity;      ///< [m/s | rad/s]
+  Eigen::VectorXd acceleration;  ///< [m/s^2 | rad/s^2]
+};
+/// The chain's velocity and the model's acceleration limits, with an omnidirectional base's x and y (the first two
+/// chain joints) each at most its norm bounds / sqrt(2): the base (and rossini_sim::RobotSimulator) bounds the norm
+/// of its linear velocity and acceleration, which a box of the norm per axis exceeds along a diagonal (by sqrt(2)).
+/// Every planner and controller of a model takes its box from here (chapter 3's execution layer and section 6.1's
+/// predictable planner on the same MPO-500).
+BoxLimits boxLimits(const RobotModel& model, const KinematicChain& chain);
+
+/// The cell without the static geometry whose ids are listed (the thesis removed section 6.1.4's obstacles for the
+/// Table 6.1 comparison). Throws std::invalid_argument naming an id the cell does not have, so that a typo cannot
+/// leave an obstacle in place unnoticed, or a repeated id.
+CellDescription withoutStaticGeometry(CellDescription cell, const std::vector<std::string>& ids);
+
 }  // namespace rossini_core
