@@ -33,6 +33,7 @@ base:
   max_linear_velocity: 0.9  # [m/s] Neobotix MPO-500 datasheet max speed
   max_angular_velocity: 1.72  # [rad/s] DERIVED 0.9 m/s / (0.250 + 0.274) m (Mecanum wheel-speed bound); Neobotix nav default is 0.8
   max_linear_acceleration: 2.4  # [m/s^2] Neobotix MPO-500 datasheet max acceleration
+  command_rate: 50  # [Hz] the base takes a velocity command every 20 ms (thesis Sec. 6.1.4); the arm at control.rate
 sources:
   - "Neobotix, MPO-500 'Mechanical Properties' (https://www.neobotix-docs.de/hardware/en/platforms/mpo-500/mechanical.html): max speed 0.9 m/s, max acceleration 2.4 m/s^2, wheel axes +-0.250 m, track 0.548 m"
   - "Thesis (Pupa), Sec. 6.1.4: UR10e on a Neobotix MPO-500, UR10e 500 Hz, MPO-500 50 Hz"

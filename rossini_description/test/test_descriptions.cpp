@@ -118,6 +118,21 @@ TEST(RobotModels, BoxLimitsKeepAnOmniBaseWithinItsNormBounds) {
   }
 }
 
+// The MPO-500 takes base commands at 50 Hz (thesis 6.1.4): the ISO rows of a nodelet driving it use T_r >= 20 ms;
+// models whose base follows every control cycle, and arms, keep the preset's T_r.
+TEST(RobotModels, AnOmniBaseAt50HzRaisesTheIsoReactionTime) {
+  const rossini_core::SsmParameters preset = rossini_core::ssmPreset("table4_3");
+  const auto mpo = rossini_core::loadRobotModel(kDir, "mpo500_ur10e");
+  ASSERT_TRUE(mpo.base);
+  EXPECT_DOUBLE_EQ(mpo.base->command_rate, 50.0);
+  EXPECT_DOUBLE_EQ(rossini_core::ssmForBase(preset, mpo).reaction_time, 0.02);
+  for (const std::string name : {"mir100_ur10e", "ur10e"}) {
+    SCOPED_TRACE(name);
+    const auto model = rossini_core::loadRobotModel(kDir, name);
+    EXPECT_DOUBLE_EQ(rossini_core::ssmForBase(preset, model).reaction_time, preset.reaction_time);
+  }
+}
+
 TEST(HumanModel, LoadsWithAllLimbs) {
   const auto h = rossini_core::loadHumanModel(kDir + "/human/human.yaml");
   std::set<std::string> limbs;

@@ -113,6 +113,8 @@ class ExecutionNodelet : public nodelet::Nodelet {
       co.ssm = rossini_core::ssmPreset(params_.ssm_preset);
       if (params_.ssm_reaction_time > 0.0)
         co.ssm = rossini_core::ssmForCommandPeriod(co.ssm, params_.ssm_reaction_time);
+      // A base that holds each command for its own period reacts no sooner than that (robots/<model>.yaml).
+      co.ssm = rossini_core::ssmForBase(co.ssm, model_);
       if (co.ssm.reaction_time < co.limits.T_r)
         NODELET_WARN(
             "execution %s: the ISO rows' reaction time T_r = %.3f s (ssm_preset %s) is shorter than the command "

@@ -81,6 +81,8 @@ class PredictableNodelet : public nodelet::Nodelet {
       model_ = std::make_unique<rossini_core::RobotModel>(
           rossini_core::loadRobotModel(params_.description_dir, instance.model));
       if (!pnh.hasParam("period")) params_.optimizer.period = 1.0 / model_->control_rate;
+      // A base that holds each command for its own period reacts no sooner than that (robots/<model>.yaml).
+      params_.optimizer.ssm = rossini_core::ssmForBase(params_.optimizer.ssm, *model_);
       params_.optimizer.cube_horizon = std::max(params_.optimizer.cube_horizon, params_.optimizer.period);
       params_.optimizer.validate();
       if (!(params_.low_level_gain >= 0.0 && params_.low_level_gain * params_.optimizer.period < 1.0))

@@ -113,7 +113,8 @@ RobotModel loadRobotModelFile(const std::string& path, const std::string& descri
   if (auto s = root.optional("sources")) m.sources = s->strings();
   if (m.kind != RobotKind::Arm) {
     const Field b = root["base"];
-    b.allowKeys({"wheel_separation", "max_linear_velocity", "max_angular_velocity", "max_linear_acceleration"});
+    b.allowKeys(
+        {"wheel_separation", "max_linear_velocity", "max_angular_velocity", "max_linear_acceleration", "command_rate"});
     BaseSpec base;
     if (m.kind == RobotKind::DiffDrive)
       base.wheel_separation = b["wheel_separation"].positive();
@@ -122,6 +123,11 @@ RobotModel loadRobotModelFile(const std::string& path, const std::string& descri
     base.max_linear_velocity = b["max_linear_velocity"].positive();
     base.max_angular_velocity = b["max_angular_velocity"].positive();
     base.max_linear_acceleration = b["max_linear_acceleration"].positive();
+    if (b.has("command_rate")) {
+      base.command_rate = b["command_rate"].positive();
+      if (base.command_rate > m.control_rate)
+        b["command_rate"].fail("must not exceed the model's control rate (" + std::to_string(m.control_rate) + " Hz)");
+    }
     m.base = base;
   } else if (root.has("base")) {
     root["base"].fail("an arm has no mobile base");
@@ -253,6 +259,11 @@ BoxLimits boxLimits(const RobotModel& model, const KinematicChain& chain) {
     }
   }
   return b;
+}
+
+SsmParameters ssmForBase(const SsmParameters& ssm, const RobotModel& model) {
+  if (!model.base || model.base->command_rate <= 0.0) return ssm;
+  return ssmForCommandPeriod(ssm, model.base->commandPeriod());
 }
 
 CellDescription withoutStaticGeometry(CellDescription cell, const std::vector<std::string>& ids) {

@@ -68,6 +68,10 @@ RobotSimulator::RobotSimulator(RobotSimulatorConfig config, const Eigen::VectorX
     if (!(config_.base.max_linear_velocity > 0.0) || !(config_.base.max_angular_velocity > 0.0) ||
         !(config_.base.max_linear_acceleration > 0.0))
       throw std::invalid_argument("robot simulator: base velocity and acceleration limits must be > 0");
+    const double base_period = config_.base.commandPeriod();
+    if (!(base_period >= 0.0) || !std::isfinite(base_period))
+      throw std::invalid_argument("robot simulator: the base's command rate must be >= 0 Hz");
+    base_latch_steps_ = std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(base_period / config_.period)));
   }
   q_ = q0.cwiseMax(config_.lower).cwiseMin(config_.upper);
   qd_ = Eigen::VectorXd::Zero(n);
@@ -80,6 +84,7 @@ CommandResult RobotSimulator::refuse(const std::string& reason) {
   joint_age_ = kNeverCommanded;
   base_age_ = kNeverCommanded;
   base_ref_.setZero();
+  base_pending_.setZero();
   return {false, reason};
 }
 
@@ -93,7 +98,7 @@ CommandResult RobotSimulator::commandVelocity(const std::vector<double>& velocit
     const double yaw = q_(2), c = std::cos(yaw), s = std::sin(yaw);
     const double forward = c * velocity[0] + s * velocity[1];
     const double left = -s * velocity[0] + c * velocity[1];
-    base_ref_ = {forward, config_.kind == rossini_core::RobotKind::Omni ? left : 0.0, velocity[2]};
+    base_pending_ = {forward, config_.kind == rossini_core::RobotKind::Omni ? left : 0.0, velocity[2]};
     base_age_ = 0;
   }
   return {true, ""};
@@ -126,7 +131,7 @@ CommandResult RobotSimulator::commandBaseVelocity(double linear_x, double linear
   if (config_.kind == rossini_core::RobotKind::DiffDrive && linear_y != 0.0)
     return refuse("base velocity command has linear.y = " + std::to_string(linear_y) +
                   " but a differential drive cannot move sideways");
-  base_ref_ = {linear_x, linear_y, angular_z};
+  base_pending_ = {linear_x, linear_y, angular_z};
   base_age_ = 0;
   return {true, ""};
 }
@@ -168,7 +173,10 @@ void RobotSimulator::step() {
     qd_(k) = limitedVelocity(j, v_ref);
     q_(k) = std::clamp(q_(k) + qd_(k) * dt, config_.lower(k), config_.upper(k));
   }
-  if (isMobile()) stepBase();
+  if (isMobile()) {
+    if (steps_ % base_latch_steps_ == 0) base_ref_ = base_pending_;
+    stepBase();
+  }
   if (joint_age_ < kNeverCommanded) ++joint_age_;
   if (base_age_ < kNeverCommanded) ++base_age_;
   ++steps_;

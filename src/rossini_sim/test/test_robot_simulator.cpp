@@ -272,6 +272,38 @@ TEST(RobotSimulator, OmniBaseMovesSidewaysWithinItsAccelerationLimit) {
   EXPECT_NEAR(sim.velocity()(1), 0.3, 1e-9);
 }
 
+// The MPO-500 takes base commands at 50 Hz under the 500 Hz arm (thesis 6.1.4, robots/mpo500_ur10e.yaml): a base
+// command is held until the base's next 20 ms tick, an arm joint follows its command at once.
+TEST(RobotSimulator, ABaseWithItsOwnCommandRateHoldsEachCommandUntilItsNextTick) {
+  RobotSimulator sim(configOf("mpo500_ur10e", 500.0, 25), homeOf("mpo500_ur10e"));
+  ASSERT_DOUBLE_EQ(sim.config().base.command_rate, 50.0);
+  std::vector<double> v(sim.dof(), 0.0);
+  for (int i = 0; i < 3; ++i) sim.step();  // steps 0-2: at rest; the base's ticks are steps 0, 10, 20, ...
+  v[0] = 0.5;                              // base x
+  v[3] = 0.2;                              // shoulder pan
+  for (int step = 3; step < 25; ++step) {
+    ASSERT_TRUE(sim.commandVelocity(v).accepted);
+    sim.step();
+    EXPECT_GT(sim.velocity()(3), 0.0) << "the arm follows at once, step " << step;
+    if (step < 10)
+      EXPECT_EQ(sim.velocity()(0), 0.0) << "the base holds the last command it took (zero), step " << step;
+    else
+      EXPECT_GT(sim.velocity()(0), 0.0) << "the base took the command at its tick 10, step " << step;
+  }
+  // A stop command at step 25 reaches the base at its tick 30: it accelerates on until then.
+  const double before = sim.velocity()(0);
+  std::fill(v.begin(), v.end(), 0.0);
+  for (int step = 25; step < 30; ++step) {
+    ASSERT_TRUE(sim.commandVelocity(v).accepted);
+    sim.step();
+  }
+  EXPECT_GT(sim.velocity()(0), before) << "the base still accelerates on its held command";
+  const double before_tick = sim.velocity()(0);
+  ASSERT_TRUE(sim.commandVelocity(v).accepted);
+  sim.step();  // step 30, the base's tick
+  EXPECT_LT(sim.velocity()(0), before_tick) << "the base brakes from its tick on";
+}
+
 TEST(RobotSimulator, MobilePositionCommandMustKeepTheBaseWhereItIs) {
   const Eigen::VectorXd home = homeOf("mir100_ur10e");
   RobotSimulator sim(configOf("mir100_ur10e", 500.0, 25), home);

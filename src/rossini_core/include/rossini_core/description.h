@@ -7,6 +7,7 @@
 
 #include "rossini_core/geometry.h"
 #include "rossini_core/kinematics.h"
+#include "rossini_core/ssm.h"
 #include "rossini_core/yaml_field.h"
 
 #include <Eigen/Core>
@@ -42,6 +43,11 @@ struct BaseSpec {
   double max_linear_velocity = 0.0;      ///< [m/s]
   double max_angular_velocity = 0.0;     ///< [rad/s]
   double max_linear_acceleration = 0.0;  ///< [m/s^2]
+  /// [Hz] the base takes a new velocity command at this rate, holding each until the next (the MPO-500 at 50 Hz
+  /// under a 500 Hz arm, thesis 6.1.4); 0: every control cycle of the model
+  double command_rate = 0.0;
+  /// [s] 1 / command_rate, 0 when the base follows every control cycle
+  double commandPeriod() const { return command_rate > 0.0 ? 1.0 / command_rate : 0.0; }
 };
 
 /// robots/<model>.yaml. Position and velocity limits live in the URDF (single source of truth);
@@ -203,6 +209,11 @@ struct BoxLimits {
 /// Every planner and controller of a model takes its box from here (chapter 3's execution layer and section 6.1's
 /// predictable planner on the same MPO-500).
 BoxLimits boxLimits(const RobotModel& model, const KinematicChain& chain);
+
+/// The ISO/TS 15066 parameters for a robot whose base takes its commands more slowly than the arm: T_r at least the
+/// base's command period (ssmForCommandPeriod), since a base holding its last command for that long reacts no
+/// sooner to a new speed limit. Unchanged for an arm or a base that follows every control cycle.
+SsmParameters ssmForBase(const SsmParameters& ssm, const RobotModel& model);
 
 /// The cell without the static geometry whose ids are listed (the thesis removed section 6.1.4's obstacles for the
 /// Table 6.1 comparison). Throws std::invalid_argument naming an id the cell does not have, so that a typo cannot

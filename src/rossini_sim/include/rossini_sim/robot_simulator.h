@@ -45,7 +45,9 @@ struct CommandResult {
 };
 
 /// Integrates one robot. For a mobile model the first three chain joints are the virtual joints
-/// base_x, base_y (prismatic, in the model's root frame `odom`) and base_yaw.
+/// base_x, base_y (prismatic, in the model's root frame `odom`) and base_yaw. A base with a command rate below the
+/// integration rate (config().base.command_rate, the MPO-500's 50 Hz) takes the last command it was given only on
+/// its own grid, every 1 / command_rate from the start, and holds it in between (a zero-order hold).
 ///
 /// Fail-safe behaviour: a refused command (wrong length, NaN/Inf), a command older than
 /// watchdog_cycles steps, or no command at all makes the velocity reference zero, so the robot
@@ -103,9 +105,12 @@ class RobotSimulator {
   RobotSimulatorConfig config_;
   Eigen::VectorXd q_, qd_;
   Mode mode_ = Mode::Hold;
-  Eigen::VectorXd velocity_ref_;                         ///< used in Mode::Velocity
-  Eigen::VectorXd position_ref_;                         ///< used in Mode::Position
-  Eigen::Vector3d base_ref_ = Eigen::Vector3d::Zero();   ///< body-frame base velocity reference
+  Eigen::VectorXd velocity_ref_;                        ///< used in Mode::Velocity
+  Eigen::VectorXd position_ref_;                        ///< used in Mode::Position
+  Eigen::Vector3d base_ref_ = Eigen::Vector3d::Zero();  ///< body-frame base velocity reference
+  /// the last base command, taken as base_ref_ on the base's command grid (config().base.commandPeriod())
+  Eigen::Vector3d base_pending_ = Eigen::Vector3d::Zero();
+  std::size_t base_latch_steps_ = 1;                     ///< steps per base command period (1: every step)
   Eigen::Vector3d base_body_ = Eigen::Vector3d::Zero();  ///< body-frame base velocity
   int joint_age_ = kNeverCommanded;
   int base_age_ = kNeverCommanded;
