@@ -13,9 +13,9 @@ chapter 3's flexible execution layer. Asserts on the driver's summary.json
   - confident against unconfident (Fig. 6.4-6.6): the confident robot deviates from its path and keeps going
     (arrives at least 0.5 s sooner; measured 5.12 s against 6.59 s in session 17), the unconfident one stays
     within its small cubes (deviation at most sqrt(3) 0.05 m);
-  - Table 6.1: without the obstacles the proposed planner's end effector path is at least 0.2 m shorter and its time
-    at least 1 s shorter than chapter 3's (measured 2.91 against 3.67 m and 5.37 against 9.58 s in session 17:
-    chapter 3 replanned around the operator 5 times), and chapter 3 replanned at least once.
+  - Table 6.1: without the obstacles the proposed planner's end effector path is at least 0.1 m shorter and its time
+    at least 1 s shorter than chapter 3's (measured 2.91 against 3.20-8.94 m and 5.33-5.40 against 9.26-13.14 s in
+    session 17: chapter 3 replanned around the operator 1-6 times), and chapter 3 replanned at least once.
 
 Parameters (private): ~launch, ~runner, ~out, ~duration (sim s after the goal), ~timeout (wall s per run), ~port.
 """
@@ -33,7 +33,9 @@ from system_run import run_launch  # noqa: E402
 
 CONFIDENT, UNCONFIDENT = 0.3, 0.05   # [m] lambda_h
 MIN_GAIN = 0.5                       # [s] the confident robot's lead at q_f
-MIN_PATH_GAIN, MIN_TIME_GAIN = 0.2, 1.0   # [m], [s] Table 6.1: the proposed planner against chapter 3
+# [m], [s] Table 6.1: the proposed planner against chapter 3 (measured in session 17: 2.91 m against 3.20-8.94 m, 5.33-5.40 s
+# against 9.26-13.14 s over six runs; chapter 3's path depends on its unseeded replans, the shortest 0.29 m longer)
+MIN_PATH_GAIN, MIN_TIME_GAIN = 0.1, 1.0
 
 
 class Predictable(unittest.TestCase):

@@ -242,7 +242,6 @@ class PredictableNodelet : public nodelet::Nodelet {
         }
       }
       optimizer = std::make_unique<PredictableOptimizer>(*chain_, plan.points, limits_.acceleration, params_.optimizer);
-      optimizer->reset(start);
     } catch (const std::exception& e) {
       std::lock_guard<std::mutex> lock(mutex_);
       return refuseGoal(e.what());
@@ -253,7 +252,7 @@ class PredictableNodelet : public nodelet::Nodelet {
     std::lock_guard<std::mutex> lock(mutex_);
     if (q_.size() && (q_ - start).cwiseAbs().maxCoeff() > params_.goal_tolerance)
       return refuseGoal("the robot moved while the goal was planned");
-    optimizer->reset(q_);
+    optimizer->reset(q_);  // from where the robot is now (within goal_tolerance of the planned start)
     optimizer_ = std::move(optimizer);
     plan_ = std::move(plan);
     plan_lambda_ = lambda_h;
