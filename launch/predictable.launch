@@ -14,7 +14,7 @@
   <arg name="controller" default="predictable" doc="predictable (section 6.1) | flexible (chapter 3's execution layer, for Table 6.1)"/>
   <arg name="obstacles" default="true" doc="false: the planners ignore obstacle_1 and obstacle_2 (the thesis removed them for Table 6.1)"/>
   <arg name="lambda_h" default="0.3" doc="[m] the largest cube edge: 0.3 confident, 0.05 unconfident"/>
-  <arg name="duration" default="20.0" doc="[s] sim time after the goal at most (the driver exits at q_f)"/>
+  <arg name="duration" default="40.0" doc="[s] sim time after the goal at most (the driver exits at q_f; chapter 3 took up to 13 s here, 19.79 s in the thesis)"/>
   <arg name="real_time_factor" default="1.0"/>
   <arg name="out" default="$(env PWD)/out/predictable/run"/>
   <arg name="tracker_noise" default="0.0005" doc="[m] OptiTrack in the thesis"/>

@@ -116,14 +116,14 @@ def main():
              "with beta replans, trajectory scaling 3.16) on the same cell without the obstacles, operator and goal."
              + (" Wall time of the demo: %.0f s." % a.wall if a.wall else ""), "",
              "| run | controller | lambda_h [m] | time to q_f [s] | end effector path [m] | base path [m] | max path deviation [m] "
-             "| ISO-bound cycles | max speed / v_max | replans | solve median / p99 [us] |",
+             "| ISO-bound cycles | max speed - v_max [m/s] | replans | solve median / p99 [us] |",
              "|---|---|---|---|---|---|---|---|---|---|---|"]
     for name, (s, _, _) in runs.items():
         pred = s["controller"] == "predictable"
         lines.append("| %s | %s | %s | %s | %.3f | %.3f | %s | %s | %s | %s | %s |" % (
             name, s["controller"], "%.2f" % s["lambda_h"] if pred else "-", s["time_to_goal"], s["end_effector_path"],
             s["base_path"], s["max_path_deviation"] if pred else "-", s["iso_bound_cycles"] if pred else "-",
-            s["max_iso_ratio"] if pred else "-", s.get("replans", "-") if not pred else "-",
+            s["max_iso_excess"] if pred else "-", s.get("replans", "-") if not pred else "-",
             "%s / %s" % (s["solve_time_median_us"], s["solve_time_p99_us"]) if pred else "-"))
     if "open" in runs and "chapter3" in runs:
         o, c = runs["open"][0], runs["chapter3"][0]

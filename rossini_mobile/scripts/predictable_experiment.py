@@ -137,16 +137,17 @@ class Recorder:
             self.last = m
             if self.t_goal is None:
                 return
-            ratio, toward, vmax = 0.0, 0.0, math.inf
+            # The worst ISO row: the largest excess of the speed toward the operator over v_max [m/s] (the rows
+            # hold within the QP's tolerance, so a row at v_max = 0 has no meaningful ratio).
+            excess, toward, vmax = -math.inf, 0.0, math.inf
             for v, vm in zip(m.toward_human, m.v_max):
-                r = v / vm if vm > 1e-9 else (math.inf if v > 1e-9 else 0.0)
-                if r > ratio or (toward == 0.0 and vm < vmax):
-                    ratio, toward, vmax = max(r, ratio), v, vm
+                if v - vm > excess:
+                    excess, toward, vmax = v - vm, v, vm
             self.states.append({
                 "t": m.header.stamp.to_sec() - self.t_goal, "ok": m.ok, "error": m.error,
                 "trajectory_time": m.trajectory_time, "duration": m.duration, "finished": m.finished,
                 "lambda_h": m.lambda_h, "points": [(p.x, p.y, p.z) for p in m.points], "cubes": list(m.cubes),
-                "deviation": list(m.path_deviation), "ratio": ratio, "toward": toward, "v_max": vmax,
+                "deviation": list(m.path_deviation), "excess": excess, "toward": toward, "v_max": vmax,
                 "reference": list(m.reference), "command": list(m.command), "qp_solves": m.qp_solves,
                 "solve_time": m.solve_time, "relaxed": m.acceleration_relaxed, "q": list(self.q or [])})
 
@@ -182,16 +183,17 @@ def summarize_predictable(rec, lambda_h):
         else:
             run = 0.0
     dev = [max(st["deviation"]) for st in s if st["deviation"]]
-    worst = max(s, key=lambda st: st["ratio"]) if s else None
+    worst = max(s, key=lambda st: st["excess"]) if s else None
     solve = sorted(st["solve_time"] for st in s if st["ok"])
     return {
         "cycles": len(s),
         "lambda_h": lambda_h,
         "nominal_duration": round(max(st["duration"] for st in s), 3) if s else None,
         "max_path_deviation": round(max(dev), 4) if dev else None,
-        "max_iso_ratio": round(worst["ratio"], 4) if worst else None,
-        "max_iso_ratio_at": round(worst["t"], 3) if worst else None,
-        "iso_bound_cycles": sum(1 for st in moving if st["ratio"] > 0.98),
+        "max_iso_excess": float("%.3g" % worst["excess"]) if worst and math.isfinite(worst["excess"]) else None,
+        "max_iso_excess_at": round(worst["t"], 3) if worst else None,
+        # bound: within 2 % of v_max (or 1 mm/s of it when v_max is below 5 cm/s)
+        "iso_bound_cycles": sum(1 for st in moving if st["excess"] > -max(0.02 * st["v_max"], 1e-3)),
         "moving_cycles": len(moving),
         "time_stopped": round(stopped, 3),
         "longest_stop": round(longest, 3),
