@@ -17,7 +17,7 @@ catkin_package(
 
 # ROS-free core: job model, task assignment, the dynamic and AND/OR schedulers (links no ROS library).
 add_library(rossini_cognitive_core src/job.cpp src/task_assigner.cpp src/dynamic_scheduler.cpp
-  src/scheduling_strategies.cpp src/job_simulation.cpp src/run_record.cpp src/andor_graph.cpp src/andor_scheduler.cpp)
+  src/scheduling_strategies.cpp src/job_simulation.cpp src/run_record.cpp src/scheduler_checkpoint.cpp src/andor_graph.cpp src/andor_scheduler.cpp)
 target_include_directories(rossini_cognitive_core PUBLIC include)
 target_include_directories(rossini_cognitive_core SYSTEM PUBLIC ${rossini_core_INCLUDE_DIRS})
 target_link_libraries(rossini_cognitive_core ${rossini_core_LIBRARIES} yaml-cpp)
@@ -60,7 +60,7 @@ install(DIRECTORY jobs launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   set(JOBS_DIR ROSSINI_JOBS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/jobs")
-  foreach(t job andor dynamic_scheduler)
+  foreach(t job andor dynamic_scheduler scheduler_checkpoint)
     rossini_add_gtest(test_${t} test/test_${t}.cpp LIBRARIES rossini_cognitive_core DEFINITIONS ${JOBS_DIR})
   endforeach()
   rossini_add_gtest(test_task_assigner test/test_task_assigner.cpp LIBRARIES rossini_cognitive_core
@@ -74,6 +74,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/scheduler_lab_penalty.test)
   add_rostest(test/scheduler_lab_baseline.test)
   add_rostest(test/hmi.test)
+  add_rostest(test/scheduler_restart.test)
   add_rostest(test/andor_skills.test)
   add_rostest(test/andor_substitution.test)
   add_rostest(test/andor_errors.test)

@@ -42,6 +42,7 @@ const char* toString(SchedulerEvent::Kind kind) {
     case SchedulerEvent::Kind::Reassigned: return "reassigned";
     case SchedulerEvent::Kind::Retry: return "retry";
     case SchedulerEvent::Kind::Stuck: return "stuck";
+    case SchedulerEvent::Kind::Resumed: return "resumed";
   }
   return "?";
 }
@@ -189,6 +190,94 @@ bool DynamicScheduler::finished() const {
   for (std::size_t l = s_.level; l < s_.levels.size(); ++l)
     if (!s_.levels[l].human.empty() || !s_.levels[l].robot.empty()) return false;
   return true;
+}
+
+SchedulerSnapshot DynamicScheduler::snapshot() const {
+  SchedulerSnapshot out;
+  out.levels = s_.levels;
+  out.level = s_.level;
+  out.human_task = s_.human_task;
+  out.robot_task = s_.robot_task;
+  out.human_started = s_.human_started;
+  out.robot_started = s_.robot_started;
+  out.human_record = s_.human_record;
+  out.robot_record = s_.robot_record;
+  out.failed_areas = s_.failed_areas;
+  out.attempts = s_.attempts;
+  out.done = s_.done;
+  out.record = s_.record;
+  out.events = s_.events;
+  out.abort_pending = abort_pending_;
+  out.stuck_reason = stuck_reason_;
+  return out;
+}
+
+void DynamicScheduler::restore(const SchedulerSnapshot& snap) {
+  auto fail = [&](const std::string& why) {
+    throw std::invalid_argument("the scheduler's snapshot does not fit job '" + s_.job.name + "': " + why);
+  };
+  // Every task of the job is in exactly one place: planned, active or done. T_home may be anywhere, often.
+  std::map<std::string, std::string> where;
+  auto place = [&](const std::string& task, const std::string& at, bool home_allowed) {
+    if (task == kHomeTask) {
+      if (!home_allowed) fail("'" + task + "' " + at + " is not a job task");
+      return;
+    }
+    try {
+      s_.job.taskIndex(task);
+    } catch (const std::out_of_range&) {
+      fail("unknown task '" + task + "' " + at);
+    }
+    const auto [it, fresh] = where.emplace(task, at);
+    if (!fresh) fail("task '" + task + "' is both " + it->second + " and " + at);
+  };
+  for (std::size_t l = 0; l < snap.levels.size(); ++l) {
+    for (const auto& t : snap.levels[l].human)
+      place(t, "planned for the human in level " + std::to_string(l + 1), false);
+    for (const auto& t : snap.levels[l].robot)
+      place(t, "planned for the robot in level " + std::to_string(l + 1), true);
+  }
+  for (const auto& t : snap.done) place(t, "done", false);
+  if (snap.level > snap.levels.size())
+    fail("level " + std::to_string(snap.level + 1) + " of " + std::to_string(snap.levels.size()));
+  auto active = [&](const std::optional<std::string>& task, std::size_t index, Agent agent) {
+    if (!task) return;
+    place(*task, std::string("active for the ") + toString(agent), agent == Agent::Robot);
+    if (index >= snap.record.size() || snap.record[index].task != *task || snap.record[index].agent != agent)
+      fail(std::string("the ") + toString(agent) + "'s active task '" + *task + "' has no open record entry");
+  };
+  active(snap.human_task, snap.human_record, Agent::Human);
+  active(snap.robot_task, snap.robot_record, Agent::Robot);
+  for (const auto& t : s_.job.tasks)
+    if (!where.count(t.id)) fail("task '" + t.id + "' is neither planned, active nor done");
+  for (const auto& e : snap.record)
+    if (e.task != kHomeTask &&
+        std::none_of(s_.job.tasks.begin(), s_.job.tasks.end(), [&](const Task& t) { return t.id == e.task; }))
+      fail("the record names unknown task '" + e.task + "'");
+  s_.levels = snap.levels;
+  s_.level = snap.level;
+  s_.human_task = snap.human_task;
+  s_.robot_task = snap.robot_task;
+  s_.human_started = snap.human_started;
+  s_.robot_started = snap.robot_started;
+  s_.human_record = snap.human_record;
+  s_.robot_record = snap.robot_record;
+  s_.human_remaining.reset();
+  s_.occupied_areas.clear();
+  s_.failed_areas = snap.failed_areas;
+  s_.attempts = snap.attempts;
+  s_.done = snap.done;
+  s_.record = snap.record;
+  s_.events = snap.events;
+  abort_pending_ = snap.abort_pending;
+  stuck_reason_ = snap.stuck_reason;
+}
+
+void DynamicScheduler::noteResumed(double now, const std::string& what) {
+  std::vector<std::string> active;
+  if (s_.human_task) active.push_back(*s_.human_task);
+  if (s_.robot_task) active.push_back(*s_.robot_task);
+  s_.log(now, SchedulerEvent::Kind::Resumed, std::move(active), Agent::Robot, what);
 }
 
 std::vector<AssignmentLevel> DynamicScheduler::remainingSchedule() const {

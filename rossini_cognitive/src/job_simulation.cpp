@@ -7,7 +7,7 @@ namespace rossini_cognitive {
 
 SimulationResult simulateJob(const Job& job, const Assignment& assignment, SchedulerVariant variant,
                              const HumanBehaviour& human, const RobotBehaviour& robot,
-                             const DynamicScheduler::Params& params) {
+                             const DynamicScheduler::Params& params, const DecisionHook& after_decision) {
   constexpr double kNever = std::numeric_limits<double>::infinity();
   DynamicScheduler scheduler(job, assignment, variant, params);
   SimulationResult result;
@@ -50,6 +50,7 @@ SimulationResult simulateJob(const Job& job, const Assignment& assignment, Sched
       }
       robot_end = now + (robot_will_fail ? robot.failure_time : nominal * robot.slowdown);
     }
+    if (after_decision) after_decision(scheduler, now);
     if (scheduler.finished() || scheduler.stuck()) break;
     const double message_time = next_message < pending.size() ? std::max(pending[next_message].time, now) : kNever;
     const double t_next = std::min({human_end, robot_end, message_time});

@@ -1,6 +1,7 @@
 #include "rossini_cognitive/ros_interface.h"
 
 #include <rossini_msgs/TaskEvent.h>
+#include <rossini_msgs/TaskStatus.h>
 #include <rossini_ros/topics.h>
 #include <std_msgs/String.h>
 
@@ -34,7 +35,9 @@ void HumanTaskPublisher::publish(const std::string& task) const {
 }
 
 RobotTaskClient::RobotTaskClient(ros::NodeHandle& nh, std::string who)
-    : who_(std::move(who)), client_(std::make_unique<Client>(nh, topics::kExecuteTaskAction, false)) {}
+    : who_(std::move(who)),
+      client_(std::make_unique<Client>(nh, topics::kExecuteTaskAction, false)),
+      status_client_(nh.serviceClient<rossini_msgs::TaskStatus>(topics::kTaskStatusService)) {}
 
 bool RobotTaskClient::ready() {
   if (!client_->isServerConnected()) {
@@ -49,10 +52,53 @@ bool RobotTaskClient::ready() {
               task_.c_str());
     finish({false, 0, "the execution layer disconnected"});
   }
+  if (attached_) pollAttached();
   return true;
 }
 
-bool RobotTaskClient::send(const std::string& task, const std::vector<std::string>& avoid_areas, Callback done) {
+void RobotTaskClient::attach(const std::string& task, const std::string& request_id, Callback done) {
+  active_ = true;
+  attached_ = true;
+  task_ = task;
+  request_id_ = request_id;
+  done_ = std::move(done);
+  ++generation_;
+  last_poll_ = ros::WallTime();
+  ROS_INFO("%s: robot task %s (request %s) was running before the restart: asking the execution layer", who_.c_str(),
+           task.c_str(), request_id.c_str());
+}
+
+void RobotTaskClient::pollAttached() {
+  const ros::WallTime now = ros::WallTime::now();
+  if (!last_poll_.isZero() && (now - last_poll_).toSec() < 0.2) return;
+  last_poll_ = now;
+  rossini_msgs::TaskStatus status;
+  if (!status_client_.call(status)) {
+    if (ros::service::exists(topics::kTaskStatusService, false)) return;  // a call that failed: ask again
+    finish({false, 0,
+            "the execution layer has no " + topics::kTaskStatusService + " service: robot task " + task_ +
+                " sent before the restart is counted as failed"});
+    return;
+  }
+  using Response = rossini_msgs::TaskStatus::Response;
+  if (status.response.state == Response::NONE || status.response.request_id != request_id_) {
+    finish({false, 0,
+            "robot task " + task_ + " (request " + request_id_ +
+                ") is not the execution layer's latest goal (lost across the restart): counted as failed"});
+    return;
+  }
+  if (status.response.state == Response::ACTIVE) return;
+  Result r;
+  r.success = status.response.error == rossini_msgs::ExecuteTaskResult::SUCCESS;
+  r.error = status.response.error;
+  r.reason = status.response.reason;
+  ROS_INFO("%s: robot task %s (request %s) ended while this node was down: %s", who_.c_str(), task_.c_str(),
+           request_id_.c_str(), r.success ? "succeeded" : r.reason.c_str());
+  finish(r);
+}
+
+bool RobotTaskClient::send(const std::string& task, const std::vector<std::string>& avoid_areas, Callback done,
+                           const std::string& request_id) {
   if (active_) {
     ROS_ERROR("%s: robot task %s refused: task %s is still running (one robot task at a time)", who_.c_str(),
               task.c_str(), task_.c_str());
@@ -66,6 +112,7 @@ bool RobotTaskClient::send(const std::string& task, const std::vector<std::strin
   rossini_msgs::ExecuteTaskGoal goal;
   goal.task_id = task;
   goal.avoid_areas = avoid_areas;
+  goal.request_id = request_id;
   active_ = true;
   task_ = task;
   done_ = std::move(done);
@@ -88,11 +135,16 @@ void RobotTaskClient::cancel() {
   ++generation_;
   active_ = false;
   server_lost_ = false;
-  client_->cancelGoal();
+  if (attached_)
+    client_->cancelAllGoals();
+  else
+    client_->cancelGoal();
+  attached_ = false;
 }
 
 void RobotTaskClient::finish(const Result& result) {
   active_ = false;
+  attached_ = false;
   ++generation_;
   Callback done = std::move(done_);
   done_ = nullptr;

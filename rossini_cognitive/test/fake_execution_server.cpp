@@ -7,6 +7,7 @@
 #include <actionlib/server/simple_action_server.h>
 #include <ros/ros.h>
 #include <rossini_msgs/ExecuteTaskAction.h>
+#include <rossini_ros/task_status.h>
 #include <rossini_ros/topics.h>
 
 #include <map>
@@ -30,12 +31,31 @@ int main(int argc, char** argv) {
   if (pnh.getParam("fail_tasks", v))
     for (auto& kv : v) failures[kv.first] = int(kv.second);
 
+  rossini_ros::TaskStatusService status(nh);  // what a restarted scheduler asks, as of the real execution layer
   // An execute callback: actionlib runs one goal at a time in its own thread (a new goal preempts it).
   Server* server_ptr = nullptr;
   Server server(
       nh, rossini_ros::topics::kExecuteTaskAction,
       [&](const rossini_msgs::ExecuteTaskGoalConstPtr& goal) {
-        Server& srv = *server_ptr;
+        status.started(*goal);
+        Server* const real = server_ptr;
+        struct Reporting {  // every result also goes to the task status service
+          Server& server;
+          rossini_ros::TaskStatusService& status;
+          void setAborted(const rossini_msgs::ExecuteTaskResult& r, const std::string& why) {
+            status.finished(r);
+            server.setAborted(r, why);
+          }
+          void setPreempted(const rossini_msgs::ExecuteTaskResult& r, const std::string& why) {
+            status.finished(r);
+            server.setPreempted(r, why);
+          }
+          void setSucceeded(const rossini_msgs::ExecuteTaskResult& r) {
+            status.finished(r);
+            server.setSucceeded(r);
+          }
+          bool isPreemptRequested() { return server.isPreemptRequested(); }
+        } srv{*real, status};
         rossini_msgs::ExecuteTaskResult r;
         double duration = homing_time;
         bool fail = false;

@@ -1,10 +1,11 @@
 /// rostest (execution_inputs.test): the execution nodelet refuses what it cannot do and fails safe on bad
 /// input, driven in lock step by LockstepCell on test/cells/bench_bad_goal.yaml (give_up_timeout 1 s):
 /// unknown and robot-incapable tasks, a goal in collision, NaN joint states, stale shells, a persistent
-/// RS4 stop, and preemption; the hold / unhold services and the speed-override outputs.
+/// RS4 stop, and preemption; the hold / unhold services, the speed-override outputs and the task status service.
 #include "lockstep_cell.h"
 
 #include <rossini_execution/execution_controller.h>
+#include <rossini_msgs/TaskStatus.h>
 
 #include <gtest/gtest.h>
 #include <ros/package.h>
@@ -67,11 +68,18 @@ class ExecutionInputs : public ::testing::Test {
     cell_->reset(cell_->cell.robot("arm").home);
     ASSERT_TRUE(idle(0.02));
   }
-  static void send(const std::string& task, const std::vector<std::string>& avoid_areas = {}) {
+  static void send(const std::string& task, const std::vector<std::string>& avoid_areas = {},
+                   const std::string& request_id = {}) {
     rossini_msgs::ExecuteTaskGoal g;
     g.task_id = task;
     g.avoid_areas = avoid_areas;
+    g.request_id = request_id;
     cell_->client->sendGoal(g);
+  }
+  static rossini_msgs::TaskStatus::Response taskStatus() {
+    rossini_msgs::TaskStatus s;
+    EXPECT_TRUE(ros::service::call(rossini_ros::topics::kTaskStatusService, s)) << "no task status service";
+    return s.response;
   }
   static rossini_msgs::ExecuteTaskResult::ConstPtr run(const std::string& task, double sim_timeout,
                                                        const std::vector<std::string>& avoid_areas = {}) {
@@ -252,6 +260,33 @@ TEST_F(ExecutionInputs, HoldServicePausesTheTaskAndTheOverrideOutputsCarryAlpha)
   std_srvs::Trigger again;
   ASSERT_TRUE(ros::service::call(rossini_ros::topics::kUnholdService, again));
   EXPECT_FALSE(again.response.success) << "unhold without a hold says so";
+}
+
+TEST_F(ExecutionInputs, TheTaskStatusServiceReportsTheLatestGoalAndHowItEnded) {
+  // What a scheduler that restarted asks (issue 21 item 3).
+  using Status = rossini_msgs::TaskStatus::Response;
+  restAtHome();
+  send("free", {}, "run/42");
+  ASSERT_TRUE(cycleUntil([] { return speed() > 0.2; }, 2.0));
+  Status s = taskStatus();
+  EXPECT_EQ(s.state, Status::ACTIVE);
+  EXPECT_EQ(s.task_id, "free");
+  EXPECT_EQ(s.request_id, "run/42");
+  EXPECT_GT(s.accepted.toSec(), 0.0);
+  ASSERT_TRUE(cycleUntil([] { return cell_->client->getState().isDone(); }, 5.0));
+  s = taskStatus();
+  EXPECT_EQ(s.state, Status::FINISHED);
+  EXPECT_EQ(s.request_id, "run/42");
+  EXPECT_EQ(s.error, Result::SUCCESS) << s.reason;
+  EXPECT_GT(s.duration, 0.1);
+  send("no_such_task", {}, "run/43");
+  ASSERT_TRUE(cycleUntil([] { return cell_->client->getState().isDone(); }, 5.0));
+  s = taskStatus();
+  EXPECT_EQ(s.state, Status::FINISHED);
+  EXPECT_EQ(s.task_id, "no_such_task");
+  EXPECT_EQ(s.request_id, "run/43");
+  EXPECT_EQ(s.error, Result::UNKNOWN_TASK);
+  EXPECT_NE(s.reason.find("no_such_task"), std::string::npos) << s.reason;
 }
 
 }  // namespace

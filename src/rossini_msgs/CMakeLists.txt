@@ -23,7 +23,8 @@ add_message_files(FILES
   TaskProgress.msg)
 add_service_files(FILES
   AssignJob.srv
-  Snapshot.srv)
+  Snapshot.srv
+  TaskStatus.srv)
 add_action_files(FILES
   ExecuteTask.action)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs actionlib_msgs)

@@ -14,7 +14,7 @@ catkin_package(
   CATKIN_DEPENDS roscpp roslib nodelet sensor_msgs visualization_msgs rossini_msgs rossini_core
 )
 
-add_library(rossini_ros src/joint_state.cpp src/capsules.cpp src/point_cloud.cpp)
+add_library(rossini_ros src/joint_state.cpp src/capsules.cpp src/point_cloud.cpp src/task_status.cpp)
 target_link_libraries(rossini_ros ${catkin_LIBRARIES})
 add_dependencies(rossini_ros ${catkin_EXPORTED_TARGETS})
 

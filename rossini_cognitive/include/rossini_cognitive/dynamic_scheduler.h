@@ -54,6 +54,7 @@ struct SchedulerEvent {
     Reassigned,    ///< `tasks` moved to `agent` (reschedule, reassign, delegate, penalty)
     Retry,         ///< the robot tries `tasks` again (now or later; homing)
     Stuck,         ///< a robot-only task failed too often: the job cannot finish
+    Resumed,       ///< the scheduler restarted and resumed the job from its checkpoint (`tasks`: the active ones)
   };
   double time = 0.0;
   Kind kind = Kind::LevelStarted;
@@ -141,6 +142,24 @@ class SchedulingStrategy {
 
 std::unique_ptr<SchedulingStrategy> makeSchedulingStrategy(SchedulerVariant variant);
 
+/// Everything a DynamicScheduler has decided or recorded during a job: ScheduleState without the job and
+/// the parameters (they come from the job file and the node's parameters again) and without the monitoring
+/// inputs (they are re-read). A scheduler restored from it continues exactly where the snapshot was taken.
+struct SchedulerSnapshot {
+  std::vector<ScheduleState::Level> levels;
+  std::size_t level = 0;
+  std::optional<std::string> human_task, robot_task;
+  double human_started = 0.0, robot_started = 0.0;  ///< [s]
+  std::size_t human_record = 0, robot_record = 0;
+  std::set<std::string> failed_areas;
+  std::map<std::string, int> attempts;
+  std::set<std::string> done;
+  std::vector<ExecutedTask> record;
+  std::vector<SchedulerEvent> events;
+  bool abort_pending = false;
+  std::string stuck_reason;
+};
+
 class DynamicScheduler {
  public:
   using Params = SchedulerParams;
@@ -174,6 +193,15 @@ class DynamicScheduler {
   /// Human monitoring (monitorH): remaining time t_res [s] of the human's current task and the areas the
   /// human occupies (isHA). Without it, t_res = max(0, t_H - elapsed).
   void setHumanMonitoring(std::optional<double> remaining_time, std::vector<std::string> occupied_areas);
+
+  /// The scheduler's state now, for a checkpoint.
+  SchedulerSnapshot snapshot() const;
+  /// Replaces the state by a snapshot of the same job. Throws std::invalid_argument naming the problem when
+  /// the snapshot does not fit the job: an unknown task id, a task both done and still planned or planned
+  /// twice, a level or record index out of range, an active task without its open record entry.
+  void restore(const SchedulerSnapshot& snapshot);
+  /// Logs a Resumed event (after restore()): the active tasks and `what` (for people).
+  void noteResumed(double now, const std::string& what);
 
   bool finished() const;
   /// True when the robot cannot make progress (a robot-only task failed max_robot_attempts times).

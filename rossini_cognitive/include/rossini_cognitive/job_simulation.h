@@ -7,6 +7,7 @@
 
 #include "rossini_cognitive/dynamic_scheduler.h"
 
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -46,8 +47,12 @@ struct SimulationResult {
   std::vector<SchedulerEvent> events;
 };
 
+/// Called after every decision of the scheduler with the simulated time [s] (tests checkpoint and restore the
+/// scheduler here, as a scheduler node that restarts would).
+using DecisionHook = std::function<void(DynamicScheduler& scheduler, double now)>;
+
 SimulationResult simulateJob(const Job& job, const Assignment& assignment, SchedulerVariant variant,
                              const HumanBehaviour& human, const RobotBehaviour& robot,
-                             const DynamicScheduler::Params& params = {});
+                             const DynamicScheduler::Params& params = {}, const DecisionHook& after_decision = {});
 
 }  // namespace rossini_cognitive

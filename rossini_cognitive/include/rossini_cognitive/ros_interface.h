@@ -45,6 +45,8 @@ class HumanTaskPublisher {
 ///  - ready() is false until the action server is connected (a goal sent before discovery is lost);
 ///  - a server that disconnects during a goal ends that goal as failed (reported by ready(), once);
 ///  - the result of a cancelled (or superseded) goal is dropped: only the current goal reports.
+/// After a restart, attach() takes over a goal an earlier process sent: its outcome comes from the execution
+/// layer's task status service (topics::kTaskStatusService), asked from ready().
 /// Results arrive through ros::spin (no spin thread), never concurrently with the node's timers.
 class RobotTaskClient {
  public:
@@ -61,15 +63,25 @@ class RobotTaskClient {
   /// True when the action server is connected. A goal whose server went away is reported failed here.
   bool ready();
   /// Sends the task; `done` is called once with its result. Refused (returns false, logs) while a goal is
-  /// active or the server is not connected.
-  bool send(const std::string& task, const std::vector<std::string>& avoid_areas, Callback done);
-  /// Cancels the current goal (the execution layer brings the robot to a safe stop); it will not report.
+  /// active or the server is not connected. `request_id` goes with the goal (the task status service
+  /// reports it).
+  bool send(const std::string& task, const std::vector<std::string>& avoid_areas, Callback done,
+            const std::string& request_id = {});
+  /// Takes over robot task `task` that an earlier process of this node sent as `request_id`. From then on
+  /// ready() asks the task status service (at most every 0.2 s of wall time): while that goal is ACTIVE
+  /// nothing happens; FINISHED calls `done` with its result; a different or no latest goal (it was lost, or
+  /// the execution layer restarted), or no such service, calls `done` with a failure saying so.
+  void attach(const std::string& task, const std::string& request_id, Callback done);
+  /// Cancels the current goal (the execution layer brings the robot to a safe stop); it will not report. An
+  /// attached goal is cancelled through actionlib's cancel-all (this client never had its handle).
   void cancel();
   bool active() const { return active_; }
   const std::string& task() const { return task_; }
 
  private:
   void finish(const Result& result);
+  /// An attached goal: asks the task status service and finishes the goal when it has ended.
+  void pollAttached();
 
   using Client = actionlib::SimpleActionClient<rossini_msgs::ExecuteTaskAction>;
   std::string who_;
@@ -79,6 +91,10 @@ class RobotTaskClient {
   std::uint64_t generation_ = 0;  ///< of the current goal; results of older goals are dropped
   std::string task_;
   Callback done_;
+  bool attached_ = false;  ///< the current goal was sent by an earlier process (attach())
+  std::string request_id_;
+  ros::ServiceClient status_client_;
+  ros::WallTime last_poll_;
 };
 
 }  // namespace rossini_cognitive

@@ -113,7 +113,16 @@ class HumanAgent {
 
  private:
   void onTask(const std_msgs::String& m) {
+    if (m.data.empty()) reported_.clear();  // between jobs: the next job may give him the same task id again
     if (m.data == task_) return;
+    if (!m.data.empty() && m.data == reported_) {
+      // The scheduler tells the task he reported done: it restarted and missed his DONE. He says it again
+      // (at an HMI he would press "done" again) rather than doing the task twice.
+      ROS_WARN("human_agent: told task %s again, which he finished: reports it done again", m.data.c_str());
+      reportDone(m.data, ros::Time::now());
+      return;
+    }
+    reported_.clear();
     task_ = m.data;
     if (task_.empty()) return;  // told to stop (delegated) or the job is over
     started_ = ros::Time::now();
@@ -146,6 +155,14 @@ class HumanAgent {
     }
   }
 
+  void reportDone(const std::string& task, const ros::Time& now) {
+    rossini_msgs::HumanCommand c;
+    c.header.stamp = now;
+    c.command = rossini_msgs::HumanCommand::DONE;
+    c.task_id = task;
+    command_pub_.publish(c);
+  }
+
   /// t_H of the job files, or the default duration for tasks they do not know.
   double nominalTime(const std::string& task) const {
     const rossini_cognitive::Task* t = jobTask(task);
@@ -163,13 +180,10 @@ class HumanAgent {
     if (!first_start_.isZero()) send(ScriptedMessage::Trigger::Time, "", now);
     const double elapsed = task_.empty() ? 0.0 : (now - started_).toSec();
     if (!task_.empty() && elapsed >= duration_) {
-      rossini_msgs::HumanCommand c;
-      c.header.stamp = now;
-      c.command = rossini_msgs::HumanCommand::DONE;
-      c.task_id = task_;
-      command_pub_.publish(c);
       ROS_INFO("human_agent: done with task %s", task_.c_str());
       const std::string done = task_;
+      reportDone(done, now);
+      reported_ = done;
       task_.clear();
       send(ScriptedMessage::Trigger::AfterTask, done, now);
     }
@@ -207,6 +221,7 @@ class HumanAgent {
   Params params_;
   std::vector<rossini_cognitive::Task> tasks_;
   std::string task_;
+  std::string reported_;  ///< the task he last reported done, until he is told another
   ros::Time started_, first_start_;
   double duration_ = 0.0;
   ros::Publisher command_pub_, state_pub_, truth_pub_;

@@ -2,10 +2,13 @@
 // the chosen dynamic scheduler, sends robot tasks to the execution layer (ExecuteTask action), tells the
 // human what to do (latched std_msgs/String), takes HumanCommand messages and HumanState monitoring, and
 // writes a run record per job (drawn by `rosrun rossini_cognitive gantt.py`). Job quality is carried from
-// job to job (updateJQ).
+// job to job (updateJQ). With ~state_file it checkpoints its state on every change and, respawned in the same
+// launch, resumes the job: it asks the execution layer what became of the robot task in flight rather than
+// sending it again, and tells the operator his task again (issue 21 item 3).
 #include <algorithm>
 #include "rossini_cognitive/ros_interface.h"
 #include "rossini_cognitive/run_record.h"
+#include "rossini_cognitive/scheduler_checkpoint.h"
 
 #include <ros/ros.h>
 #include <rossini_core/input_guards.h>
@@ -39,6 +42,7 @@ struct Params {
   bool shutdown_when_done = false;
   int max_human_commands = 5;         ///< HumanCommands accepted per human_command_window; more are refused
   double human_command_window = 1.0;  ///< [s] of wall time (a flood is a network property, not a sim one)
+  std::string state_file;             ///< the checkpoint (empty: none); resumed when it is of this launch's /run_id
 };
 
 Params readParameters(const ros::NodeHandle& pnh) {
@@ -63,6 +67,7 @@ Params readParameters(const ros::NodeHandle& pnh) {
   pnh.param("shutdown_when_done", p.shutdown_when_done, p.shutdown_when_done);
   pnh.param("max_human_commands", p.max_human_commands, p.max_human_commands);
   pnh.param("human_command_window", p.human_command_window, p.human_command_window);
+  pnh.param("state_file", p.state_file, p.state_file);
   if (p.max_human_commands < 1 || !(p.human_command_window > 0.0))
     throw std::runtime_error(
         "parameters ~max_human_commands (>= 1) and ~human_command_window (> 0 s) are out of range");
@@ -88,6 +93,8 @@ class SchedulerNode {
     assign_srv_ = nh_.advertiseService(topics::kAssignJobService, &SchedulerNode::onAssignJob, this);
     for (const auto& f : params_.job_files) jobs_.push_back(loadJob(f));  // fail loudly on a bad job file
     if (!jobs_.empty()) shift_ = jobs_.front().shift;
+    ros::param::param<std::string>("/run_id", run_id_, "");
+    if (!params_.state_file.empty()) resumeFromStateFile();
     timer_ = nh_.createTimer(ros::Duration(1.0 / params_.tick_rate), &SchedulerNode::tick, this);
     ROS_INFO("scheduler: %zu job(s), %s scheduler", jobs_.size(), params_.scheduler.c_str());
   }
@@ -107,9 +114,7 @@ class SchedulerNode {
                 assignment_.message.c_str());
       return false;
     }
-    DynamicScheduler::Params sp;
-    sp.homing_time = params_.homing_time;
-    scheduler_ = std::make_unique<DynamicScheduler>(job, assignment_, variant_, sp);
+    scheduler_ = std::make_unique<DynamicScheduler>(job, assignment_, variant_, schedulerParams());
     t0_ = ros::Time::now();
     ROS_INFO("scheduler: job '%s' assigned in %.1f ms, nominal cycle time %.1f s, objective %.3f", job.name.c_str(),
              assignment_.solve_ms, assignment_.cycle_time, assignment_.objective);
@@ -118,9 +123,111 @@ class SchedulerNode {
     return true;
   }
 
+  /// Reads ~state_file: a checkpoint of this launch (same /run_id) is resumed; one of another launch is
+  /// ignored (and overwritten). A checkpoint that is malformed or does not fit the jobs stops the node.
+  void resumeFromStateFile() {
+    const std::optional<SchedulerCheckpoint> c = readCheckpoint(params_.state_file);
+    if (!c) return;
+    if (c->run_id != run_id_ || run_id_.empty()) {
+      ROS_INFO("scheduler: %s is of another launch (run_id '%s', this one '%s'): starting the shift",
+               params_.state_file.c_str(), c->run_id.c_str(), run_id_.c_str());
+      return;
+    }
+    std::vector<std::string> names;
+    for (const auto& j : jobs_) names.push_back(j.name);
+    if (c->scheduler != params_.scheduler || c->jobs != names)
+      throw std::runtime_error(params_.state_file + ": the checkpoint is of a " + c->scheduler + " scheduler on " +
+                               std::to_string(c->jobs.size()) + " job(s), this node runs " + params_.scheduler +
+                               " on " + std::to_string(names.size()) + ": refusing to resume a different shift");
+    job_index_ = c->job_index;
+    done_ = c->shift_over;
+    if (!c->shift.empty()) shift_ = c->shift;
+    requests_sent_ = c->requests_sent;
+    if (c->schedule) {
+      if (job_index_ >= jobs_.size())
+        throw std::runtime_error(params_.state_file + ": a running job after the end of the shift");
+      Job job = jobs_[job_index_];
+      job.shift = shift_;
+      assignment_ = *c->assignment;
+      scheduler_ = std::make_unique<DynamicScheduler>(job, assignment_, variant_, schedulerParams());
+      try {
+        scheduler_->restore(*c->schedule);
+      } catch (const std::invalid_argument& e) {
+        throw std::runtime_error(params_.state_file + ": " + e.what());
+      }
+      t0_ = ros::Time(c->job_start);
+      robot_request_ = c->robot_request;
+      resume_pending_ = true;
+    }
+    ROS_WARN("scheduler: resuming from %s: job %zu of %zu%s", params_.state_file.c_str(), job_index_ + 1, jobs_.size(),
+             done_         ? " (the shift is over)"
+             : c->schedule ? " in progress"
+                           : ", not started");
+  }
+
+  DynamicScheduler::Params schedulerParams() const {
+    DynamicScheduler::Params sp;
+    sp.homing_time = params_.homing_time;
+    return sp;
+  }
+
+  /// The first tick after resuming: take over the robot task in flight, tell the operator his task again.
+  void finishResume() {
+    resume_pending_ = false;
+    std::string what = "resumed after a restart";
+    if (const auto& task = scheduler_->robotTask()) {
+      const std::string t = *task;
+      robot_.attach(t, robot_request_,
+                    [this](const std::string& t, const RobotTaskClient::Result& r) { robotTaskEnded(t, r); });
+      what += "; robot task " + t + " (request " + robot_request_ + ") asked of the execution layer";
+    }
+    if (const auto& task = scheduler_->humanTask()) {
+      human_task_.publish(*task);
+      what += "; the human's task " + *task + " told again";
+    } else {
+      human_task_.clear();
+    }
+    scheduler_->noteResumed(now(), what);
+    ROS_WARN("scheduler: %s", what.c_str());
+    publishEvent(scheduler_->robotTask() ? *scheduler_->robotTask() : "", Agent::Robot, Event::RESUMED, 0, what);
+    publishSchedule();
+  }
+
+  /// Writes ~state_file when the state changed since the last write (atomically; a failure is logged, the
+  /// job goes on: the checkpoint serves a restart, it does not gate the robot).
+  void persist() {
+    if (params_.state_file.empty()) return;
+    SchedulerCheckpoint c;
+    c.run_id = run_id_;
+    c.scheduler = params_.scheduler;
+    for (const auto& j : jobs_) c.jobs.push_back(j.name);
+    c.job_index = job_index_;
+    c.shift_over = done_;
+    c.shift = shift_;
+    c.requests_sent = requests_sent_;
+    if (scheduler_) {
+      c.job_start = t0_.toSec();
+      c.assignment = assignment_;
+      c.schedule = scheduler_->snapshot();
+      c.robot_request = scheduler_->robotTask() ? robot_request_ : std::string();
+    }
+    const std::string text = toYaml(c);
+    if (text == written_) return;
+    try {
+      writeFileAtomically(params_.state_file, text);
+      written_ = text;
+    } catch (const std::exception& e) {
+      ROS_ERROR_THROTTLE(5.0, "scheduler: cannot checkpoint: %s", e.what());
+    }
+  }
+
   void tick(const ros::TimerEvent&) {
     if (done_) return;
     if (!robot_.ready()) return;  // never start (or continue) a job without the execution layer
+    if (scheduler_ && resume_pending_) {
+      if (ros::Time::now().isZero()) return;  // waiting for /clock
+      finishResume();
+    }
     if (!scheduler_) {
       if (ros::Time::now().isZero()) return;  // waiting for /clock
       if (!startJob()) {
@@ -154,6 +261,7 @@ class SchedulerNode {
     } else if (scheduler_->finished()) {
       finishJob(true);
     }
+    persist();
   }
 
   /// monitorH: t_res of the human's current task and the areas it occupies, from a fresh, valid HumanState.
@@ -182,13 +290,20 @@ class SchedulerNode {
     return areas;
   }
 
+  void robotTaskEnded(const std::string& t, const RobotTaskClient::Result& r) {
+    publishEvent(t, Agent::Robot, r.success ? Event::SUCCEEDED : Event::FAILED, r.error, r.reason);
+    if (!r.success) ROS_WARN("scheduler: robot task %s failed: %s", t.c_str(), r.reason.c_str());
+    if (scheduler_) scheduler_->robotFinished(r.success, now(), r.reason);
+    persist();
+  }
+
   void sendRobotTask(const std::string& task) {
     const std::vector<std::string> areas = areasToAvoid();
-    const bool sent = robot_.send(task, areas, [this](const std::string& t, const RobotTaskClient::Result& r) {
-      publishEvent(t, Agent::Robot, r.success ? Event::SUCCEEDED : Event::FAILED, r.error, r.reason);
-      if (!r.success) ROS_WARN("scheduler: robot task %s failed: %s", t.c_str(), r.reason.c_str());
-      if (scheduler_) scheduler_->robotFinished(r.success, now(), r.reason);
-    });
+    robot_request_ = run_id_ + "/" + std::to_string(++requests_sent_);
+    persist();  // the request id is on disk before the goal leaves: a restart finds it in the execution layer
+    const bool sent = robot_.send(
+        task, areas, [this](const std::string& t, const RobotTaskClient::Result& r) { robotTaskEnded(t, r); },
+        robot_request_);
     if (!sent) {
       scheduler_->robotFinished(false, now(), "the robot task could not be sent to the execution layer");
       return;
@@ -239,6 +354,7 @@ class SchedulerNode {
       publishEvent(cmd.task_id, Agent::Human, Event::REFUSED, 0, refusal);
     }
     publishSchedule();
+    persist();
   }
 
   void onHumanState(const rossini_msgs::HumanState::ConstPtr& s) { last_state_ = s; }
@@ -324,10 +440,9 @@ class SchedulerNode {
              k.robot_idle);
     scheduler_.reset();
     human_task_.clear();
-    if (!completed || ++job_index_ >= jobs_.size()) {
-      done_ = true;
-      if (params_.shutdown_when_done) ros::shutdown();
-    }
+    if (!completed || ++job_index_ >= jobs_.size()) done_ = true;
+    persist();
+    if (done_ && params_.shutdown_when_done) ros::shutdown();
   }
 
   ros::NodeHandle nh_;
@@ -340,6 +455,11 @@ class SchedulerNode {
   std::unique_ptr<DynamicScheduler> scheduler_;
   ros::Time t0_;
   bool done_ = false;
+  std::string run_id_;         ///< the launch's /run_id (checkpoints of other launches are not resumed)
+  std::string robot_request_;  ///< request id of the robot task in flight
+  std::uint64_t requests_sent_ = 0;
+  bool resume_pending_ = false;  ///< resumed from the state file; finishResume() at the first tick
+  std::string written_;          ///< the checkpoint text last written
   rossini_msgs::HumanState::ConstPtr last_state_;
   TaskEventPublisher events_;
   HumanTaskPublisher human_task_;

@@ -20,6 +20,7 @@
 #include <rossini_ros/capsules.h>
 #include <rossini_ros/joint_state.h>
 #include <rossini_ros/params.h>
+#include <rossini_ros/task_status.h>
 #include <rossini_ros/topics.h>
 
 #include <actionlib/server/simple_action_server.h>
@@ -156,6 +157,7 @@ class ExecutionNodelet : public nodelet::Nodelet {
                                    ros::TransportHints().tcpNoDelay());
     watchdog_ =
         nh.createWallTimer(ros::WallDuration(params_.controller.input_timeout), &ExecutionNodelet::onWatchdog, this);
+    task_status_ = std::make_unique<rossini_ros::TaskStatusService>(nh);
     server_ = std::make_unique<Server>(
         nh, rossini_ros::topics::kExecuteTaskAction,
         [this](const rossini_msgs::ExecuteTaskGoalConstPtr& goal) { execute(goal); }, false);
@@ -485,6 +487,7 @@ class ExecutionNodelet : public nodelet::Nodelet {
   }
 
   void execute(const rossini_msgs::ExecuteTaskGoalConstPtr& goal) {
+    task_status_->started(*goal);
     TaskStep step = task_->start(goal->task_id, goal->avoid_areas, taskInputs());
     if (step.outcome == TaskOutcome::Running)
       NODELET_INFO("execution %s: task %s, %zu goal configuration(s)", params_.robot.c_str(), goal->task_id.c_str(),
@@ -502,6 +505,7 @@ class ExecutionNodelet : public nodelet::Nodelet {
     r.reason = step.reason;
     r.duration = step.duration;
     r.replans = static_cast<uint32_t>(step.replans);
+    task_status_->finished(r);
     if (step.outcome == TaskOutcome::Success) {
       NODELET_INFO("execution %s: task %s done in %.2f s (%d replans)", params_.robot.c_str(), goal->task_id.c_str(),
                    r.duration, step.replans);
@@ -522,6 +526,8 @@ class ExecutionNodelet : public nodelet::Nodelet {
   std::unique_ptr<ExecutionController> controller_;
   std::unique_ptr<MotionSupervisor> supervisor_;  ///< used by the action thread only (through task_)
   std::unique_ptr<TaskExecution> task_;           ///< the action thread's
+  /// the latest goal, for a restarted scheduler (declared before server_: the action thread outlives it otherwise)
+  std::unique_ptr<rossini_ros::TaskStatusService> task_status_;
   std::unique_ptr<Server> server_;
   ros::Publisher command_pub_, scaling_pub_, speed_scaling_pub_, speed_override_pub_;
   ros::ServiceServer hold_srv_, unhold_srv_;

@@ -64,6 +64,8 @@ inline const std::string kActorCommand = "/cognitive/actor_command";
 // ---- execution (/execution/*)
 inline const std::string kExecuteTaskAction = "/execution/execute_task";  ///< rossini_msgs/ExecuteTask action
 inline const std::string kScalingState = "/execution/scaling_state";      ///< rossini_msgs/ScalingState
+/// rossini_msgs/TaskStatus: the latest ExecuteTask goal (task_id, request_id) and whether it runs or how it ended
+inline const std::string kTaskStatusService = "/execution/task_status";
 /// Speed-override outputs for a stack that keeps its own controller (each control cycle, while subscribed):
 /// alpha as std_msgs/Float64 in [0, 1] (ur_robot_driver's speed_scaling_factor convention) and as
 /// std_msgs/Int64 floor(100 alpha) in [0, 100] (CNR ssm_safety's /safe_ovr_1 convention).
