@@ -17,6 +17,7 @@
   <arg name="human_messages" default="[]" doc="YAML list of the operator's reassign / delegate messages (human_agent ~messages)"/>
   <arg name="human_script" default="$(dirname)/lab/human_start.yaml" doc="opening of the operator's script"/>
   <arg name="scheduler" default="penalty" doc="baseline | rescheduling | penalty"/>
+  <arg name="scheduler_respawn" default="false" doc="true: a scheduler that dies is started again and resumes from out/scheduler_state.yaml (the launch then does not end with the job); false: it is required and ends the launch when the job is done"/>
   <arg name="human_slowdown" default="1.0" doc="the operator's task times = nominal t_H x slowdown"/>
   <arg name="real_time_factor" default="1.0"/>
   <arg name="clock_step" default="" doc="[s] sim time per /clock message (rossini_sim/launch/sim.launch); empty: 1 ms"/>
@@ -82,12 +83,14 @@
     <arg name="beta" value="$(arg beta)"/>
   </include>
 
-  <node pkg="rossini_cognitive" type="scheduler_node" name="scheduler" output="screen" required="true">
+  <node pkg="rossini_cognitive" type="scheduler_node" name="scheduler" output="screen"
+        required="$(eval not scheduler_respawn)" respawn="$(arg scheduler_respawn)">
     <param name="job" value="$(arg job)"/>
     <rosparam if="$(eval jobs != '')" param="jobs" subst_value="true">$(arg jobs)</rosparam>
     <param name="scheduler" value="$(arg scheduler)"/>
     <param name="output_dir" value="$(arg out)"/>
-    <param name="shutdown_when_done" value="true"/>
+    <param name="state_file" value="$(arg out)/scheduler_state.yaml"/>
+    <param name="shutdown_when_done" value="$(eval not scheduler_respawn)"/>
   </node>
   <node pkg="rossini_cognitive" type="human_agent" name="human_agent" output="screen">
     <param name="job" value="$(arg job)"/>

@@ -12,9 +12,10 @@ import rospy
 import yaml
 
 
-def run_launch(runner, launch, out, port, timeout, expect_exit, launch_args, outputs=()):
+def run_launch(runner, launch, out, port, timeout, expect_exit, launch_args, outputs=(), ignore_death=()):
     """Runs `launch` with `launch_args` (name:=value strings) until the node `expect_exit` exits (or `timeout`
-    wall seconds). Files named in `outputs` are removed from `out` first, so that a stale one is never read.
+    wall seconds). Files named in `outputs` are removed from `out` first, so that a stale one is never read; the
+    deaths of the nodes named in `ignore_death` (killed on purpose) are not failures.
     Returns (ended, failed): how the run ended ("exit", "timeout", ... or None without a status) and the
     processes that died other than the expected exit."""
     os.makedirs(out, exist_ok=True)
@@ -25,7 +26,8 @@ def run_launch(runner, launch, out, port, timeout, expect_exit, launch_args, out
             os.remove(path)
     subprocess.call(["/usr/bin/python3", runner, "--port", str(port), "--log", os.path.join(out, "launch.log"),
                      "--timeout", str(timeout), "--status", status, "--expect-exit", expect_exit,
-                     "--label", os.path.basename(out), launch] + list(launch_args))
+                     "--label", os.path.basename(out)] + (["--ignore-death", ",".join(ignore_death)] if ignore_death else [])
+                    + [launch] + list(launch_args))
     if not os.path.exists(status):
         return None, ["runner wrote no status"]
     with open(status) as f:

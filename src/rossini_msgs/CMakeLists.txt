@@ -19,6 +19,7 @@ add_message_files(FILES
   Schedule.msg
   ScheduleLevel.msg
   Separation.msg
+  SimFault.msg
   TaskEvent.msg
   TaskProgress.msg)
 add_service_files(FILES

@@ -64,6 +64,8 @@ install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_
 install(DIRECTORY launch config humans DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
+catkin_install_python(PROGRAMS scripts/fault_injector.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   find_package(roslaunch REQUIRED)
@@ -72,7 +74,7 @@ if(CATKIN_ENABLE_TESTING)
     ROSSINI_DESCRIPTION_DIR="${rossini_description_SOURCE_PREFIX}"
     SIM_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test")
 
-  foreach(t robot_simulator depth_camera_simulator human_simulator)
+  foreach(t robot_simulator depth_camera_simulator human_simulator injected_faults)
     rossini_add_gtest(test_${t} test/test_${t}.cpp LIBRARIES rossini_sim_core DEFINITIONS ${SIM_TEST_DEFINITIONS})
   endforeach()
 

@@ -155,8 +155,9 @@ class ExecutionNodelet : public nodelet::Nodelet {
                                ros::TransportHints().tcpNoDelay());
     separation_sub_ = nh.subscribe(rossini_ros::topics::kSeparation, 1, &ExecutionNodelet::onSeparation, this,
                                    ros::TransportHints().tcpNoDelay());
-    watchdog_ =
-        nh.createWallTimer(ros::WallDuration(params_.controller.input_timeout), &ExecutionNodelet::onWatchdog, this);
+    // Checked four times per input_timeout: silent joint states get a zero command within 1.25 input_timeout.
+    watchdog_ = nh.createWallTimer(ros::WallDuration(params_.controller.input_timeout / 4.0),
+                                   &ExecutionNodelet::onWatchdog, this);
     task_status_ = std::make_unique<rossini_ros::TaskStatusService>(nh);
     server_ = std::make_unique<Server>(
         nh, rossini_ros::topics::kExecuteTaskAction,

@@ -32,6 +32,8 @@ inline const std::string kGroundTruthHumanState = "/sim/ground_truth/human_state
 /// sensor_msgs/PointCloud2, organized, frame cameraFrame(name)
 inline std::string cameraPoints(const std::string& camera) { return "/sim/cameras/" + camera + "/points"; }
 inline std::string cameraFrame(const std::string& camera) { return camera + "_optical_frame"; }
+/// rossini_msgs/SimFault: a fault the simulated hardware plays (freeze, silence, NaN); only the simulator reads it
+inline const std::string kSimFaults = "/sim/faults";
 /// rossini_msgs/SceneObjects: ground-truth object poses and statuses published by the simulator
 inline const std::string kSimObjects = "/sim/objects";
 

@@ -5,10 +5,12 @@
 /// ground-truth human capsules (topics::kGroundTruthHuman; the camera is simulated hardware).
 /// Publishes the static TF world -> <camera>_optical_frame.
 #include "rossini_sim/depth_camera_simulator.h"
+#include "rossini_sim/injected_faults.h"
 #include "rossini_sim/ros_params.h"
 
 #include <rossini_core/description.h>
 #include <rossini_msgs/CapsuleArray.h>
+#include <rossini_msgs/SimFault.h>
 #include <rossini_ros/capsules.h>
 #include <rossini_ros/joint_state.h>
 #include <rossini_ros/topics.h>
@@ -109,6 +111,7 @@ class DepthCameraNodelet : public nodelet::Nodelet {
     cloud_pub_ = nh.advertise<sensor_msgs::PointCloud2>(rossini_ros::topics::cameraPoints(params_.camera), 2);
     joint_sub_ = nh.subscribe(rossini_ros::topics::kJointStates, 20, &DepthCameraNodelet::onJointState, this);
     human_sub_ = nh.subscribe(rossini_ros::topics::kGroundTruthHuman, 2, &DepthCameraNodelet::onHuman, this);
+    fault_sub_ = nh.subscribe(rossini_ros::topics::kSimFaults, 10, &DepthCameraNodelet::onFault, this);
     timer_ = nh.createTimer(ros::Duration(1.0 / rate), &DepthCameraNodelet::onTimer, this);
     NODELET_INFO("depth camera %s: %dx%d at %.1f Hz, range [%.2f, %.2f] m, %zu static primitives, %zu robots",
                  params_.camera.c_str(), config.width, config.height, rate, config.min_range, config.max_range,
@@ -147,8 +150,34 @@ class DepthCameraNodelet : public nodelet::Nodelet {
     human_ = msg;
   }
 
+  /// A fault for this camera: FREEZE repeats the last cloud with new stamps, SILENCE publishes nothing.
+  void onFault(const rossini_msgs::SimFault::ConstPtr& f) {
+    if (f->target != params_.camera) return;
+    if (f->kind != rossini_msgs::SimFault::FREEZE && f->kind != rossini_msgs::SimFault::SILENCE) {
+      NODELET_WARN("depth camera %s: fault kind %d is not one a camera plays (FREEZE, SILENCE)", params_.camera.c_str(),
+                   f->kind);
+      return;
+    }
+    const double start = f->header.stamp.isZero() ? ros::Time::now().toSec() : f->header.stamp.toSec();
+    std::lock_guard<std::mutex> lock(mutex_);
+    faults_.inject(f->kind, start, f->duration);
+    NODELET_WARN("depth camera %s: injected fault: %s for %.2f s", params_.camera.c_str(),
+                 f->kind == rossini_msgs::SimFault::FREEZE ? "frozen" : "silent", f->duration);
+  }
+
   void onTimer(const ros::TimerEvent&) {
     if (cloud_pub_.getNumSubscribers() == 0) return;  // lazy: render only for a subscriber
+    const ros::Time now = ros::Time::now();
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (faults_.active(rossini_msgs::SimFault::SILENCE, now.toSec())) return;
+      if (faults_.active(rossini_msgs::SimFault::FREEZE, now.toSec()) && last_cloud_) {
+        auto frozen = boost::make_shared<sensor_msgs::PointCloud2>(*last_cloud_);
+        frozen->header.stamp = now;
+        cloud_pub_.publish(frozen);
+        return;
+      }
+    }
     {
       std::lock_guard<std::mutex> lock(mutex_);
       sim_->clearCapsules();
@@ -161,7 +190,7 @@ class DepthCameraNodelet : public nodelet::Nodelet {
         for (const auto& c : human_->capsules) sim_->addCapsule(rossini_ros::fromMsg(c));
     }
     auto cloud = boost::make_shared<sensor_msgs::PointCloud2>();
-    cloud->header.stamp = ros::Time::now();
+    cloud->header.stamp = now;
     cloud->header.frame_id = frame_;
     sensor_msgs::PointCloud2Modifier modifier(*cloud);
     modifier.setPointCloud2Fields(3, "x", 1, sensor_msgs::PointField::FLOAT32, "y", 1, sensor_msgs::PointField::FLOAT32,
@@ -173,6 +202,8 @@ class DepthCameraNodelet : public nodelet::Nodelet {
     cloud->is_dense = false;
     sim_->render(cloud->data.data(), cloud->point_step);
     cloud_pub_.publish(cloud);
+    std::lock_guard<std::mutex> lock(mutex_);
+    last_cloud_ = cloud;
   }
 
   Params params_;
@@ -180,9 +211,11 @@ class DepthCameraNodelet : public nodelet::Nodelet {
   std::string frame_;
   std::vector<Robot> robots_;
   rossini_msgs::CapsuleArray::ConstPtr human_;
+  InjectedFaults faults_;
+  sensor_msgs::PointCloud2::ConstPtr last_cloud_;  ///< what a frozen camera repeats
   std::mutex mutex_;
   ros::Publisher cloud_pub_;
-  ros::Subscriber joint_sub_, human_sub_;
+  ros::Subscriber joint_sub_, human_sub_, fault_sub_;
   ros::Timer timer_;
 };
 

@@ -1,11 +1,15 @@
 /// robot_sim: ROS wrapper of rossini_sim::RobotSimulator for one robot instance of a cell.
 /// Subscribes the joint velocity / position commands and (mobile bases) the Twist command of
 /// rossini_ros/topics.h, steps the simulator on ROS (sim) time, publishes sensor_msgs/JointState on
-/// topics::kJointStates and TF `<robot>/<link>` (world -> <robot>/<root_link> static from the cell).
+/// topics::kJointStates and TF `<robot>/<link>` (world -> <robot>/<root_link> static from the cell). On request
+/// (rossini_msgs/SimFault for this robot) its joint states fall silent or carry NaN positions for a while; the
+/// robot itself keeps moving under its commands and its own command watchdog.
+#include "rossini_sim/injected_faults.h"
 #include "rossini_sim/robot_simulator.h"
 #include "rossini_sim/ros_params.h"
 
 #include <rossini_core/description.h>
+#include <rossini_msgs/SimFault.h>
 #include <rossini_ros/topics.h>
 
 #include <geometry_msgs/TransformStamped.h>
@@ -67,6 +71,7 @@ class RobotSimNode {
     if (sim_->isMobile())
       base_sub_ = nh_.subscribe(rossini_ros::topics::baseVelocityCommand(params_.robot), 1, &RobotSimNode::onTwist,
                                 this, ros::TransportHints().tcpNoDelay());
+    fault_sub_ = nh_.subscribe(rossini_ros::topics::kSimFaults, 10, &RobotSimNode::onFault, this);
     timer_ = nh_.createTimer(ros::Duration(1.0 / rate), &RobotSimNode::onTimer, this);
     ROS_INFO(
         "robot_sim %s: %s (%zu joints) at %.1f Hz, watchdog %d cycles, position set-points reached in %.3f s (0: "
@@ -110,6 +115,18 @@ class RobotSimNode {
            rossini_ros::topics::baseVelocityCommand(params_.robot));
   }
 
+  void onFault(const rossini_msgs::SimFault::ConstPtr& f) {
+    if (f->target != params_.robot) return;
+    if (f->kind != rossini_msgs::SimFault::SILENCE && f->kind != rossini_msgs::SimFault::NAN_VALUES) {
+      ROS_WARN("robot_sim %s: fault kind %d is not one its joint states play (SILENCE, NAN_VALUES)",
+               params_.robot.c_str(), f->kind);
+      return;
+    }
+    faults_.inject(f->kind, f->header.stamp.isZero() ? ros::Time::now().toSec() : f->header.stamp.toSec(), f->duration);
+    ROS_WARN("robot_sim %s: injected fault: joint states %s for %.2f s", params_.robot.c_str(),
+             f->kind == rossini_msgs::SimFault::SILENCE ? "silent" : "with NaN positions", f->duration);
+  }
+
   void onTimer(const ros::TimerEvent&) {
     const ros::Time now = ros::Time::now();
     if (last_step_.isZero()) last_step_ = now;
@@ -129,6 +146,7 @@ class RobotSimNode {
   }
 
   void publishJointState(const ros::Time& stamp) {
+    if (faults_.active(rossini_msgs::SimFault::SILENCE, stamp.toSec())) return;
     auto msg = boost::make_shared<sensor_msgs::JointState>();
     msg->header.stamp = stamp;
     msg->name = chain_->jointNames();
@@ -136,6 +154,8 @@ class RobotSimNode {
     const Eigen::VectorXd& qd = sim_->velocity();
     msg->position.assign(q.data(), q.data() + q.size());
     msg->velocity.assign(qd.data(), qd.data() + qd.size());
+    if (faults_.active(rossini_msgs::SimFault::NAN_VALUES, stamp.toSec()))
+      std::fill(msg->position.begin(), msg->position.end(), std::nan(""));
     joint_states_pub_.publish(msg);
   }
 
@@ -164,6 +184,8 @@ class RobotSimNode {
   ros::Publisher joint_states_pub_;
   ros::Subscriber velocity_sub_, position_sub_, base_sub_;
   ros::Timer timer_;
+  ros::Subscriber fault_sub_;
+  InjectedFaults faults_;
   tf2_ros::TransformBroadcaster tf_;
   tf2_ros::StaticTransformBroadcaster static_tf_;
   ros::Time last_step_, last_tf_;
