@@ -1,7 +1,8 @@
 <!-- A fault campaign on the whole architecture (issue 21 item 1): the Datalogic composition of
      launch/datalogic.launch (three depth cameras, RS4, shells, OE-DTW monitor, scheduler, execution at 250 Hz)
      while rossini_sim's fault_injector plays launch/faults/<campaign>.yaml one fault at a time, each while the robot
-     moves: frozen and silent cameras, NaN and silent joint states, the scheduler killed (it respawns and resumes).
+     moves: frozen and silent cameras, NaN and silent joint states, a frozen tracker and NaN skeletons, the scheduler
+     killed (it respawns and resumes).
      The injector writes out/faults.json (stop and resume times per fault) after the job and ends the launch.
      test/faults.test checks it. -->
 <launch>

@@ -7,6 +7,9 @@ and asserts, from the injector's faults.json, the run record, run_recorder's rec
     plus 100 ms (RS4's watchdog check, one update, one control cycle and the transport: RS4 frame -> command was
     36-44 ms at p95 at this rtf, test/datalogic.test);
   - joint states with NaN get a zero command within two control cycles plus 4 ms;
+  - a frozen tracker (identical skeletons with new stamps) stops it within frozen_samples tracker periods, and NaN
+    skeletons (ignored) within skeleton_timeout, each plus one staleness check of the shells, two control cycles
+    and 50 ms (rossini_perception/config/safety_shells.yaml);
   - silent joint states: the commands cease within two control cycles plus 4 ms (no cycle runs; the robot's own
     command watchdog brakes it), and the execution layer's zero comes within 1.25 input_timeout of wall time
     plus 100 ms of timer lateness (converted to sim time with the rtf);
@@ -39,6 +42,7 @@ from system_run import assert_ground_truth, run_launch  # noqa: E402
 
 CAMERA_PERIOD = 1.0 / 24.0  # [s] rossini_description/cells/datalogic.yaml
 CONTROL_PERIOD = 1.0 / 250.0  # [s] the ur10e's 250 Hz in this cell
+TRACKER_PERIOD = 1.0 / 240.0  # [s] human_sim's skeleton (rossini_sim/config/human_sim.yaml)
 
 
 class FaultCampaign(unittest.TestCase):
@@ -49,6 +53,8 @@ class FaultCampaign(unittest.TestCase):
             input_timeout = float(yaml.safe_load(f)["input_timeout"])
         with open(rospy.get_param("~job")) as f:
             job = yaml.safe_load(f)
+        with open(os.path.join(rospkg.RosPack().get_path("rossini_perception"), "config", "safety_shells.yaml")) as f:
+            shells = yaml.safe_load(f)
         t0 = time.time()
         ended, died = run_launch(rospy.get_param("~runner"), rospy.get_param("~launch"), out,
                                  int(rospy.get_param("~port", 11540)), float(rospy.get_param("~timeout", 400.0)),
@@ -69,7 +75,12 @@ class FaultCampaign(unittest.TestCase):
                 self.assertTrue(row["back"] and row["back_s"] < 5.0, "%s: not back within 5 s: %s" % (what, row))
                 continue
             self.assertIsNotNone(row["stop_s"], "%s: the robot did not stop" % what)
-            if row["kind"] in ("freeze", "silence") and row["target"].startswith("cam"):
+            if row["target"] == "human":
+                # Shells invalid at the frozen_samples-th identical skeleton, or skeleton_timeout after the last good
+                # one (NaN skeletons are ignored), published at the next staleness check; 50 ms for the transport.
+                detect = shells["frozen_samples"] * TRACKER_PERIOD if row["kind"] == "freeze" else shells["skeleton_timeout"]
+                bound = detect + 1.0 / shells["check_rate"] + 2 * CONTROL_PERIOD + 0.05
+            elif row["kind"] in ("freeze", "silence"):
                 bound = 2 * CAMERA_PERIOD + 0.1
             elif row["kind"] == "nan":
                 bound = 2 * CONTROL_PERIOD + 0.004

@@ -7,6 +7,8 @@ after the previous one was over:
   {kind: silence, target: CAMERA, duration: S}  the camera publishes nothing
   {kind: silence, target: ROBOT,  duration: S}  the robot's joint states stop (the robot keeps its commands)
   {kind: nan,     target: ROBOT,  duration: S}  the joint states carry NaN positions
+  {kind: freeze,  target: human,  duration: S}  the tracker repeats its last skeleton with new stamps
+  {kind: nan,     target: human,  duration: S}  the skeletons carry NaN joint positions
   {kind: kill,    target: NODE}                 SIGKILL of the node's process (roslaunch respawns it)
 Sensor faults go to the simulator as rossini_msgs/SimFault on /sim/faults. For each fault it records, in sim
 time, when it began, when the execution layer first commanded zero after it (`stop_s`, from the start; a hold

@@ -14,12 +14,14 @@
 /// reported it done: then he stays where the interrupt leaves him).
 #include "rossini_sim/human_script.h"
 #include "rossini_sim/human_simulator.h"
+#include "rossini_sim/injected_faults.h"
 #include "rossini_sim/ros_params.h"
 
 #include <rossini_core/description.h>
 #include <rossini_msgs/CapsuleArray.h>
 #include <rossini_msgs/HumanSkeleton.h>
 #include <rossini_msgs/HumanState.h>
+#include <rossini_msgs/SimFault.h>
 #include <rossini_msgs/TaskEvent.h>
 #include <rossini_ros/capsules.h>
 #include <rossini_ros/topics.h>
@@ -95,6 +97,7 @@ class HumanSimNode {
     }
     skeleton_pub_ = nh.advertise<rossini_msgs::HumanSkeleton>(rossini_ros::topics::kHumanSkeleton, 10);
     truth_pub_ = nh.advertise<rossini_msgs::CapsuleArray>(rossini_ros::topics::kGroundTruthHuman, 10);
+    fault_sub_ = nh.subscribe(rossini_ros::topics::kSimFaults, 10, &HumanSimNode::onFault, this);
     timer_ = nh.createTimer(ros::Duration(1.0 / params_.rate), &HumanSimNode::onTimer, this);
     ROS_INFO("human_sim: script %s (%zu segments, seed %u, variation %.2f) at %.0f Hz, noise %.4f m, latency %.3f s",
              params_.script.c_str(), segments, script.seed, script.variation, params_.rate, params_.noise_stddev,
@@ -309,7 +312,27 @@ class HumanSimNode {
     truth_pub_.publish(msg);
   }
 
+  /// A fault of the tracker (target "human"): FREEZE repeats the last skeleton with new stamps, NAN_VALUES sends
+  /// NaN joint positions. The operator himself (the ground truth, the cameras' view of him) is not affected.
+  void onFault(const rossini_msgs::SimFault::ConstPtr& f) {
+    if (f->target != kFaultTarget) return;
+    if (f->kind != rossini_msgs::SimFault::FREEZE && f->kind != rossini_msgs::SimFault::NAN_VALUES) {
+      ROS_WARN("human_sim: fault kind %d is not one the tracker plays (FREEZE, NAN_VALUES)", f->kind);
+      return;
+    }
+    faults_.inject(f->kind, f->header.stamp.isZero() ? ros::Time::now().toSec() : f->header.stamp.toSec(), f->duration);
+    ROS_WARN("human_sim: injected fault: skeleton %s for %.2f s",
+             f->kind == rossini_msgs::SimFault::FREEZE ? "frozen" : "with NaN positions", f->duration);
+  }
+
   void publishSkeleton(const Measurement& m) {
+    const double now = ros::Time::now().toSec();
+    if (faults_.active(rossini_msgs::SimFault::FREEZE, now) && last_skeleton_) {
+      auto frozen = boost::make_shared<rossini_msgs::HumanSkeleton>(*last_skeleton_);
+      frozen->header.stamp = m.stamp;
+      skeleton_pub_.publish(frozen);
+      return;
+    }
     auto msg = boost::make_shared<rossini_msgs::HumanSkeleton>();
     msg->header.stamp = m.stamp;
     msg->header.frame_id = frame_;
@@ -325,6 +348,10 @@ class HumanSimNode {
       v.x = m.velocities[j].x(), v.y = m.velocities[j].y(), v.z = m.velocities[j].z();
       msg->velocities.push_back(v);
     }
+    if (faults_.active(rossini_msgs::SimFault::NAN_VALUES, now))
+      for (auto& p : msg->positions) p.x = p.y = p.z = std::nan("");
+    else
+      last_skeleton_ = msg;
     skeleton_pub_.publish(msg);
   }
 
@@ -336,7 +363,10 @@ class HumanSimNode {
   std::optional<HumanSimulator> sim_;
   ros::Publisher skeleton_pub_, truth_pub_;
   ros::Timer timer_;
-  ros::Subscriber task_sub_, event_sub_, plan_sub_;
+  ros::Subscriber task_sub_, event_sub_, plan_sub_, fault_sub_;
+  static constexpr const char* kFaultTarget = "human";  ///< SimFault.target of the tracker
+  InjectedFaults faults_;
+  rossini_msgs::HumanSkeleton::ConstPtr last_skeleton_;  ///< what a frozen tracker repeats
   struct Plan {
     std::string task;
     double end_time = 0.0;  ///< [s] simulator time
