@@ -19,12 +19,6 @@ namespace {
 
 using rossini_core::Field;
 
-void emitTasks(YAML::Emitter& y, const std::deque<std::string>& tasks) {
-  y << YAML::Flow << YAML::BeginSeq;
-  for (const auto& t : tasks) y << t;
-  y << YAML::EndSeq;
-}
-
 template <typename Range>
 void emitStrings(YAML::Emitter& y, const Range& items) {
   y << YAML::Flow << YAML::BeginSeq;
@@ -63,9 +57,9 @@ void emitSchedule(YAML::Emitter& y, const SchedulerSnapshot& s) {
   y << YAML::Key << "levels" << YAML::Value << YAML::BeginSeq;
   for (const auto& l : s.levels) {
     y << YAML::Flow << YAML::BeginMap << YAML::Key << "human" << YAML::Value;
-    emitTasks(y, l.human);
+    emitStrings(y, l.human);
     y << YAML::Key << "robot" << YAML::Value;
-    emitTasks(y, l.robot);
+    emitStrings(y, l.robot);
     y << YAML::EndMap;
   }
   y << YAML::EndSeq;
