@@ -21,6 +21,7 @@
   <arg name="beta" default="false" doc="beta replans; off as in thesis 4.2.4"/>
   <arg name="out" default="$(env PWD)/out/datalogic"/>
   <arg name="scheduler_respawn" default="false" doc="see launch/rossini.launch (launch/faults.launch sets it)"/>
+  <arg name="respawn" default="false" doc="see launch/rossini.launch (launch/faults.launch sets it)"/>
   <include file="$(dirname)/rossini.launch">
     <arg name="cell" value="datalogic"/>
     <arg name="robot" value="arm"/>
@@ -30,6 +31,7 @@
     <arg name="human_script" value="$(arg human_script)"/>
     <arg name="scheduler" value="$(arg scheduler)"/>
     <arg name="scheduler_respawn" value="$(arg scheduler_respawn)"/>
+    <arg name="respawn" value="$(arg respawn)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
     <arg name="clock_step" value="$(arg clock_step)"/>
     <arg name="snapshots" value="$(arg snapshots)"/>

@@ -23,6 +23,8 @@
   <arg name="camera_2" default=""/>
   <arg name="camera_3" default=""/>
   <arg name="camera_4" default=""/>
+  <arg name="scheduler_respawn" default="false" doc="see launch/rossini.launch (launch/faults.launch sets it)"/>
+  <arg name="respawn" default="false" doc="see launch/rossini.launch (launch/faults.launch sets it)"/>
   <include file="$(dirname)/rossini.launch">
     <arg name="cell" value="lab"/>
     <arg name="robot" value="arm"/>
@@ -30,6 +32,8 @@
     <arg name="job" value="$(find rossini_cognitive)/jobs/lab.yaml"/>
     <arg name="human_script" value="$(arg human_script)"/>
     <arg name="scheduler" value="$(arg scheduler)"/>
+    <arg name="scheduler_respawn" value="$(arg scheduler_respawn)"/>
+    <arg name="respawn" value="$(arg respawn)"/>
     <arg name="human_slowdown" value="$(arg human_slowdown)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
     <arg name="clock_step" value="$(arg clock_step)"/>

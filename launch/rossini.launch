@@ -18,6 +18,7 @@
   <arg name="human_script" default="$(dirname)/lab/human_start.yaml" doc="opening of the operator's script"/>
   <arg name="scheduler" default="penalty" doc="baseline | rescheduling | penalty"/>
   <arg name="scheduler_respawn" default="false" doc="true: a scheduler that dies is started again and resumes from out/scheduler_state.yaml (the launch then does not end with the job); false: it is required and ends the launch when the job is done"/>
+  <arg name="respawn" default="false" doc="true: the cameras, RS4, the shells, the human monitor, the execution layer and the run recorder are started again when their process dies (launch/faults.launch; the nodelets' loaders are respawned and load them again)"/>
   <arg name="human_slowdown" default="1.0" doc="the operator's task times = nominal t_H x slowdown"/>
   <arg name="real_time_factor" default="1.0"/>
   <arg name="clock_step" default="" doc="[s] sim time per /clock message (rossini_sim/launch/sim.launch); empty: 1 ms"/>
@@ -58,12 +59,15 @@
     <arg name="follow_tasks" value="true"/>
     <arg name="position_period" value="$(arg position_period)"/>
     <arg name="robot_rate" value="$(arg robot_rate)"/>
+    <arg name="respawn" value="$(arg respawn)"/>
   </include>
   <include if="$(arg rs4)" file="$(find rossini_rs4)/launch/rs4.launch">
     <arg name="manager" value="sim_sensing_manager"/>
     <arg name="cell_file" value="$(arg cell_file)"/>
     <arg name="robot" value="$(arg robot)"/>
     <arg name="cameras" value="$(arg cameras)"/>
+    <arg name="background_file" value="$(arg out)/rs4_background.bin"/>
+    <arg name="respawn" value="$(arg respawn)"/>
   </include>
   <include file="$(find rossini_perception)/launch/perception.launch">
     <arg name="manager" value="sim_sensing_manager"/>
@@ -71,6 +75,7 @@
     <arg name="monitor" value="$(eval human_state == 'monitor')"/>
     <arg name="references_dir" value="$(arg references)"/>
     <arg name="scene" value="false"/>
+    <arg name="respawn" value="$(arg respawn)"/>
   </include>
 
   <node pkg="nodelet" type="nodelet" name="execution_manager" args="manager" output="screen"/>
@@ -81,6 +86,7 @@
     <arg name="overrides" value="$(arg execution_overrides)"/>
     <arg name="use_separation" value="$(arg rs4)"/>
     <arg name="beta" value="$(arg beta)"/>
+    <arg name="respawn" value="$(arg respawn)"/>
   </include>
 
   <node pkg="rossini_cognitive" type="scheduler_node" name="scheduler" output="screen"
@@ -121,10 +127,11 @@
     <param name="robot" value="$(arg robot)"/>
     <param name="out" value="$(arg out)/ground_truth.json"/>
   </node>
-  <node pkg="rossini_snapshot" type="run_recorder.py" name="run_recorder" output="screen">
+  <node pkg="rossini_snapshot" type="run_recorder.py" name="run_recorder" output="screen" respawn="$(arg respawn)">
     <param name="out" value="$(arg out)"/>
     <param name="snapshots" value="$(arg snapshots)"/>
     <param name="decimation" value="$(arg record_decimation)"/>
+    <param name="checkpoint" value="$(arg respawn)"/>
   </node>
   <node if="$(eval bag != '')" pkg="rosbag" type="record" name="rosbag_record"
         args="-O $(arg bag) /cognitive/task_events /cognitive/schedule /cognitive/human_task /perception/human_state /sim/ground_truth/human_state /execution/scaling_state /rs4/separation /perception/human_capsules /joint_states /sim/ground_truth/human_capsules /tf /tf_static"/>

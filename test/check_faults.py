@@ -1,28 +1,42 @@
 #!/usr/bin/python3
-"""rostest checker of the fault campaign (test/faults.test, issue 21 item 1): runs launch/faults.launch once (the
-Datalogic composition, every layer of Fig. 4.1, with rossini_sim's fault_injector playing launch/faults/datalogic.yaml)
-and asserts, from the injector's faults.json, the run record, run_recorder's recorder.json and the ground-truth tally:
-  - every fault was injected while the robot moved;
-  - a camera that freezes or falls silent stops the robot (a zero joint command) within two of its frame periods
-    plus 100 ms (RS4's watchdog check, one update, one control cycle and the transport: RS4 frame -> command was
-    36-44 ms at p95 at this rtf, test/datalogic.test);
+"""rostest checker of the fault campaigns (test/faults.test, issue 21 item 1): runs launch/faults.launch twice on the
+Datalogic composition (every layer of Fig. 4.1, every process respawned when it dies, rossini_sim's fault_injector
+playing one campaign, each fault at a seeded random moment while the robot moves) and asserts, from the injector's
+faults.json, the run record, run_recorder's recorder.json and the ground-truth tally.
+
+Campaign `datalogic` (sensor faults, launch/faults/datalogic.yaml):
+  - a camera that freezes, falls silent, delivers its clouds 2x RS4's watchdog late or names a frame without TF
+    stops the robot (a zero joint command) within two of its frame periods plus 100 ms (RS4's watchdog check, one
+    update, one control cycle and the transport: RS4 frame -> command was 36-44 ms at p95 at this rtf,
+    test/datalogic.test);
   - joint states with NaN get a zero command within two control cycles plus 4 ms;
   - a frozen tracker (identical skeletons with new stamps) stops it within frozen_samples tracker periods, and NaN
-    skeletons (ignored) within skeleton_timeout, each plus one staleness check of the shells, two control cycles
-    and 50 ms (rossini_perception/config/safety_shells.yaml);
+    skeletons or skeletons in an unknown frame (refused) within skeleton_timeout, each plus one staleness check of
+    the shells, two control cycles and 50 ms (rossini_perception/config/safety_shells.yaml);
   - silent joint states: the commands cease within two control cycles plus 4 ms (no cycle runs; the robot's own
     command watchdog brakes it), and the execution layer's zero comes within 1.25 input_timeout of wall time
     plus 100 ms of timer lateness (converted to sim time with the rtf);
+  - a stalled /clock: the execution layer's zero comes within 1.25 input_timeout plus 100 ms of wall time, and no
+    motion command while it stands still;
   - after that bound the robot moves no more while the fault lasts (a hold of another cause, such as an RS4 frame
-    that came late, may stop it earlier), and it resumes within 1 s of the fault's end;
-  - the killed scheduler is back within 5 s and its run record has one `resumed` event; the robot task in flight
-    ends once (no robot attempt failed);
-  - the job completes with every task done once and its precedences kept, no robot attempt failed (no task sent
-    twice), no process died but the killed one, no ISO/TS 15066 row exceeded, every RS4-stop cycle commanded zero,
-    and against the simulator's true human: no link too fast toward him, no contact while moving.
+    that came late, may stop it earlier), and it resumes within 1 s of the fault's end.
+Campaign `datalogic_kills` (launch/faults/datalogic_kills.yaml): SIGKILL of each process in turn:
+  - a nodelet (camera, RS4, shells, execution layer) is unloaded within bondcpp's heartbeat timeout (4 s wall)
+    plus 1 s and loaded again within 5 s after that; a plain node (human monitor, run recorder, scheduler) is back
+    within 5 s;
+  - once a safety nodelet is gone the robot moves no more until it is back, after the bound of what it feeds:
+    a camera two frame periods plus 100 ms (RS4's watchdog), RS4 or the shells input_timeout plus two control
+    cycles and 50 ms (the execution layer's staleness rule); the execution layer gone commands nothing;
+  - the robot resumes within 2 s after the nodelet is back;
+  - the killed execution layer ends its task at once, as unloaded (one failed robot attempt per kill, sent again),
+    the killed recorder resumes its record (one `restarts` span per kill, under 5 s), the killed scheduler resumes
+    (one `resumed` event per kill).
+Both: the job completes with every task done once and its precedences kept, no robot attempt failed but those of
+killed execution layers, no process died but the killed ones, no ISO/TS 15066 row exceeded, every RS4-stop cycle
+commanded zero, and against the simulator's true human: no link too fast toward him, no contact while moving.
 
 Parameters (private): ~launch, ~runner, ~job, ~execution_overrides (launch/datalogic/execution.yaml: input_timeout),
-~out, ~real_time_factor, ~timeout (wall s), ~port.
+~out (a directory per campaign under it), ~real_time_factor, ~timeout (wall s, per campaign), ~port, ~seed.
 """
 import json
 import os
@@ -43,75 +57,134 @@ from system_run import assert_ground_truth, run_launch  # noqa: E402
 CAMERA_PERIOD = 1.0 / 24.0  # [s] rossini_description/cells/datalogic.yaml
 CONTROL_PERIOD = 1.0 / 250.0  # [s] the ur10e's 250 Hz in this cell
 TRACKER_PERIOD = 1.0 / 240.0  # [s] human_sim's skeleton (rossini_sim/config/human_sim.yaml)
+BOND_TIMEOUT = 4.0  # [s] of wall time: bondcpp's default heartbeat timeout, after which a manager unloads a nodelet
+CLOCK_SKEW = 0.01  # [s] rossini_sim/scripts/fault_injector.py
 
 
 class FaultCampaign(unittest.TestCase):
-    def test_faults(self):
-        out = rospy.get_param("~out")
-        rtf = float(rospy.get_param("~real_time_factor", 0.7))
+    @classmethod
+    def setUpClass(cls):
+        cls.rtf = float(rospy.get_param("~real_time_factor", 0.7))
         with open(rospy.get_param("~execution_overrides")) as f:
-            input_timeout = float(yaml.safe_load(f)["input_timeout"])
+            cls.input_timeout = float(yaml.safe_load(f)["input_timeout"])
         with open(rospy.get_param("~job")) as f:
-            job = yaml.safe_load(f)
+            cls.job = yaml.safe_load(f)
         with open(os.path.join(rospkg.RosPack().get_path("rossini_perception"), "config", "safety_shells.yaml")) as f:
-            shells = yaml.safe_load(f)
+            cls.shells = yaml.safe_load(f)
+
+    def run_campaign(self, campaign, port_offset):
+        out = os.path.join(rospy.get_param("~out"), campaign)
+        with open(os.path.join(os.path.dirname(rospy.get_param("~launch")), "faults", campaign + ".yaml")) as f:
+            killed = tuple(fault["target"] for fault in yaml.safe_load(f) if fault["kind"] == "kill")
         t0 = time.time()
         ended, died = run_launch(rospy.get_param("~runner"), rospy.get_param("~launch"), out,
-                                 int(rospy.get_param("~port", 11540)), float(rospy.get_param("~timeout", 400.0)),
-                                 "fault_injector", ["out:=" + out, "real_time_factor:=%s" % rtf],
+                                 int(rospy.get_param("~port", 11540)) + port_offset,
+                                 float(rospy.get_param("~timeout", 300.0)), "fault_injector",
+                                 ["out:=" + out, "campaign:=" + campaign, "real_time_factor:=%s" % self.rtf,
+                                  "seed:=%d" % int(rospy.get_param("~seed", 1))],
                                  outputs=("faults.json", "recorder.json", "ground_truth.json"),
-                                 ignore_death=("scheduler",))
+                                 ignore_death=killed)
         self.assertNotEqual(ended, "timeout", "the campaign did not end; see %s/launch.log" % out)
         self.assertEqual(died, [], "processes died; see %s/launch.log" % out)
         with open(os.path.join(out, "faults.json")) as f:
-            campaign = json.load(f)
-        self.assertTrue(campaign["job_finished"], "no JOB_FINISHED")
-        self.assertTrue(campaign["job_detail"].startswith("completed"), campaign["job_detail"])
-        for row in campaign["faults"]:
-            rospy.loginfo("check_faults: %s", json.dumps(row))
+            faults = json.load(f)
+        self.assertTrue(faults["job_finished"], "no JOB_FINISHED")
+        self.assertTrue(faults["job_detail"].startswith("completed"), faults["job_detail"])
+        for row in faults["faults"]:
+            rospy.loginfo("check_faults: %s: %s", campaign, json.dumps(row))
+            self.assertTrue(row["injected"], "%s %s: the robot never moved, the fault was not injected"
+                            % (row["kind"], row["target"]))
+        return out, faults, t0
+
+    def check_job(self, out, faults, t0, campaign):
+        """What both campaigns assert on the job and the safety tallies."""
+        detail = dict(kv.split("=", 1) for kv in faults["job_detail"].split()[1:])
+        with open(detail["record"]) as f:
+            record = yaml.safe_load(f)
+        check_record(self, record, self.job)
+        kills = [r["target"] for r in faults["faults"] if r["kind"] == "kill"]
+        failed = [e for e in record["executed"] if e["agent"] == "robot" and not e["success"]]
+        self.assertEqual(len(failed), kills.count("execution"),
+                         "robot attempts failed other than those of a killed execution layer: %s" % failed)
+        for e in failed:
+            self.assertIn("the execution layer was unloaded", e.get("detail", ""), e)
+        resumed = [e for e in record["events"] if e["kind"] == "resumed"]
+        self.assertEqual(len(resumed), kills.count("scheduler"), "resume events: %s" % resumed)
+        with open(os.path.join(out, "recorder.json")) as f:
+            rec = json.load(f)
+        self.assertEqual(len(rec["restarts"]), kills.count("run_recorder"), "recorder restarts: %s" % rec["restarts"])
+        for span in rec["restarts"]:
+            self.assertTrue(span["from"] is not None and span["to"] is not None and span["to"] - span["from"] < 5.0,
+                            "the recorder's outage: %s" % span)
+        self.assertEqual(rec["iso_row_violations"], 0, "commanded speed toward the human above v_max")
+        self.assertEqual(rec["rs4_stop_violations"], 0, "a cycle that used an RS4 stop moved the robot")
+        assert_ground_truth(self, out, campaign, rec["control_cycles"], "check_faults")
+        rospy.loginfo("check_faults: %s: %d faults, makespan %.1f s, %.0f s wall", campaign, len(faults["faults"]),
+                      record["kpis"]["makespan"], time.time() - t0)
+
+    def sensor_bound(self, row):
+        """[s] from the fault's start within which the robot must have stopped (and after which it stays stopped)."""
+        if row["target"] == "human":
+            # Shells invalid at the frozen_samples-th identical skeleton, or skeleton_timeout after the last good
+            # one (NaN or wrong-frame skeletons are refused), published at the next staleness check; 50 ms transport.
+            shells = self.shells
+            detect = shells["frozen_samples"] * TRACKER_PERIOD if row["kind"] == "freeze" else shells["skeleton_timeout"]
+            return detect + 1.0 / shells["check_rate"] + 2 * CONTROL_PERIOD + 0.05
+        if row["target"] == "clock":
+            return 1.25 * self.input_timeout + 0.1  # wall time
+        if row["kind"] in ("freeze", "silence", "delay", "unknown_frame") and row["target"] != "arm":
+            return 2 * CAMERA_PERIOD + 0.1
+        if row["kind"] == "nan":
+            return 2 * CONTROL_PERIOD + 0.004
+        return (1.25 * self.input_timeout + 0.1) * self.rtf  # silent joint states: the wall-time watchdog
+
+    def test_sensor_faults(self):
+        out, faults, t0 = self.run_campaign("datalogic", 0)
+        for row in faults["faults"]:
             what = "%s %s" % (row["kind"], row["target"])
-            self.assertTrue(row["injected"], "%s: the robot never moved, the fault was not injected" % what)
             if row["kind"] == "kill":
                 self.assertTrue(row["back"] and row["back_s"] < 5.0, "%s: not back within 5 s: %s" % (what, row))
                 continue
-            self.assertIsNotNone(row["stop_s"], "%s: the robot did not stop" % what)
-            if row["target"] == "human":
-                # Shells invalid at the frozen_samples-th identical skeleton, or skeleton_timeout after the last good
-                # one (NaN skeletons are ignored), published at the next staleness check; 50 ms for the transport.
-                detect = shells["frozen_samples"] * TRACKER_PERIOD if row["kind"] == "freeze" else shells["skeleton_timeout"]
-                bound = detect + 1.0 / shells["check_rate"] + 2 * CONTROL_PERIOD + 0.05
-            elif row["kind"] in ("freeze", "silence"):
-                bound = 2 * CAMERA_PERIOD + 0.1
-            elif row["kind"] == "nan":
-                bound = 2 * CONTROL_PERIOD + 0.004
+            bound = self.sensor_bound(row)
+            if row["target"] == "clock":
+                stop, last_moving = row["stop_wall_s"], row["last_moving_in_fault_wall_s"]
             else:
-                bound = (1.25 * input_timeout + 0.1) * rtf
+                stop, last_moving = row["stop_s"], row["last_moving_in_fault_s"]
+            self.assertIsNotNone(stop, "%s: the robot did not stop" % what)
+            if row["target"] == "arm" and row["kind"] == "silence":
                 self.assertLessEqual(row["last_command_before_stop_s"], 2 * CONTROL_PERIOD + 0.004,
                                      "%s: commands went on after the joint states stopped" % what)
-            self.assertLessEqual(row["stop_s"], bound, "%s: stopped after %.3f s, bound %.3f s" % (what, row["stop_s"], bound))
+            self.assertLessEqual(stop, bound, "%s: stopped after %.3f s, bound %.3f s" % (what, stop, bound))
             # Holds of other causes (RS4 frames that come late, issue 14) may stop the robot before the fault is
             # detected; after the bound it must stay stopped until the fault is over.
-            last_moving = row["last_moving_in_fault_s"]
             self.assertTrue(last_moving is None or last_moving <= bound,
                             "%s: moved %.3f s into the fault, bound %.3f s" % (what, last_moving or 0.0, bound))
             self.assertIsNotNone(row["resume_s"], "%s: the robot did not resume" % what)
             self.assertLessEqual(row["resume_s"], 1.0, "%s: resumed %.3f s after the fault" % (what, row["resume_s"]))
-        detail = dict(kv.split("=", 1) for kv in campaign["job_detail"].split()[1:])
-        with open(detail["record"]) as f:
-            record = yaml.safe_load(f)
-        check_record(self, record, job)
-        failed = [e for e in record["executed"] if e["agent"] == "robot" and not e["success"]]
-        self.assertEqual(failed, [], "robot attempts failed (a task sent twice?)")
-        kills = sum(1 for r in campaign["faults"] if r["kind"] == "kill" and r["target"] == "scheduler")
-        resumed = [e for e in record["events"] if e["kind"] == "resumed"]
-        self.assertEqual(len(resumed), kills, "resume events: %s" % resumed)
-        with open(os.path.join(out, "recorder.json")) as f:
-            rec = json.load(f)
-        self.assertEqual(rec["iso_row_violations"], 0, "commanded speed toward the human above v_max")
-        self.assertEqual(rec["rs4_stop_violations"], 0, "a cycle that used an RS4 stop moved the robot")
-        assert_ground_truth(self, out, "faults", rec["control_cycles"], "check_faults")
-        rospy.loginfo("check_faults: %d faults, makespan %.1f s, %.0f s wall", len(campaign["faults"]),
-                      record["kpis"]["makespan"], time.time() - t0)
+        self.check_job(out, faults, t0, "datalogic")
+
+    def test_kills(self):
+        out, faults, t0 = self.run_campaign("datalogic_kills", 1)
+        feeds = {"rs4": self.input_timeout + 2 * CONTROL_PERIOD + 0.05,
+                 "safety_shells": self.input_timeout + 2 * CONTROL_PERIOD + 0.05,
+                 "execution": CLOCK_SKEW}
+        for row in faults["faults"]:
+            what = "kill %s" % row["target"]
+            self.assertTrue(row["gone"] and row["back"], "%s: gone %s, back %s" % (what, row["gone"], row["back"]))
+            if "output" not in row:
+                self.assertLess(row["back_s"], 5.0, "%s: back after %.3f s" % (what, row["back_s"]))
+                continue
+            self.assertLessEqual(row["gone_s"], (BOND_TIMEOUT + 1.0) * self.rtf,
+                                 "%s: unloaded %.3f s after its loader died" % (what, row["gone_s"]))
+            self.assertLess(row["back_s"] - row["gone_s"], 5.0, "%s: loaded again %.3f s after it was unloaded"
+                            % (what, row["back_s"] - row["gone_s"]))
+            bound = feeds.get(row["target"], 2 * CAMERA_PERIOD + 0.1)
+            last_moving = row["last_moving_down_s"]
+            self.assertTrue(last_moving is None or last_moving <= bound,
+                            "%s: moved %.3f s after it was gone, bound %.3f s" % (what, last_moving or 0.0, bound))
+            self.assertIsNotNone(row["resume_s"], "%s: the robot did not resume" % what)
+            self.assertLessEqual(row["resume_s"], 2.0, "%s: resumed %.3f s after it was back" % (what, row["resume_s"]))
+        self.check_job(out, faults, t0, "datalogic_kills")
 
 
 if __name__ == "__main__":

@@ -7,9 +7,11 @@
   <arg name="robot" default="arm"/>
   <arg name="overrides" default="" doc="a YAML file of parameters that replace the defaults"/>
   <arg name="name" default="execution"/>
+  <arg name="respawn" default="false" doc="true: roslaunch starts the nodelet loader again when its process dies (fault campaigns)"/>
   <arg name="use_separation" default="" doc="true | false: overrides the parameter files (e.g. whether RS4 runs)"/>
   <arg name="beta" default="" doc="true | false: overrides beta_enabled of the parameter files"/>
-  <node pkg="nodelet" type="nodelet" name="$(arg name)" args="load rossini_execution/ExecutionNodelet $(arg manager)" output="screen">
+  <node pkg="nodelet" type="nodelet" name="$(arg name)" args="load rossini_execution/ExecutionNodelet $(arg manager)" output="screen"
+        respawn="$(arg respawn)" respawn_delay="1.0">
     <rosparam command="load" file="$(find rossini_execution)/config/execution.yaml"/>
     <rosparam if="$(eval overrides != '')" command="load" file="$(arg overrides)"/>
     <param name="cell_file" value="$(arg cell_file)"/>

@@ -8,14 +8,15 @@
   <arg name="shells" default="true"/>
   <arg name="monitor" default="true"/>
   <arg name="scene" default="true"/>
+  <arg name="respawn" default="false" doc="true: roslaunch starts the shells' nodelet loader and the human monitor again when its process dies (fault campaigns)"/>
 
   <node if="$(arg shells)" pkg="nodelet" type="nodelet" name="safety_shells"
-        args="load rossini_perception/SafetyShellsNodelet $(arg manager)">
+        args="load rossini_perception/SafetyShellsNodelet $(arg manager)" respawn="$(arg respawn)" respawn_delay="1.0">
     <rosparam command="load" file="$(find rossini_perception)/config/safety_shells.yaml"/>
     <param name="cell_file" value="$(arg cell_file)"/>
   </node>
 
-  <node if="$(arg monitor)" pkg="rossini_perception" type="human_monitor" name="human_monitor">
+  <node if="$(arg monitor)" pkg="rossini_perception" type="human_monitor" name="human_monitor" respawn="$(arg respawn)">
     <rosparam command="load" file="$(find rossini_perception)/config/human_monitor.yaml"/>
     <param name="cell_file" value="$(arg cell_file)"/>
     <param name="references_dir" value="$(arg references_dir)"/>

@@ -8,10 +8,14 @@
   <!-- a YAML list, e.g. "[cam_nw, cam_ne]"; empty: every camera of the cell -->
   <arg name="cameras" default=""/>
   <arg name="name" default="rs4"/>
-  <node pkg="nodelet" type="nodelet" name="$(arg name)" args="load rossini_rs4/SeparationMonitorNodelet $(arg manager)" output="screen">
+  <arg name="background_file" default="" doc="where RS4 keeps its learned background for a restart in the same launch; empty: none"/>
+  <arg name="respawn" default="false" doc="true: roslaunch starts the nodelet loader again when its process dies (fault campaigns)"/>
+  <node pkg="nodelet" type="nodelet" name="$(arg name)" args="load rossini_rs4/SeparationMonitorNodelet $(arg manager)" output="screen"
+        respawn="$(arg respawn)" respawn_delay="1.0">
     <rosparam command="load" file="$(find rossini_rs4)/config/rs4.yaml"/>
     <param name="cell_file" value="$(arg cell_file)"/>
     <param name="robot" value="$(arg robot)"/>
+    <param name="background_file" value="$(arg background_file)"/>
     <rosparam if="$(eval cameras != '')" param="cameras" subst_value="true">$(arg cameras)</rosparam>
   </node>
 </launch>

@@ -9,6 +9,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -311,6 +314,96 @@ void SeparationMonitor::accumulateBackground() {
 void SeparationMonitor::resetBackground() {
   std::fill(background_.begin(), background_.end(), 0);
   background_count_ = 0;
+}
+
+BackgroundSnapshot SeparationMonitor::background() const {
+  return {{nx_, ny_, nz_}, params_.resolution, origin_, background_count_, background_};
+}
+
+void SeparationMonitor::restoreBackground(const BackgroundSnapshot& snapshot) {
+  std::ostringstream why;
+  if (snapshot.grid != Eigen::Vector3i(nx_, ny_, nz_))
+    why << "grid " << snapshot.grid.transpose() << " voxels, this monitor's is " << nx_ << " " << ny_ << " " << nz_;
+  else if (std::abs(snapshot.resolution - params_.resolution) > 1e-9)
+    why << "resolution " << snapshot.resolution << " m, this monitor's is " << params_.resolution << " m";
+  else if ((snapshot.origin - origin_).norm() > 1e-6)
+    why << "origin " << snapshot.origin.transpose() << " m, this monitor's is " << origin_.transpose() << " m";
+  else if (snapshot.voxels.size() != background_.size())
+    why << snapshot.voxels.size() << " voxels for a grid of " << background_.size();
+  else if (snapshot.frames < 0)
+    why << snapshot.frames << " learning frames";
+  if (!why.str().empty()) throw std::invalid_argument("background of another monitor: " + why.str());
+  background_ = snapshot.voxels;
+  background_count_ = snapshot.frames;
+}
+
+namespace {
+constexpr char kBackgroundMagic[8] = {'R', 'S', '4', 'B', 'G', '0', '0', '1'};
+}  // namespace
+
+void writeBackgroundFile(const std::string& path, const BackgroundSnapshot& snapshot, const std::string& tag) {
+  const std::string tmp = path + ".tmp";
+  std::error_code ec;
+  const std::filesystem::path dir = std::filesystem::path(path).parent_path();
+  if (!dir.empty()) std::filesystem::create_directories(dir, ec);
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error("cannot write " + tmp);
+    const auto put = [&](const void* data, std::size_t size) { out.write(static_cast<const char*>(data), size); };
+    const std::uint64_t tag_size = tag.size(), voxels = snapshot.voxels.size();
+    const std::int32_t grid[3] = {snapshot.grid.x(), snapshot.grid.y(), snapshot.grid.z()};
+    const std::int32_t frames = snapshot.frames;
+    put(kBackgroundMagic, sizeof kBackgroundMagic);
+    put(&tag_size, sizeof tag_size);
+    put(tag.data(), tag.size());
+    put(grid, sizeof grid);
+    put(&snapshot.resolution, sizeof snapshot.resolution);
+    put(snapshot.origin.data(), 3 * sizeof(double));
+    put(&frames, sizeof frames);
+    put(&voxels, sizeof voxels);
+    put(snapshot.voxels.data(), snapshot.voxels.size());
+    out.flush();
+    if (!out) throw std::runtime_error("cannot write " + tmp);
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot rename " + tmp + " to " + path);
+}
+
+std::optional<std::pair<std::string, BackgroundSnapshot>> readBackgroundFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
+  const auto get = [&](void* data, std::size_t size, const char* what) {
+    in.read(static_cast<char*>(data), static_cast<std::streamsize>(size));
+    if (!in) throw std::runtime_error(path + ": truncated (reading " + std::string(what) + ")");
+  };
+  char magic[sizeof kBackgroundMagic];
+  get(magic, sizeof magic, "the header");
+  if (!std::equal(magic, magic + sizeof magic, kBackgroundMagic))
+    throw std::runtime_error(path + ": not an RS4 background file");
+  std::uint64_t tag_size = 0, voxels = 0;
+  get(&tag_size, sizeof tag_size, "the tag size");
+  if (tag_size > 4096) throw std::runtime_error(path + ": a tag of " + std::to_string(tag_size) + " bytes");
+  std::string tag(tag_size, '\0');
+  get(tag.data(), tag_size, "the tag");
+  BackgroundSnapshot s;
+  std::int32_t grid[3] = {0, 0, 0};
+  std::int32_t frames = 0;
+  get(grid, sizeof grid, "the grid");
+  get(&s.resolution, sizeof s.resolution, "the resolution");
+  get(s.origin.data(), 3 * sizeof(double), "the origin");
+  get(&frames, sizeof frames, "the frames");
+  get(&voxels, sizeof voxels, "the voxel count");
+  s.grid = {grid[0], grid[1], grid[2]};
+  s.frames = frames;
+  if (grid[0] <= 0 || grid[1] <= 0 || grid[2] <= 0 ||
+      voxels != static_cast<std::uint64_t>(grid[0]) * static_cast<std::uint64_t>(grid[1]) *
+                    static_cast<std::uint64_t>(grid[2]))
+    throw std::runtime_error(path + ": " + std::to_string(voxels) + " voxels do not fill a grid of " +
+                             std::to_string(grid[0]) + " x " + std::to_string(grid[1]) + " x " +
+                             std::to_string(grid[2]));
+  s.voxels.resize(voxels);
+  get(s.voxels.data(), voxels, "the voxels");
+  if (in.peek() != std::char_traits<char>::eof()) throw std::runtime_error(path + ": bytes after the voxels");
+  return std::make_pair(tag, s);
 }
 
 void SeparationMonitor::learnBackground(const std::vector<CameraCloud>& clouds,

@@ -1,7 +1,7 @@
 // rostest with synthetic inputs (rs4_inputs.test): this test drives /clock itself (deterministic sim time),
 // publishes the static TF of camera cam_nw, the arm's joint states and cam_nw clouds rendered by
 // rossini_sim's DepthCameraSimulator (lab cell, robot at home, no human), and checks the fail-safe rules of
-// the separation_monitor node: valid after the background; an unknown frame, a cloud without z, an empty cloud
+// the separation_monitor node: valid after the background; an unknown frame, a cloud without z, an empty cloud, delayed clouds
 // each give valid = false, stop = true with a reason naming the camera (and frame), and recovery; a silent
 // camera gives stop within the watchdog time.
 #include <rossini_core/description.h>
@@ -198,6 +198,18 @@ TEST_F(Rs4Inputs, FailSafeRulesAndRecovery) {
     ASSERT_TRUE(stop_.has_value());
     EXPECT_FALSE(*stop_);
   }
+
+  // The camera's clouds arrive late: each is stamped 0.2 s before it comes, more than max_cloud_age (the watchdog
+  // plus one frame period, 0.125 s): refused as delayed although they keep coming; valid again when on time.
+  bad = waitFor(
+      [](const rossini_msgs::Separation& m) {
+        return !m.valid && m.stop && m.reason.find("delayed") != std::string::npos;
+      },
+      10, [](sensor_msgs::PointCloud2& c) { c.header.stamp -= ros::Duration(0.2); });
+  ASSERT_TRUE(bad) << lastReason();
+  EXPECT_NE(bad->second.reason.find("camera cam_nw"), std::string::npos) << bad->second.reason;
+  EXPECT_NE(bad->second.reason.find("max_cloud_age"), std::string::npos) << bad->second.reason;
+  ASSERT_TRUE(waitFor(kValid, 20)) << "no recovery after the delayed clouds: " << lastReason();
 
   // The camera freezes: its driver re-stamps one cloud. The third identical cloud in a row (frozen_frames 3 in
   // rs4.yaml), two frame periods after the first, is refused; a cloud with new data is fused again.

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <limits>
 
 using rossini_core::Capsule;
@@ -423,4 +425,57 @@ TEST(SeparationMonitor, InvalidParametersAreRejected) {
   p = params();
   p.frozen_frames = 1;  // every cloud would be "frozen"
   EXPECT_THROW(SeparationMonitor{p}, std::invalid_argument);
+}
+
+// A restarted RS4 must not learn the cell it sees then, with the operator in it, as its background: it takes over
+// the background learned at the start (writeBackgroundFile / readBackgroundFile) and sees him at once.
+TEST(SeparationMonitor, ARestoredBackgroundKeepsTheHumanThatAFreshLearningWouldHide) {
+  const MonitorParams p = params();
+  SeparationMonitor first(p);
+  double t = 0.0;
+  learn(first, kBehindRobot, t);
+  const std::string path = ::testing::TempDir() + "rs4_background_test.bin";
+  rossini_rs4::writeBackgroundFile(path, first.background(), "run-1");
+  const Scene with_human{{kFloor, human(0.65)}, {kRobot}};
+
+  SeparationMonitor relearned(p);  // restarted without the file: learns the operator as background
+  for (int i = 0; i < p.background_frames; ++i) relearned.update(renderAll(with_human, kBehindRobot, t), {kRobot}, t);
+  const auto& blind = relearned.update(renderAll(with_human, kBehindRobot, t), {kRobot}, t);
+  EXPECT_LT(blind.human_voxels, 10u) << "the operator learned as background is not seen";
+
+  const auto file = rossini_rs4::readBackgroundFile(path);
+  ASSERT_TRUE(file.has_value());
+  EXPECT_EQ(file->first, "run-1");
+  SeparationMonitor restored(p);
+  restored.restoreBackground(file->second);
+  EXPECT_TRUE(restored.backgroundReady());
+  const auto& r = restored.update(renderAll(with_human, kBehindRobot, t), {kRobot}, t);
+  ASSERT_TRUE(r.valid) << r.reason;
+  EXPECT_GT(r.human_voxels, 50u);
+  EXPECT_LE(r.min_distance, 0.65 - kRobot.radius + kVoxelDiagonal);
+
+  MonitorParams coarse = p;  // another grid: refused, naming the mismatch
+  coarse.resolution = 0.1;
+  SeparationMonitor other(coarse);
+  try {
+    other.restoreBackground(file->second);
+    ADD_FAILURE() << "a background of another grid was taken";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("grid"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(other.backgroundReady());
+
+  EXPECT_FALSE(rossini_rs4::readBackgroundFile(path + ".missing").has_value());
+  {  // a truncated file is refused, naming it
+    std::ifstream in(path, std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes.substr(0, bytes.size() / 2);
+  }
+  try {
+    rossini_rs4::readBackgroundFile(path);
+    ADD_FAILURE() << "a truncated file was read";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("truncated"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+  }
 }

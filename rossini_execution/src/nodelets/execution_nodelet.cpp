@@ -36,6 +36,7 @@
 #include <boost/make_shared.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -78,6 +79,19 @@ class ExecutionNodelet : public nodelet::Nodelet {
     MotionSupervisorOptions supervisor;     ///< joint limits are filled from the robot model
     TaskExecutionOptions task;
   };
+
+  /// Unloaded (its loader died, or the manager shuts down): the running task brakes and ends now, while the
+  /// control loop still runs and before the members the action thread uses are destroyed (the server's destructor
+  /// would wait for the task to end by itself, e.g. after give_up_timeout, with those members already gone).
+  ~ExecutionNodelet() override {
+    unloading_ = true;
+    if (server_) server_->shutdown();
+    // The callbacks use the members declared after the subscriptions, which are destroyed first.
+    watchdog_.stop();
+    for (ros::Subscriber* sub : {&joint_sub_, &shells_sub_, &separation_sub_}) sub->shutdown();
+    hold_srv_.shutdown();
+    unhold_srv_.shutdown();
+  }
 
   void onInit() override {
     ros::NodeHandle& nh = getMTNodeHandle();
@@ -415,7 +429,7 @@ class ExecutionNodelet : public nodelet::Nodelet {
     const double period = 1.0 / params_.horizon_rate;
     const ros::Time start = ros::Time::now();
     const ros::WallTime cap = ros::WallTime::now() + ros::WallDuration(std::max(1.0, period));
-    while (ros::ok() && (ros::Time::now() - start).toSec() < period && ros::WallTime::now() < cap) {
+    while (ros::ok() && !unloading_ && (ros::Time::now() - start).toSec() < period && ros::WallTime::now() < cap) {
       if (ros::Time::now() < start) return;  // the clock jumped back (a new simulation)
       ros::WallDuration(0.001).sleep();
     }
@@ -438,7 +452,7 @@ class ExecutionNodelet : public nodelet::Nodelet {
   /// The controller's latest cycle and the latest valid shells, for TaskExecution (under the lock).
   TaskInputs taskInputs() const {
     TaskInputs in;
-    in.preempt_requested = server_->isPreemptRequested();
+    in.preempt_requested = server_->isPreemptRequested() || unloading_;
     std::lock_guard<std::mutex> lock(mutex_);
     ControllerSnapshot& c = in.controller;
     if (have_output_) c.q = last_q_;
@@ -498,12 +512,13 @@ class ExecutionNodelet : public nodelet::Nodelet {
       if (step.outcome != TaskOutcome::Running) break;
       if (!step.again) sleepTick();
       TaskInputs in = taskInputs();
-      in.preempt_requested |= !ros::ok();  // shutting down: brake and hold
+      in.preempt_requested |= !ros::ok() || unloading_;  // shutting down or unloaded: brake and hold
       step = task_->tick(in);
     }
     Result r;
     r.error = resultCode(step.outcome);
-    r.reason = step.reason;
+    r.reason =
+        unloading_ ? "the execution layer was unloaded (its process or its loader ended): " + step.reason : step.reason;
     r.duration = step.duration;
     r.replans = static_cast<uint32_t>(step.replans);
     task_status_->finished(r);
@@ -520,6 +535,7 @@ class ExecutionNodelet : public nodelet::Nodelet {
       server_->setAborted(r, step.reason);
   }
 
+  std::atomic<bool> unloading_{false};  ///< set by the destructor: the action thread ends its task
   Params params_;
   rossini_core::CellDescription cell_;
   rossini_core::RobotModel model_;

@@ -22,8 +22,10 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace rossini_rs4 {
@@ -106,6 +108,24 @@ struct SeparationResult {
   bool background_ready = false;
 };
 
+/// A learned background, to be taken over by a monitor of the same grid (a restarted RS4 must not learn the
+/// cell it sees then, with the operator in it, as its background).
+struct BackgroundSnapshot {
+  Eigen::Vector3i grid = Eigen::Vector3i::Zero();  ///< voxels along x, y, z
+  double resolution = 0.0;                         ///< [m]
+  Vec3 origin = Vec3::Zero();                      ///< [m] corner of voxel (0, 0, 0) in `world`
+  int frames = 0;                                  ///< learning frames it holds (complete at background_frames)
+  std::vector<std::uint8_t> voxels;                ///< per voxel: bit 0 occupied, bit 1 occluded in every frame
+};
+
+/// Writes `snapshot` to `path` with `tag` (e.g. the launch's run_id) atomically (a temporary file, then rename),
+/// creating its directory.
+/// Throws std::runtime_error naming the file when it cannot.
+void writeBackgroundFile(const std::string& path, const BackgroundSnapshot& snapshot, const std::string& tag);
+/// Reads a file of writeBackgroundFile; nullopt when it does not exist. Throws std::runtime_error naming the file
+/// and what is wrong (not such a file, truncated, sizes that do not agree).
+std::optional<std::pair<std::string, BackgroundSnapshot>> readBackgroundFile(const std::string& path);
+
 /// A labelled voxel centre.
 struct LabelledVoxel {
   Eigen::Vector3f centre;
@@ -135,6 +155,11 @@ class SeparationMonitor {
   bool backgroundReady() const { return background_count_ >= params_.background_frames; }
   /// Forgets the background (it is learned again from the next background_frames updates).
   void resetBackground();
+  /// The background learned so far.
+  BackgroundSnapshot background() const;
+  /// Takes over a background learned before. Throws std::invalid_argument naming the mismatch when it belongs to
+  /// another grid (size, resolution, origin) or has a wrong number of voxels; the monitor is unchanged then.
+  void restoreBackground(const BackgroundSnapshot& snapshot);
 
   const SeparationResult& result() const { return result_; }
   /// Voxels of the last update with a label other than Free.

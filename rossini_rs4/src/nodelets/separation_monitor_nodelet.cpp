@@ -66,6 +66,8 @@ class SeparationMonitorNodelet : public nodelet::Nodelet {
     std::string robot;                    ///< robot instance; default: the cell's first robot
     std::vector<std::string> cameras;     ///< default: every camera of the cell
     double watchdog_time = -1.0;          ///< [s] < 0: two frame periods of the slowest camera
+    double max_cloud_age = -1.0;          ///< [s] a latest cloud taken longer ago is stale; < 0: watchdog + 1 period
+    std::string background_file;          ///< kept across a restart in the same launch (/run_id); empty: none
     std::string ssm_preset = "table4_3";  ///< rossini_core::ssmPreset name
     MonitorParams monitor;                ///< resolution, ranges, decay, padding, clusters, background, ...
   };
@@ -81,6 +83,14 @@ class SeparationMonitorNodelet : public nodelet::Nodelet {
     std::string error;  ///< non-empty: the last cloud was rejected
   };
 
+  /// Unloaded (its loader died, or the manager shuts down): no callback may run on while the members it uses are
+  /// destroyed (the mutex is declared last, so it goes first).
+  ~SeparationMonitorNodelet() override {
+    timer_.stop();
+    joint_sub_.shutdown();
+    for (Camera& c : cameras_) c.sub.shutdown();
+  }
+
   void onInit() override {
     ros::NodeHandle& nh = getNodeHandle();
     const ros::NodeHandle& pnh = getPrivateNodeHandle();
@@ -94,6 +104,8 @@ class SeparationMonitorNodelet : public nodelet::Nodelet {
     world_from_root_ = instance.base_pose.isometry();
     q_ = instance.home;
     monitor_ = std::make_unique<SeparationMonitor>(params_.monitor);
+    run_id_ = nh.param<std::string>("/run_id", "");
+    restoreBackground();
 
     tf_buffer_ = std::make_unique<tf2_ros::Buffer>();
     tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh);
@@ -132,6 +144,37 @@ class SeparationMonitorNodelet : public nodelet::Nodelet {
         params_.watchdog_time, params_.monitor.decay_time, params_.monitor.background_frames);
   }
 
+  /// A restarted RS4 (same launch: same /run_id) takes over the background learned at the start instead of
+  /// learning the cell it sees now, with the operator in it.
+  void restoreBackground() {
+    if (params_.background_file.empty()) return;
+    try {
+      const auto file = readBackgroundFile(params_.background_file);
+      if (!file) return;
+      if (file->first != run_id_) {
+        NODELET_INFO("rs4: %s is of another launch (run_id %s): learning the background",
+                     params_.background_file.c_str(), file->first.c_str());
+        return;
+      }
+      monitor_->restoreBackground(file->second);
+      background_saved_ = true;
+      NODELET_WARN("rs4: restarted: took over the background learned before from %s (%d frames)",
+                   params_.background_file.c_str(), file->second.frames);
+    } catch (const std::exception& e) {
+      NODELET_ERROR("rs4: %s: %s; learning the background again", params_.background_file.c_str(), e.what());
+    }
+  }
+
+  void saveBackground() {
+    if (background_saved_ || params_.background_file.empty() || !monitor_->backgroundReady()) return;
+    background_saved_ = true;
+    try {
+      writeBackgroundFile(params_.background_file, monitor_->background(), run_id_);
+    } catch (const std::exception& e) {
+      NODELET_ERROR("rs4: %s: a restart will learn the background again", e.what());
+    }
+  }
+
   static std::string descriptionDir(const ros::NodeHandle& pnh) {
     std::string dir = optionalParam<std::string>(pnh, "description_dir", "");
     if (dir.empty()) dir = ros::package::getPath("rossini_description");
@@ -162,6 +205,9 @@ class SeparationMonitorNodelet : public nodelet::Nodelet {
     }
     p.watchdog_time = optionalParam(pnh, "watchdog_time", p.watchdog_time);
     if (p.watchdog_time <= 0.0) p.watchdog_time = 2.0 / slowest;
+    p.max_cloud_age = optionalParam(pnh, "max_cloud_age", p.max_cloud_age);
+    if (p.max_cloud_age <= 0.0) p.max_cloud_age = p.watchdog_time + 1.0 / slowest;
+    p.background_file = optionalParam(pnh, "background_file", p.background_file);
     MonitorParams& m = p.monitor;
     m.bounds = cell.bounds;
     m.static_geometry = cell.static_geometry;
@@ -271,6 +317,10 @@ class SeparationMonitorNodelet : public nodelet::Nodelet {
       else if ((now - c.last_receipt).toSec() > params_.watchdog_time)
         add("camera " + c.name + ": silent for " + std::to_string((now - c.last_receipt).toSec()) + " s (watchdog " +
             std::to_string(params_.watchdog_time) + " s) on " + c.topic);
+      else if ((now - ros::Time(c.cloud.stamp)).toSec() > params_.max_cloud_age)
+        add("camera " + c.name + ": its latest cloud was taken " +
+            std::to_string((now - ros::Time(c.cloud.stamp)).toSec()) + " s ago (max_cloud_age " +
+            std::to_string(params_.max_cloud_age) + " s): delayed on " + c.topic);
     }
     if (!have_joints_) add("no joint state of robot " + params_.robot + " on " + rossini_ros::topics::kJointStates);
     return reason;
@@ -297,6 +347,7 @@ class SeparationMonitorNodelet : public nodelet::Nodelet {
     const SeparationResult& r = monitor_->update(clouds, robot, ros::Time::now().toSec(), sweptRobot(oldest));
     last_compute_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     update_times_.push_back(ros::Time::now());
+    saveBackground();
     while (update_times_.size() > 1 && (update_times_.back() - update_times_.front()).toSec() > 2.0)
       update_times_.pop_front();
     last_latency_ = (ros::Time::now() - ros::Time(r.stamp)).toSec();
@@ -500,6 +551,8 @@ class SeparationMonitorNodelet : public nodelet::Nodelet {
 
   Params params_;
   std::string frame_;
+  std::string run_id_;             ///< this launch's /run_id: tags the background file
+  bool background_saved_ = false;  ///< written (or taken over) once the background is complete
   std::optional<rossini_core::KinematicChain> chain_;
   Eigen::Isometry3d world_from_root_ = Eigen::Isometry3d::Identity();
   Eigen::VectorXd q_;

@@ -4,7 +4,9 @@
   <arg name="cell_file"/>
   <arg name="camera"/>
   <arg name="seed" default="1"/>
-  <node pkg="nodelet" type="nodelet" name="$(arg camera)" args="load rossini_sim/DepthCameraNodelet $(arg manager)">
+  <arg name="respawn" default="false" doc="true: roslaunch starts the camera's nodelet loader again when its process dies (fault campaigns)"/>
+  <node pkg="nodelet" type="nodelet" name="$(arg camera)" args="load rossini_sim/DepthCameraNodelet $(arg manager)"
+        respawn="$(arg respawn)" respawn_delay="1.0">
     <rosparam command="load" file="$(find rossini_sim)/config/depth_camera.yaml"/>
     <param name="cell_file" value="$(arg cell_file)"/>
     <param name="camera" value="$(arg camera)"/>

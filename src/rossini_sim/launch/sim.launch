@@ -12,6 +12,7 @@
   <arg name="camera_2" default="cam_ne"/>
   <arg name="camera_3" default=""/>
   <arg name="camera_4" default=""/>
+  <arg name="respawn" default="false" doc="true: roslaunch starts the cameras' nodelet loaders again when its process dies (fault campaigns)"/>
   <arg name="cell_file" default="$(find rossini_description)/cells/$(arg cell).yaml"/>
   <arg name="follow_tasks" default="false" doc="the human walks to and works at the scheduler's current human task"/>
   <arg name="tracker_noise" default="" doc="[m] skeleton noise standard deviation; empty: config/human_sim.yaml"/>
@@ -50,5 +51,6 @@
     <arg name="camera_2" value="$(arg camera_2)"/>
     <arg name="camera_3" value="$(arg camera_3)"/>
     <arg name="camera_4" value="$(arg camera_4)"/>
+    <arg name="respawn" value="$(arg respawn)"/>
   </include>
 </launch>

@@ -1,32 +1,41 @@
 #!/usr/bin/python3
 """fault_injector: plays a fault campaign on a running composition (issue 21 item 1) and measures what it does.
 
-One fault at a time, each when the robot is moving (a non-zero joint command for ~settle s) and at least ~gap s
-after the previous one was over:
+One fault at a time, each at a random moment (seeded: ~seed) while the robot is moving (a non-zero joint command
+for ~settle s, then up to ~jitter s more) and at least ~gap s after the previous one was over:
   {kind: freeze,  target: CAMERA, duration: S}  the simulated camera repeats its last cloud with new stamps
   {kind: silence, target: CAMERA, duration: S}  the camera publishes nothing
+  {kind: delay,   target: CAMERA, duration: S, delay: D}  each cloud arrives D s after it was taken
+  {kind: unknown_frame, target: CAMERA, duration: S}  the clouds name a frame no TF leads to (its TF is missing)
   {kind: silence, target: ROBOT,  duration: S}  the robot's joint states stop (the robot keeps its commands)
   {kind: nan,     target: ROBOT,  duration: S}  the joint states carry NaN positions
   {kind: freeze,  target: human,  duration: S}  the tracker repeats its last skeleton with new stamps
   {kind: nan,     target: human,  duration: S}  the skeletons carry NaN joint positions
-  {kind: kill,    target: NODE}                 SIGKILL of the node's process (roslaunch respawns it)
+  {kind: unknown_frame, target: human, duration: S}  the skeletons are in a frame other than the tracker's
+  {kind: silence, target: clock,  duration: S}  /clock stalls for S s of wall time
+  {kind: kill,    target: NODE [, output: TOPIC]}  SIGKILL of the node's process (roslaunch respawns it); for a
+                  nodelet's loader, TOPIC is what the nodelet publishes: its manager unloads it when the loader's
+                  bond breaks (gone: no publisher of TOPIC) and the respawned loader loads it again (back)
 Sensor faults go to the simulator as rossini_msgs/SimFault on /sim/faults. For each fault it records, in sim
 time, when it began, when the execution layer first commanded zero after it (`stop_s`, from the start; a hold
 of another cause may come first), the last motion command while it lasted (`last_moving_in_fault_s`: after the
 fault's detection the robot must not move again until it is over) and,
 once the fault was over, when it first commanded motion again (`resume_s`, from the end of the fault), and the
 last command before that zero (`last_command_before_stop_s`: for silent joint states no cycle runs, the commands
-cease and the robot's own command watchdog brakes it before the execution layer's zero comes). A kill
-records when the node was back (a new registration with the master) and how many zero and motion commands the
-robot got while it was down. When the scheduler reports JOB_FINISHED it writes ~out (JSON) and exits 0: the launch makes
+cease and the robot's own command watchdog brakes it before the execution layer's zero comes). A clock stall records
+the same in wall time (`stop_wall_s`, `last_moving_in_fault_wall_s`). A kill records when the node was gone and
+back (a new registration with the master, or for a nodelet its output topic without and with a publisher again),
+the first zero command after it was gone (`stop_s`, from gone), the last motion command while it was down
+(`last_moving_down_s`, from gone) and the first motion after it was back (`resume_s`, from back). When the scheduler reports JOB_FINISHED it writes ~out (JSON) and exits 0: the launch makes
 it required, so that the run ends there.
 
 Parameters: ~faults (list above), ~robot (the cell's robot: its command topic), ~out (JSON file), ~gap [s]
-(1.0), ~settle [s] (0.2), ~moving [rad/s or m/s] (0.02: a command above it is motion), ~resume_timeout [s] (15),
-~start_after [s] (sim time before the first fault, 3.0).
+(1.0), ~settle [s] (0.2), ~jitter [s] (0.8), ~seed (1), ~moving [rad/s or m/s] (0.02: a command above it is
+motion), ~resume_timeout [s] (15), ~start_after [s] (sim time before the first fault, 3.0).
 """
 import json
 import os
+import random
 import signal
 import threading
 import time
@@ -38,7 +47,8 @@ from rossini_msgs.msg import SimFault, TaskEvent
 from std_msgs.msg import Float64MultiArray
 
 CLOCK_SKEW = 0.01  # [s] of sim time between two processes' clocks (2.5 steps of the Datalogic 4 ms /clock)
-KINDS = {"freeze": SimFault.FREEZE, "silence": SimFault.SILENCE, "nan": SimFault.NAN_VALUES}
+KINDS = {"freeze": SimFault.FREEZE, "silence": SimFault.SILENCE, "nan": SimFault.NAN_VALUES,
+         "delay": SimFault.DELAY, "unknown_frame": SimFault.UNKNOWN_FRAME}
 
 
 class FaultInjector:
@@ -51,13 +61,18 @@ class FaultInjector:
         self.moving = float(rospy.get_param("~moving", 0.02))
         self.resume_timeout = float(rospy.get_param("~resume_timeout", 15.0))
         self.start_after = float(rospy.get_param("~start_after", 3.0))
+        self.jitter = float(rospy.get_param("~jitter", 0.8))
+        self.seed = int(rospy.get_param("~seed", 1))
+        self.rng = random.Random(self.seed)
         for i, f in enumerate(self.faults):
             if f.get("kind") not in list(KINDS) + ["kill"] or "target" not in f:
-                raise ValueError("~faults[%d]: needs kind (freeze, silence, nan, kill) and target, got %s" % (i, f))
+                raise ValueError("~faults[%d]: needs kind (%s, kill) and target, got %s" % (i, ", ".join(KINDS), f))
             if f["kind"] != "kill" and not float(f.get("duration", 0.0)) > 0.0:
                 raise ValueError("~faults[%d]: a %s fault needs a duration > 0 s" % (i, f["kind"]))
+            if f["kind"] == "delay" and not float(f.get("delay", 0.0)) > 0.0:
+                raise ValueError("~faults[%d]: a delay fault needs a delay > 0 s" % i)
         self.lock = threading.Lock()
-        self.commands = []  # (sim time, moving?) of every command
+        self.commands = []  # (sim time, moving?, wall time) of every command
         self.finished = None
         self.pub = rospy.Publisher("/sim/faults", SimFault, queue_size=10)
         rospy.Subscriber("/sim/%s/joint_group_velocity_controller/command" % robot, Float64MultiArray, self.on_command,
@@ -69,7 +84,8 @@ class FaultInjector:
 
     def on_command(self, m):
         with self.lock:
-            self.commands.append((rospy.get_time(), max((abs(v) for v in m.data), default=0.0) > self.moving))
+            self.commands.append((rospy.get_time(), max((abs(v) for v in m.data), default=0.0) > self.moving,
+                                  time.time()))
 
     def on_position(self, m):
         # A position-controlled robot: motion is a set-point that changes.
@@ -77,18 +93,25 @@ class FaultInjector:
             (abs(a - b) for a, b in zip(m.data, self.last_position)), default=0.0) > 1e-6
         self.last_position = list(m.data)
         with self.lock:
-            self.commands.append((rospy.get_time(), moving))
+            self.commands.append((rospy.get_time(), moving, time.time()))
 
     def on_event(self, e):
         if e.event == TaskEvent.JOB_FINISHED:
             self.finished = e
 
     def since(self, t):
+        """(sim time, moving?) of the commands from sim time t on."""
         with self.lock:
-            return [c for c in self.commands if c[0] >= t]
+            return [c[:2] for c in self.commands if c[0] >= t]
 
-    def wait(self, what, condition, timeout):
-        """Waits in sim time; returns False on timeout (wall time guards a stalled clock)."""
+    def since_wall(self, w):
+        """(wall time, moving?) of the commands from wall time w on."""
+        with self.lock:
+            return [(c[2], c[1]) for c in self.commands if c[2] >= w]
+
+    def wait(self, what, condition, timeout, period=0.005):
+        """Waits in sim time, checking every `period` s of wall time; returns False on timeout (wall time guards a
+        stalled clock)."""
         t0, w0 = rospy.get_time(), time.time()
         while not rospy.is_shutdown():
             if condition():
@@ -96,7 +119,7 @@ class FaultInjector:
             if rospy.get_time() - t0 > timeout or time.time() - w0 > 4 * timeout + 30:
                 rospy.logwarn("fault_injector: gave up waiting for %s", what)
                 return False
-            time.sleep(0.005)
+            time.sleep(period)
         return False
 
     def robot_moving(self):
@@ -108,31 +131,89 @@ class FaultInjector:
         uri = rosgraph.Master(rospy.get_name()).lookupNode(node)
         return uri, xmlrpc.client.ServerProxy(uri).getPid(rospy.get_name())[2]
 
-    def inject(self, f):
-        row = {"kind": f["kind"], "target": f["target"], "duration_s": float(f.get("duration", 0.0))}
-        if not self.wait("the robot to move", self.robot_moving, 60.0):
-            row["injected"] = False
-            return row
-        t0 = rospy.get_time()
-        row.update(injected=True, at_s=t0)
-        if f["kind"] == "kill":
-            node = f["target"] if f["target"].startswith("/") else "/" + f["target"]
-            uri, pid = self.node_pid(node)
-            os.kill(pid, signal.SIGKILL)
-            rospy.logwarn("fault_injector: SIGKILL %s (pid %d) at %.3f s", node, pid, t0)
+    def publishers(self, topic):
+        try:
+            pubs, _, _ = rosgraph.Master(rospy.get_name()).getSystemState()
+        except (rosgraph.MasterError, OSError):
+            return None
+        return next((nodes for name, nodes in pubs if name == topic), [])
 
-            def back():
+    def kill(self, f, row, t0):
+        node = f["target"] if f["target"].startswith("/") else "/" + f["target"]
+        uri, pid = self.node_pid(node)
+        os.kill(pid, signal.SIGKILL)
+        rospy.logwarn("fault_injector: SIGKILL %s (pid %d) at %.3f s", node, pid, t0)
+        output = f.get("output")
+        if output:  # a nodelet: gone when its manager unloaded it, back when the respawned loader loaded it again
+            row["output"] = output
+            gone = self.wait("%s to be unloaded (%s without a publisher)" % (node, output),
+                             lambda: self.publishers(output) == [], self.resume_timeout, 0.05)
+            t_gone = rospy.get_time()
+            back = gone and self.wait("%s to be loaded again" % node, lambda: bool(self.publishers(output)),
+                                      self.resume_timeout, 0.05)
+        else:
+            gone, t_gone = True, t0
+
+            def registered_again():
                 try:
                     return rosgraph.Master(rospy.get_name()).lookupNode(node) != uri
                 except rosgraph.MasterError:
                     return False
-            row["back"] = self.wait("%s to come back" % node, back, self.resume_timeout)
-            row["back_s"] = rospy.get_time() - t0
-            row["end_s"] = rospy.get_time()
-            row["zero_commands_while_down"] = sum(1 for _, m in self.since(t0) if not m)
-            row["moving_commands_while_down"] = sum(1 for _, m in self.since(t0) if m)
+            back = self.wait("%s to come back" % node, registered_again, self.resume_timeout, 0.05)
+        t_back = rospy.get_time()
+        row.update(gone=gone, gone_s=t_gone - t0, back=back, back_s=t_back - t0)
+        first_zero = next((t for t, m in self.since(t_gone) if not m), None)
+        row["stop_s"] = first_zero - t_gone if first_zero is not None else None
+        moving = [t for t, m in self.since(t_gone) if m and t < t_back - CLOCK_SKEW]
+        row["last_moving_down_s"] = moving[-1] - t_gone if moving else None
+        resumed = back and self.wait("the robot to resume", lambda: any(m for _, m in self.since(t_back)),
+                                     self.resume_timeout)
+        first_move = next((t for t, m in self.since(t_back) if m), None)
+        row["resume_s"] = first_move - t_back if resumed and first_move is not None else None
+        row["end_s"] = rospy.get_time()
+        return row
+
+    def stall_clock(self, row, t0):
+        """A /clock stall: sim time stands still, so its figures are in wall time."""
+        w0 = time.time()
+        msg = SimFault(target="clock", kind=SimFault.SILENCE, duration=row["duration_s"])
+        msg.header.stamp = rospy.Time.from_sec(t0)
+        self.pub.publish(msg)
+        rospy.logwarn("fault_injector: /clock stalls for %.2f s of wall time at %.3f s", row["duration_s"], t0)
+        w_end = w0 + row["duration_s"]
+        while time.time() < w_end + 0.05 and not rospy.is_shutdown():
+            time.sleep(0.005)
+        first_zero = next((w for w, m in self.since_wall(w0) if not m and w < w_end), None)
+        row["stop_wall_s"] = first_zero - w0 if first_zero is not None else None
+        moving = [w for w, m in self.since_wall(w0) if m and w < w_end]
+        row["last_moving_in_fault_wall_s"] = moving[-1] - w0 if moving else None
+        end = rospy.get_time()
+        row["sim_advance_s"] = end - t0  # how far sim time went on during the stall (before the clock stopped)
+        resumed = self.wait("the robot to resume", lambda: any(m for _, m in self.since(end)), self.resume_timeout)
+        first_move = next((t for t, m in self.since(end) if m), None)
+        row["resume_s"] = first_move - end if resumed and first_move is not None else None
+        row["end_s"] = rospy.get_time()
+        return row
+
+    def inject(self, f):
+        row = {"kind": f["kind"], "target": f["target"], "duration_s": float(f.get("duration", 0.0))}
+        jitter = self.rng.uniform(0.0, self.jitter)
+        if not self.wait("the robot to move", self.robot_moving, 60.0):
+            row["injected"] = False
             return row
-        msg = SimFault(target=f["target"], kind=KINDS[f["kind"]], duration=row["duration_s"])
+        t_moving = rospy.get_time()
+        self.wait("the random moment", lambda: rospy.get_time() >= t_moving + jitter, jitter + 1.0)
+        if not self.wait("the robot to move", self.robot_moving, 60.0):
+            row["injected"] = False
+            return row
+        t0 = rospy.get_time()
+        row.update(injected=True, at_s=t0, jitter_s=jitter)
+        if f["kind"] == "kill":
+            return self.kill(f, row, t0)
+        if f["target"] == "clock":
+            return self.stall_clock(row, t0)
+        msg = SimFault(target=f["target"], kind=KINDS[f["kind"]], duration=row["duration_s"],
+                       delay=float(f.get("delay", 0.0)))
         msg.header.stamp = rospy.Time.from_sec(t0)
         self.pub.publish(msg)
         rospy.logwarn("fault_injector: %s %s for %.2f s at %.3f s", f["kind"], f["target"], row["duration_s"], t0)
@@ -163,7 +244,7 @@ class FaultInjector:
             t_end = rospy.get_time()
             self.wait("the gap", lambda: rospy.get_time() >= t_end + self.gap, self.gap + 1.0)
         self.wait("JOB_FINISHED", lambda: self.finished is not None, 900.0)
-        result = {"faults": rows, "job_finished": self.finished is not None,
+        result = {"faults": rows, "seed": self.seed, "job_finished": self.finished is not None,
                   "job_detail": self.finished.detail if self.finished else ""}
         os.makedirs(os.path.dirname(os.path.abspath(self.out)), exist_ok=True)
         tmp = self.out + ".tmp"

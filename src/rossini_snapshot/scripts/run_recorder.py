@@ -18,6 +18,11 @@ Whirlpool robot stopped in T6, thesis Fig. 4.13) when ~snapshots is true, and on
                   with the true %compl: what a perfect progress estimate would give), sampled at every robot task
                   start / end (where the scheduler decides with it) and once per sim second
   recorder.json   the run's safety and execution figures (field names documented in docs/metrics.md)
+
+With ~checkpoint true (rossini.launch respawn:=true) it also writes its state to ~out/recorder_state.json every
+~checkpoint_period sim seconds (atomically); a recorder started again in the same launch (same /run_id) loads it and
+goes on, and recorder.json lists under `restarts` the sim-time span of each outage whose messages it did not see
+(from the last checkpoint to the first message after the restart).
 """
 import csv
 import json
@@ -34,6 +39,12 @@ STOPPED_ALPHA = 1e-3  # rossini_execution's kAtRestAlpha
 STOPPED_FOR = 1.0     # [s]
 EVENT_NAMES = {0: "started", 1: "succeeded", 2: "failed", 3: "reassigned", 4: "refused", 5: "job_finished"}
 AGENTS = {0: "human", 1: "robot"}
+# The state a restarted recorder takes over (recorder_state.json); everything else is rebuilt from new messages.
+STATE = ("execution", "separation", "events", "cycles", "last_cycle_stamp", "cycle_periods", "rows_checked",
+         "row_violations", "max_ratio", "min_point_distance", "latencies", "protective_cycles", "held_cycles",
+         "beta_cycles", "min_separation", "stop_cycles", "stop_violations", "separation_frames",
+         "separation_valid_frames", "rs4_row_cycles", "replans", "results", "robot_task", "snapshot_done", "t_res",
+         "restarts", "checkpoint_t")
 
 
 class RunRecorder:
@@ -78,6 +89,13 @@ class RunRecorder:
         self.human_truth = None     # latest ground truth of the operator
         self.t_res = []             # (t, trigger, task, estimate, truth)
         self.last_t_res_sample = None
+        self.restarts = []          # [{"from": t, "to": t}]: sim-time spans this recorder did not see (a restart)
+        self.checkpoint = bool(rospy.get_param("~checkpoint", False))
+        self.checkpoint_period = float(rospy.get_param("~checkpoint_period", 2.0))
+        self.checkpoint_t = None    # [s] sim time of the last checkpoint
+        self.state_file = os.path.join(self.out, "recorder_state.json")
+        self.run_id = rospy.get_param("/run_id", "")
+        self.resumed = self.checkpoint and self.load_state()
         rospy.Subscriber("/execution/scaling_state", ScalingState, self.on_scaling, queue_size=1000, tcp_nodelay=True)
         rospy.Subscriber("/rs4/separation", Separation, self.on_separation, queue_size=100)
         rospy.Subscriber("/cognitive/task_events", TaskEvent, self.on_event, queue_size=100)
@@ -87,11 +105,47 @@ class RunRecorder:
         rospy.Subscriber("/sim/ground_truth/human_state", HumanState, self.on_human_truth, queue_size=10)
         rospy.on_shutdown(self.write)
 
+    def load_state(self):
+        """Takes over the state of a recorder of this launch that died; True when there was one."""
+        try:
+            with open(self.state_file) as f:
+                state = json.load(f)
+        except FileNotFoundError:
+            return False
+        except (OSError, ValueError) as exc:
+            rospy.logerr("run_recorder: %s is unreadable (%s): starting a new record", self.state_file, exc)
+            return False
+        if state.get("run_id") != self.run_id:
+            return False  # a file of an earlier launch in the same directory
+        for key in STATE:
+            value = state[key]
+            setattr(self, key, set(value) if key == "snapshot_done" else
+                    [tuple(r) for r in value] if key in ("execution", "separation", "events", "t_res") else value)
+        self.restarts.append({"from": self.checkpoint_t, "to": None})
+        rospy.logwarn("run_recorder: resumed the record of this launch from %s (checkpoint at %.2f s sim, %d cycles)",
+                      self.state_file, self.checkpoint_t, self.cycles)
+        return True
+
+    def save_state(self, t):
+        if not self.checkpoint or (self.checkpoint_t is not None and t - self.checkpoint_t < self.checkpoint_period):
+            return
+        with self.lock:
+            self.checkpoint_t = t
+            state = {key: getattr(self, key) for key in STATE}
+            state["snapshot_done"] = sorted(self.snapshot_done)
+            state["run_id"] = self.run_id
+            text = json.dumps(state, allow_nan=True)
+        with open(self.state_file + ".tmp", "w") as f:
+            f.write(text)
+        os.replace(self.state_file + ".tmp", self.state_file)
+
     def on_scaling(self, m):
         t = m.header.stamp.to_sec()
         ratio = 0.0
         dmin = math.inf
         with self.lock:
+            if self.restarts and self.restarts[-1]["to"] is None:
+                self.restarts[-1]["to"] = t
             self.cycles += 1
             if self.last_cycle_stamp is not None and t > self.last_cycle_stamp:
                 self.cycle_periods.append(t - self.last_cycle_stamp)
@@ -134,6 +188,7 @@ class RunRecorder:
             self.snapshot_done.add(key)
             self.snapshot("stopped_in_T%s_%.1f" % (self.robot_task, t))
         self.progress(t)
+        self.save_state(t)
 
     def on_separation(self, m):
         t = m.header.stamp.to_sec()
@@ -275,6 +330,7 @@ class RunRecorder:
                 "latency_tracker_to_command": stats(self.latencies["shells"]),
                 "latency_rs4_frame_to_command": stats(self.latencies["separation"]),
                 "t_res_error": t_res_errors(self.t_res),
+                "restarts": self.restarts,
             }
         with open(os.path.join(self.out, "recorder.json"), "w") as f:
             json.dump(summary, f, indent=2)

@@ -28,6 +28,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -150,19 +152,33 @@ class DepthCameraNodelet : public nodelet::Nodelet {
     human_ = msg;
   }
 
-  /// A fault for this camera: FREEZE repeats the last cloud with new stamps, SILENCE publishes nothing.
+  /// A fault for this camera: FREEZE repeats the last cloud with new stamps, SILENCE publishes nothing, DELAY
+  /// publishes each cloud `delay` s after it was taken (stamped when taken), UNKNOWN_FRAME labels the clouds with a
+  /// frame that no transform leads to (a camera whose TF is missing).
   void onFault(const rossini_msgs::SimFault::ConstPtr& f) {
+    using rossini_msgs::SimFault;
     if (f->target != params_.camera) return;
-    if (f->kind != rossini_msgs::SimFault::FREEZE && f->kind != rossini_msgs::SimFault::SILENCE) {
-      NODELET_WARN("depth camera %s: fault kind %d is not one a camera plays (FREEZE, SILENCE)", params_.camera.c_str(),
-                   f->kind);
+    static const std::map<std::uint8_t, std::string> kPlayed = {{SimFault::FREEZE, "frozen"},
+                                                                {SimFault::SILENCE, "silent"},
+                                                                {SimFault::DELAY, "delayed"},
+                                                                {SimFault::UNKNOWN_FRAME, "in an unknown frame"}};
+    const auto played = kPlayed.find(f->kind);
+    if (played == kPlayed.end()) {
+      NODELET_WARN("depth camera %s: fault kind %d is not one a camera plays (FREEZE, SILENCE, DELAY, UNKNOWN_FRAME)",
+                   params_.camera.c_str(), f->kind);
+      return;
+    }
+    if (f->kind == SimFault::DELAY && !(f->delay > 0.0 && f->delay < 60.0)) {
+      NODELET_WARN("depth camera %s: a DELAY fault needs a delay in (0, 60) s, got %g s", params_.camera.c_str(),
+                   f->delay);
       return;
     }
     const double start = f->header.stamp.isZero() ? ros::Time::now().toSec() : f->header.stamp.toSec();
     std::lock_guard<std::mutex> lock(mutex_);
     faults_.inject(f->kind, start, f->duration);
-    NODELET_WARN("depth camera %s: injected fault: %s for %.2f s", params_.camera.c_str(),
-                 f->kind == rossini_msgs::SimFault::FREEZE ? "frozen" : "silent", f->duration);
+    if (f->kind == SimFault::DELAY) delay_ = f->delay;
+    NODELET_WARN("depth camera %s: injected fault: %s for %.2f s", params_.camera.c_str(), played->second.c_str(),
+                 f->duration);
   }
 
   void onTimer(const ros::TimerEvent&) {
@@ -171,6 +187,8 @@ class DepthCameraNodelet : public nodelet::Nodelet {
     {
       std::lock_guard<std::mutex> lock(mutex_);
       if (faults_.active(rossini_msgs::SimFault::SILENCE, now.toSec())) return;
+      delaying_ = faults_.active(rossini_msgs::SimFault::DELAY, now.toSec());
+      if (!delaying_) delayed_.clear();  // what was still in transit when the delay ended is lost
       if (faults_.active(rossini_msgs::SimFault::FREEZE, now.toSec()) && last_cloud_) {
         auto frozen = boost::make_shared<sensor_msgs::PointCloud2>(*last_cloud_);
         frozen->header.stamp = now;
@@ -192,6 +210,10 @@ class DepthCameraNodelet : public nodelet::Nodelet {
     auto cloud = boost::make_shared<sensor_msgs::PointCloud2>();
     cloud->header.stamp = now;
     cloud->header.frame_id = frame_;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (faults_.active(rossini_msgs::SimFault::UNKNOWN_FRAME, now.toSec())) cloud->header.frame_id += "_uncalibrated";
+    }
     sensor_msgs::PointCloud2Modifier modifier(*cloud);
     modifier.setPointCloud2Fields(3, "x", 1, sensor_msgs::PointField::FLOAT32, "y", 1, sensor_msgs::PointField::FLOAT32,
                                   "z", 1, sensor_msgs::PointField::FLOAT32);
@@ -201,9 +223,17 @@ class DepthCameraNodelet : public nodelet::Nodelet {
     cloud->row_step = cloud->width * cloud->point_step;
     cloud->is_dense = false;
     sim_->render(cloud->data.data(), cloud->point_step);
-    cloud_pub_.publish(cloud);
     std::lock_guard<std::mutex> lock(mutex_);
     last_cloud_ = cloud;
+    if (!delaying_) {
+      cloud_pub_.publish(cloud);
+      return;
+    }
+    delayed_.push_back(cloud);
+    while (!delayed_.empty() && (now - delayed_.front()->header.stamp).toSec() >= delay_ - 1e-9) {
+      cloud_pub_.publish(delayed_.front());
+      delayed_.pop_front();
+    }
   }
 
   Params params_;
@@ -212,7 +242,10 @@ class DepthCameraNodelet : public nodelet::Nodelet {
   std::vector<Robot> robots_;
   rossini_msgs::CapsuleArray::ConstPtr human_;
   InjectedFaults faults_;
-  sensor_msgs::PointCloud2::ConstPtr last_cloud_;  ///< what a frozen camera repeats
+  sensor_msgs::PointCloud2::ConstPtr last_cloud_;           ///< what a frozen camera repeats
+  std::deque<sensor_msgs::PointCloud2::ConstPtr> delayed_;  ///< clouds taken but not yet delivered (DELAY)
+  double delay_ = 0.0;                                      ///< [s] of the DELAY fault
+  bool delaying_ = false;
   std::mutex mutex_;
   ros::Publisher cloud_pub_;
   ros::Subscriber joint_sub_, human_sub_, fault_sub_;

@@ -36,6 +36,7 @@
 
 #include <cmath>
 #include <deque>
+#include <map>
 #include <optional>
 #include <random>
 #include <string>
@@ -313,16 +314,21 @@ class HumanSimNode {
   }
 
   /// A fault of the tracker (target "human"): FREEZE repeats the last skeleton with new stamps, NAN_VALUES sends
-  /// NaN joint positions. The operator himself (the ground truth, the cameras' view of him) is not affected.
+  /// NaN joint positions, UNKNOWN_FRAME labels the skeletons with a frame other than the tracker's. The operator
+  /// himself (the ground truth, the cameras' view of him) is not affected.
   void onFault(const rossini_msgs::SimFault::ConstPtr& f) {
+    using rossini_msgs::SimFault;
     if (f->target != kFaultTarget) return;
-    if (f->kind != rossini_msgs::SimFault::FREEZE && f->kind != rossini_msgs::SimFault::NAN_VALUES) {
-      ROS_WARN("human_sim: fault kind %d is not one the tracker plays (FREEZE, NAN_VALUES)", f->kind);
+    static const std::map<std::uint8_t, std::string> kPlayed = {{SimFault::FREEZE, "frozen"},
+                                                                {SimFault::NAN_VALUES, "with NaN positions"},
+                                                                {SimFault::UNKNOWN_FRAME, "in an unknown frame"}};
+    const auto played = kPlayed.find(f->kind);
+    if (played == kPlayed.end()) {
+      ROS_WARN("human_sim: fault kind %d is not one the tracker plays (FREEZE, NAN_VALUES, UNKNOWN_FRAME)", f->kind);
       return;
     }
     faults_.inject(f->kind, f->header.stamp.isZero() ? ros::Time::now().toSec() : f->header.stamp.toSec(), f->duration);
-    ROS_WARN("human_sim: injected fault: skeleton %s for %.2f s",
-             f->kind == rossini_msgs::SimFault::FREEZE ? "frozen" : "with NaN positions", f->duration);
+    ROS_WARN("human_sim: injected fault: skeleton %s for %.2f s", played->second.c_str(), f->duration);
   }
 
   void publishSkeleton(const Measurement& m) {
@@ -336,6 +342,7 @@ class HumanSimNode {
     auto msg = boost::make_shared<rossini_msgs::HumanSkeleton>();
     msg->header.stamp = m.stamp;
     msg->header.frame_id = frame_;
+    if (faults_.active(rossini_msgs::SimFault::UNKNOWN_FRAME, now)) msg->header.frame_id = frame_ + "_uncalibrated";
     msg->names = sim_->model().joints;
     std::normal_distribution<double> noise(0.0, params_.noise_stddev);
     for (std::size_t j = 0; j < m.positions.size(); ++j) {
@@ -350,7 +357,7 @@ class HumanSimNode {
     }
     if (faults_.active(rossini_msgs::SimFault::NAN_VALUES, now))
       for (auto& p : msg->positions) p.x = p.y = p.z = std::nan("");
-    else
+    else if (!faults_.active(rossini_msgs::SimFault::UNKNOWN_FRAME, now))
       last_skeleton_ = msg;
     skeleton_pub_.publish(msg);
   }
