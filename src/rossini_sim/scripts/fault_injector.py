@@ -2,7 +2,8 @@
 """fault_injector: plays a fault campaign on a running composition (issue 21 item 1) and measures what it does.
 
 One fault at a time, each at a random moment (seeded: ~seed) while the robot is moving (a non-zero joint command
-for ~settle s, then up to ~jitter s more) and at least ~gap s after the previous one was over:
+for ~settle s, then up to ~jitter s more; with `when: job`, while the job runs) and at least ~gap s after the
+previous one was over:
   {kind: freeze,  target: CAMERA, duration: S}  the simulated camera repeats its last cloud with new stamps
   {kind: silence, target: CAMERA, duration: S}  the camera publishes nothing
   {kind: delay,   target: CAMERA, duration: S, delay: D}  each cloud arrives D s after it was taken
@@ -69,6 +70,8 @@ class FaultInjector:
                 raise ValueError("~faults[%d]: needs kind (%s, kill) and target, got %s" % (i, ", ".join(KINDS), f))
             if f["kind"] != "kill" and not float(f.get("duration", 0.0)) > 0.0:
                 raise ValueError("~faults[%d]: a %s fault needs a duration > 0 s" % (i, f["kind"]))
+            if f.get("when", "moving") not in ("moving", "job"):
+                raise ValueError("~faults[%d]: when is moving or job, got %s" % (i, f["when"]))
             if f["kind"] == "delay" and not float(f.get("delay", 0.0)) > 0.0:
                 raise ValueError("~faults[%d]: a delay fault needs a delay > 0 s" % i)
         self.lock = threading.Lock()
@@ -196,14 +199,17 @@ class FaultInjector:
         return row
 
     def inject(self, f):
-        row = {"kind": f["kind"], "target": f["target"], "duration_s": float(f.get("duration", 0.0))}
+        row = {"kind": f["kind"], "target": f["target"], "duration_s": float(f.get("duration", 0.0)),
+               "when": f.get("when", "moving")}
         jitter = self.rng.uniform(0.0, self.jitter)
-        if not self.wait("the robot to move", self.robot_moving, 60.0):
+        # when: moving (default) waits for the robot to move; when: job only for the job to be still running
+        ready = self.robot_moving if f.get("when", "moving") == "moving" else (lambda: self.finished is None)
+        if not self.wait("the robot to move", ready, 60.0):
             row["injected"] = False
             return row
         t_moving = rospy.get_time()
         self.wait("the random moment", lambda: rospy.get_time() >= t_moving + jitter, jitter + 1.0)
-        if not self.wait("the robot to move", self.robot_moving, 60.0):
+        if not self.wait("the robot to move", ready, 60.0) or self.finished is not None:
             row["injected"] = False
             return row
         t0 = rospy.get_time()
@@ -235,8 +241,22 @@ class FaultInjector:
         row["end_s"] = rospy.get_time()
         return row
 
+    def connected(self):
+        """True when every node that subscribes /sim/faults (the simulator's) is connected: a fault published
+        before would be lost (at rtf 2 the first one was)."""
+        try:
+            _, subs, _ = rosgraph.Master(rospy.get_name()).getSystemState()
+        except (rosgraph.MasterError, OSError):
+            return False
+        nodes = next((n for name, n in subs if name == "/sim/faults"), [])
+        return bool(nodes) and self.pub.get_num_connections() >= len(nodes)
+
     def run(self):
         self.wait("the clock", lambda: rospy.get_time() > self.start_after, 600.0)
+        w0 = time.time()
+        while not self.connected() and time.time() - w0 < 30.0 and not rospy.is_shutdown():
+            time.sleep(0.05)
+        rospy.loginfo("fault_injector: %d simulator connections on /sim/faults", self.pub.get_num_connections())
         rows = []
         for f in self.faults:
             rows.append(self.inject(f))
