@@ -1,8 +1,8 @@
 // rostest with synthetic inputs (rs4_inputs.test): this test drives /clock itself (deterministic sim time),
 // publishes the static TF of camera cam_nw, the arm's joint states and cam_nw clouds rendered by
 // rossini_sim's DepthCameraSimulator (lab cell, robot at home, no human), and checks the fail-safe rules of
-// the separation_monitor node: valid after the background; an unknown frame, a cloud without z, an empty cloud, delayed clouds
-// each give valid = false, stop = true with a reason naming the camera (and frame), and recovery; a silent
+// the separation_monitor node: valid after the background; an unknown frame, a cloud without z, an empty cloud, delayed
+// clouds each give valid = false, stop = true with a reason naming the camera (and frame), and recovery; a silent
 // camera gives stop within the watchdog time.
 #include <rossini_core/description.h>
 #include <rossini_msgs/Separation.h>
