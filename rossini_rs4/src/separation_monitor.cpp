@@ -1,6 +1,8 @@
 // RS4 core: the only translation unit of the package that includes PCL (it compiles slowly).
 #include "rossini_rs4/separation_monitor.h"
 
+#include <rossini_core/atomic_file.h>
+
 #include <pcl/kdtree/kdtree_flann.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
@@ -9,8 +11,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -342,30 +342,21 @@ constexpr char kBackgroundMagic[8] = {'R', 'S', '4', 'B', 'G', '0', '0', '1'};
 }  // namespace
 
 void writeBackgroundFile(const std::string& path, const BackgroundSnapshot& snapshot, const std::string& tag) {
-  const std::string tmp = path + ".tmp";
-  std::error_code ec;
-  const std::filesystem::path dir = std::filesystem::path(path).parent_path();
-  if (!dir.empty()) std::filesystem::create_directories(dir, ec);
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write " + tmp);
-    const auto put = [&](const void* data, std::size_t size) { out.write(static_cast<const char*>(data), size); };
-    const std::uint64_t tag_size = tag.size(), voxels = snapshot.voxels.size();
-    const std::int32_t grid[3] = {snapshot.grid.x(), snapshot.grid.y(), snapshot.grid.z()};
-    const std::int32_t frames = snapshot.frames;
-    put(kBackgroundMagic, sizeof kBackgroundMagic);
-    put(&tag_size, sizeof tag_size);
-    put(tag.data(), tag.size());
-    put(grid, sizeof grid);
-    put(&snapshot.resolution, sizeof snapshot.resolution);
-    put(snapshot.origin.data(), 3 * sizeof(double));
-    put(&frames, sizeof frames);
-    put(&voxels, sizeof voxels);
-    put(snapshot.voxels.data(), snapshot.voxels.size());
-    out.flush();
-    if (!out) throw std::runtime_error("cannot write " + tmp);
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot rename " + tmp + " to " + path);
+  std::string bytes;
+  const auto put = [&](const void* data, std::size_t size) { bytes.append(static_cast<const char*>(data), size); };
+  const std::uint64_t tag_size = tag.size(), voxels = snapshot.voxels.size();
+  const std::int32_t grid[3] = {snapshot.grid.x(), snapshot.grid.y(), snapshot.grid.z()};
+  const std::int32_t frames = snapshot.frames;
+  put(kBackgroundMagic, sizeof kBackgroundMagic);
+  put(&tag_size, sizeof tag_size);
+  put(tag.data(), tag.size());
+  put(grid, sizeof grid);
+  put(&snapshot.resolution, sizeof snapshot.resolution);
+  put(snapshot.origin.data(), 3 * sizeof(double));
+  put(&frames, sizeof frames);
+  put(&voxels, sizeof voxels);
+  put(snapshot.voxels.data(), snapshot.voxels.size());
+  rossini_core::writeFileAtomically(path, bytes);
 }
 
 std::optional<std::pair<std::string, BackgroundSnapshot>> readBackgroundFile(const std::string& path) {

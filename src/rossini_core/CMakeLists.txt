@@ -35,6 +35,7 @@ add_library(rossini_core
   src/kinematics.cpp
   src/description.cpp
   src/yaml_field.cpp
+  src/atomic_file.cpp
   src/linear_program.cpp
   src/quadratic_program.cpp
 )

@@ -7,6 +7,7 @@
 #pragma once
 
 #include "rossini_cognitive/dynamic_scheduler.h"
+#include "rossini_core/atomic_file.h"
 
 #include <optional>
 #include <string>
@@ -35,9 +36,7 @@ std::string toYaml(const SchedulerCheckpoint& checkpoint);
 /// Parses a checkpoint. Throws rossini_core::DescriptionError naming `file`, the key and the reason.
 SchedulerCheckpoint checkpointFromYaml(const std::string& text, const std::string& file);
 
-/// Writes `text` to `path` atomically: `path`.tmp, flushed and fsync'ed, then renamed over `path` (a reader
-/// or a restart sees the old state or the new, never a torn file). Throws std::runtime_error naming the path.
-void writeFileAtomically(const std::string& path, const std::string& text);
+using rossini_core::writeFileAtomically;  ///< the checkpoint's writer (rossini_core/atomic_file.h)
 /// The checkpoint in `path`, or nullopt when there is no such file. Throws as checkpointFromYaml.
 std::optional<SchedulerCheckpoint> readCheckpoint(const std::string& path);
 

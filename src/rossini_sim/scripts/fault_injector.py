@@ -134,12 +134,16 @@ class FaultInjector:
         uri = rosgraph.Master(rospy.get_name()).lookupNode(node)
         return uri, xmlrpc.client.ServerProxy(uri).getPid(rospy.get_name())[2]
 
-    def publishers(self, topic):
+    def graph(self, topic, side):
+        """The nodes that publish (side 0) or subscribe (side 1) `topic`; None when the master does not answer."""
         try:
-            pubs, _, _ = rosgraph.Master(rospy.get_name()).getSystemState()
+            state = rosgraph.Master(rospy.get_name()).getSystemState()
         except (rosgraph.MasterError, OSError):
             return None
-        return next((nodes for name, nodes in pubs if name == topic), [])
+        return next((nodes for name, nodes in state[side] if name == topic), [])
+
+    def publishers(self, topic):
+        return self.graph(topic, 0)
 
     def kill(self, f, row, t0):
         node = f["target"] if f["target"].startswith("/") else "/" + f["target"]
@@ -244,11 +248,7 @@ class FaultInjector:
     def connected(self):
         """True when every node that subscribes /sim/faults (the simulator's) is connected: a fault published
         before would be lost (at rtf 2 the first one was)."""
-        try:
-            _, subs, _ = rosgraph.Master(rospy.get_name()).getSystemState()
-        except (rosgraph.MasterError, OSError):
-            return False
-        nodes = next((n for name, n in subs if name == "/sim/faults"), [])
+        nodes = self.graph("/sim/faults", 1)
         return bool(nodes) and self.pub.get_num_connections() >= len(nodes)
 
     def run(self):
