@@ -48,6 +48,15 @@ bool RobotTaskClient::ready() {
   }
   if (server_lost_) {
     server_lost_ = false;
+    if (!attached_ && !started_) {
+      // The goal was still pending: the server that went away never started it (a goal sent in the moment
+      // between the result of an unloaded execution layer and its disconnection). Not an attempt: send it
+      // to the server that is back.
+      ROS_WARN("%s: robot task %s was never started by the execution layer that went away: sending it again",
+               who_.c_str(), task_.c_str());
+      sendGoal();
+      return true;
+    }
     ROS_ERROR("%s: the execution layer went away during robot task %s; counting the task as failed", who_.c_str(),
               task_.c_str());
     finish({false, 0, "the execution layer disconnected"});
@@ -109,25 +118,35 @@ bool RobotTaskClient::send(const std::string& task, const std::vector<std::strin
               task.c_str());
     return false;
   }
-  rossini_msgs::ExecuteTaskGoal goal;
-  goal.task_id = task;
-  goal.avoid_areas = avoid_areas;
-  goal.request_id = request_id;
+  goal_ = rossini_msgs::ExecuteTaskGoal();
+  goal_.task_id = task;
+  goal_.avoid_areas = avoid_areas;
+  goal_.request_id = request_id;
   active_ = true;
   task_ = task;
   done_ = std::move(done);
-  const std::uint64_t generation = ++generation_;
-  client_->sendGoal(goal, [this, generation](const actionlib::SimpleClientGoalState& state,
-                                             const rossini_msgs::ExecuteTaskResultConstPtr& r) {
-    if (generation != generation_ || !active_) return;  // a cancelled or superseded goal's late result
-    Result result;
-    result.success = state == actionlib::SimpleClientGoalState::SUCCEEDED && r &&
-                     r->error == rossini_msgs::ExecuteTaskResult::SUCCESS;
-    result.error = r ? r->error : 0;
-    result.reason = r ? r->reason : state.toString();
-    finish(result);
-  });
+  sendGoal();
   return true;
+}
+
+void RobotTaskClient::sendGoal() {
+  started_ = false;
+  const std::uint64_t generation = ++generation_;
+  client_->sendGoal(
+      goal_,
+      [this, generation](const actionlib::SimpleClientGoalState& state,
+                         const rossini_msgs::ExecuteTaskResultConstPtr& r) {
+        if (generation != generation_ || !active_) return;  // a cancelled or superseded goal's late result
+        Result result;
+        result.success = state == actionlib::SimpleClientGoalState::SUCCEEDED && r &&
+                         r->error == rossini_msgs::ExecuteTaskResult::SUCCESS;
+        result.error = r ? r->error : 0;
+        result.reason = r ? r->reason : state.toString();
+        finish(result);
+      },
+      [this, generation]() {
+        if (generation == generation_) started_ = true;
+      });
 }
 
 void RobotTaskClient::cancel() {

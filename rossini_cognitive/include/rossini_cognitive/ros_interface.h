@@ -43,7 +43,8 @@ class HumanTaskPublisher {
 
 /// The execution layer's ExecuteTask action, one robot task at a time, with three guards:
 ///  - ready() is false until the action server is connected (a goal sent before discovery is lost);
-///  - a server that disconnects during a goal ends that goal as failed (reported by ready(), once);
+///  - a server that disconnects during a goal it had started ends that goal as failed (reported by ready(),
+///    once); a goal it had not started yet (still pending) is sent again to the server that comes back;
 ///  - the result of a cancelled (or superseded) goal is dropped: only the current goal reports.
 /// After a restart, attach() takes over a goal an earlier process sent: its outcome comes from the execution
 /// layer's task status service (topics::kTaskStatusService), asked from ready().
@@ -76,10 +77,14 @@ class RobotTaskClient {
   /// attached goal is cancelled through actionlib's cancel-all (this client never had its handle).
   void cancel();
   bool active() const { return active_; }
+  /// The server accepted the current goal (actionlib reported it ACTIVE).
+  bool started() const { return active_ && started_; }
   const std::string& task() const { return task_; }
 
  private:
   void finish(const Result& result);
+  /// Sends goal_ as a new generation; its active callback sets started_.
+  void sendGoal();
   /// An attached goal: asks the task status service and finishes the goal when it has ended.
   void pollAttached();
 
@@ -88,7 +93,9 @@ class RobotTaskClient {
   std::unique_ptr<Client> client_;
   bool active_ = false;
   bool server_lost_ = false;
-  std::uint64_t generation_ = 0;  ///< of the current goal; results of older goals are dropped
+  bool started_ = false;                ///< the server accepted the current goal (actionlib ACTIVE was seen)
+  rossini_msgs::ExecuteTaskGoal goal_;  ///< the current goal as sent (sent again if its server never started it)
+  std::uint64_t generation_ = 0;        ///< of the current goal; results of older goals are dropped
   std::string task_;
   Callback done_;
   bool attached_ = false;  ///< the current goal was sent by an earlier process (attach())
