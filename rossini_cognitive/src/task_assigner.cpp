@@ -40,7 +40,7 @@ struct Model {
   std::vector<std::size_t> c;
 };
 
-enum Families : unsigned { kPrecedence = 1u, kQuality = 2u, kCompact = 4u, kWorkload = 8u };
+enum Families : unsigned { kPrecedence = 1u, kQuality = 2u, kCompact = 4u, kWorkload = 8u, kSymmetry = 16u };
 
 /// The tasks reachable from each task through precedences (its descendants), or leading to it (ancestors).
 std::vector<std::vector<std::size_t>> reachable(const Job& job, bool forward) {
@@ -99,6 +99,35 @@ std::vector<std::pair<std::size_t, std::size_t>> levelWindows(const Job& job, st
   return w;
 }
 
+}  // namespace
+
+std::vector<std::vector<std::size_t>> interchangeableTasks(const Job& job) {
+  const auto same_agent = [](const AgentTaskData& a, const AgentTaskData& b) {
+    return a.capable == b.capable && a.cost == b.cost && a.time == b.time;
+  };
+  const auto sorted = [](std::vector<std::size_t> v) {
+    std::sort(v.begin(), v.end());
+    return v;
+  };
+  std::vector<std::vector<std::size_t>> classes;
+  for (std::size_t i = 0; i < job.tasks.size(); ++i) {
+    const Task& t = job.tasks[i];
+    auto it = std::find_if(classes.begin(), classes.end(), [&](const std::vector<std::size_t>& c) {
+      const Task& u = job.tasks[c.front()];
+      return same_agent(t.human, u.human) && same_agent(t.robot, u.robot) && t.quality_weights == u.quality_weights &&
+             sorted(job.predecessors(i)) == sorted(job.predecessors(c.front())) &&
+             sorted(job.successors(i)) == sorted(job.successors(c.front()));
+    });
+    if (it == classes.end())
+      classes.push_back({i});
+    else
+      it->push_back(i);
+  }
+  return classes;
+}
+
+namespace {
+
 Model build(const Job& job, std::size_t L, unsigned families, int only_metric = -1) {
   Model m;
   const std::size_t N = job.tasks.size();
@@ -107,12 +136,14 @@ Model build(const Job& job, std::size_t L, unsigned families, int only_metric = 
                                              : std::vector<std::pair<std::size_t, std::size_t>>(N, {0, L - 1});
   const double inv_tmax = 1.0 / job.maxNominalTime();
   m.x.assign(2, std::vector<std::vector<std::size_t>>(N, std::vector<std::size_t>(L)));
+  const auto open = [&](Agent a, std::size_t i, std::size_t l) {
+    return job.tasks[i].agent(a).capable && l >= window[i].first && l <= window[i].second;
+  };
   for (Agent a : kAgents) {
     for (std::size_t i = 0; i < N; ++i) {
-      const AgentTaskData& d = job.tasks[i].agent(a);
       for (std::size_t l = 0; l < L; ++l)
         m.x[static_cast<int>(a)][i][l] =
-            m.lp.addVariable(0, d.capable && l >= window[i].first && l <= window[i].second ? 1 : 0, d.cost, true,
+            m.lp.addVariable(0, open(a, i, l) ? 1 : 0, job.tasks[i].agent(a).cost, true,
                              "x_" + std::string(toString(a)) + "_" + job.tasks[i].id + "_" + std::to_string(l + 1));
     }
   }
@@ -133,6 +164,29 @@ Model build(const Job& job, std::size_t L, unsigned families, int only_metric = 
       t.emplace_back(m.c[l], -1.0);
       m.lp.addConstraint(t, -LinearProgram::kInf, 0,
                          "cycle time of level " + std::to_string(l + 1) + " (" + toString(a) + ")");
+    }
+  }
+  // kSymmetry, for the lower bound and the search over level counts: of interchangeable tasks i < j
+  // (interchangeableTasks), 2l + a of i's placement (a = 0 human, 1 robot) is at most j's. Any solution sorted so
+  // within each class is a solution of the same G: the optimum stays, the symmetric copies branch and bound would
+  // visit go (Datalogic: two classes of four; its bound took 16 ms without). Not in the model with L = the chain:
+  // it gave J1 and the lab job 0.5-0.9 ms more, and without it the layout kept on a tie is the one it always was.
+  if (families & kSymmetry) {
+    for (const auto& cls : interchangeableTasks(job)) {
+      for (std::size_t k = 0; k + 1 < cls.size(); ++k) {
+        std::vector<std::pair<std::size_t, double>> t;
+        for (Agent a : kAgents)
+          for (std::size_t l = 0; l < L; ++l) {
+            const double key = 2.0 * double(l) + (a == Agent::Human ? 0.0 : 1.0);
+            if (key == 0.0 || !open(a, cls[k], l)) continue;  // the class shares its windows
+            t.emplace_back(m.x[static_cast<int>(a)][cls[k]][l], key);
+            t.emplace_back(m.x[static_cast<int>(a)][cls[k + 1]][l], -key);
+          }
+        if (!t.empty())
+          m.lp.addConstraint(
+              t, -LinearProgram::kInf, 0,
+              "task " + job.tasks[cls[k]].id + " placed before the same task " + job.tasks[cls[k + 1]].id);
+      }
     }
   }
   if (families & kCompact) {
@@ -272,7 +326,7 @@ Assignment solveWithLevels(const Job& job, std::size_t L, double time_limit, boo
     return out;
   }
 
-  Model model = build(job, L, kPrecedence | kQuality | (compact ? kCompact : 0u));
+  Model model = build(job, L, kPrecedence | kQuality | (compact ? kCompact | kSymmetry : 0u));
   if (compact && std::isfinite(better_than)) addObjectiveCutoff(job, model, better_than);
   const auto r = model.lp.solve(time_limit);
   out.solve_ms = r.solve_seconds * 1000.0;
@@ -371,7 +425,7 @@ Assignment TaskAssigner::assign(const Job& job, const Options& options) const {
   // A lower bound over every layout: (2.3) with one level (c_1 = sum_l c_l) and the precedences relaxed to the
   // work each agent must do before and after every task (kWorkload), with every quality bound. When the
   // chain's result reaches it, no layout is cheaper and the search over more levels is not needed.
-  const auto bound = build(job, 1, kQuality | kWorkload).lp.solve(options.time_limit);
+  const auto bound = build(job, 1, kQuality | kWorkload | kSymmetry).lp.solve(options.time_limit);
   by_chain.solve_ms += bound.solve_seconds * 1000.0;
   if (by_chain.status == Assignment::Status::Optimal && bound.status == LinearProgram::Status::Optimal &&
       by_chain.objective <= bound.objective + 1e-9)

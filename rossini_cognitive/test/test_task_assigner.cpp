@@ -243,6 +243,83 @@ TEST(TaskAssigner, DefaultLevelCountIsTheOptimumOverEveryLevelCount) {
               more_levels_cheaper);
 }
 
+TEST(TaskAssigner, InterchangeableTasksKeepTheOptimumOverEveryLevelCount) {
+  // Random 4-task jobs as in the test above, each with a copy of one task (same data, same predecessors and
+  // successors: the lower bound and the search over level counts order the two), against the brute force over
+  // every placement with up to N levels. Some must need the search (cheaper with more levels than the chain),
+  // or the ordering of identical tasks in it would go untested.
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> cost(0.1, 1.0), time(5.0, 30.0);
+  const TaskAssigner assigner;
+  int more_levels_cheaper = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    Job job;
+    job.name = "copies" + std::to_string(trial);
+    const std::size_t n = 4;
+    for (std::size_t i = 0; i < n; ++i) {
+      rossini_cognitive::Task t;
+      t.id = std::to_string(i + 1);
+      const unsigned kind = rng() % 6;
+      t.human = {kind != 0, cost(rng), kind != 0 ? time(rng) : 0.0};
+      t.robot = {kind != 1, cost(rng), kind != 1 ? time(rng) : 0.0};
+      job.tasks.push_back(t);
+    }
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = i + 1; j < n; ++j)
+        if (rng() % 2 == 0) job.precedences.emplace_back(i, j);
+    const std::size_t original = rng() % n;
+    rossini_cognitive::Task copy = job.tasks[original];
+    copy.id = "copy of " + copy.id;
+    job.tasks.push_back(copy);
+    const auto edges = job.precedences;
+    for (const auto& [i, j] : edges) {
+      if (i == original) job.precedences.emplace_back(n, j);
+      if (j == original) job.precedences.emplace_back(i, n);
+    }
+
+    const Assignment a = assigner.assign(job);
+    ASSERT_EQ(a.status, Assignment::Status::Optimal) << job.name << ": " << a.message;
+    const double best = enumerateOptimum(job, job.tasks.size());
+    EXPECT_NEAR(a.objective, best, 1e-6) << job.name;
+    expectPrecedencesHold(job, a);
+    if (best < enumerateOptimum(job, job.longestChain()) - 1e-9) ++more_levels_cheaper;
+  }
+  EXPECT_GE(more_levels_cheaper, 1);
+  std::printf("[ task_assigner ] %d of 60 jobs with a copied task are cheaper with more levels than their chain\n",
+              more_levels_cheaper);
+}
+
+TEST(TaskAssigner, InterchangeableTasksHaveTheSameDataAndPrecedences) {
+  using Classes = std::vector<std::vector<std::size_t>>;
+  EXPECT_EQ(rossini_cognitive::interchangeableTasks(rossini_cognitive::loadJob(kJobs + "/j2.yaml")),
+            (Classes{{0, 1}, {2, 3}, {4, 5}}));
+  EXPECT_EQ(rossini_cognitive::interchangeableTasks(rossini_cognitive::loadJob(kJobs + "/datalogic.yaml")),
+            (Classes{{0, 1, 2, 3}, {4, 5, 6, 7}}));
+  // J1: 1 and 2 (successors of 3 and 4), 3 and 4, 5 and 6, the human-only 7, 8 and 9.
+  EXPECT_EQ(rossini_cognitive::interchangeableTasks(rossini_cognitive::loadJob(kJobs + "/j1.yaml")),
+            (Classes{{0, 1}, {2, 3}, {4, 5}, {6, 7, 8}}));
+  // Same data; A before C, B free, D a successor of A and of B: no two have the same predecessors and
+  // successors. E differs from C in one time only, F in its quality weight.
+  Job job;
+  job.name = "twins";
+  job.metrics = {{"weight", rossini_cognitive::Metric::Type::Summed, 100.0}};
+  job.shift = {{}};
+  for (const char* id : {"A", "B", "C", "D", "E", "F"}) {
+    rossini_cognitive::Task t;
+    t.id = id;
+    t.human = {true, 0.1, 10.0};
+    t.robot = {true, 0.2, 12.0};
+    t.quality_weights = {1.0};
+    job.tasks.push_back(t);
+  }
+  job.tasks[4].robot.time = 12.5;
+  job.tasks[5].quality_weights = {2.0};
+  job.precedences = {{0, 2}, {0, 3}, {1, 3}, {0, 4}, {0, 5}};
+  EXPECT_EQ(rossini_cognitive::interchangeableTasks(job), (Classes{{0}, {1}, {2}, {3}, {4}, {5}}));
+  job.tasks[4].robot.time = 12.0;  // now E is C's copy
+  EXPECT_EQ(rossini_cognitive::interchangeableTasks(job), (Classes{{0}, {1}, {2, 4}, {3}, {5}}));
+}
+
 TEST(TaskAssigner, J2AfterJ1RespectsTheAverageWeightBound) {
   // Section 2.7: after J1 (human did T5 in 15 s, c = 79 s) K_1,0 = 1.7; J2 must keep K_1,av <= 1.1, so the
   // human gets no weight task.
