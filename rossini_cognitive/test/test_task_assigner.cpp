@@ -51,6 +51,26 @@ double enumerateOptimum(const Job& job, std::size_t levels) {
   return best;
 }
 
+/// n random tasks (costs 0.1-1, times 5-30 s) and an edge i -> j (i < j) with probability 1 / edge_one_in. A
+/// third of the tasks only one agent can do: such tasks make layouts with more levels pay (a human task before
+/// a robot task, twice, is a pipeline of three levels, not two).
+void addRandomTasks(Job& job, std::size_t n, unsigned edge_one_in, std::mt19937& rng) {
+  std::uniform_real_distribution<double> cost(0.1, 1.0), time(5.0, 30.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    rossini_cognitive::Task t;
+    t.id = std::to_string(i + 1);
+    const unsigned kind = rng() % 6;
+    t.human = {kind != 0, cost(rng), time(rng)};
+    t.robot = {kind != 1, cost(rng), time(rng)};
+    if (!t.human.capable) t.human.time = 0.0;
+    if (!t.robot.capable) t.robot.time = 0.0;
+    job.tasks.push_back(t);
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j)
+      if (rng() % edge_one_in == 0) job.precedences.emplace_back(i, j);
+}
+
 std::string run(const std::string& cmd, int* status) {
   std::string out;
   FILE* p = popen((cmd + " 2>&1").c_str(), "r");
@@ -202,28 +222,13 @@ TEST(TaskAssigner, DefaultLevelCountIsTheOptimumOverEveryLevelCount) {
   // levels (which covers every level count). Some jobs are cheaper with more levels than the longest chain;
   // the test needs at least one of them, or it would not show what it is for (the test below has one by hand).
   std::mt19937 rng(11);
-  std::uniform_real_distribution<double> cost(0.1, 1.0), time(5.0, 30.0);
   const TaskAssigner assigner;
   int more_levels_cheaper = 0;
   for (int trial = 0; trial < 40; ++trial) {
     Job job;
     job.name = "random" + std::to_string(trial);
     const std::size_t n = trial % 10 == 9 ? 6 : 4 + static_cast<std::size_t>(trial % 2);
-    for (std::size_t i = 0; i < n; ++i) {
-      rossini_cognitive::Task t;
-      t.id = std::to_string(i + 1);
-      // A third of the tasks only one agent can do: such tasks make layouts with more levels pay (a human
-      // task before a robot task, twice, is a pipeline of three levels, not two).
-      const unsigned kind = rng() % 6;
-      t.human = {kind != 0, cost(rng), time(rng)};
-      t.robot = {kind != 1, cost(rng), time(rng)};
-      if (!t.human.capable) t.human.time = 0.0;
-      if (!t.robot.capable) t.robot.time = 0.0;
-      job.tasks.push_back(t);
-    }
-    for (std::size_t i = 0; i < n; ++i)
-      for (std::size_t j = i + 1; j < n; ++j)
-        if (rng() % 3 == 0) job.precedences.emplace_back(i, j);
+    addRandomTasks(job, n, 3, rng);
     const Assignment a = assigner.assign(job);
     ASSERT_EQ(a.status, Assignment::Status::Optimal) << job.name << ": " << a.message;
     const double best = enumerateOptimum(job, n);
@@ -249,24 +254,13 @@ TEST(TaskAssigner, InterchangeableTasksKeepTheOptimumOverEveryLevelCount) {
   // every placement with up to N levels. Some must need the search (cheaper with more levels than the chain),
   // or the ordering of identical tasks in it would go untested.
   std::mt19937 rng(5);
-  std::uniform_real_distribution<double> cost(0.1, 1.0), time(5.0, 30.0);
   const TaskAssigner assigner;
   int more_levels_cheaper = 0;
   for (int trial = 0; trial < 60; ++trial) {
     Job job;
     job.name = "copies" + std::to_string(trial);
     const std::size_t n = 4;
-    for (std::size_t i = 0; i < n; ++i) {
-      rossini_cognitive::Task t;
-      t.id = std::to_string(i + 1);
-      const unsigned kind = rng() % 6;
-      t.human = {kind != 0, cost(rng), kind != 0 ? time(rng) : 0.0};
-      t.robot = {kind != 1, cost(rng), kind != 1 ? time(rng) : 0.0};
-      job.tasks.push_back(t);
-    }
-    for (std::size_t i = 0; i < n; ++i)
-      for (std::size_t j = i + 1; j < n; ++j)
-        if (rng() % 2 == 0) job.precedences.emplace_back(i, j);
+    addRandomTasks(job, n, 2, rng);
     const std::size_t original = rng() % n;
     rossini_cognitive::Task copy = job.tasks[original];
     copy.id = "copy of " + copy.id;
