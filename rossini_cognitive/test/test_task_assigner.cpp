@@ -71,6 +71,23 @@ void addRandomTasks(Job& job, std::size_t n, unsigned edge_one_in, std::mt19937&
       if (rng() % edge_one_in == 0) job.precedences.emplace_back(i, j);
 }
 
+/// The default (levels = 0) against the brute force over every placement with up to N levels (every level
+/// count): its objective, precedences and levels. Returns whether more levels than the chain are cheaper.
+bool expectOptimumOverLevelCounts(const Job& job) {
+  const Assignment a = TaskAssigner().assign(job);
+  EXPECT_EQ(a.status, Assignment::Status::Optimal) << job.name << ": " << a.message;
+  if (!a.ok()) return false;
+  const double best = enumerateOptimum(job, job.tasks.size());
+  EXPECT_NEAR(a.objective, best, 1e-6) << job.name;
+  expectPrecedencesHold(job, a);
+  EXPECT_EQ(a.levels.size(), a.level_count);
+  for (const auto& l : a.levels) EXPECT_FALSE(l.human.empty() && l.robot.empty()) << job.name << ": an empty level";
+  if (best >= enumerateOptimum(job, job.longestChain()) - 1e-9) return false;
+  EXPECT_GT(a.level_count, job.longestChain()) << job.name;
+  EXPECT_NE(a.message.find("more levels than the longest chain"), std::string::npos) << a.message;
+  return true;
+}
+
 std::string run(const std::string& cmd, int* status) {
   std::string out;
   FILE* p = popen((cmd + " 2>&1").c_str(), "r");
@@ -222,26 +239,13 @@ TEST(TaskAssigner, DefaultLevelCountIsTheOptimumOverEveryLevelCount) {
   // levels (which covers every level count). Some jobs are cheaper with more levels than the longest chain;
   // the test needs at least one of them, or it would not show what it is for (the test below has one by hand).
   std::mt19937 rng(11);
-  const TaskAssigner assigner;
   int more_levels_cheaper = 0;
   for (int trial = 0; trial < 40; ++trial) {
     Job job;
     job.name = "random" + std::to_string(trial);
     const std::size_t n = trial % 10 == 9 ? 6 : 4 + static_cast<std::size_t>(trial % 2);
     addRandomTasks(job, n, 3, rng);
-    const Assignment a = assigner.assign(job);
-    ASSERT_EQ(a.status, Assignment::Status::Optimal) << job.name << ": " << a.message;
-    const double best = enumerateOptimum(job, n);
-    EXPECT_NEAR(a.objective, best, 1e-6) << job.name;
-    expectPrecedencesHold(job, a);
-    EXPECT_EQ(a.levels.size(), a.level_count);
-    for (const auto& l : a.levels) EXPECT_FALSE(l.human.empty() && l.robot.empty()) << job.name << ": an empty level";
-    const double by_chain = enumerateOptimum(job, job.longestChain());
-    if (best < by_chain - 1e-9) {
-      ++more_levels_cheaper;
-      EXPECT_GT(a.level_count, job.longestChain()) << job.name;
-      EXPECT_NE(a.message.find("more levels than the longest chain"), std::string::npos) << a.message;
-    }
+    more_levels_cheaper += expectOptimumOverLevelCounts(job);
   }
   EXPECT_GE(more_levels_cheaper, 1);
   std::printf("[ task_assigner ] %d of 40 random jobs are cheaper with more levels than their longest chain\n",
@@ -254,7 +258,6 @@ TEST(TaskAssigner, InterchangeableTasksKeepTheOptimumOverEveryLevelCount) {
   // every placement with up to N levels. Some must need the search (cheaper with more levels than the chain),
   // or the ordering of identical tasks in it would go untested.
   std::mt19937 rng(5);
-  const TaskAssigner assigner;
   int more_levels_cheaper = 0;
   for (int trial = 0; trial < 60; ++trial) {
     Job job;
@@ -271,12 +274,7 @@ TEST(TaskAssigner, InterchangeableTasksKeepTheOptimumOverEveryLevelCount) {
       if (j == original) job.precedences.emplace_back(i, n);
     }
 
-    const Assignment a = assigner.assign(job);
-    ASSERT_EQ(a.status, Assignment::Status::Optimal) << job.name << ": " << a.message;
-    const double best = enumerateOptimum(job, job.tasks.size());
-    EXPECT_NEAR(a.objective, best, 1e-6) << job.name;
-    expectPrecedencesHold(job, a);
-    if (best < enumerateOptimum(job, job.longestChain()) - 1e-9) ++more_levels_cheaper;
+    more_levels_cheaper += expectOptimumOverLevelCounts(job);
   }
   EXPECT_GE(more_levels_cheaper, 1);
   std::printf("[ task_assigner ] %d of 60 jobs with a copied task are cheaper with more levels than their chain\n",
