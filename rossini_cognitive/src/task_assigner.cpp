@@ -398,6 +398,59 @@ Assignment solveWithLevels(const Job& job, std::size_t L, double time_limit, boo
   return out;
 }
 
+constexpr std::size_t kLinkedEdgeBudget = 20000;  ///< DFS steps of linkedEdgeLevels before it gives up
+
+/// The most levels an optimal layout needs, or `cap` when that is smaller or the search needs more than `budget`
+/// steps. Merged neighbours (see TaskAssigner::assign) leave an optimal layout in which every pair of adjacent
+/// levels l, l+1 holds an edge e_l = a_l -> b_l+1 with a_l in l and b_l+1 in l+1; in a middle level l, b_l and
+/// a_l are the same task or neither precedes the other (they share a level). So L - 1 is at most the longest
+/// sequence of distinct edges so linked, searched depth first with one level per task and every assigned
+/// ancestor in an earlier level than its descendant.
+std::size_t linkedEdgeLevels(const Job& job, std::size_t cap, std::size_t budget) {
+  const std::size_t N = job.tasks.size();
+  if (job.precedences.empty()) return std::min<std::size_t>(cap, 1);
+  std::vector<std::vector<bool>> reach(N, std::vector<bool>(N, false));
+  const auto desc = reachable(job, true);
+  for (std::size_t i = 0; i < N; ++i)
+    for (std::size_t j : desc[i]) reach[i][j] = true;
+  std::vector<long> level(N, -1);
+  std::size_t steps = 0, longest = 0;  // longest: edges in the longest sequence found
+  // Gives `task` level `l` if it fits: unassigned and ordered with every assigned task, or already there.
+  const auto place = [&](std::size_t task, long l, std::vector<std::size_t>& placed) {
+    if (level[task] >= 0) return level[task] == l;
+    for (std::size_t u = 0; u < N; ++u)
+      if (level[u] >= 0 && ((reach[u][task] && level[u] >= l) || (reach[task][u] && level[u] <= l))) return false;
+    level[task] = l;
+    placed.push_back(task);
+    return true;
+  };
+  bool gave_up = false;
+  std::function<void(std::size_t, std::size_t)> extend = [&](std::size_t last, std::size_t edges) {
+    longest = std::max(longest, edges);
+    if (longest + 1 >= cap || gave_up) return;
+    const std::size_t b = job.precedences[last].second;
+    for (std::size_t f = 0; f < job.precedences.size(); ++f) {
+      if (++steps > budget) {
+        gave_up = true;
+        return;
+      }
+      const auto [c, d] = job.precedences[f];
+      if (c != b && (reach[b][c] || reach[c][b])) continue;  // b and c would share a level
+      std::vector<std::size_t> placed;
+      if (place(c, level[b], placed) && place(d, level[b] + 1, placed)) extend(f, edges + 1);
+      for (std::size_t t : placed) level[t] = -1;
+    }
+  };
+  for (std::size_t e = 0; e < job.precedences.size() && !gave_up; ++e) {
+    std::vector<std::size_t> placed;
+    place(job.precedences[e].first, 0, placed);
+    place(job.precedences[e].second, 1, placed);
+    extend(e, 1);
+    for (std::size_t t : placed) level[t] = -1;
+  }
+  return gave_up ? cap : std::min(cap, longest + 1);
+}
+
 }  // namespace
 
 Assignment TaskAssigner::assign(const Job& job, const Options& options) const {
@@ -411,14 +464,16 @@ Assignment TaskAssigner::assign(const Job& job, const Options& options) const {
   // for eq. 2.2), so some optimal layout has, in every level but the last, a task with a successor in the
   // next, and in every level but the first a task with a predecessor: L <= 1 + the fewer of the tasks with a
   // successor and those with a predecessor (and <= N). L = the longest chain is the thesis' layout and is
-  // kept on a tie, so that its schedules stay what the thesis prints when they are optimal.
+  // kept on a tie, so that its schedules stay what the thesis prints when they are optimal. Tighter, when it
+  // can be searched: linkedEdgeLevels.
   const std::size_t chain = job.longestChain(), N = job.tasks.size();
   std::size_t with_successor = 0, with_predecessor = 0;
   for (std::size_t i = 0; i < N; ++i) {
     with_successor += !job.successors(i).empty();
     with_predecessor += !job.predecessors(i).empty();
   }
-  const std::size_t most = std::min(N, 1 + std::min(with_successor, with_predecessor));
+  const std::size_t most =
+      linkedEdgeLevels(job, std::min(N, 1 + std::min(with_successor, with_predecessor)), kLinkedEdgeBudget);
   Assignment by_chain = solveWithLevels(job, chain, options.time_limit, false);
   by_chain.levels_searched = most;  // up to `most` levels are covered by the bound or by the search below
   if (!by_chain.ok() || most <= chain) return by_chain;

@@ -312,6 +312,28 @@ TEST(TaskAssigner, InterchangeableTasksHaveTheSameDataAndPrecedences) {
   EXPECT_EQ(rossini_cognitive::interchangeableTasks(job), (Classes{{0}, {1}, {2, 4}, {3}, {5}}));
 }
 
+TEST(TaskAssigner, LinkedEdgesBoundTheLevelCount) {
+  // J2 (3, 4 before 1, 2) and Datalogic (1-4 before 5-8): every target of an edge follows every source, so no
+  // two edges can link and the chain's 2 levels are enough (the count of tasks with a successor allows 3 and 5).
+  for (const char* name : {"j2.yaml", "datalogic.yaml"}) {
+    const Assignment a = TaskAssigner().assign(rossini_cognitive::loadJob(kJobs + "/" + name));
+    ASSERT_EQ(a.status, Assignment::Status::Optimal) << name << ": " << a.message;
+    EXPECT_EQ(a.levels_searched, 2u) << name;
+  }
+  // The pipeline A -> B, C -> D: B and C may share a level, so A -> B, C -> D link: up to 3 levels.
+  Job job;
+  job.name = "pipeline";
+  for (const char* id : {"A", "B", "C", "D"}) {
+    rossini_cognitive::Task t;
+    t.id = id;
+    t.human = {true, 0.1, 10.0};
+    t.robot = {true, 0.1, 10.0};
+    job.tasks.push_back(t);
+  }
+  job.precedences = {{0, 1}, {2, 3}};
+  EXPECT_EQ(TaskAssigner().assign(job).levels_searched, 3u);
+}
+
 TEST(TaskAssigner, J2AfterJ1RespectsTheAverageWeightBound) {
   // Section 2.7: after J1 (human did T5 in 15 s, c = 79 s) K_1,0 = 1.7; J2 must keep K_1,av <= 1.1, so the
   // human gets no weight task.
