@@ -166,11 +166,11 @@ Model build(const Job& job, std::size_t L, unsigned families, int only_metric = 
                          "cycle time of level " + std::to_string(l + 1) + " (" + toString(a) + ")");
     }
   }
-  // kSymmetry, for the lower bound and the search over level counts: of interchangeable tasks i < j
-  // (interchangeableTasks), 2l + a of i's placement (a = 0 human, 1 robot) is at most j's. Any solution sorted so
-  // within each class is a solution of the same G: the optimum stays, the symmetric copies branch and bound would
-  // visit go (Datalogic: two classes of four; its bound took 16 ms without). Not in the model with L = the chain:
-  // it gave J1 and the lab job 0.5-0.9 ms more, and without it the layout kept on a tie is the one it always was.
+  // kSymmetry: of interchangeable tasks i < j (interchangeableTasks), 2l + a of i's placement (a = 0 human,
+  // 1 robot) is at most j's. Any solution sorted so within each class is a solution of the same G: the optimum
+  // stays, the symmetric copies branch and bound would visit go (Datalogic: two classes of four; its bound took
+  // 16 ms without, its model with L = the chain 2.6 ms against 0.9 ms with). Every thesis job's layout is the
+  // one it was without (assign on the job files, diffed).
   if (families & kSymmetry) {
     for (const auto& cls : interchangeableTasks(job)) {
       for (std::size_t k = 0; k + 1 < cls.size(); ++k) {
@@ -308,9 +308,8 @@ void addObjectiveCutoff(const Job& job, Model& m, double bound) {
   m.lp.addConstraint(t, -LinearProgram::kInf, bound - 1e-6, "objective below the incumbent");
 }
 
-/// (2.3) with L levels. `compact` (the search over level counts) adds the symmetry breaking, drops the
-/// empty levels, keeps only layouts cheaper than `better_than`, and reports Infeasible without a diagnosis
-/// when there is none.
+/// (2.3) with L levels. `compact` (the search over level counts) puts the empty levels last, drops them, keeps
+/// only layouts cheaper than `better_than`, and reports Infeasible without a diagnosis when there is none.
 Assignment solveWithLevels(const Job& job, std::size_t L, double time_limit, bool compact,
                            double better_than = LinearProgram::kInf) {
   Assignment out;
@@ -326,7 +325,7 @@ Assignment solveWithLevels(const Job& job, std::size_t L, double time_limit, boo
     return out;
   }
 
-  Model model = build(job, L, kPrecedence | kQuality | (compact ? kCompact | kSymmetry : 0u));
+  Model model = build(job, L, kPrecedence | kQuality | kSymmetry | (compact ? kCompact : 0u));
   if (compact && std::isfinite(better_than)) addObjectiveCutoff(job, model, better_than);
   const auto r = model.lp.solve(time_limit);
   out.solve_ms = r.solve_seconds * 1000.0;
