@@ -254,7 +254,7 @@ TEST(TaskAssigner, DefaultLevelCountIsTheOptimumOverEveryLevelCount) {
 
 TEST(TaskAssigner, InterchangeableTasksKeepTheOptimumOverEveryLevelCount) {
   // Random 4-task jobs as in the test above, each with a copy of one task (same data, same predecessors and
-  // successors: the lower bound and the search over level counts order the two), against the brute force over
+  // successors: every model of the assigner orders the two), against the brute force over
   // every placement with up to N levels. Some must need the search (cheaper with more levels than the chain),
   // or the ordering of identical tasks in it would go untested.
   std::mt19937 rng(5);

@@ -49,7 +49,7 @@ const char* toString(Assignment::Status s);
 /// Classes of interchangeable tasks (indices into job.tasks), each in index order, classes in the order of their
 /// first task: tasks with the same data for both agents (capability, cost, time), the same quality weights and the
 /// same predecessors and successors. Every constraint of (2.3) maps onto itself when two of them swap places, so
-/// the assigner's lower bound and its search over level counts order them (symmetry breaking).
+/// every model of the assigner orders them (symmetry breaking).
 std::vector<std::vector<std::size_t>> interchangeableTasks(const Job& job);
 
 class TaskAssigner {
