@@ -1,8 +1,10 @@
 #include "rossini_execution/dynamic_planner.h"
 
 #include <algorithm>
+#include <cmath>
 #include <iterator>
 #include <stdexcept>
+#include <string>
 
 namespace rossini_execution {
 
@@ -36,6 +38,22 @@ std::string DynamicPlanner::start(const Eigen::VectorXd& q_i, const Eigen::Vecto
   trajectory_.mergeAt(0.0, std::make_shared<const TimedPath>(
                                TimedPath::compute(*path, options_.qd_max, options_.qdd_max, options_.grid_step)));
   return {};
+}
+
+void DynamicPlanner::startAlong(const rossini_core::BlendedPath& path, double duration) {
+  goal_ = path.position(path.length());
+  trajectory_ = JointTrajectory();
+  replans_ = 0;
+  auto law = std::make_shared<const TimedPath>(
+      TimedPath::compute(path, options_.qd_max, options_.qdd_max, options_.grid_step));
+  if (std::isfinite(duration) && duration > law->duration()) {
+    // Stretching a time law by 1/k divides its velocities by k and its accelerations by k^2: the time-optimal law
+    // under those limits is the stretched one.
+    const double k = law->duration() / duration;
+    law = std::make_shared<const TimedPath>(
+        TimedPath::compute(path, options_.qd_max * k, options_.qdd_max * k * k, options_.grid_step));
+  }
+  trajectory_.mergeAt(0.0, law);
 }
 
 JointTrajectory::State JointTrajectory::stateOf(const std::vector<Piece>& pieces, double t, int order) {

@@ -1,7 +1,9 @@
 #include "rossini_execution/motion_supervisor.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace rossini_execution {
 
@@ -97,6 +99,40 @@ std::string MotionSupervisor::plan(const Eigen::VectorXd& q, const Eigen::Vector
   last_beta_replan_ = -1e300;
   keepDistanceFrom(q);
   return dynamic_->start(q, goal);
+}
+
+std::string MotionSupervisor::followPath(const std::vector<Eigen::VectorXd>& waypoints, double duration) {
+  failing_since_.reset();
+  // Each segment first, for a reason that names it; then the blended path, whose arcs cut the corners.
+  constexpr double kStep = 0.01;  // [rad | m] of joint-space arc length, as DynamicPlanner::blend checks
+  std::string why;
+  const auto free = [&](const Eigen::VectorXd& q) {
+    if (!static_checker_->isValid(q, &why)) return false;
+    const auto areas = horizon_checker_->keepOutViolations(q);
+    if (!areas.empty()) why = "it enters keep-out area " + areas.front();
+    return areas.empty();
+  };
+  for (std::size_t i = 0; i + 1 < waypoints.size(); ++i) {
+    const Eigen::VectorXd d = waypoints[i + 1] - waypoints[i];
+    const int n = std::max(1, static_cast<int>(std::ceil(d.norm() / kStep)));
+    for (int k = 0; k <= n; ++k)
+      if (!free(waypoints[i] + d * (static_cast<double>(k) / n)))
+        return "the path from point " + std::to_string(i) + " to " + std::to_string(i + 1) + " collides: " + why;
+  }
+  std::vector<Eigen::VectorXd> distinct{waypoints.front()};
+  for (const auto& q : waypoints)
+    if ((q - distinct.back()).norm() > 1e-9) distinct.push_back(q);
+  if (distinct.size() < 2) return "the path has no length";
+  for (double deviation = options_.dynamic.blend_deviation; deviation > options_.dynamic.blend_deviation / 100;
+       deviation /= 4) {
+    const rossini_core::BlendedPath path(distinct, deviation);
+    bool ok = true;
+    for (double s = 0.0; s <= path.length() && ok; s += kStep) ok = free(path.position(s));
+    if (!ok) continue;
+    dynamic_->startAlong(path, duration);
+    return {};
+  }
+  return "the path collides once its corners are blended: " + why;
 }
 
 std::vector<Eigen::VectorXd> MotionSupervisor::retreatFrom(const Eigen::VectorXd& q) {

@@ -1,6 +1,7 @@
 #include "rossini_execution/task_execution.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <utility>
 
@@ -57,14 +58,26 @@ TaskStep TaskExecution::end(TaskOutcome outcome, const std::string& reason) {
   return step;
 }
 
-TaskStep TaskExecution::start(const std::string& task_id, const std::vector<std::string>& avoid_areas,
-                              const TaskInputs& in) {
-  if (phase_ != Phase::Idle) throw std::logic_error("TaskExecution::start: a task is still running");
+std::vector<KeepOutBox> TaskExecution::humanOnlyAreas() const {
+  std::vector<KeepOutBox> boxes;
+  for (const auto& a : cell_.areas)
+    if (a.access == rossini_core::AreaSpec::Access::HumanOnly) boxes.push_back({a.id, a.box});
+  return boxes;
+}
+
+void TaskExecution::reset(Mode mode) {
+  if (phase_ != Phase::Idle) throw std::logic_error("TaskExecution: a task is still running");
   start_time_ = now();
   replans_ = 0;
   goal_ = 0;
   goals_.clear();
-  phase_ = Phase::Planning;  // end() below returns to Idle
+  mode_ = mode;
+  phase_ = Phase::Planning;  // end() returns to Idle
+}
+
+TaskStep TaskExecution::start(const std::string& task_id, const std::vector<std::string>& avoid_areas,
+                              const TaskInputs& in) {
+  reset(Mode::Goals);
   if (task_id == "home") {
     goals_.push_back(home_);
   } else {
@@ -78,21 +91,78 @@ TaskStep TaskExecution::start(const std::string& task_id, const std::vector<std:
       return end(TaskOutcome::UnknownTask, std::string("unknown task: ") + e.what());
     }
   }
+  return begin("task " + task_id, avoid_areas, in);
+}
+
+TaskStep TaskExecution::startConfiguration(const Eigen::VectorXd& goal, const std::vector<std::string>& avoid_areas,
+                                           const TaskInputs& in) {
+  reset(Mode::Goals);
+  goals_.push_back(goal);
+  const std::string why = supervisor_.checkGoal(goal);
+  if (!why.empty() && (goal.size() != home_.size() || !goal.allFinite()))
+    return end(TaskOutcome::InvalidInput, "configuration: " + why);
+  return begin("the configuration", avoid_areas, in);
+}
+
+TaskStep TaskExecution::startPath(const std::vector<Eigen::VectorXd>& points, const std::vector<double>& times,
+                                  const TaskInputs& in) {
+  reset(Mode::Path);
+  if (points.empty()) return end(TaskOutcome::InvalidInput, "the trajectory has no points");
+  goals_.push_back(points.back());
+  if (times.size() != points.size())
+    return end(TaskOutcome::InvalidInput, "the trajectory has " + std::to_string(points.size()) + " points and " +
+                                              std::to_string(times.size()) + " times");
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const std::string why = supervisor_.checkGoal(points[i]);  // every reason starts with "the goal "
+    if (!why.empty())
+      return end(why.rfind("the goal is in collision", 0) == 0 ? TaskOutcome::NoPlan : TaskOutcome::InvalidInput,
+                 "point " + std::to_string(i) + " " + why.substr(why.rfind("the goal ", 0) == 0 ? 9 : 0));
+    if (!std::isfinite(times[i]) || times[i] < 0.0 || (i > 0 && times[i] < times[i - 1]))
+      return end(TaskOutcome::InvalidInput, "point " + std::to_string(i) + ": time_from_start " +
+                                                std::to_string(times[i]) + " s is not finite, negative or decreasing");
+  }
+  const Eigen::VectorXd& q = in.controller.q;
+  if (q.size() != home_.size() || in.controller.hold_cause == HoldCause::JointState)
+    return end(TaskOutcome::InvalidInput, "no usable joint state: the path cannot start");
+  std::vector<Eigen::VectorXd> waypoints{q};
+  waypoints.insert(waypoints.end(), points.begin(), points.end());
+  TaskStep step;
+  if ((q - points.back()).lpNorm<Eigen::Infinity>() <= kAtGoal) return nextGoal();
+  const std::vector<KeepOutBox> keep_out = humanOnlyAreas();
+  if (!keep_out.empty()) {
+    keep_out_set_ = true;
+    for (const auto& left_out : supervisor_.setKeepOutAreas(keep_out, q))
+      step.warnings.push_back("the trajectory starts in area " + left_out + ", which is human only (cell " +
+                              cell_.name + "): it may pass through it");
+  }
+  const std::string failure = supervisor_.followPath(waypoints, times.back());
+  if (!failure.empty()) return end(TaskOutcome::NoPlan, failure);
+  phase_ = Phase::Following;
+  best_remaining_ = std::numeric_limits<double>::infinity();
+  progress_time_ = now();
+  step.command = TaskStep::Command::Follow;
+  step.trajectory = &supervisor_.trajectory();
+  step.hold = "";
+  step.again = true;
+  step.goal_count = 1;
+  return step;
+}
+
+TaskStep TaskExecution::begin(const std::string& what, const std::vector<std::string>& avoid_areas,
+                              const TaskInputs& in) {
   for (std::size_t i = 0; i < goals_.size(); ++i) {
     const std::string why = supervisor_.checkGoal(goals_[i]);
-    if (!why.empty()) return end(TaskOutcome::NoPlan, "goal " + std::to_string(i) + " of task " + task_id + ": " + why);
+    if (!why.empty()) return end(TaskOutcome::NoPlan, "goal " + std::to_string(i) + " of " + what + ": " + why);
   }
   // The planner keeps every link out of the cell's human_only areas (always) and out of avoid_areas, the areas the
   // human occupies (for this task only).
-  std::vector<KeepOutBox> keep_out;
   const auto why_kept_out = [&](const std::string& id) {
     const auto area = std::find_if(cell_.areas.begin(), cell_.areas.end(), [&](const auto& a) { return a.id == id; });
     return area != cell_.areas.end() && area->access == rossini_core::AreaSpec::Access::HumanOnly
                ? std::string(", which is human only (cell ") + cell_.name + ")"
                : std::string(", which the human occupies (avoid_areas)");
   };
-  for (const auto& a : cell_.areas)
-    if (a.access == rossini_core::AreaSpec::Access::HumanOnly) keep_out.push_back({a.id, a.box});
+  std::vector<KeepOutBox> keep_out = humanOnlyAreas();
   for (const auto& id : avoid_areas) {
     const auto area = std::find_if(cell_.areas.begin(), cell_.areas.end(), [&](const auto& a) { return a.id == id; });
     if (area == cell_.areas.end())
@@ -104,13 +174,13 @@ TaskStep TaskExecution::start(const std::string& task_id, const std::vector<std:
   if (!keep_out.empty()) {
     keep_out_set_ = true;
     for (const auto& left_out : supervisor_.setKeepOutAreas(keep_out, in.controller.q))
-      step.warnings.push_back("task " + task_id + ": the robot is already in area " + left_out +
-                              why_kept_out(left_out) + ": planning may pass through it");
+      step.warnings.push_back(what + ": the robot is already in area " + left_out + why_kept_out(left_out) +
+                              ": planning may pass through it");
     for (std::size_t i = 0; i < goals_.size(); ++i) {
       const auto inside = supervisor_.keepOutViolations(goals_[i]);
       if (!inside.empty())
-        return end(TaskOutcome::NoPlan, "goal " + std::to_string(i) + " of task " + task_id + " is in area " +
-                                            inside.front() + why_kept_out(inside.front()));
+        return end(TaskOutcome::NoPlan, "goal " + std::to_string(i) + " of " + what + " is in area " + inside.front() +
+                                            why_kept_out(inside.front()));
     }
   }
   plan_start_ = now();
@@ -185,20 +255,23 @@ TaskStep TaskExecution::follow(const TaskInputs& in) {
   const ControllerSnapshot& c = in.controller;
   if (c.finished) return nextGoal();
   const double end_time = supervisor_.trajectory().endTime();
-  if (in.human) supervisor_.setHumanCapsules(*in.human);
-  const bool at_rest = c.alpha <= kAtRestAlpha && c.q.size() > 0;
-  const MotionSupervisor::Tick t = supervisor_.tick(now(), c.s, c.beta, at_rest ? &c.q : nullptr);
   TaskStep step;
-  if (t.replanned) {
-    step.command = TaskStep::Command::Replace;
-    step.trajectory = &supervisor_.trajectory();
-    step.replan = t.horizon ? ReplanKind::Horizon : ReplanKind::Beta;
-    step.replanned = t.reason;
-    ++replans_;
+  const std::string goal =
+      mode_ == Mode::Path ? std::string("the trajectory: ") : "goal " + std::to_string(goal_) + ": ";
+  if (mode_ == Mode::Goals) {  // a given path is not replanned (startPath)
+    if (in.human) supervisor_.setHumanCapsules(*in.human);
+    const bool at_rest = c.alpha <= kAtRestAlpha && c.q.size() > 0;
+    const MotionSupervisor::Tick t = supervisor_.tick(now(), c.s, c.beta, at_rest ? &c.q : nullptr);
+    if (t.replanned) {
+      step.command = TaskStep::Command::Replace;
+      step.trajectory = &supervisor_.trajectory();
+      step.replan = t.horizon ? ReplanKind::Horizon : ReplanKind::Beta;
+      step.replanned = t.reason;
+      ++replans_;
+    }
+    step.hold = t.failing ? "replanning failed: " + t.reason : "";
+    if (t.gave_up) return end(TaskOutcome::InfeasibleHorizon, goal + t.reason);
   }
-  step.hold = t.failing ? "replanning failed: " + t.reason : "";
-  const std::string goal = "goal " + std::to_string(goal_) + ": ";
-  if (t.gave_up) return end(TaskOutcome::InfeasibleHorizon, goal + t.reason);
   // Progress: the trajectory time left falls min_progress below its least value so far. (Counting s alone,
   // a held robot's beta replans, each a new law from rest along which s runs on while the robot barely moves
   // before it is held again, looked like progress, and the task never gave up.)

@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <optional>
 
 using namespace rossini_execution;
@@ -394,4 +396,182 @@ TEST(TaskExecution, ReplansSayWhyTheyHappened) {
   EXPECT_EQ(s.replan, ReplanKind::None);
   EXPECT_EQ(s.command, TaskStep::Command::None);
   EXPECT_EQ(s.replans, 2);
+}
+
+// ---- FollowJointTrajectory's core (startPath) and ExecuteTask's configuration (startConfiguration)
+
+namespace {
+/// Two points from home: the base joint turns by 0.3 rad in 1 s, then the shoulder by 0.2 rad in 1 s more.
+std::vector<Eigen::VectorXd> turnFromHome(const Eigen::VectorXd& home) {
+  Eigen::VectorXd a = home, b = home;
+  a[0] += 0.3;
+  b[0] += 0.3;
+  b[1] += 0.2;
+  return {a, b};
+}
+}  // namespace
+
+TEST(TaskExecution, APathIsRefusedPointByPoint) {
+  Fixture f;
+  const TaskInputs in = f.atRest(f.lab.arm.home);
+  const std::vector<Eigen::VectorXd> ok = turnFromHome(f.lab.arm.home);
+  auto refused = [&](std::vector<Eigen::VectorXd> points, std::vector<double> times, TaskOutcome outcome,
+                     const std::string& text) {
+    const TaskStep s = f.task.startPath(points, times, in);
+    EXPECT_EQ(s.outcome, outcome) << s.reason;
+    EXPECT_NE(s.reason.find(text), std::string::npos) << s.reason;
+    EXPECT_EQ(s.command, TaskStep::Command::Clear);
+    EXPECT_FALSE(f.task.running());
+  };
+  refused({}, {}, TaskOutcome::InvalidInput, "no points");
+  refused(ok, {1.0}, TaskOutcome::InvalidInput, "2 points and 1 times");
+  refused(ok, {1.0, 0.5}, TaskOutcome::InvalidInput, "point 1: time_from_start");
+  refused(ok, {1.0, std::nan("")}, TaskOutcome::InvalidInput, "point 1: time_from_start");
+  std::vector<Eigen::VectorXd> bad = ok;
+  bad[1][2] = std::nan("");
+  refused(bad, {1.0, 2.0}, TaskOutcome::InvalidInput, "point 1 is not finite");
+  bad = ok;
+  bad[0][0] = 100.0;
+  refused(bad, {1.0, 2.0}, TaskOutcome::InvalidInput, "point 0 is outside the joint limits");
+  bad = ok;
+  bad[1] = Eigen::VectorXd::Zero(5);
+  refused(bad, {1.0, 2.0}, TaskOutcome::InvalidInput, "point 1 has 5 values");
+  bad = ok;
+  bad[1][1] = 0.8;  // the upper arm points down into the table
+  ASSERT_FALSE(f.supervisor.checkGoal(bad[1]).empty()) << "the test needs a point in collision";
+  refused(bad, {1.0, 2.0}, TaskOutcome::NoPlan, "point 1 is in collision with the cell");
+  TaskInputs no_joints = in;
+  no_joints.controller.q.resize(0);
+  const TaskStep s = f.task.startPath(ok, {1.0, 2.0}, no_joints);
+  EXPECT_EQ(s.outcome, TaskOutcome::InvalidInput);
+  EXPECT_NE(s.reason.find("no usable joint state"), std::string::npos) << s.reason;
+}
+
+// The given path is followed as given: its time law lasts as long as the trajectory says (or the time-optimal
+// time, if that is longer), and a human on the path or a beta request do not replan it (the scaling and the stop,
+// in the controller, keep him safe).
+TEST(TaskExecution, APathIsFollowedWithoutReplanning) {
+  Fixture f;
+  TaskInputs in = f.atRest(f.lab.arm.home);
+  const std::vector<Eigen::VectorXd> points = turnFromHome(f.lab.arm.home);
+  TaskStep s = f.task.startPath(points, {0.0, 0.0}, in);
+  ASSERT_EQ(s.outcome, TaskOutcome::Running) << s.reason;
+  ASSERT_EQ(s.command, TaskStep::Command::Follow);
+  const double fastest = s.trajectory->endTime();
+  ASSERT_FALSE(f.task
+                   .tick([&] {
+                     TaskInputs p = in;
+                     p.preempt_requested = true;
+                     return p;
+                   }())
+                   .outcome == TaskOutcome::Running);
+
+  s = f.task.startPath(points, {0.01, 0.02}, in);
+  ASSERT_EQ(s.outcome, TaskOutcome::Running) << s.reason;
+  EXPECT_NEAR(s.trajectory->endTime(), fastest, 1e-9) << "faster than the limits: the time-optimal law";
+  f.task.tick([&] {
+    TaskInputs p = in;
+    p.preempt_requested = true;
+    return p;
+  }());
+  s = f.task.startPath(points, {1.0, 2.0}, in);
+  ASSERT_EQ(s.outcome, TaskOutcome::Running) << s.reason;
+  ASSERT_EQ(s.command, TaskStep::Command::Follow);
+  const JointTrajectory path = *s.trajectory;
+  ASSERT_LT(fastest, 1.5) << "the test needs a trajectory slower than the limits allow";
+  EXPECT_NEAR(path.endTime(), 2.0, 0.02) << "the last point's time (the law on a 5 ms grid)";
+  EXPECT_LT((path.position(0.0) - f.lab.arm.home).norm(), 1e-9);
+  EXPECT_LT((path.position(path.endTime()) - points.back()).norm(), 1e-9);
+  // Every configuration of the time law is within the blending deviation (0.05 rad) of the two segments.
+  auto toSegments = [&](const Eigen::VectorXd& q) {
+    double d = 1e9;
+    Eigen::VectorXd from = f.lab.arm.home;
+    for (const auto& to : points) {
+      const Eigen::VectorXd seg = to - from;
+      const double u = std::clamp((q - from).dot(seg) / seg.squaredNorm(), 0.0, 1.0);
+      d = std::min(d, (q - (from + u * seg)).norm());
+      from = to;
+    }
+    return d;
+  };
+  for (double t = 0.0; t <= path.endTime(); t += 0.01) EXPECT_LT(toSegments(path.position(t)), 0.05) << "t " << t;
+
+  const Eigen::Isometry3d base = f.lab.arm.base_pose.isometry();
+  const rossini_core::Vec3 ahead =
+      base * f.lab.model.chain().tipPose(path.position(0.5 * path.endTime())).translation();
+  in.human = std::vector<rossini_core::Capsule>{{ahead, ahead, 0.05}};
+  in.controller.alpha = 1.0;
+  in.controller.s = 0.1;
+  f.time += 0.05;
+  s = f.task.tick(in);
+  EXPECT_EQ(s.outcome, TaskOutcome::Running) << s.reason;
+  EXPECT_EQ(s.command, TaskStep::Command::None) << "a human on the path does not replan it";
+  EXPECT_EQ(s.replan, ReplanKind::None);
+  in.controller.alpha = 0.0;
+  in.controller.beta = true;
+  f.time += 0.05;
+  s = f.task.tick(in);
+  EXPECT_EQ(s.command, TaskStep::Command::None) << "nor does beta";
+  EXPECT_EQ(s.replans, 0);
+  EXPECT_TRUE(s.feedback);
+  in.controller.finished = true;
+  s = f.task.tick(in);
+  EXPECT_EQ(s.outcome, TaskOutcome::Success) << s.reason;
+
+  // Ending where the robot stands: done at once.
+  s = f.task.startPath({f.lab.arm.home}, {1.0}, f.atRest(f.lab.arm.home));
+  EXPECT_EQ(s.outcome, TaskOutcome::Success) << s.reason;
+}
+
+// A straight segment between two free points that passes through the cell is refused, naming the segment.
+TEST(TaskExecution, APathThroughTheCellIsRefused) {
+  Fixture f;
+  const TaskInputs in = f.atRest(f.lab.arm.home);
+  // Search the arm's joints, both ways, for a free configuration past a colliding one (a link swings through the
+  // bench on the way).
+  std::optional<Eigen::VectorXd> beyond;
+  for (int j = 1; j < 4 && !beyond; ++j)
+    for (double sign : {1.0, -1.0}) {
+      bool collided = false;
+      for (double turn = 0.0; turn <= 6.0 && !beyond; turn += 0.05) {
+        Eigen::VectorXd q = f.lab.arm.home;
+        q[j] += sign * turn;
+        if (!f.lab.model.chain().withinLimits(q)) break;
+        const bool free = f.supervisor.checkGoal(q).empty();
+        collided |= !free;
+        if (free && collided) beyond = q;
+      }
+    }
+  const TaskStep s = f.task.startPath({*beyond}, {2.0}, in);
+  EXPECT_EQ(s.outcome, TaskOutcome::NoPlan) << s.reason;
+  EXPECT_NE(s.reason.find("the path from point 0 to 1 collides"), std::string::npos) << s.reason;
+}
+
+TEST(TaskExecution, AConfigurationIsPlannedLikeATaskOfOneGoal) {
+  seedPlanner(1);
+  Fixture f;
+  const TaskInputs in = f.atRest(f.lab.arm.home);
+  TaskStep s = f.task.startConfiguration(Eigen::VectorXd::Zero(5), {}, in);
+  EXPECT_EQ(s.outcome, TaskOutcome::InvalidInput) << s.reason;
+  EXPECT_NE(s.reason.find("5 values"), std::string::npos) << s.reason;
+  Eigen::VectorXd q = f.lab.arm.home;
+  q[3] = std::nan("");
+  s = f.task.startConfiguration(q, {}, in);
+  EXPECT_EQ(s.outcome, TaskOutcome::InvalidInput) << s.reason;
+  q = f.lab.arm.home;
+  q[1] = 0.8;
+  s = f.task.startConfiguration(q, {}, in);
+  EXPECT_EQ(s.outcome, TaskOutcome::NoPlan) << s.reason;
+  EXPECT_NE(s.reason.find("goal 0 of the configuration: the goal is in collision"), std::string::npos) << s.reason;
+  q = f.lab.cell.task("4").goals[0];
+  s = f.task.startConfiguration(q, {"9"}, in);
+  EXPECT_EQ(s.outcome, TaskOutcome::InvalidInput) << "avoid_areas are checked as for a task: " << s.reason;
+  s = f.task.startConfiguration(q, {}, in);
+  ASSERT_EQ(s.outcome, TaskOutcome::Running) << s.reason;
+  ASSERT_EQ(f.task.goals().size(), 1u);
+  EXPECT_EQ(f.task.goals()[0], q);
+  s = f.task.tick(in);
+  EXPECT_EQ(s.command, TaskStep::Command::Follow);
+  ASSERT_NE(s.trajectory, nullptr);
+  EXPECT_LT((s.trajectory->position(s.trajectory->endTime()) - q).norm(), 1e-6);
 }

@@ -81,6 +81,11 @@ class DynamicPlanner {
 
   /// Alg. 4 line 2: plans from q_i to q_f. Returns "" or the reason of failure.
   std::string start(const Eigen::VectorXd& q_i, const Eigen::VectorXd& q_f);
+  /// A path given from outside (a FollowJointTrajectory goal), already checked by the caller: the trajectory is
+  /// its time-optimal law under the joint limits, slowed uniformly to last `duration` [s] if that is longer (the
+  /// limits' velocities times k and accelerations times k^2, k = optimal time / duration: exactly the optimal law
+  /// stretched in time); the goal is the path's end. Throws std::runtime_error if TOPP-RA cannot traverse the path.
+  void startAlong(const rossini_core::BlendedPath& path, double duration);
 
   struct Update {
     bool replanned = false;

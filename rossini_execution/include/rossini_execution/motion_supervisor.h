@@ -68,6 +68,14 @@ class MotionSupervisor {
   /// Plans from q to goal; "" on success (then trajectory() starts at q), else the reason.
   std::string plan(const Eigen::VectorXd& q, const Eigen::VectorXd& goal);
   const JointTrajectory& trajectory() const { return dynamic_->trajectory(); }
+  /// A path from outside (FollowJointTrajectory): the path through `waypoints` (the first is where the robot
+  /// stands), its corners blended by at most dynamic.blend_deviation (tighter where a blended corner would
+  /// collide), checked every 0.01 along its arc length against the cell and the keep-out areas but not against
+  /// the human (the scaling and the protective stop keep it safe from him, and he may move away), then
+  /// time-parametrized to last at least `duration` [s] (DynamicPlanner::startAlong). "" on success (then
+  /// trajectory() follows it and tick() must not be called: its replans would leave the given path), else
+  /// the reason, naming the first colliding waypoint segment.
+  std::string followPath(const std::vector<Eigen::VectorXd>& waypoints, double duration);
 
   struct Tick {
     bool replanned = false;

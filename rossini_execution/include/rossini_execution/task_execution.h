@@ -5,6 +5,8 @@
 /// - start(): the task's goal configurations from the cell database ("home": the robot's home), each checked
 ///   against the joint limits and the cell (MotionSupervisor::checkGoal), and the ExecuteTask avoid_areas
 ///   (the work areas the human occupies), which no goal may enter.
+/// - startConfiguration(): the same for one configuration given by the client; startPath(): a path given by the
+///   client (FollowJointTrajectory), followed without replanning.
 /// - tick(), called at the horizon rate: plans the current goal from the measured configuration, retrying
 ///   while the human blocks it; then ticks the MotionSupervisor (Alg. 4-5, beta replans, eq. 3.21) until the
 ///   controller reports the goal reached, and goes on with the next goal. A goal the robot already stands at
@@ -108,6 +110,20 @@ class TaskExecution {
 
   /// Starts a task (a previous one must have ended); the step ends it at once if the task is refused.
   TaskStep start(const std::string& task_id, const std::vector<std::string>& avoid_areas, const TaskInputs& in);
+  /// Starts a motion to one goal configuration (ExecuteTask's `configuration`): planned and followed as a task
+  /// of one goal is, with the same checks and keep-out areas.
+  TaskStep startConfiguration(const Eigen::VectorXd& goal, const std::vector<std::string>& avoid_areas,
+                              const TaskInputs& in);
+  /// Starts following a given path (FollowJointTrajectory): from the measured configuration through `points`
+  /// (the robot's joint order) at `times` [s from the start, non-decreasing, as many as points], with no
+  /// replanning: the scaling (3.16), the protective stop and the give-up rule on progress apply as to a task.
+  /// Refused (InvalidInput, naming the point) if a point is out of the joint limits, not finite or of the wrong
+  /// size, or the times are not; NoPlan if the path collides with the cell or enters a human-only area (see
+  /// MotionSupervisor::followPath). The time law is TOPP-RA's at the joint limits, stretched uniformly to last
+  /// until the last point's time if that is later: the trajectory takes as long as it says, unless that is faster
+  /// than the limits allow; the times of the other points are not kept (the scaling changes them anyway).
+  TaskStep startPath(const std::vector<Eigen::VectorXd>& points, const std::vector<double>& times,
+                     const TaskInputs& in);
   /// One iteration while the task runs (see the file comment).
   TaskStep tick(const TaskInputs& in);
   static constexpr double kAtGoal = 1e-6;  ///< [rad | m] a goal this close in every joint needs no plan
@@ -116,6 +132,15 @@ class TaskExecution {
 
  private:
   enum class Phase { Idle, Planning, Following };
+  /// Goals: planned (Alg. 4-5); Path: a given path, followed without replanning (startPath).
+  enum class Mode { Goals, Path };
+  /// start() and startConfiguration() once goals_ is set: the goal checks, the keep-out areas; `what` names the
+  /// task in messages.
+  TaskStep begin(const std::string& what, const std::vector<std::string>& avoid_areas, const TaskInputs& in);
+  /// The cell's human_only areas, which every motion keeps out of.
+  std::vector<KeepOutBox> humanOnlyAreas() const;
+  /// Common to every start: throws if a task runs; resets the counters.
+  void reset(Mode mode);
   TaskStep end(TaskOutcome outcome, const std::string& reason);
   TaskStep plan(const TaskInputs& in);
   TaskStep follow(const TaskInputs& in);
@@ -130,6 +155,7 @@ class TaskExecution {
   std::function<double()> clock_;
 
   Phase phase_ = Phase::Idle;
+  Mode mode_ = Mode::Goals;
   std::vector<Eigen::VectorXd> goals_;
   std::size_t goal_ = 0;
   double start_time_ = 0.0;
