@@ -5,7 +5,7 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra)
 
-find_package(catkin REQUIRED COMPONENTS rossini_core rossini_msgs rossini_ros rossini_description roscpp roslib nodelet pluginlib actionlib
+find_package(catkin REQUIRED COMPONENTS rossini_core rossini_msgs rossini_control_msgs rossini_ros rossini_description roscpp roslib nodelet pluginlib actionlib
   std_msgs std_srvs sensor_msgs)
 find_package(ompl REQUIRED)
 find_package(fcl REQUIRED)
@@ -14,7 +14,7 @@ include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${OMPL_INCLUDE_DIRS})
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES rossini_execution_core
-  CATKIN_DEPENDS rossini_core rossini_msgs rossini_ros roscpp nodelet actionlib sensor_msgs std_msgs std_srvs
+  CATKIN_DEPENDS rossini_core rossini_msgs rossini_control_msgs rossini_ros roscpp nodelet actionlib sensor_msgs std_msgs std_srvs
 )
 
 # ROS-free core
@@ -74,4 +74,8 @@ if(CATKIN_ENABLE_TESTING)
   target_include_directories(test_execution_inputs SYSTEM PRIVATE ${rossini_sim_INCLUDE_DIRS})
   target_link_libraries(test_execution_inputs rossini_execution_core ${rossini_sim_LIBRARIES} ${catkin_LIBRARIES})
   add_dependencies(test_execution_inputs rossini_execution_nodelets ${catkin_EXPORTED_TARGETS})
+  add_rostest_gtest(test_follow_joint_trajectory test/follow_joint_trajectory.test test/test_follow_joint_trajectory.cpp)
+  target_include_directories(test_follow_joint_trajectory SYSTEM PRIVATE ${rossini_sim_INCLUDE_DIRS})
+  target_link_libraries(test_follow_joint_trajectory rossini_execution_core ${rossini_sim_LIBRARIES} ${catkin_LIBRARIES})
+  add_dependencies(test_follow_joint_trajectory rossini_execution_nodelets ${catkin_EXPORTED_TARGETS})
 endif()

@@ -14,6 +14,7 @@
   <buildtool_depend>catkin</buildtool_depend>
   <depend>rossini_core</depend>
   <depend>rossini_msgs</depend>
+  <depend>rossini_control_msgs</depend>
   <depend>rossini_ros</depend>
   <depend>rossini_description</depend>
   <depend>roscpp</depend>

@@ -5,13 +5,18 @@
 ///   ExecutionController cycle and publishes the command (velocity, or the integrated position for
 ///   position-controlled robots, eq. 3.20) and rossini_msgs/ScalingState. A wall timer commands zero while
 ///   no joint state arrives.
-/// - Planning: the ExecuteTask action thread plans every goal configuration of the task (cell database)
-///   with a MotionSupervisor and ticks it at the horizon rate (Alg. 4-5, beta replans), handing merged
-///   trajectories to the control loop. Preemption clears the trajectory: the robot brakes and holds.
+/// - Planning: the ExecuteTask action thread plans every goal configuration of the task (cell database, or the
+///   goal's configuration) with a MotionSupervisor and ticks it at the horizon rate (Alg. 4-5, beta replans),
+///   handing merged trajectories to the control loop. Preemption clears the trajectory: the robot brakes and holds.
+/// - FollowJointTrajectory (rossini_control_msgs, control_msgs' fields and MD5 sums): a trajectory from MoveIt or a
+///   user's script, its path followed under the same scaling and stops, without replanning (TaskExecution::
+///   startPath). One goal at a time across both actions: a goal that arrives while the other action runs one is
+///   refused, naming it.
 #include "rossini_execution/execution_controller.h"
 #include "rossini_execution/motion_supervisor.h"
 #include "rossini_execution/task_execution.h"
 
+#include <rossini_control_msgs/FollowJointTrajectoryAction.h>
 #include <rossini_core/description.h>
 #include <rossini_msgs/CapsuleArray.h>
 #include <rossini_msgs/ExecuteTaskAction.h>
@@ -39,6 +44,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <mutex>
@@ -55,6 +61,8 @@ using rossini_ros::optionalParam;
 using rossini_ros::requiredParam;
 using Result = rossini_msgs::ExecuteTaskResult;
 using Server = actionlib::SimpleActionServer<rossini_msgs::ExecuteTaskAction>;
+using TrajectoryServer = actionlib::SimpleActionServer<rossini_control_msgs::FollowJointTrajectoryAction>;
+using TrajectoryResult = rossini_control_msgs::FollowJointTrajectoryResult;
 
 }  // namespace
 
@@ -86,6 +94,7 @@ class ExecutionNodelet : public nodelet::Nodelet {
   ~ExecutionNodelet() override {
     unloading_ = true;
     if (server_) server_->shutdown();
+    if (trajectory_server_) trajectory_server_->shutdown();
     // The callbacks use the members declared after the subscriptions, which are destroyed first.
     watchdog_.stop();
     for (ros::Subscriber* sub : {&joint_sub_, &shells_sub_, &separation_sub_}) sub->shutdown();
@@ -177,6 +186,10 @@ class ExecutionNodelet : public nodelet::Nodelet {
         nh, rossini_ros::topics::kExecuteTaskAction,
         [this](const rossini_msgs::ExecuteTaskGoalConstPtr& goal) { execute(goal); }, false);
     server_->start();
+    trajectory_server_ = std::make_unique<TrajectoryServer>(
+        nh, rossini_ros::topics::kFollowJointTrajectoryAction,
+        [this](const rossini_control_msgs::FollowJointTrajectoryGoalConstPtr& goal) { followTrajectory(goal); }, false);
+    trajectory_server_->start();
     NODELET_INFO(
         "execution %s: %s (%zu joints), %s commands on %s at %.0f Hz, SSM %s with T_r %.3f s, alpha_min %.2f, beta %s, "
         "RS4 %s, shells %s",
@@ -449,10 +462,11 @@ class ExecutionNodelet : public nodelet::Nodelet {
     return Result::INVALID_INPUT;
   }
 
-  /// The controller's latest cycle and the latest valid shells, for TaskExecution (under the lock).
-  TaskInputs taskInputs() const {
+  /// The controller's latest cycle and the latest valid shells, for TaskExecution (under the lock); `preempt`: the
+  /// client of the running goal asked to cancel it.
+  TaskInputs taskInputs(bool preempt) const {
     TaskInputs in;
-    in.preempt_requested = server_->isPreemptRequested() || unloading_;
+    in.preempt_requested = preempt || unloading_;
     std::lock_guard<std::mutex> lock(mutex_);
     ControllerSnapshot& c = in.controller;
     if (have_output_) c.q = last_q_;
@@ -468,7 +482,7 @@ class ExecutionNodelet : public nodelet::Nodelet {
     return in;
   }
 
-  /// Applies a step's command to the controller, logs it and publishes the feedback.
+  /// Applies a step's command to the controller and logs it.
   void apply(const TaskStep& step) {
     {
       std::lock_guard<std::mutex> lock(mutex_);
@@ -486,34 +500,75 @@ class ExecutionNodelet : public nodelet::Nodelet {
     for (const auto& w : step.warnings) NODELET_WARN("execution %s: %s", params_.robot.c_str(), w.c_str());
     if (step.replan != ReplanKind::None)
       NODELET_INFO("execution %s: replanned (%s)", params_.robot.c_str(), step.replanned.c_str());
-    if (step.feedback) {
-      rossini_msgs::ExecuteTaskFeedback f;
-      f.goal_index = static_cast<uint32_t>(step.goal_index);
-      f.goal_count = static_cast<uint32_t>(step.goal_count);
-      f.progress = step.progress;
-      f.alpha = step.alpha;
-      f.replan = step.replan == ReplanKind::Horizon ? rossini_msgs::ExecuteTaskFeedback::REPLAN_HORIZON
-                 : step.replan == ReplanKind::Beta  ? rossini_msgs::ExecuteTaskFeedback::REPLAN_BETA
-                                                    : rossini_msgs::ExecuteTaskFeedback::REPLAN_NONE;
-      f.replan_reason = step.replanned;
-      f.replans = static_cast<uint32_t>(step.replans);
-      server_->publishFeedback(f);
+  }
+
+  /// From a start()'s step: applies steps and ticks at the horizon rate until the task ends; `feedback` publishes
+  /// the feedback of a step that has some; `preempted` says whether the goal's client asked to cancel it.
+  TaskStep runTask(TaskStep step, const std::function<void(const TaskStep&)>& feedback,
+                   const std::function<bool()>& preempted) {
+    while (true) {
+      apply(step);
+      if (step.feedback) feedback(step);
+      if (step.outcome != TaskOutcome::Running) return step;
+      if (!step.again) sleepTick();
+      TaskInputs in = taskInputs(preempted());
+      in.preempt_requested |= !ros::ok() || unloading_;  // shutting down or unloaded: brake and hold
+      step = task_->tick(in);
     }
+  }
+
+  void publishTaskFeedback(const TaskStep& step) {
+    rossini_msgs::ExecuteTaskFeedback f;
+    f.goal_index = static_cast<uint32_t>(step.goal_index);
+    f.goal_count = static_cast<uint32_t>(step.goal_count);
+    f.progress = step.progress;
+    f.alpha = step.alpha;
+    f.replan = step.replan == ReplanKind::Horizon ? rossini_msgs::ExecuteTaskFeedback::REPLAN_HORIZON
+               : step.replan == ReplanKind::Beta  ? rossini_msgs::ExecuteTaskFeedback::REPLAN_BETA
+                                                  : rossini_msgs::ExecuteTaskFeedback::REPLAN_NONE;
+    f.replan_reason = step.replanned;
+    f.replans = static_cast<uint32_t>(step.replans);
+    server_->publishFeedback(f);
+  }
+
+  /// The goal of the other action if one runs (then `lock` is not held), else "" with `lock` held.
+  std::string claim(std::unique_lock<std::mutex>& lock) {
+    lock = std::unique_lock<std::mutex>(goal_mutex_, std::try_to_lock);
+    if (lock.owns_lock()) return {};
+    std::lock_guard<std::mutex> guard(mutex_);
+    return "the execution layer of robot " + params_.robot + " is carrying out " + running_goal_ +
+           ": cancel it first (one goal at a time)";
+  }
+  void setRunning(const std::string& what) {
+    std::lock_guard<std::mutex> guard(mutex_);
+    running_goal_ = what;
   }
 
   void execute(const rossini_msgs::ExecuteTaskGoalConstPtr& goal) {
     task_status_->started(*goal);
-    TaskStep step = task_->start(goal->task_id, goal->avoid_areas, taskInputs());
-    if (step.outcome == TaskOutcome::Running)
-      NODELET_INFO("execution %s: task %s, %zu goal configuration(s)", params_.robot.c_str(), goal->task_id.c_str(),
-                   task_->goals().size());
-    while (true) {
-      apply(step);
-      if (step.outcome != TaskOutcome::Running) break;
-      if (!step.again) sleepTick();
-      TaskInputs in = taskInputs();
-      in.preempt_requested |= !ros::ok() || unloading_;  // shutting down or unloaded: brake and hold
-      step = task_->tick(in);
+    const std::string what = goal->task_id.empty() ? "a configuration (ExecuteTask)" : "task " + goal->task_id;
+    std::unique_lock<std::mutex> busy;
+    const std::string refusal = claim(busy);
+    const auto preempted = [this] { return server_->isPreemptRequested(); };
+    TaskStep step;
+    if (!refusal.empty()) {
+      step.outcome = TaskOutcome::InvalidInput;
+      step.reason = refusal;
+    } else if (goal->task_id.empty() == goal->configuration.empty()) {
+      step.outcome = TaskOutcome::InvalidInput;
+      step.reason = "an ExecuteTask goal names a task_id or gives a configuration, not both and not neither";
+    } else {
+      setRunning(what);
+      step = goal->task_id.empty()
+                 ? task_->startConfiguration(
+                       Eigen::Map<const Eigen::VectorXd>(goal->configuration.data(),
+                                                         static_cast<Eigen::Index>(goal->configuration.size())),
+                       goal->avoid_areas, taskInputs(preempted()))
+                 : task_->start(goal->task_id, goal->avoid_areas, taskInputs(preempted()));
+      if (step.outcome == TaskOutcome::Running)
+        NODELET_INFO("execution %s: %s, %zu goal configuration(s)", params_.robot.c_str(), what.c_str(),
+                     task_->goals().size());
+      step = runTask(step, [this](const TaskStep& s) { publishTaskFeedback(s); }, preempted);
     }
     Result r;
     r.error = resultCode(step.outcome);
@@ -523,8 +578,8 @@ class ExecutionNodelet : public nodelet::Nodelet {
     r.replans = static_cast<uint32_t>(step.replans);
     task_status_->finished(r);
     if (step.outcome == TaskOutcome::Success) {
-      NODELET_INFO("execution %s: task %s done in %.2f s (%d replans)", params_.robot.c_str(), goal->task_id.c_str(),
-                   r.duration, step.replans);
+      NODELET_INFO("execution %s: %s done in %.2f s (%d replans)", params_.robot.c_str(), what.c_str(), r.duration,
+                   step.replans);
       server_->setSucceeded(r);
       return;
     }
@@ -533,6 +588,133 @@ class ExecutionNodelet : public nodelet::Nodelet {
       server_->setPreempted(r, step.reason);
     else
       server_->setAborted(r, step.reason);
+  }
+
+  // ---------------------------------------------------------------- FollowJointTrajectory
+
+  /// The goal's points in the robot's joint order and their times, or the refusal (error code and reason).
+  struct TrajectoryGoal {
+    std::vector<Eigen::VectorXd> points;
+    std::vector<double> times;  ///< [s] time_from_start
+    int32_t error = TrajectoryResult::SUCCESSFUL;
+    std::string reason;
+  };
+  TrajectoryGoal readTrajectory(const rossini_control_msgs::FollowJointTrajectoryGoal& goal) const {
+    TrajectoryGoal g;
+    const auto refuse = [&](int32_t error, const std::string& reason) {
+      g.error = error;
+      g.reason = reason;
+      return g;
+    };
+    const std::vector<std::string>& names = goal.trajectory.joint_names;
+    if (names.size() != joint_names_.size())
+      return refuse(TrajectoryResult::INVALID_JOINTS, "the trajectory names " + std::to_string(names.size()) +
+                                                          " joints, robot " + params_.robot + " has " +
+                                                          std::to_string(joint_names_.size()));
+    std::vector<std::size_t> column(joint_names_.size(), names.size());  // our joint j is the goal's column[j]
+    for (std::size_t k = 0; k < names.size(); ++k) {
+      const auto it = std::find(joint_names_.begin(), joint_names_.end(), names[k]);
+      if (it == joint_names_.end())
+        return refuse(TrajectoryResult::INVALID_JOINTS,
+                      "joint '" + names[k] + "' is not a joint of robot " + params_.robot);
+      std::size_t& c = column[static_cast<std::size_t>(it - joint_names_.begin())];
+      if (c != names.size()) return refuse(TrajectoryResult::INVALID_JOINTS, "joint '" + names[k] + "' is named twice");
+      c = k;
+    }
+    const ros::Time stamp = goal.trajectory.header.stamp;
+    if (goal.trajectory.points.empty()) return refuse(TrajectoryResult::INVALID_GOAL, "the trajectory has no points");
+    if (!stamp.isZero() && stamp + goal.trajectory.points.back().time_from_start < ros::Time::now())
+      return refuse(TrajectoryResult::OLD_HEADER_TIMESTAMP,
+                    "the trajectory (header.stamp " + std::to_string(stamp.toSec()) + " s) ended in the past");
+    for (std::size_t i = 0; i < goal.trajectory.points.size(); ++i) {
+      const auto& p = goal.trajectory.points[i];
+      if (p.positions.size() != names.size())
+        return refuse(TrajectoryResult::INVALID_GOAL, "point " + std::to_string(i) + " has " +
+                                                          std::to_string(p.positions.size()) + " positions for " +
+                                                          std::to_string(names.size()) + " joints");
+      Eigen::VectorXd q(static_cast<Eigen::Index>(joint_names_.size()));
+      for (std::size_t j = 0; j < joint_names_.size(); ++j) q[static_cast<Eigen::Index>(j)] = p.positions[column[j]];
+      g.points.push_back(q);
+      g.times.push_back(p.time_from_start.toSec());
+    }
+    return g;
+  }
+
+  void publishTrajectoryFeedback() {
+    const TaskInputs in = taskInputs(false);
+    if (in.controller.q.size() == 0) return;
+    rossini_control_msgs::FollowJointTrajectoryFeedback f;
+    f.header.stamp = ros::Time::now();
+    f.joint_names = joint_names_;
+    const Eigen::VectorXd desired = supervisor_->trajectory().position(in.controller.s);
+    const Eigen::VectorXd error = desired - in.controller.q;
+    f.desired.positions.assign(desired.data(), desired.data() + desired.size());
+    f.actual.positions.assign(in.controller.q.data(), in.controller.q.data() + in.controller.q.size());
+    f.error.positions.assign(error.data(), error.data() + error.size());
+    trajectory_server_->publishFeedback(f);
+  }
+
+  /// The first joint farther than its goal_tolerance (> 0) from the trajectory's last point, or "".
+  std::string goalToleranceViolation(const rossini_control_msgs::FollowJointTrajectoryGoal& goal,
+                                     const Eigen::VectorXd& last) const {
+    const Eigen::VectorXd q = taskInputs(false).controller.q;
+    for (const auto& tol : goal.goal_tolerance) {
+      const auto it = std::find(joint_names_.begin(), joint_names_.end(), tol.name);
+      if (it == joint_names_.end() || !(tol.position > 0.0) || q.size() != last.size()) continue;
+      const auto j = static_cast<Eigen::Index>(it - joint_names_.begin());
+      if (std::abs(q[j] - last[j]) > tol.position)
+        return "joint " + tol.name + " ended " + std::to_string(std::abs(q[j] - last[j])) +
+               " from the last point, its goal_tolerance is " + std::to_string(tol.position);
+    }
+    return {};
+  }
+
+  /// Result codes: a goal refused before the robot moves is INVALID_JOINTS, INVALID_GOAL (malformed, out of the
+  /// limits, a colliding path, or another goal running) or OLD_HEADER_TIMESTAMP; one that ends while it is followed
+  /// for another reason than success (no progress for give_up_timeout: a persistent stop, the human staying too
+  /// close, bad input) is PATH_TOLERANCE_VIOLATED with the cause in error_string; GOAL_TOLERANCE_VIOLATED when the
+  /// robot ends outside a goal_tolerance; a cancelled goal is preempted (SUCCESSFUL, the robot brakes to a stop).
+  void followTrajectory(const rossini_control_msgs::FollowJointTrajectoryGoalConstPtr& goal) {
+    TrajectoryResult r;
+    std::unique_lock<std::mutex> busy;
+    TrajectoryGoal g;
+    g.reason = claim(busy);
+    if (!g.reason.empty())
+      g.error = TrajectoryResult::INVALID_GOAL;
+    else
+      g = readTrajectory(*goal);
+    if (g.error != TrajectoryResult::SUCCESSFUL) {
+      r.error_code = g.error;
+      r.error_string = g.reason;
+      NODELET_WARN("execution %s: FollowJointTrajectory refused: %s", params_.robot.c_str(), g.reason.c_str());
+      trajectory_server_->setAborted(r, g.reason);
+      return;
+    }
+    setRunning("a FollowJointTrajectory goal");
+    const auto preempted = [this] { return trajectory_server_->isPreemptRequested(); };
+    TaskStep step = task_->startPath(g.points, g.times, taskInputs(preempted()));
+    const bool refused = step.outcome != TaskOutcome::Running && step.outcome != TaskOutcome::Success;
+    if (step.outcome == TaskOutcome::Running)
+      NODELET_INFO("execution %s: FollowJointTrajectory, %zu points over %.2f s", params_.robot.c_str(),
+                   g.points.size(), g.times.back());
+    step = runTask(step, [this](const TaskStep&) { publishTrajectoryFeedback(); }, preempted);
+    r.error_string = step.reason;
+    if (step.outcome == TaskOutcome::Success) r.error_string = goalToleranceViolation(*goal, g.points.back());
+    if (step.outcome == TaskOutcome::Success && r.error_string.empty()) {
+      NODELET_INFO("execution %s: FollowJointTrajectory done in %.2f s", params_.robot.c_str(), step.duration);
+      trajectory_server_->setSucceeded(r);
+      return;
+    }
+    if (step.outcome == TaskOutcome::Preempted) {
+      trajectory_server_->setPreempted(r, step.reason);
+      return;
+    }
+    r.error_code = step.outcome == TaskOutcome::Success ? TrajectoryResult::GOAL_TOLERANCE_VIOLATED
+                   : refused                            ? TrajectoryResult::INVALID_GOAL
+                                                        : TrajectoryResult::PATH_TOLERANCE_VIOLATED;
+    NODELET_WARN("execution %s: FollowJointTrajectory %s: %s", params_.robot.c_str(), refused ? "refused" : "aborted",
+                 r.error_string.c_str());
+    trajectory_server_->setAborted(r, r.error_string);
   }
 
   std::atomic<bool> unloading_{false};  ///< set by the destructor: the action thread ends its task
@@ -546,6 +728,9 @@ class ExecutionNodelet : public nodelet::Nodelet {
   /// the latest goal, for a restarted scheduler (declared before server_: the action thread outlives it otherwise)
   std::unique_ptr<rossini_ros::TaskStatusService> task_status_;
   std::unique_ptr<Server> server_;
+  std::unique_ptr<TrajectoryServer> trajectory_server_;
+  std::mutex goal_mutex_;     ///< held by the action thread that runs a goal (either action)
+  std::string running_goal_;  ///< what it runs, for the refusal of the other (under mutex_)
   ros::Publisher command_pub_, scaling_pub_, speed_scaling_pub_, speed_override_pub_;
   ros::ServiceServer hold_srv_, unhold_srv_;
   ros::Subscriber joint_sub_, shells_sub_, separation_sub_;

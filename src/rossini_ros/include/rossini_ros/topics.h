@@ -65,7 +65,11 @@ inline const std::string kActorCommand = "/cognitive/actor_command";
 
 // ---- execution (/execution/*)
 inline const std::string kExecuteTaskAction = "/execution/execute_task";  ///< rossini_msgs/ExecuteTask action
-inline const std::string kScalingState = "/execution/scaling_state";      ///< rossini_msgs/ScalingState
+/// rossini_control_msgs/FollowJointTrajectory action (control_msgs' fields and MD5 sums): a trajectory from MoveIt
+/// or a script, followed under the execution layer's scaling and stops (ros_control's
+/// <controller>/follow_joint_trajectory)
+inline const std::string kFollowJointTrajectoryAction = "/execution/follow_joint_trajectory";
+inline const std::string kScalingState = "/execution/scaling_state";  ///< rossini_msgs/ScalingState
 /// rossini_msgs/TaskStatus: the latest ExecuteTask goal (task_id, request_id) and whether it runs or how it ended
 inline const std::string kTaskStatusService = "/execution/task_status";
 /// Speed-override outputs for a stack that keeps its own controller (each control cycle, while subscribed):
