@@ -30,3 +30,6 @@ tracking_gain: 20.0         # [1/s] feedback toward q(s), scaled with the comman
 speed_scale: 1.0            # fraction of the joint velocity limits used by the nominal trajectory
 # rate: 500.0               # [Hz] control rate; default: the model's control.rate
 # control_interface: velocity   # default: the model's
+# command_topic: ""         # default: /sim/<robot>/joint_group_{velocity,position}_controller/command (ros_control's names)
+command_when_idle: true     # false: commands only while a goal runs, until the robot is at rest after it (a ros_control
+                            # group controller keeps its last command); the simulated robots brake without commands

@@ -2,7 +2,8 @@
 /// Test harness for the execution nodelet's rostests: this node stands in for the robot
 /// (rossini_sim::RobotSimulator), the perception layer, RS4 and the clock, in lock step with the nodelet.
 /// Every cycle publishes /clock, the separation, the human shells and the joint state, then waits for the
-/// nodelet's command and its ScalingState stamped with that cycle.
+/// nodelet's ScalingState stamped with that cycle and, if it says a command was published, for the command. A
+/// cycle without a command keeps the last one (as a ros_control group controller does).
 #pragma once
 
 #include <rossini_core/description.h>
@@ -53,8 +54,10 @@ class LockstepCell {
  public:
   static constexpr double kPeriod = 0.002;  ///< [s] 500 Hz (ur10e control rate; the nodelet's T_r)
 
-  /// Loads the cell and robot; starts the clock at `t0` and the action client.
-  LockstepCell(const std::string& cell_file, const std::string& robot, double t0) : robot_name_(robot), t_(t0) {
+  /// Loads the cell and robot; starts the clock at `t0` and the action client. `command_topic`: where the nodelet
+  /// publishes its commands (empty: its default, rossini_ros::topics::velocityCommand(robot)).
+  LockstepCell(const std::string& cell_file, const std::string& robot, double t0, const std::string& command_topic = {})
+      : robot_name_(robot), t_(t0) {
     const std::string description = ros::package::getPath("rossini_description");
     cell = rossini_core::loadCell(cell_file, description);
     model = rossini_core::loadRobotModel(description, cell.robot(robot).model);
@@ -73,7 +76,7 @@ class LockstepCell {
         },
         ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay());
     command_sub_ = nh_.subscribe<std_msgs::Float64MultiArray>(
-        rossini_ros::topics::velocityCommand(robot), 100,
+        command_topic.empty() ? rossini_ros::topics::velocityCommand(robot) : command_topic, 100,
         [this](const std_msgs::Float64MultiArray::ConstPtr& m) {
           std::lock_guard<std::mutex> lock(mutex_);
           command_ = m->data;
@@ -151,10 +154,11 @@ class LockstepCell {
     joint_pub_.publish(js);
     std::unique_lock<std::mutex> lock(mutex_);
     const bool ok = cv_.wait_for(lock, std::chrono::seconds(2), [&] {
-      return commands_ > commands_before && scaling_ && scaling_->header.stamp == stamp;
+      return scaling_ && scaling_->header.stamp == stamp && (!scaling_->commanded || commands_ > commands_before);
     });
     if (!ok) return false;
-    command = command_;
+    commanded = scaling_->commanded;
+    if (commanded) command = command_;
     scaling = scaling_;
     lock.unlock();
     sim->commandVelocity(command);
@@ -173,7 +177,8 @@ class LockstepCell {
   std::unique_ptr<Client> client;
   // the last cycle's exchange
   Eigen::VectorXd q_sent;                        ///< joint positions published
-  std::vector<double> command;                   ///< the nodelet's command
+  std::vector<double> command;                   ///< the nodelet's latest command
+  bool commanded = false;                        ///< the nodelet published a command in the last cycle
   rossini_msgs::ScalingState::ConstPtr scaling;  ///< the nodelet's ScalingState
 
  private:

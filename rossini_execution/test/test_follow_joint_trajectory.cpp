@@ -3,7 +3,8 @@
 /// on the wire (MD5 sums, and a client that calls the types control_msgs/...); a trajectory is followed through its
 /// points and slowed by the ISO/TS 15066 rows near an operator, never above them; bad goals are refused before the
 /// robot moves; one goal at a time across FollowJointTrajectory and ExecuteTask; a cancel brakes the robot; a stop
-/// that does not clear aborts; ExecuteTask takes a goal configuration.
+/// that does not clear aborts; ExecuteTask takes a goal configuration. The nodelet runs as in a ros_control cell
+/// (~command_topic a group controller's, ~command_when_idle false): no command while idle.
 #include "lockstep_cell.h"
 
 #include <rossini_control_msgs/FollowJointTrajectoryAction.h>
@@ -29,11 +30,13 @@ using FjtResult = rossini_control_msgs::FollowJointTrajectoryResult;
 using FjtClient = actionlib::SimpleActionClient<FjtAction>;
 using State = actionlib::SimpleClientGoalState;
 
+const std::string kCommandTopic = "/arm/joint_group_velocity_controller/command";  ///< follow_joint_trajectory.test
+
 class FollowJointTrajectory : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     cell_ = std::make_unique<LockstepCell>(
-        ros::package::getPath("rossini_execution") + "/test/cells/bench_bad_goal.yaml", "arm", 1.0);
+        ros::package::getPath("rossini_execution") + "/test/cells/bench_bad_goal.yaml", "arm", 1.0, kCommandTopic);
     fjt_ = std::make_unique<FjtClient>(rossini_ros::topics::kFollowJointTrajectoryAction, false);
     ASSERT_TRUE(cell_->waitForNodelet()) << "the execution nodelet does not answer";
     ASSERT_TRUE(cycleUntil([] { return fjt_->isServerConnected(); }, 30.0)) << "no FollowJointTrajectory server";
@@ -334,6 +337,31 @@ TEST_F(FollowJointTrajectory, ExecuteTaskTakesAConfiguration) {
   EXPECT_EQ(cell_->client->getResult()->error, rossini_msgs::ExecuteTaskResult::INVALID_INPUT);
   EXPECT_NE(cell_->client->getResult()->reason.find("5 values"), std::string::npos)
       << cell_->client->getResult()->reason;
+}
+
+// ~command_when_idle false: after a goal the commands stop once the robot is at rest, the last one a zero velocity
+// (which a ros_control group controller keeps); they resume with the next goal.
+TEST_F(FollowJointTrajectory, NoCommandWhileIdle) {
+  restAtHome();
+  ASSERT_EQ(runGoal(sweep(1.0), 5.0), State::SUCCEEDED);
+  int commanded = 0, settling = 0;
+  for (int i = 0; i < 250; ++i) {  // 0.5 s idle
+    ASSERT_TRUE(cell_->cycle({}));
+    if (cell_->commanded) {
+      ++commanded;
+      settling = i + 1;
+    }
+  }
+  EXPECT_LT(settling, 50) << "commands went on for " << settling << " idle cycles";
+  EXPECT_LT(commanded, 50);
+  ASSERT_FALSE(cell_->command.empty());
+  for (double v : cell_->command) EXPECT_EQ(v, 0.0) << "the last command before the silence";
+  EXPECT_LT(speed(), 1e-3);
+  fjt_->sendGoal(sweep(1.0));
+  ASSERT_TRUE(cycleUntil([] { return cell_->commanded && speed() > 1e-3; }, 2.0)) << "commands did not resume";
+  ASSERT_TRUE(cycleUntil([] { return fjt_->getState().isDone(); }, 5.0));
+  EXPECT_EQ(fjt_->getState(), State::SUCCEEDED);
+  RecordProperty("idle_cycles_commanded", std::to_string(commanded));
 }
 
 }  // namespace

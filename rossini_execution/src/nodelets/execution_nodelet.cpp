@@ -75,6 +75,10 @@ class ExecutionNodelet : public nodelet::Nodelet {
     std::string description_dir;    ///< rossini_description directory
     std::string robot;              ///< required: robot instance name in the cell
     std::string control_interface;  ///< "velocity" | "position"; empty: the model's
+    std::string command_topic;      ///< empty: rossini_ros::topics::velocityCommand / positionCommand of the robot
+    /// false: commands only while a goal runs and until the robot is at rest after it (a ros_control group
+    /// controller keeps its last command, a zero velocity or the held position)
+    bool command_when_idle = true;
     /// ids of the cell's static geometry to leave out (Table 6.1 without section 6.1.4's obstacles)
     std::vector<std::string> ignore_static_geometry;
     double rate = 0.0;  ///< [Hz] control rate, T_r = 1 / rate; <= 0: the model's control.rate
@@ -103,67 +107,76 @@ class ExecutionNodelet : public nodelet::Nodelet {
   }
 
   void onInit() override {
-    ros::NodeHandle& nh = getMTNodeHandle();
-    ros::NodeHandle& pnh = getMTPrivateNodeHandle();
     try {
-      params_ = readParameters(pnh);
-      cell_ = rossini_core::withoutStaticGeometry(rossini_core::loadCell(params_.cell_file, params_.description_dir),
-                                                  params_.ignore_static_geometry);
-      if (!params_.ignore_static_geometry.empty())
-        NODELET_WARN("execution %s: plans ignore %zu of the cell's static geometry (parameter ignore_static_geometry)",
-                     params_.robot.c_str(), params_.ignore_static_geometry.size());
-      const rossini_core::RobotInstance& instance = cell_.robot(params_.robot);
-      model_ = rossini_core::loadRobotModel(params_.description_dir, instance.model);
-      if (params_.control_interface.empty()) params_.control_interface = model_.control_interface;
-      if (params_.control_interface != "velocity" && params_.control_interface != "position")
-        throw std::runtime_error("parameter " + pnh.resolveName("control_interface") +
-                                 " must be velocity or position, not '" + params_.control_interface + "'");
-      // Chapter 3 is a joint-space method: it drives an arm, or an arm on an omnidirectional base, which is a single
-      // integrator on every joint as well (section 6.1's model (6.1); Table 6.1 compares the two on the MPO-500). A
-      // differential drive cannot follow a joint-space path sideways.
-      if (model_.kind == rossini_core::RobotKind::DiffDrive)
-        throw std::runtime_error("robot " + params_.robot + " (" + instance.model +
-                                 ") has a differential-drive base; this nodelet drives arms and omnidirectional bases");
-      const rossini_core::KinematicChain chain = model_.chain();
-      const double rate = params_.rate > 0.0 ? params_.rate : model_.control_rate;
-
-      ExecutionControllerOptions& co = params_.controller;
-      const rossini_core::BoxLimits box = rossini_core::boxLimits(model_, chain);
-      co.limits.qd_max = box.velocity;
-      co.limits.qd_min = -co.limits.qd_max;
-      co.limits.qdd_max = box.acceleration;
-      co.limits.qdd_min = -co.limits.qdd_max;
-      co.limits.T_r = 1.0 / rate;
-      co.ssm = rossini_core::ssmPreset(params_.ssm_preset);
-      if (params_.ssm_reaction_time > 0.0)
-        co.ssm = rossini_core::ssmForCommandPeriod(co.ssm, params_.ssm_reaction_time);
-      // A base that holds each command for its own period reacts no sooner than that (robots/<model>.yaml).
-      co.ssm = rossini_core::ssmForBase(co.ssm, model_);
-      if (co.ssm.reaction_time < co.limits.T_r)
-        NODELET_WARN(
-            "execution %s: the ISO rows' reaction time T_r = %.3f s (ssm_preset %s) is shorter than the command "
-            "period %.3f s; set ssm_reaction_time to the robot's real reaction time",
-            params_.robot.c_str(), co.ssm.reaction_time, params_.ssm_preset.c_str(), co.limits.T_r);
-      MotionSupervisorOptions& so = params_.supervisor;
-      so.dynamic.qd_max = co.limits.qd_max * params_.speed_scale;
-      so.dynamic.qdd_max = co.limits.qdd_max;
-      try {
-        co.validate(chain.dof());
-        so.validate();
-      } catch (const std::invalid_argument& e) {
-        throw std::runtime_error("parameter " + pnh.getNamespace() + "/" + e.what());
-      }
-      controller_ = std::make_unique<ExecutionController>(chain, instance.base_pose.isometry(), co);
-      supervisor_ = std::make_unique<MotionSupervisor>(chain, instance.base_pose.isometry(), cell_.static_geometry, so);
-      task_ = std::make_unique<TaskExecution>(cell_, params_.robot, instance.home, *supervisor_, params_.task,
-                                              [] { return ros::Time::now().toSec(); });
-      joint_names_ = chain.jointNames();
+      configure(getMTPrivateNodeHandle());
     } catch (const std::exception& e) {
       NODELET_FATAL("execution: %s", e.what());
       throw;
     }
+    connect(getMTNodeHandle());
+  }
 
-    const std::string command_topic = params_.control_interface == "velocity"
+ private:
+  /// Reads the parameters, loads the cell and the robot model, fills the option structs and builds the cores;
+  /// throws naming the bad parameter or file.
+  void configure(const ros::NodeHandle& pnh) {
+    params_ = readParameters(pnh);
+    cell_ = rossini_core::withoutStaticGeometry(rossini_core::loadCell(params_.cell_file, params_.description_dir),
+                                                params_.ignore_static_geometry);
+    if (!params_.ignore_static_geometry.empty())
+      NODELET_WARN("execution %s: plans ignore %zu of the cell's static geometry (parameter ignore_static_geometry)",
+                   params_.robot.c_str(), params_.ignore_static_geometry.size());
+    const rossini_core::RobotInstance& instance = cell_.robot(params_.robot);
+    model_ = rossini_core::loadRobotModel(params_.description_dir, instance.model);
+    if (params_.control_interface.empty()) params_.control_interface = model_.control_interface;
+    if (params_.control_interface != "velocity" && params_.control_interface != "position")
+      throw std::runtime_error("parameter " + pnh.resolveName("control_interface") +
+                               " must be velocity or position, not '" + params_.control_interface + "'");
+    // Chapter 3 is a joint-space method: it drives an arm, or an arm on an omnidirectional base, which is a single
+    // integrator on every joint as well (section 6.1's model (6.1); Table 6.1 compares the two on the MPO-500). A
+    // differential drive cannot follow a joint-space path sideways.
+    if (model_.kind == rossini_core::RobotKind::DiffDrive)
+      throw std::runtime_error("robot " + params_.robot + " (" + instance.model +
+                               ") has a differential-drive base; this nodelet drives arms and omnidirectional bases");
+    const rossini_core::KinematicChain chain = model_.chain();
+    const double rate = params_.rate > 0.0 ? params_.rate : model_.control_rate;
+
+    ExecutionControllerOptions& co = params_.controller;
+    const rossini_core::BoxLimits box = rossini_core::boxLimits(model_, chain);
+    co.limits.qd_max = box.velocity;
+    co.limits.qd_min = -co.limits.qd_max;
+    co.limits.qdd_max = box.acceleration;
+    co.limits.qdd_min = -co.limits.qdd_max;
+    co.limits.T_r = 1.0 / rate;
+    co.ssm = rossini_core::ssmPreset(params_.ssm_preset);
+    if (params_.ssm_reaction_time > 0.0) co.ssm = rossini_core::ssmForCommandPeriod(co.ssm, params_.ssm_reaction_time);
+    // A base that holds each command for its own period reacts no sooner than that (robots/<model>.yaml).
+    co.ssm = rossini_core::ssmForBase(co.ssm, model_);
+    if (co.ssm.reaction_time < co.limits.T_r)
+      NODELET_WARN(
+          "execution %s: the ISO rows' reaction time T_r = %.3f s (ssm_preset %s) is shorter than the command "
+          "period %.3f s; set ssm_reaction_time to the robot's real reaction time",
+          params_.robot.c_str(), co.ssm.reaction_time, params_.ssm_preset.c_str(), co.limits.T_r);
+    MotionSupervisorOptions& so = params_.supervisor;
+    so.dynamic.qd_max = co.limits.qd_max * params_.speed_scale;
+    so.dynamic.qdd_max = co.limits.qdd_max;
+    try {
+      co.validate(chain.dof());
+      so.validate();
+    } catch (const std::invalid_argument& e) {
+      throw std::runtime_error("parameter " + pnh.getNamespace() + "/" + e.what());
+    }
+    controller_ = std::make_unique<ExecutionController>(chain, instance.base_pose.isometry(), co);
+    supervisor_ = std::make_unique<MotionSupervisor>(chain, instance.base_pose.isometry(), cell_.static_geometry, so);
+    task_ = std::make_unique<TaskExecution>(cell_, params_.robot, instance.home, *supervisor_, params_.task,
+                                            [] { return ros::Time::now().toSec(); });
+    joint_names_ = chain.jointNames();
+  }
+
+  /// Advertises and subscribes every interface (README.md) and starts the action servers.
+  void connect(ros::NodeHandle& nh) {
+    const std::string command_topic = !params_.command_topic.empty() ? params_.command_topic
+                                      : params_.control_interface == "velocity"
                                           ? rossini_ros::topics::velocityCommand(params_.robot)
                                           : rossini_ros::topics::positionCommand(params_.robot);
     command_pub_ = nh.advertise<std_msgs::Float64MultiArray>(command_topic, 1);
@@ -200,7 +213,6 @@ class ExecutionNodelet : public nodelet::Nodelet {
         params_.controller.use_shells ? "required" : "off");
   }
 
- private:
   /// The defaults that differ from the core's are the nodelet's own (goal_tolerance 2 mm, planning_time
   /// 0.5 s, give_up_timeout 10 s); horizon_clearance defaults to human_clearance.
   static Params readParameters(const ros::NodeHandle& pnh) {
@@ -209,6 +221,8 @@ class ExecutionNodelet : public nodelet::Nodelet {
     p.robot = requiredParam<std::string>(pnh, "robot");
     p.description_dir = rossini_ros::packagePathParam(pnh, "description_dir", "rossini_description");
     p.control_interface = optionalParam(pnh, "control_interface", p.control_interface);
+    p.command_topic = optionalParam(pnh, "command_topic", p.command_topic);
+    p.command_when_idle = optionalParam(pnh, "command_when_idle", p.command_when_idle);
     p.ignore_static_geometry = optionalParam(pnh, "ignore_static_geometry", p.ignore_static_geometry);
     p.rate = optionalParam(pnh, "rate", p.rate);
     p.ssm_preset = optionalParam(pnh, "ssm_preset", p.ssm_preset);
@@ -340,10 +354,26 @@ class ExecutionNodelet : public nodelet::Nodelet {
     if (out.hold_cause != HoldCause::None && out.hold_cause != HoldCause::Idle)
       NODELET_WARN_THROTTLE(1.0, "execution %s: holding: %s", params_.robot.c_str(), out.hold_reason.c_str());
     if (in.q.allFinite()) last_q_ = in.q;
-    publishCommand(out.q_dot_cmd, in.q);
-    publishScaling(msg->header.stamp, out, in);
+    const bool commanded = commandDue(out, in.q_dot);
+    if (commanded) publishCommand(out.q_dot_cmd, in.q);
+    publishScaling(msg->header.stamp, out, in, commanded);
     publishOverride(out.scaling.alpha);
   }
+
+  /// Whether this cycle publishes its command (under mutex_): always with command_when_idle; else while a goal runs
+  /// or the controller has a trajectory, and after that until a cycle that commands zero with the robot at rest
+  /// (that cycle's command is the last one).
+  bool commandDue(const ControlOutput& out, const Eigen::VectorXd& q_dot) {
+    if (params_.command_when_idle) return true;
+    if (goal_active_ || out.hold_cause != HoldCause::Idle) {
+      silent_ = false;
+      return true;
+    }
+    if (silent_) return false;
+    silent_ = q_dot.allFinite() && q_dot.cwiseAbs().maxCoeff() < kAtRest && out.q_dot_cmd.isZero(0.0);
+    return true;
+  }
+  static constexpr double kAtRest = 1e-3;  ///< [rad/s | m/s] every joint slower than this: at rest
 
   /// alpha for stacks that keep their own controller: Float64 in [0, 1] and Int64 floor(100 alpha) (never
   /// rounded up). Only while someone listens: two more messages per control cycle cost CPU.
@@ -393,7 +423,7 @@ class ExecutionNodelet : public nodelet::Nodelet {
     command_pub_.publish(cmd);
   }
 
-  void publishScaling(const ros::Time& stamp, const ControlOutput& out, const ControlInputs& in) {
+  void publishScaling(const ros::Time& stamp, const ControlOutput& out, const ControlInputs& in, bool commanded) {
     auto s = boost::make_shared<rossini_msgs::ScalingState>();
     s->header.stamp = stamp;
     s->header.frame_id = cell_.frame;
@@ -407,6 +437,7 @@ class ExecutionNodelet : public nodelet::Nodelet {
     s->protective_stop_detail = out.protective_detail;
     s->binding = out.scaling.binding;
     s->command.assign(out.q_dot_cmd.data(), out.q_dot_cmd.data() + out.q_dot_cmd.size());
+    s->commanded = commanded;
     if (in.shells) s->shells_stamp = ros::Time(in.shells->stamp);
     if (in.separation) s->separation_stamp = ros::Time(in.separation->stamp);
     for (std::size_t i = 0; i < out.points.size(); ++i) {
@@ -429,7 +460,7 @@ class ExecutionNodelet : public nodelet::Nodelet {
       NODELET_ERROR_THROTTLE(1.0, "execution %s: no joint state on %s for %.2f s: commanding zero velocity",
                              params_.robot.c_str(), rossini_ros::topics::kJointStates.c_str(),
                              (ros::WallTime::now() - last_joint_wall_).toSec());
-    if (params_.control_interface == "velocity")
+    if (params_.control_interface == "velocity" && (params_.command_when_idle || goal_active_ || !silent_))
       publishCommand(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(joint_names_.size())), last_q_);
   }
 
@@ -539,9 +570,11 @@ class ExecutionNodelet : public nodelet::Nodelet {
     return "the execution layer of robot " + params_.robot + " is carrying out " + running_goal_ +
            ": cancel it first (one goal at a time)";
   }
+  /// A goal starts (`what` names it for the refusal of the other action) or, with "", ends.
   void setRunning(const std::string& what) {
     std::lock_guard<std::mutex> guard(mutex_);
     running_goal_ = what;
+    goal_active_ = !what.empty();
   }
 
   void execute(const rossini_msgs::ExecuteTaskGoalConstPtr& goal) {
@@ -569,6 +602,7 @@ class ExecutionNodelet : public nodelet::Nodelet {
         NODELET_INFO("execution %s: %s, %zu goal configuration(s)", params_.robot.c_str(), what.c_str(),
                      task_->goals().size());
       step = runTask(step, [this](const TaskStep& s) { publishTaskFeedback(s); }, preempted);
+      setRunning("");
     }
     Result r;
     r.error = resultCode(step.outcome);
@@ -698,6 +732,7 @@ class ExecutionNodelet : public nodelet::Nodelet {
       NODELET_INFO("execution %s: FollowJointTrajectory, %zu points over %.2f s", params_.robot.c_str(),
                    g.points.size(), g.times.back());
     step = runTask(step, [this](const TaskStep&) { publishTrajectoryFeedback(); }, preempted);
+    setRunning("");
     r.error_string = step.reason;
     if (step.outcome == TaskOutcome::Success) r.error_string = goalToleranceViolation(*goal, g.points.back());
     if (step.outcome == TaskOutcome::Success && r.error_string.empty()) {
@@ -731,6 +766,8 @@ class ExecutionNodelet : public nodelet::Nodelet {
   std::unique_ptr<TrajectoryServer> trajectory_server_;
   std::mutex goal_mutex_;     ///< held by the action thread that runs a goal (either action)
   std::string running_goal_;  ///< what it runs, for the refusal of the other (under mutex_)
+  bool goal_active_ = false;  ///< a goal runs (under mutex_)
+  bool silent_ = false;       ///< command_when_idle false: idle and at rest, no commands (under mutex_)
   ros::Publisher command_pub_, scaling_pub_, speed_scaling_pub_, speed_override_pub_;
   ros::ServiceServer hold_srv_, unhold_srv_;
   ros::Subscriber joint_sub_, shells_sub_, separation_sub_;

@@ -10,6 +10,8 @@ float64[] distances                  # [m] distance of each control point to the
 float64[] velocities_toward_human    # [m/s] J_ri q' s_dot alpha: commanded velocity of each point toward the human
 float64[] velocity_limits            # [m/s] v_max,i of eq. 3.14 for each point
 float64[] command                    # [rad/s | m/s] q_dot_cmd of eq. 3.18 sent this cycle, chain order (zero on hold)
+bool commanded                       # a command was published this cycle (false only with ~command_when_idle false,
+                                     # while no goal runs and the robot has come to rest)
 string binding                       # the constraint of (3.16) that set alpha ("delta_s", "iso:<point>", "velocity:<j>", ...)
 bool protective_stop                 # a control point was inside its protective separation distance (alpha = 0)
 string protective_stop_detail        # during a protective stop: where the braking envelope reached the human, and whether the robot holds or retreats (and why)
