@@ -22,7 +22,8 @@ include_directories(include)
 include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
 
 # ROS-free core (gtested without a master; links no ROS library).
-add_library(rossini_perception_core src/oe_dtw.cpp src/human_monitor.cpp src/safety_shells.cpp src/scene_map.cpp)
+add_library(rossini_perception_core src/oe_dtw.cpp src/human_monitor.cpp src/safety_shells.cpp src/scene_map.cpp
+  src/skeleton_adapter.cpp)
 target_link_libraries(rossini_perception_core ${rossini_core_LIBRARIES})
 
 # ROS wrappers.
@@ -35,6 +36,9 @@ add_dependencies(human_monitor ${catkin_EXPORTED_TARGETS})
 add_executable(scene_map src/nodes/scene_map_node.cpp)
 target_link_libraries(scene_map rossini_perception_core ${catkin_LIBRARIES})
 add_dependencies(scene_map ${catkin_EXPORTED_TARGETS})
+add_executable(pose_array_skeleton src/nodes/pose_array_skeleton_node.cpp)
+target_link_libraries(pose_array_skeleton rossini_perception_core ${catkin_LIBRARIES})
+add_dependencies(pose_array_skeleton ${catkin_EXPORTED_TARGETS})
 
 # Benchmark (built, not run by the tests).
 add_executable(bench_perception bench/bench_perception.cpp)
@@ -52,7 +56,7 @@ endif()
 install(TARGETS rossini_perception_core rossini_perception_nodelets
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
-install(TARGETS human_monitor scene_map bench_perception RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS human_monitor scene_map pose_array_skeleton bench_perception RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY launch config data DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
@@ -74,11 +78,12 @@ if(CATKIN_ENABLE_TESTING)
     rossini_add_gtest(test_${t} test/test_${t}.cpp LIBRARIES rossini_perception_core
       DEFINITIONS ${PERCEPTION_TEST_DEFINITIONS} ${PERCEPTION_SIM_TEST})
   endforeach()
-  foreach(t human_monitor scene_map)
+  foreach(t human_monitor scene_map skeleton_adapter)
     rossini_add_gtest(test_${t} test/test_${t}.cpp LIBRARIES rossini_perception_core DEFINITIONS ${PERCEPTION_TEST_DEFINITIONS})
   endforeach()
 
   add_rostest(test/perception_sim.test)
   add_rostest(test/perception_inputs.test)
-  add_dependencies(tests human_monitor scene_map rossini_perception_nodelets)
+  add_rostest(test/pose_array_skeleton.test)
+  add_dependencies(tests human_monitor scene_map pose_array_skeleton rossini_perception_nodelets)
 endif()
