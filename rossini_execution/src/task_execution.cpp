@@ -98,9 +98,9 @@ TaskStep TaskExecution::startConfiguration(const Eigen::VectorXd& goal, const st
                                            const TaskInputs& in) {
   reset(Mode::Goals);
   goals_.push_back(goal);
-  const std::string why = supervisor_.checkGoal(goal);
-  if (!why.empty() && (goal.size() != home_.size() || !goal.allFinite()))
-    return end(TaskOutcome::InvalidInput, "configuration: " + why);
+  // A malformed configuration is the client's error (InvalidInput); begin() checks the limits and the cell (NoPlan).
+  if (goal.size() != home_.size() || !goal.allFinite())
+    return end(TaskOutcome::InvalidInput, "configuration: " + supervisor_.checkGoal(goal));
   return begin("the configuration", avoid_areas, in);
 }
 
