@@ -2,7 +2,8 @@
 """Summarise catkin's JUnit results: one row per suite, then a final line 'N passed, N failed'.
 
 Usage: test_summary.py RESULTS_DIR [--log TEST_LOG]
-Exit status 0 only when at least one test ran and none failed.
+Exit status 0 only when at least one test ran and none failed or was skipped. No rossini test skips on purpose: gtest
+marks every test of a suite skipped when its SetUpTestSuite fails, and rostest then reports the launch a success.
 """
 import argparse
 import pathlib
@@ -59,12 +60,14 @@ def main():
             total[k] += counts[k]
         rows.append((package, suite, counts, time))
         failures += [(f"{package}/{suite}: {c[0]}", c[2]) for c in cases if c[1] == "failed"]
+        failures += [(f"{package}/{suite}: {c[0]}", "skipped (its suite's set-up failed? see the test's output)")
+                     for c in cases if c[1] == "skipped"]
 
     print()
     print(f"{'package':<22} {'suite':<44} {'pass':>5} {'fail':>5} {'skip':>5} {'time[s]':>8}")
     print("-" * 94)
     for package, suite, c, time in rows:
-        mark = "  FAIL" if c["failed"] else ""
+        mark = "  FAIL" if c["failed"] or c["skipped"] else ""
         print(f"{package:<22} {suite[:44]:<44} {c['passed']:>5} {c['failed']:>5} {c['skipped']:>5} {time:>8.1f}{mark}")
     print("-" * 94)
     if failures:
@@ -79,7 +82,7 @@ def main():
         line += f", {total['skipped']} skipped"
     print()
     print(line)
-    return 0 if total["failed"] == 0 and total["passed"] > 0 else 1
+    return 0 if total["failed"] == 0 and total["skipped"] == 0 and total["passed"] > 0 else 1
 
 
 if __name__ == "__main__":
