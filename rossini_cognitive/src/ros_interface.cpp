@@ -42,7 +42,7 @@ RobotTaskClient::RobotTaskClient(ros::NodeHandle& nh, std::string who)
 bool RobotTaskClient::ready() {
   if (!client_->isServerConnected()) {
     ROS_WARN_THROTTLE(5.0, "%s: waiting for the execution layer's action server %s", who_.c_str(),
-                      topics::kExecuteTaskAction.c_str());
+                      ros::names::resolve(topics::kExecuteTaskAction).c_str());
     if (active_) server_lost_ = true;
     return false;
   }
@@ -85,7 +85,7 @@ void RobotTaskClient::pollAttached() {
   if (!status_client_.call(status)) {
     if (ros::service::exists(topics::kTaskStatusService, false)) return;  // a call that failed: ask again
     finish({false, 0,
-            "the execution layer has no " + topics::kTaskStatusService + " service: robot task " + task_ +
+            "the execution layer has no " + status_client_.getService() + " service: robot task " + task_ +
                 " sent before the restart is counted as failed"});
     return;
   }

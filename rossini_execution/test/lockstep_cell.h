@@ -3,7 +3,9 @@
 /// (rossini_sim::RobotSimulator), the perception layer, RS4 and the clock, in lock step with the nodelet.
 /// Every cycle publishes /clock, the separation, the human shells and the joint state, then waits for the
 /// nodelet's ScalingState stamped with that cycle and, if it says a command was published, for the command. A
-/// cycle without a command keeps the last one (as a ros_control group controller does).
+/// cycle without a command keeps the last one (as a ros_control group controller does). Its names resolve in a
+/// namespace (one cell per execution nodelet: two cells in two namespaces share the clock of the one that drives it,
+/// each cycle being send() on every cell, then finish() on every cell).
 #pragma once
 
 #include <rossini_core/description.h>
@@ -55,15 +57,18 @@ class LockstepCell {
   static constexpr double kPeriod = 0.002;  ///< [s] 500 Hz (ur10e control rate; the nodelet's T_r)
 
   /// Loads the cell and robot; starts the clock at `t0` and the action client. `command_topic`: where the nodelet
-  /// publishes its commands (empty: its default, rossini_ros::topics::velocityCommand(robot)).
-  LockstepCell(const std::string& cell_file, const std::string& robot, double t0, const std::string& command_topic = {})
-      : robot_name_(robot), t_(t0) {
+  /// publishes its commands (empty: its default, rossini_ros::topics::velocityCommand(robot)); `ns`: the namespace
+  /// the nodelet's names resolve in; `drives_clock`: this cell publishes /clock (false: another cell of this process
+  /// does, constructed first with the same t0).
+  LockstepCell(const std::string& cell_file, const std::string& robot, double t0, const std::string& command_topic = {},
+               const std::string& ns = {}, bool drives_clock = true)
+      : robot_name_(robot), t_(t0), drives_clock_(drives_clock), nh_(ns) {
     const std::string description = ros::package::getPath("rossini_description");
     cell = rossini_core::loadCell(cell_file, description);
     model = rossini_core::loadRobotModel(description, cell.robot(robot).model);
     chain.emplace(model.chain());
     base = cell.robot(robot).base_pose.isometry();
-    clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>(rossini_ros::topics::kClock, 10);
+    if (drives_clock_) clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>(rossini_ros::topics::kClock, 10);
     joint_pub_ = nh_.advertise<sensor_msgs::JointState>(rossini_ros::topics::kJointStates, 10);
     shells_pub_ = nh_.advertise<rossini_msgs::CapsuleArray>(rossini_ros::topics::kHumanShells, 10);
     separation_pub_ = nh_.advertise<rossini_msgs::Separation>(rossini_ros::topics::kSeparation, 10);
@@ -89,12 +94,12 @@ class LockstepCell {
     for (int i = 0; i < 1000 && ros::Time::now().isZero(); ++i) {
       rosgraph_msgs::Clock c;
       c.clock = ros::Time(t_);
-      clock_pub_.publish(c);
+      if (drives_clock_) clock_pub_.publish(c);
       ros::WallDuration(0.01).sleep();
     }
     if (ros::Time::now().isZero())
       throw std::runtime_error("this node does not receive its own " + rossini_ros::topics::kClock);
-    client = std::make_unique<Client>(rossini_ros::topics::kExecuteTaskAction, false);
+    client = std::make_unique<Client>(nh_, rossini_ros::topics::kExecuteTaskAction, false);
     reset(cell.robot(robot).home);
   }
 
@@ -114,10 +119,18 @@ class LockstepCell {
   /// One lock-step cycle at the current time; integrates the command into the simulated robot and
   /// advances the time. Returns false when the nodelet did not answer within 2 s (wall).
   bool cycle(const CycleInputs& in) {
+    send(in);
+    return finish();
+  }
+
+  /// The first half of a cycle: publishes the clock (if this cell drives it) and the cycle's inputs.
+  void send(const CycleInputs& in) {
     const ros::Time stamp(t_);
-    rosgraph_msgs::Clock c;
-    c.clock = stamp;
-    clock_pub_.publish(c);
+    if (drives_clock_) {
+      rosgraph_msgs::Clock c;
+      c.clock = stamp;
+      clock_pub_.publish(c);
+    }
     if (in.publish_separation) {
       rossini_msgs::Separation sep;
       sep.header.stamp = stamp;
@@ -139,10 +152,9 @@ class LockstepCell {
                                                   rossini_msgs::Capsule::OWNER_HUMAN));
       shells_pub_.publish(arr);
     }
-    int commands_before;
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      commands_before = commands_;
+      commands_before_ = commands_;
     }
     sensor_msgs::JointState js;
     js.header.stamp = stamp;
@@ -152,9 +164,15 @@ class LockstepCell {
     js.velocity.assign(sim->velocity().data(), sim->velocity().data() + sim->dof());
     q_sent = q;
     joint_pub_.publish(js);
+  }
+
+  /// The second half: waits for the nodelet's answer to send()'s cycle, integrates its command and advances the
+  /// time. False when the nodelet did not answer within 2 s (wall).
+  bool finish() {
+    const ros::Time stamp(t_);
     std::unique_lock<std::mutex> lock(mutex_);
     const bool ok = cv_.wait_for(lock, std::chrono::seconds(2), [&] {
-      return scaling_ && scaling_->header.stamp == stamp && (!scaling_->commanded || commands_ > commands_before);
+      return scaling_ && scaling_->header.stamp == stamp && (!scaling_->commanded || commands_ > commands_before_);
     });
     if (!ok) return false;
     commanded = scaling_->commanded;
@@ -184,6 +202,7 @@ class LockstepCell {
  private:
   std::string robot_name_;
   double t_;
+  bool drives_clock_;
   ros::NodeHandle nh_;
   ros::AsyncSpinner spinner_{1};
   ros::Publisher clock_pub_, joint_pub_, shells_pub_, separation_pub_;
@@ -193,6 +212,7 @@ class LockstepCell {
   rossini_msgs::ScalingState::ConstPtr scaling_;
   std::vector<double> command_;
   int commands_ = 0;
+  int commands_before_ = 0;  ///< commands_ when send() published the joint state
 };
 
 }  // namespace rossini_execution_test

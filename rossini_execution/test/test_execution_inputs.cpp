@@ -243,7 +243,8 @@ TEST_F(ExecutionInputs, HoldServicePausesTheTaskAndTheOverrideOutputsCarryAlpha)
   ASSERT_TRUE(ros::service::call(rossini_ros::topics::kHoldService, hold));
   EXPECT_TRUE(hold.response.success);
   ASSERT_TRUE(cycleUntil([] { return zeroCommand(); }, 0.1));
-  EXPECT_NE(cell_->scaling->hold_reason.find("held by " + rossini_ros::topics::kHoldService), std::string::npos)
+  EXPECT_NE(cell_->scaling->hold_reason.find("held by " + ros::names::resolve(rossini_ros::topics::kHoldService)),
+            std::string::npos)
       << cell_->scaling->hold_reason;
   EXPECT_TRUE(outputsMatch());
   EXPECT_EQ(override_out, 0);

@@ -89,12 +89,12 @@ class AndOrSchedulerNode {
     if (!started_) {
       if (events_.subscribers() < static_cast<std::uint32_t>(params_.wait_for_event_subscribers)) {
         ROS_INFO_THROTTLE(5.0, "andor_scheduler: waiting for %d subscriber(s) of %s before the job starts",
-                          params_.wait_for_event_subscribers, topics::kTaskEvents.c_str());
+                          params_.wait_for_event_subscribers, ros::names::resolve(topics::kTaskEvents).c_str());
         return;
       }
       if (params_.wait_for_event_subscribers > 0 && command_sub_.getNumPublishers() == 0) {
         ROS_INFO_THROTTLE(5.0, "andor_scheduler: waiting for the operator's publisher on %s before the job starts",
-                          topics::kHumanCommand.c_str());
+                          command_sub_.getTopic().c_str());
         return;
       }
       started_ = true;

@@ -207,7 +207,7 @@ class ExecutionNodelet : public nodelet::Nodelet {
         "execution %s: %s (%zu joints), %s commands on %s at %.0f Hz, SSM %s with T_r %.3f s, alpha_min %.2f, beta %s, "
         "RS4 %s, shells %s",
         params_.robot.c_str(), model_.model.c_str(), joint_names_.size(), params_.control_interface.c_str(),
-        command_topic.c_str(), 1.0 / controller_->options().limits.T_r, params_.ssm_preset.c_str(),
+        command_pub_.getTopic().c_str(), 1.0 / controller_->options().limits.T_r, params_.ssm_preset.c_str(),
         controller_->options().ssm.reaction_time, params_.controller.limits.alpha_min,
         params_.supervisor.beta_enabled ? "on" : "off", params_.controller.use_separation ? "required" : "off",
         params_.controller.use_shells ? "required" : "off");
@@ -393,9 +393,9 @@ class ExecutionNodelet : public nodelet::Nodelet {
 
   bool onHold(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
     std::lock_guard<std::mutex> lock(mutex_);
-    controller_->externalHold("held by " + rossini_ros::topics::kHoldService + " (call " +
-                              rossini_ros::topics::kUnholdService + " to resume)");
-    NODELET_WARN("execution %s: held by %s", params_.robot.c_str(), rossini_ros::topics::kHoldService.c_str());
+    controller_->externalHold("held by " + hold_srv_.getService() + " (call " + unhold_srv_.getService() +
+                              " to resume)");
+    NODELET_WARN("execution %s: held by %s", params_.robot.c_str(), hold_srv_.getService().c_str());
     res.success = true;
     res.message = "holding: alpha = 0 from the next control cycle";
     return true;
@@ -407,7 +407,7 @@ class ExecutionNodelet : public nodelet::Nodelet {
     res.message = res.success ? "resumed" : "was not held";
     controller_->releaseExternalHold();
     NODELET_INFO("execution %s: %s by %s", params_.robot.c_str(), res.message.c_str(),
-                 rossini_ros::topics::kUnholdService.c_str());
+                 unhold_srv_.getService().c_str());
     return true;
   }
 
@@ -458,7 +458,7 @@ class ExecutionNodelet : public nodelet::Nodelet {
       return;
     if (controller_->hasTrajectory())
       NODELET_ERROR_THROTTLE(1.0, "execution %s: no joint state on %s for %.2f s: commanding zero velocity",
-                             params_.robot.c_str(), rossini_ros::topics::kJointStates.c_str(),
+                             params_.robot.c_str(), joint_sub_.getTopic().c_str(),
                              (ros::WallTime::now() - last_joint_wall_).toSec());
     if (params_.control_interface == "velocity" && (params_.command_when_idle || goal_active_ || !silent_))
       publishCommand(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(joint_names_.size())), last_q_);

@@ -147,7 +147,7 @@ class CbfNodelet : public nodelet::Nodelet {
     std::lock_guard<std::mutex> lock(mutex_);
     if (!(msg->data > 0.0) || !std::isfinite(msg->data)) {
       NODELET_ERROR("cbf %s: refused R = %f on %s: it must be > 0 m and finite; R stays %.3f m", params_.robot.c_str(),
-                    msg->data, rossini_ros::topics::kCbfRadius.c_str(), radius_wanted_);
+                    msg->data, radius_sub_.getTopic().c_str(), radius_wanted_);
       return;
     }
     radius_wanted_ = msg->data;
@@ -157,7 +157,7 @@ class CbfNodelet : public nodelet::Nodelet {
     std::lock_guard<std::mutex> lock(mutex_);
     const auto refuse = [&](const std::string& why) {
       NODELET_ERROR("cbf %s: refused mode '%s' on %s: %s; the mode stays '%s'", params_.robot.c_str(),
-                    msg->name.c_str(), rossini_ros::topics::kCbfMode.c_str(), why.c_str(), mode_.c_str());
+                    msg->name.c_str(), mode_sub_.getTopic().c_str(), why.c_str(), mode_.c_str());
     };
     if (msg->centre != rossini_msgs::CbfMode::CENTRE_FOLLOW_JOINT &&
         msg->centre != rossini_msgs::CbfMode::CENTRE_END_EFFECTOR)
@@ -192,8 +192,8 @@ class CbfNodelet : public nodelet::Nodelet {
 
   /// The operator in the robot's root frame, or an error naming what is wrong with him.
   std::string humanAt(const ros::Time& now, CbfHuman& h) const {
-    if (!shells_) return "no human capsules on " + rossini_ros::topics::kHumanShells + " yet";
-    if (!skeleton_) return "no skeleton on " + rossini_ros::topics::kHumanSkeleton + " yet";
+    if (!shells_) return "no human capsules on " + shells_sub_.getTopic() + " yet";
+    if (!skeleton_) return "no skeleton on " + skeleton_sub_.getTopic() + " yet";
     const double shells_age = (now - shells_->header.stamp).toSec(),
                  skeleton_age = (now - skeleton_->header.stamp).toSec();
     if (shells_age > params_.input_timeout)

@@ -180,8 +180,7 @@ class PredictableNodelet : public nodelet::Nodelet {
       NODELET_ERROR(
           "predictable %s: refused lambda_h = %f on %s: it must be finite and >= min_edge %.3f m; it stays "
           "%.3f m",
-          params_.robot.c_str(), msg->data, rossini_ros::topics::kPredictableLambda.c_str(), params_.tubes.min_edge,
-          lambda_h_);
+          params_.robot.c_str(), msg->data, lambda_sub_.getTopic().c_str(), params_.tubes.min_edge, lambda_h_);
       return;
     }
     lambda_h_ = msg->data;
@@ -271,7 +270,7 @@ class PredictableNodelet : public nodelet::Nodelet {
 
   /// The operator in the robot's root frame, or an error naming what is wrong.
   std::string humanAt(const ros::Time& now, PredictableInput& in) const {
-    if (!shells_) return "no human capsules on " + rossini_ros::topics::kHumanShells + " yet";
+    if (!shells_) return "no human capsules on " + shells_sub_.getTopic() + " yet";
     const double age = (now - shells_->header.stamp).toSec();
     if (age > params_.input_timeout)
       return "human capsules are stale (" + std::to_string(age) + " s old, more than " +

@@ -118,7 +118,7 @@ class SafetyShellsNodelet : public nodelet::Nodelet {
     SkeletonSample s;
     if (!mapSkeleton(*msg, s)) {
       NODELET_WARN_THROTTLE(5.0, "safety shells: skeleton on %s lacks joints of the human model or has NaN; ignored",
-                            topics::kHumanSkeleton.c_str());
+                            skeleton_sub_.getTopic().c_str());
       return;
     }
     if (msg->header.frame_id != "world") {
@@ -132,7 +132,7 @@ class SafetyShellsNodelet : public nodelet::Nodelet {
     if (skeleton_frozen_.observe(
             s.stamp.toSec(), rossini_core::FrozenInputDetector::fingerprint(s.p.data(), s.p.size() * sizeof(Vec3)))) {
       NODELET_WARN_THROTTLE(5.0, "safety shells: skeleton on %s frozen (%d identical samples with new stamps)",
-                            topics::kHumanSkeleton.c_str(), skeleton_frozen_.repeats());
+                            skeleton_sub_.getTopic().c_str(), skeleton_frozen_.repeats());
       return;
     }
     history_.push_back(s);
@@ -155,12 +155,12 @@ class SafetyShellsNodelet : public nodelet::Nodelet {
       for (; x != x.end(); ++x, ++y, ++z)
         if (std::isfinite(*x) && std::isfinite(*y) && std::isfinite(*z)) pts.emplace_back(*x, *y, *z);
     } catch (const std::exception& e) {
-      NODELET_ERROR_THROTTLE(5.0, "safety shells: bad cloud on %s: %s", topics::kHumanVoxels.c_str(), e.what());
+      NODELET_ERROR_THROTTLE(5.0, "safety shells: bad cloud on %s: %s", voxel_sub_.getTopic().c_str(), e.what());
       return;
     }
     if (msg->header.frame_id != "world") {
       NODELET_ERROR_THROTTLE(5.0, "safety shells: voxel cloud on %s in frame '%s', expected 'world'; ignored",
-                             topics::kHumanVoxels.c_str(), msg->header.frame_id.c_str());
+                             voxel_sub_.getTopic().c_str(), msg->header.frame_id.c_str());
       return;
     }
     std::lock_guard<std::mutex> lock(mutex_);
@@ -239,7 +239,7 @@ class SafetyShellsNodelet : public nodelet::Nodelet {
                     "skeleton frozen: %d samples in a row with new stamps and identical joints (frozen_samples %d)",
                     skeleton_frozen_.repeats(), skeleton_frozen_.frozenAfter());
     else if (age < 0.0)
-      std::snprintf(buf, sizeof buf, "no skeleton received on %s", topics::kHumanSkeleton.c_str());
+      std::snprintf(buf, sizeof buf, "no skeleton received on %s", skeleton_sub_.getTopic().c_str());
     else
       std::snprintf(buf, sizeof buf, "skeleton stale (%.3f s > %.3f s)", age, skeleton_timeout_);
     out->reason = buf;

@@ -37,7 +37,7 @@ class PoseArraySkeletonNode {
     pub_ = nh.advertise<rossini_msgs::HumanSkeleton>(rossini_ros::topics::kHumanSkeleton, 10);
     sub_ = pnh.subscribe("poses", 10, &PoseArraySkeletonNode::onPoses, this, ros::TransportHints().tcpNoDelay());
     ROS_INFO("pose_array_skeleton: %zu joints from %s in frame %s to %s", names.size(), sub_.getTopic().c_str(),
-             frame_.c_str(), rossini_ros::topics::kHumanSkeleton.c_str());
+             frame_.c_str(), pub_.getTopic().c_str());
   }
 
  private:

@@ -322,7 +322,7 @@ class SeparationMonitorNodelet : public nodelet::Nodelet {
             std::to_string((now - ros::Time(c.cloud.stamp)).toSec()) + " s ago (max_cloud_age " +
             std::to_string(params_.max_cloud_age) + " s): delayed on " + c.topic);
     }
-    if (!have_joints_) add("no joint state of robot " + params_.robot + " on " + rossini_ros::topics::kJointStates);
+    if (!have_joints_) add("no joint state of robot " + params_.robot + " on " + joint_sub_.getTopic());
     return reason;
   }
 

@@ -213,7 +213,7 @@ class HumanSimNode {
     std::optional<std::vector<HumanSegment>> segments = taskSegments(msg->data);
     if (!segments) {
       ROS_ERROR("human_sim: task '%s' on %s is not in the cell's task database; the human keeps doing what it does",
-                msg->data.c_str(), rossini_ros::topics::kHumanTask.c_str());
+                msg->data.c_str(), task_sub_.getTopic().c_str());
       return;
     }
     task_ = msg->data;
