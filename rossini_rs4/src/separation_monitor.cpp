@@ -31,6 +31,12 @@ void require(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument("MonitorParams: " + what);
 }
 
+std::string vecString(const Vec3& v) {
+  std::ostringstream o;
+  o << "(" << v.x() << ", " << v.y() << ", " << v.z() << ")";
+  return o.str();
+}
+
 }  // namespace
 
 void MonitorParams::validate() const {
@@ -314,6 +320,44 @@ void SeparationMonitor::accumulateBackground() {
 void SeparationMonitor::resetBackground() {
   std::fill(background_.begin(), background_.end(), 0);
   background_count_ = 0;
+}
+
+std::size_t SeparationMonitor::clearBackground(const Vec3& min, const Vec3& max) {
+  if (!min.allFinite() || !max.allFinite())
+    throw std::invalid_argument("clear_bbx: a corner is not finite (min " + vecString(min) + ", max " + vecString(max) +
+                                ")");
+  if ((min.array() > max.array()).any())
+    throw std::invalid_argument("clear_bbx: min " + vecString(min) + " exceeds max " + vecString(max) + " on an axis");
+  if (!backgroundReady())
+    throw std::logic_error("clear_bbx: the background is still being learned (" + std::to_string(background_count_) +
+                           " of " + std::to_string(params_.background_frames) + " frames)");
+  const double r = params_.resolution;
+  // Voxel i's centre is origin + (i + 0.5) r: the indices whose centres lie in [min, max].
+  const Eigen::Vector3i lo = ((min - origin_) / r).array().ceil().matrix().cast<int>() - Eigen::Vector3i::Ones();
+  const Eigen::Vector3i hi = ((max - origin_) / r).array().floor().matrix().cast<int>();
+  // What a learning of the empty box would give there: the static geometry and its dilation (the static voxels
+  // are grown by less than a voxel; the dilation covers the depth noise of its surface).
+  const int k = params_.background_dilation;
+  const auto near_static = [&](int x, int y, int z) {
+    for (int dz = std::max(0, z - k); dz <= std::min(nz_ - 1, z + k); ++dz)
+      for (int dy = std::max(0, y - k); dy <= std::min(ny_ - 1, y + k); ++dy)
+        for (int dx = std::max(0, x - k); dx <= std::min(nx_ - 1, x + k); ++dx)
+          if (static_[index(dx, dy, dz)]) return true;
+    return false;
+  };
+  std::size_t cleared = 0;
+  for (int z = std::max(0, lo.z()); z <= std::min(nz_ - 1, hi.z()); ++z)
+    for (int y = std::max(0, lo.y()); y <= std::min(ny_ - 1, hi.y()); ++y)
+      for (int x = std::max(0, lo.x()); x <= std::min(nx_ - 1, hi.x()); ++x) {
+        const std::size_t i = index(x, y, z);
+        const Eigen::Vector3d c = centre(i).cast<double>();
+        if ((c.array() < min.array()).any() || (c.array() > max.array()).any() || !background_[i]) continue;
+        const std::uint8_t kept = near_static(x, y, z) ? kBgOccupied : 0;
+        if (background_[i] == kept) continue;
+        background_[i] = kept;
+        ++cleared;
+      }
+  return cleared;
 }
 
 BackgroundSnapshot SeparationMonitor::background() const {

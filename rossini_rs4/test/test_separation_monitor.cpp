@@ -257,6 +257,71 @@ TEST(SeparationMonitor, TheCellsStaticGeometryIsBackgroundEvenWhereItWasNotSeen)
   }
 }
 
+// clear_bbx: a crate stood in the cell while the background was learned and hid whatever is there; clearing the box
+// around it makes what is seen there count again (as human), and once the crate is gone the box is empty. The cell's
+// static geometry in the box stays background; a bad box or a background still being learned is refused.
+TEST(SeparationMonitor, ClearingTheBackgroundInABoxShowsWhatWasLearnedThere) {
+  const Box crate{{0.5, -0.3, 0.0}, {0.9, 0.3, 0.6}};
+  const Vec3 lo(0.3, -0.5, 0.05), hi(1.1, 0.5, 0.8);  // the crate and its dilation (2 voxels), above the floor
+  const MonitorParams p = params();
+  {
+    SeparationMonitor learning(p);
+    EXPECT_THROW(learning.clearBackground(lo, hi), std::logic_error);
+  }
+  SeparationMonitor m(p);
+  double t = 0.0;
+  const Scene with_crate{{kFloor, crate}, {kRobot}}, empty{{kFloor}, {kRobot}};
+  for (int i = 0; i < p.background_frames; ++i, t += 0.1) m.update(renderAll(with_crate, kBehindRobot, t), {kRobot}, t);
+  ASSERT_TRUE(m.backgroundReady());
+  const auto& learned = m.update(renderAll(with_crate, kBehindRobot, t), {kRobot}, t);
+  ASSERT_TRUE(learned.valid) << learned.reason;
+  EXPECT_EQ(learned.human_voxels, 0u) << "the premise: the crate was learned as background";
+
+  EXPECT_THROW(m.clearBackground(hi, lo), std::invalid_argument);
+  EXPECT_THROW(m.clearBackground(Vec3(0.3, std::nan(""), 0.05), hi), std::invalid_argument);
+  EXPECT_EQ(m.clearBackground(Vec3(-0.6, -0.2, 1.0), Vec3(-0.4, 0.2, 1.2)), 0u) << "a box of observed free space";
+  const std::size_t cleared = m.clearBackground(lo, hi);
+  EXPECT_GT(cleared, 20u);
+  EXPECT_EQ(m.clearBackground(lo, hi), 0u) << "cleared twice";
+  t += 0.1;
+  const auto& seen = m.update(renderAll(with_crate, kBehindRobot, t), {kRobot}, t);
+  ASSERT_TRUE(seen.valid) << seen.reason;
+  EXPECT_GT(seen.human_voxels, 20u) << "what stands in the cleared box is no longer explained by the background";
+  // The crate taken away: a person standing where it stood would have been hidden by the background; now the floor
+  // it hid while learning (under it and in its shadow, away from the cameras at x = -1.4) counts as human (a stop)
+  // until the cell is learned again.
+  t += 0.1;
+  const auto& gone = m.update(renderAll(empty, kBehindRobot, t), {kRobot}, t);
+  ASSERT_TRUE(gone.valid) << gone.reason;
+  EXPECT_GT(gone.human_voxels, 0u);
+  for (const auto& v : m.labelledVoxels())
+    if (v.label == rossini_rs4::VoxelLabel::Human) {
+      EXPECT_LT(v.centre.z(), 0.1) << "a human voxel above the floor: " << v.centre.transpose();
+      EXPECT_GT(v.centre.x(), 0.4) << "a human voxel off the crate's footprint and shadow: " << v.centre.transpose();
+    }
+  m.resetBackground();
+  for (int i = 0; i < p.background_frames; ++i, t += 0.1) m.update(renderAll(empty, kBehindRobot, t), {kRobot}, t);
+  const auto& relearned = m.update(renderAll(empty, kBehindRobot, t), {kRobot}, t);
+  ASSERT_TRUE(relearned.valid) << relearned.reason;
+  EXPECT_EQ(relearned.human_voxels, 0u);
+
+  // The same crate as the cell's static geometry: background whatever is cleared.
+  rossini_core::GeometrySpec crate_spec;
+  crate_spec.id = "crate";
+  crate_spec.type = rossini_core::GeometrySpec::Type::Box;
+  crate_spec.size = crate.max - crate.min;
+  crate_spec.pose.xyz = 0.5 * (crate.min + crate.max);
+  MonitorParams known = p;
+  known.static_geometry = {crate_spec};
+  SeparationMonitor k(known);
+  t = 0.0;
+  learn(k, kBehindRobot, t);
+  k.clearBackground(lo, hi);
+  const auto& still = k.update(renderAll(with_crate, kBehindRobot, t), {kRobot}, t);
+  ASSERT_TRUE(still.valid) << still.reason;
+  EXPECT_EQ(still.human_voxels, 0u) << "the static crate was cleared";
+}
+
 TEST(SeparationMonitor, HumanOccludingPartOfTheRobot) {
   // Camera A looks at the robot through the human; camera B sees the gap from the side and camera C the far
   // side of the robot (without C, the voxels behind the robot for B in A's human shadow are seen by no camera

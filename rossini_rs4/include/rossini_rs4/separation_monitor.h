@@ -155,6 +155,14 @@ class SeparationMonitor {
   bool backgroundReady() const { return background_count_ >= params_.background_frames; }
   /// Forgets the background (it is learned again from the next background_frames updates).
   void resetBackground();
+  /// Forgets the learned background of the voxels whose centres lie in the axis-aligned box [min, max] (`world`,
+  /// [m]; octomap_server's clear_bbx): an object that stood there while the background was learned and has since been
+  /// taken away. What is seen there again is no longer explained by the background, so it counts as human: the
+  /// conservative direction. The cell's static geometry and its dilation stay background (what a learning of the
+  /// empty box would give). Returns the voxels whose background changed.
+  /// Throws std::invalid_argument for a non-finite corner or min > max on an axis, std::logic_error while the
+  /// background is still being learned (the next learning frames would fill the box again).
+  std::size_t clearBackground(const Vec3& min, const Vec3& max);
   /// The background learned so far.
   BackgroundSnapshot background() const;
   /// Takes over a background learned before. Throws std::invalid_argument naming the mismatch when it belongs to
