@@ -6,8 +6,8 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra)
 
 find_package(catkin REQUIRED COMPONENTS
-  rossini_core rossini_msgs rossini_ros rossini_description roscpp roslib nodelet pluginlib std_msgs sensor_msgs geometry_msgs
-  visualization_msgs diagnostic_updater tf2_ros tf2_eigen)
+  rossini_core rossini_msgs rossini_ros rossini_description roscpp roslib nodelet pluginlib std_msgs std_srvs sensor_msgs
+  geometry_msgs visualization_msgs diagnostic_updater tf2_ros tf2_eigen)
 find_package(Eigen3 REQUIRED)
 find_package(octomap REQUIRED)
 # PCL: only the components the core uses (search, kdtree, segmentation); PCL stays in separation_monitor.cpp.
@@ -67,4 +67,7 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_rs4_inputs ${rossini_sim_LIBRARIES} ${catkin_LIBRARIES})
   target_compile_definitions(test_rs4_inputs PRIVATE ROSSINI_DESCRIPTION_DIR="${rossini_description_SOURCE_PREFIX}")
   add_dependencies(test_rs4_inputs separation_monitor rossini_rs4_nodelets ${catkin_EXPORTED_TARGETS})
+  add_rostest_gtest(test_load_failures test/load_failures.test test/test_load_failures.cpp)
+  target_link_libraries(test_load_failures ${catkin_LIBRARIES})
+  add_dependencies(test_load_failures rossini_rs4_nodelets rossini_sim_nodelets ${catkin_EXPORTED_TARGETS})
 endif()

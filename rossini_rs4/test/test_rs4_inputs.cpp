@@ -3,8 +3,10 @@
 // rossini_sim's DepthCameraSimulator (lab cell, robot at home, no human), and checks the fail-safe rules of
 // the separation_monitor node: valid after the background; an unknown frame, a cloud without z, an empty cloud, delayed
 // clouds each give valid = false, stop = true with a reason naming the camera (and frame), and recovery; a silent
-// camera gives stop within the watchdog time.
+// camera gives stop within the watchdog time. ~reset learns the background again (stop meanwhile); ~clear_bbx forgets
+// it in a box, so that an object learned there is seen (as human) again.
 #include <rossini_core/description.h>
+#include <rossini_msgs/BoundingBoxQuery.h>
 #include <rossini_msgs/Separation.h>
 #include <rossini_ros/topics.h>
 #include <rossini_sim/depth_camera_simulator.h>
@@ -15,6 +17,7 @@
 #include <sensor_msgs/PointCloud2.h>
 #include <sensor_msgs/point_cloud2_iterator.h>
 #include <std_msgs/Bool.h>
+#include <std_srvs/Empty.h>
 #include <tf2_eigen/tf2_eigen.h>
 #include <tf2_ros/static_transform_broadcaster.h>
 
@@ -143,7 +146,7 @@ class Rs4Inputs : public ::testing::Test {
   ros::Subscriber sep_sub_, stop_sub_;
   tf2_ros::StaticTransformBroadcaster tf_broadcaster_;
   std::mutex mutex_;
-  double now_ = 1.0;
+  inline static double now_ = 1.0;  ///< [s] sim time, kept across the tests of the node (it never goes back)
   std::vector<std::pair<double, rossini_msgs::Separation>> received_;
   std::optional<bool> stop_;
 };
@@ -241,6 +244,61 @@ TEST_F(Rs4Inputs, FailSafeRulesAndRecovery) {
   std::lock_guard<std::mutex> lock(mutex_);
   ASSERT_TRUE(stop_.has_value());
   EXPECT_TRUE(*stop_);
+}
+
+// octomap_server's services on RS4's voxel map. The Separation messages are matched by the frame they answer.
+TEST_F(Rs4Inputs, ResetAndClearTheBackground) {
+  ASSERT_TRUE(waitFor(kValid, 60)) << lastReason();
+  EXPECT_STREQ(ros::service_traits::md5sum<rossini_msgs::BoundingBoxQuery>(), "93aa3d73b866f04880927745f4aab303")
+      << "octomap_msgs/BoundingBoxQuery's MD5 sum";
+  ASSERT_TRUE(ros::service::waitForService("/rs4/reset", ros::Duration(10.0)));
+  ASSERT_TRUE(ros::service::waitForService("/rs4/clear_bbx", ros::Duration(10.0)));
+  const auto learning = [](const rossini_msgs::Separation& m) {
+    return !m.valid && m.stop && m.reason.find("background") != std::string::npos;
+  };
+  // reset: stop until background_frames (3, rs4_inputs.test) frames are learned again, then valid.
+  const auto reset_and_learn = [&]() -> std::optional<double> {
+    std_srvs::Empty reset;
+    if (!ros::service::call("/rs4/reset", reset)) return std::nullopt;
+    const double called = now_;
+    if (!waitFor(learning, 5)) return std::nullopt;
+    const auto ok = waitFor(kValid, 30);
+    if (!ok) return std::nullopt;
+    return ok->first - called;
+  };
+  const auto relearned = reset_and_learn();
+  ASSERT_TRUE(relearned) << lastReason();
+  EXPECT_GE(*relearned, 3.0 / 24.0 - 1e-6) << "valid before 3 frames were learned";
+
+  // A crate in front of the bench while the background is learned: hidden in the background.
+  std::vector<rossini_core::Capsule> with_crate = robot_caps_;
+  with_crate.push_back({rossini_core::Vec3(0.0, -0.9, 0.5), rossini_core::Vec3(0.0, -0.9, 1.1), 0.12});
+  camera_->setCapsules(with_crate);
+  ASSERT_TRUE(reset_and_learn()) << lastReason();
+  const auto hidden = waitFor(kValid, 5);
+  ASSERT_TRUE(hidden) << lastReason();
+  EXPECT_EQ(hidden->second.human_voxels, 0u) << "the premise: the crate was learned as background";
+
+  rossini_msgs::BoundingBoxQuery bbx;
+  bbx.request.min.x = 0.4;  // min > max on x: refused
+  bbx.request.max.x = -0.4;
+  EXPECT_FALSE(ros::service::call("/rs4/clear_bbx", bbx));
+  bbx.request.min.x = -0.4;
+  bbx.request.min.y = -1.3;
+  bbx.request.min.z = 0.2;
+  bbx.request.max.x = 0.4;
+  bbx.request.max.y = -0.5;
+  bbx.request.max.z = 1.5;
+  ASSERT_TRUE(ros::service::call("/rs4/clear_bbx", bbx));
+  const auto seen = waitFor([](const rossini_msgs::Separation& m) { return m.valid && m.human_voxels > 0; }, 5);
+  ASSERT_TRUE(seen) << "the crate in the cleared box is not seen: " << lastReason();
+
+  // The crate taken away, the cell learned again: nothing human.
+  camera_->setCapsules(robot_caps_);
+  ASSERT_TRUE(reset_and_learn()) << lastReason();
+  const auto empty = waitFor(kValid, 5);
+  ASSERT_TRUE(empty) << lastReason();
+  EXPECT_EQ(empty->second.human_voxels, 0u);
 }
 
 }  // namespace

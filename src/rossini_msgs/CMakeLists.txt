@@ -24,6 +24,7 @@ add_message_files(FILES
   TaskProgress.msg)
 add_service_files(FILES
   AssignJob.srv
+  BoundingBoxQuery.srv
   Snapshot.srv
   TaskStatus.srv)
 add_action_files(FILES

@@ -6,6 +6,7 @@
 #include "rossini_rs4/separation_monitor.h"
 
 #include <rossini_core/description.h>
+#include <rossini_msgs/BoundingBoxQuery.h>
 #include <rossini_msgs/Separation.h>
 #include <rossini_ros/joint_state.h>
 #include <rossini_ros/params.h>
@@ -20,6 +21,7 @@
 #include <sensor_msgs/PointCloud2.h>
 #include <sensor_msgs/point_cloud2_iterator.h>
 #include <std_msgs/Bool.h>
+#include <std_srvs/Empty.h>
 #include <tf2_eigen/tf2_eigen.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
@@ -31,6 +33,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <deque>
 #include <limits>
 #include <memory>
@@ -88,12 +91,24 @@ class SeparationMonitorNodelet : public nodelet::Nodelet {
   ~SeparationMonitorNodelet() override {
     timer_.stop();
     joint_sub_.shutdown();
+    reset_srv_.shutdown();
+    clear_bbx_srv_.shutdown();
     for (Camera& c : cameras_) c.sub.shutdown();
   }
 
   void onInit() override {
+    try {
+      initialize();
+    } catch (const std::exception& e) {
+      // The manager says only "Failed to load nodelet": the cause goes to the log first.
+      NODELET_FATAL("rs4: %s", e.what());
+      throw;
+    }
+  }
+
+  void initialize() {
     ros::NodeHandle& nh = getNodeHandle();
-    const ros::NodeHandle& pnh = getPrivateNodeHandle();
+    ros::NodeHandle& pnh = getPrivateNodeHandle();
     const rossini_core::CellDescription cell =
         rossini_core::loadCell(requiredParam<std::string>(pnh, "cell_file"), descriptionDir(pnh));
     params_ = readParameters(pnh, cell);
@@ -129,6 +144,8 @@ class SeparationMonitorNodelet : public nodelet::Nodelet {
               [this, i](const sensor_msgs::PointCloud2::ConstPtr& msg) { onCloud(i, msg); }));
     }
     joint_sub_ = nh.subscribe(rossini_ros::topics::kJointStates, 20, &SeparationMonitorNodelet::onJointState, this);
+    reset_srv_ = pnh.advertiseService("reset", &SeparationMonitorNodelet::onReset, this);
+    clear_bbx_srv_ = pnh.advertiseService("clear_bbx", &SeparationMonitorNodelet::onClearBbx, this);
 
     updater_ = std::make_unique<diagnostic_updater::Updater>(nh, pnh, getName());
     updater_->setHardwareID("rs4");
@@ -162,6 +179,41 @@ class SeparationMonitorNodelet : public nodelet::Nodelet {
                    params_.background_file.c_str(), file->second.frames);
     } catch (const std::exception& e) {
       NODELET_ERROR("rs4: %s: %s; learning the background again", params_.background_file.c_str(), e.what());
+    }
+  }
+
+  /// ~reset (octomap_server's): forget the background and learn it again from the next background_frames updates.
+  /// Until then RS4 stops the robot (valid = false, stop = true); the cell must be empty meanwhile. The background file
+  /// is removed so that a restart does not take over the background this call forgot.
+  bool onReset(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    monitor_->resetBackground();
+    background_saved_ = false;
+    if (!params_.background_file.empty()) std::remove(params_.background_file.c_str());
+    const std::string why = "background reset by " + reset_srv_.getService() + ": learning it from the next " +
+                            std::to_string(params_.monitor.background_frames) + " frames (the cell must be empty)";
+    NODELET_WARN("rs4: %s", why.c_str());
+    publishFailSafe(why);
+    return true;
+  }
+
+  /// ~clear_bbx (octomap_server's, octomap_msgs' fields): forget the learned background in a box of the cell frame.
+  /// A refused box (not finite, min > max, the background still being learned) fails the call, naming why.
+  bool onClearBbx(rossini_msgs::BoundingBoxQuery::Request& req, rossini_msgs::BoundingBoxQuery::Response&) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const Vec3 min(req.min.x, req.min.y, req.min.z), max(req.max.x, req.max.y, req.max.z);
+    try {
+      const std::size_t cleared = monitor_->clearBackground(min, max);
+      NODELET_WARN(
+          "rs4: %s: %zu voxels of the box [%.3f %.3f %.3f] - [%.3f %.3f %.3f] m in %s are no longer background",
+          clear_bbx_srv_.getService().c_str(), cleared, min.x(), min.y(), min.z(), max.x(), max.y(), max.z(),
+          frame_.c_str());
+      background_saved_ = false;  // the file gets the cleared background: a restart keeps it
+      saveBackground();
+      return true;
+    } catch (const std::exception& e) {
+      NODELET_ERROR("rs4: %s refused: %s", clear_bbx_srv_.getService().c_str(), e.what());
+      return false;
     }
   }
 
@@ -566,6 +618,7 @@ class SeparationMonitorNodelet : public nodelet::Nodelet {
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   ros::Publisher separation_pub_, stop_pub_, voxels_pub_, human_pub_, markers_pub_;
   ros::Subscriber joint_sub_;
+  ros::ServiceServer reset_srv_, clear_bbx_srv_;
   ros::Timer timer_;
   std::unique_ptr<diagnostic_updater::Updater> updater_;
   std::optional<bool> stop_state_;

@@ -77,6 +77,16 @@ class DepthCameraNodelet : public nodelet::Nodelet {
   };
 
   void onInit() override {
+    try {
+      initialize();
+    } catch (const std::exception& e) {
+      // The manager says only "Failed to load nodelet": the cause goes to the log first.
+      NODELET_FATAL("depth camera: %s", e.what());
+      throw;
+    }
+  }
+
+  void initialize() {
     ros::NodeHandle& nh = getNodeHandle();
     const ros::NodeHandle& pnh = getPrivateNodeHandle();
     params_ = readParameters(pnh);
