@@ -4,11 +4,15 @@
 
 namespace rossini_core {
 
-DescriptionError::DescriptionError(const std::string& file, const std::string& key, const std::string& reason)
-    : std::runtime_error(file + ": " + (key.empty() ? "" : key + ": ") + reason),
+DescriptionError::DescriptionError(const std::string& file, const std::string& key, const std::string& reason, int line,
+                                   int column)
+    : std::runtime_error(file + (line > 0 ? ":" + std::to_string(line) + ":" + std::to_string(column) : std::string()) +
+                         ": " + (key.empty() ? "" : key + ": ") + reason),
       file_(file),
       key_(key),
-      reason_(reason) {}
+      reason_(reason),
+      line_(line),
+      column_(column) {}
 
 Field loadYamlFile(const std::string& path) {
   if (!std::filesystem::exists(path)) throw DescriptionError(path, "", "file does not exist");

@@ -20,16 +20,21 @@
 
 namespace rossini_core {
 
-/// A validation error naming the file, the key (a path like `tasks[3].goals[0]`) and the reason.
+/// A validation error naming the file, the line and column where the YAML node starts (when known, 1-based), the key
+/// (a path like `tasks[3].goals[0]`) and the reason: "<file>:<line>:<column>: <key>: <reason>", as compilers write.
 class DescriptionError : public std::runtime_error {
  public:
-  DescriptionError(const std::string& file, const std::string& key, const std::string& reason);
+  DescriptionError(const std::string& file, const std::string& key, const std::string& reason, int line = 0,
+                   int column = 0);
   const std::string& file() const { return file_; }
   const std::string& key() const { return key_; }
   const std::string& reason() const { return reason_; }
+  int line() const { return line_; }  ///< 0: unknown
+  int column() const { return column_; }
 
  private:
   std::string file_, key_, reason_;
+  int line_, column_;
 };
 
 /// A YAML node together with the file and the key path that led to it, so that every error names both.
@@ -38,7 +43,7 @@ class Field {
   Field(YAML::Node node, std::string file, std::string key)
       : node_(std::move(node)), file_(std::move(file)), key_(std::move(key)) {}
 
-  [[noreturn]] void fail(const std::string& reason) const { throw DescriptionError(file_, key_, reason); }
+  [[noreturn]] void fail(const std::string& reason) const { failAt(node_, key_, reason); }
   const std::string& key() const { return key_; }
   const std::string& file() const { return file_; }
   bool isNull() const { return !node_ || node_.IsNull(); }
@@ -47,7 +52,7 @@ class Field {
   Field operator[](const std::string& name) const {
     requireMap();
     const YAML::Node child = node_[name];
-    if (!child) throw DescriptionError(file_, join(name), "missing required key");
+    if (!child) failAt(node_, join(name), "missing required key");
     return Field(child, file_, join(name));
   }
   bool has(const std::string& name) const { return node_.IsMap() && node_[name]; }
@@ -64,7 +69,7 @@ class Field {
       if (std::find_if(allowed.begin(), allowed.end(), [&](const char* a) { return k == a; }) == allowed.end()) {
         std::string list;
         for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
-        throw DescriptionError(file_, join(k), "unknown key (allowed: " + list + ")");
+        failAt(kv.first, join(k), "unknown key (allowed: " + list + ")");
       }
     }
   }
@@ -145,6 +150,18 @@ class Field {
   }
 
  private:
+  /// Throws the error at `where`'s line and column.
+  [[noreturn]] void failAt(const YAML::Node& where, const std::string& key, const std::string& reason) const {
+    int line = 0, column = 0;
+    if (where.IsDefined()) {
+      const YAML::Mark mark = where.Mark();
+      if (!mark.is_null()) {
+        line = mark.line + 1;
+        column = mark.column + 1;
+      }
+    }
+    throw DescriptionError(file_, key, reason, line, column);
+  }
   void requireMap() const {
     if (!node_.IsMap()) fail("expected a mapping");
   }
