@@ -120,9 +120,7 @@
     </include>
   </group>
   <node if="$(arg ground_truth_check)" pkg="rossini_execution" type="ground_truth_monitor" name="ground_truth_monitor" output="screen">
-    <!-- the execution layer's parameter files: the monitor takes ssm_preset and ssm_reaction_time from them -->
-    <rosparam command="load" file="$(find rossini_execution)/config/execution.yaml"/>
-    <rosparam if="$(eval execution_overrides != '')" command="load" file="$(arg execution_overrides)"/>
+    <!-- the ISO/TS 15066 values: the cell file's safety section, as the execution layer's -->
     <param name="cell_file" value="$(arg cell_file)"/>
     <param name="robot" value="$(arg robot)"/>
     <param name="out" value="$(arg out)/ground_truth.json"/>

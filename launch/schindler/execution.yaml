@@ -1,10 +1,8 @@
 # Execution-layer parameters for the Schindler use case (override rossini_execution/config/execution.yaml).
 # Thesis 4.3.3: the SUPSI arm has no velocity interface, "the desired velocities computed by the flexible execution
 # layer are integrated and the robot is position controlled at T_r = 20 ms" (eq. 3.20: q_ref = q + qdot T_r).
-# The ISO/TS 15066 rows then use T_r = 20 ms (rossini_core::ssmForCommandPeriod raises Table 4.3's 2 ms);
-# ground_truth_monitor reads this file too.
+# The ISO/TS 15066 rows then use T_r = 20 ms (rossini_description/cells/schindler.yaml, safety.reaction_time).
 rate: 50.0               # [Hz] one position set-point every T_r = 20 ms
-ssm_reaction_time: 0.02  # [s] the arm reacts to a new limit with the next set-point
 control_interface: position
 give_up_timeout: 10.0    # [s] then the task fails (no rescheduling here: the scheduler runs the baseline)
 speed_scale: 0.5         # nominal trajectories at half the joint speed limits (collaborative operation)

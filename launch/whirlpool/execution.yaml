@@ -1,9 +1,8 @@
 # Execution-layer parameters for the Whirlpool use case (override rossini_execution/config/execution.yaml).
 # Thesis 4.3.3: "Since no velocity interface is available, the robot is position controlled at T_r = 100 ms
 # integrating the desired velocities computed by the flexible execution layer" (eq. 3.20: q_ref = q + qdot T_r).
-# The ISO/TS 15066 rows then use T_r = 100 ms (ssm_reaction_time); ground_truth_monitor reads this file too.
+# The ISO/TS 15066 rows then use T_r = 100 ms (rossini_description/cells/whirlpool.yaml, safety.reaction_time).
 rate: 10.0               # [Hz] one position set-point every T_r = 100 ms
-ssm_reaction_time: 0.1   # [s] the arm reacts to a new limit with the next set-point
 control_interface: position
 give_up_timeout: 10.0    # [s] then the task fails (no rescheduling here: the scheduler runs the baseline)
 speed_scale: 0.5         # nominal trajectories at half the joint speed limits (collaborative operation)

@@ -21,6 +21,14 @@ cell:
   frame: world
   bounds: {min: [-1.6, -1.6, 0.0], max: [1.6, 1.4, 2.6]}   # [m] RS4 voxel map extent (assumed)
 
+safety:   # ISO/TS 15066 speed and separation monitoring (eq. 3.4), read by RS4, execution, planners and checks.
+#   Source: Table 4.3 (the UR10e of the lab, section 4.3.1).
+  max_deceleration: 3.71            # [m/s^2] a_max, absolute value
+  reaction_time: 0.002              # [s] T_r
+  intrusion_distance: 0.21          # [m] C
+  human_position_uncertainty: 0.0   # [m] Z_d
+  robot_position_uncertainty: 0.01  # [m] Z_r
+
 robots:
   - name: arm
     model: ur10e

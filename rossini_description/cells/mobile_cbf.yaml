@@ -21,6 +21,14 @@ cell:
   frame: world
   bounds: {min: [-1.5, -3.5, 0.0], max: [7.5, 3.5, 3.0]}   # [m] (assumed)
 
+safety:   # ISO/TS 15066 speed and separation monitoring (eq. 3.4), read by RS4, execution, planners and checks.
+#   Source: Table 4.3 (the UR10e on the base; chapter 6 gives no other values).
+  max_deceleration: 3.71            # [m/s^2] a_max, absolute value
+  reaction_time: 0.002              # [s] T_r
+  intrusion_distance: 0.21          # [m] C
+  human_position_uncertainty: 0.0   # [m] Z_d
+  robot_position_uncertainty: 0.01  # [m] Z_r
+
 robots:
   - name: arm
     model: mir100_ur10e

@@ -18,6 +18,16 @@ cell:
   frame: world
   bounds: {min: [-3.0, -2.0, 0.0], max: [1.6, 2.0, 2.6]}   # [m] (assumed)
 
+safety:   # ISO/TS 15066 speed and separation monitoring (eq. 3.4), read by RS4, execution, planners and checks.
+#   Source: the PRBT of section 3.5, which gives none: a = 1.54 m/s^2 is the flange's deceleration when joint 1
+#   brakes at its 3.49 rad/s^2 limit, 0.44 m from the axis in the q_i <-> q_f sweep; T_r = 50 ms, its 20 Hz set-point
+#   period; C, Z_d, Z_r of Table 4.3.
+  max_deceleration: 1.54            # [m/s^2] a_max, absolute value
+  reaction_time: 0.05               # [s] T_r
+  intrusion_distance: 0.21          # [m] C
+  human_position_uncertainty: 0.0   # [m] Z_d
+  robot_position_uncertainty: 0.01  # [m] Z_r
+
 robots:
   - name: arm
     model: prbt

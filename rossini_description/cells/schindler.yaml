@@ -29,6 +29,15 @@ cell:
   frame: world
   bounds: {min: [-1.6, -1.6, 0.0], max: [1.6, 1.4, 2.6]}   # [m] (assumed)
 
+safety:   # ISO/TS 15066 speed and separation monitoring (eq. 3.4), read by RS4, execution, planners and checks.
+#   Source: Table 4.3's a_max, C, Z_d, Z_r (the thesis gives no values for the SUPSI arm) with T_r = 20 ms: the arm is
+#   position controlled and reacts to a new limit with its next set-point (section 4.3.3).
+  max_deceleration: 3.71            # [m/s^2] a_max, absolute value
+  reaction_time: 0.02               # [s] T_r
+  intrusion_distance: 0.21          # [m] C
+  human_position_uncertainty: 0.0   # [m] Z_d
+  robot_position_uncertainty: 0.01  # [m] Z_r
+
 robots:
   - name: arm
     model: ur10e

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -158,9 +160,33 @@ TEST(Cells, EveryCellLoads) {
       EXPECT_GE(c.cameras.size(), 2u);
       EXPECT_FALSE(c.areas.empty());
       EXPECT_FALSE(c.tasks.empty());
+      EXPECT_TRUE(c.safety.has_value()) << "every cell here runs with RS4 or the execution layer";
     } catch (const std::exception& e) {
       ADD_FAILURE() << e.what();
     }
+  }
+}
+
+// The ISO/TS 15066 values of each cell (its safety section, the one source for RS4, execution and the checks): the
+// thesis' Table 4.3 where it gives them; the presets they replaced elsewhere, T_r raised to the set-point period of
+// the position-controlled arms of section 4.3.3 (20 ms Schindler, 100 ms Whirlpool).
+TEST(Cells, SafetyValuesAreTable43OrTheRobotsOwn) {
+  const auto table4_3 = rossini_core::ssmPreset("table4_3"), prbt = rossini_core::ssmPreset("prbt_sec3_5");
+  const std::map<std::string, std::pair<rossini_core::SsmParameters, double>> expected = {
+      {"lab", {table4_3, 0.002}},     {"lab_ch2", {table4_3, 0.002}},    {"datalogic", {table4_3, 0.002}},
+      {"ima", {table4_3, 0.002}},     {"mobile_cbf", {table4_3, 0.002}}, {"mobile_predictable", {table4_3, 0.002}},
+      {"whirlpool", {table4_3, 0.1}}, {"schindler", {table4_3, 0.02}},   {"prbt_bench", {prbt, 0.05}}};
+  for (const auto& name : stems("cells", ".yaml")) {
+    SCOPED_TRACE(name);
+    const auto it = expected.find(name);
+    ASSERT_NE(it, expected.end()) << "a new cell: give its expected safety values here";
+    const auto c = rossini_core::loadCell(kDir + "/cells/" + name + ".yaml", kDir);
+    const rossini_core::SsmParameters& s = c.requireSafety("the test");
+    EXPECT_DOUBLE_EQ(s.max_deceleration, it->second.first.max_deceleration);
+    EXPECT_DOUBLE_EQ(s.reaction_time, it->second.second);
+    EXPECT_DOUBLE_EQ(s.intrusion_distance, it->second.first.intrusion_distance);
+    EXPECT_DOUBLE_EQ(s.human_position_uncertainty, it->second.first.human_position_uncertainty);
+    EXPECT_DOUBLE_EQ(s.robot_position_uncertainty, it->second.first.robot_position_uncertainty);
   }
 }
 

@@ -1,7 +1,7 @@
 # Default parameters of rossini_execution/ExecutionNodelet (README.md explains each). cell_file and robot
 # come from the launch file.
-ssm_preset: table4_3        # rossini_core::ssmPreset: Table 4.3 (a = 3.71 m/s^2, T_r = 2 ms, C = 0.21 m, Z_r = 0.01 m)
-# ssm_reaction_time: 0.0    # [s] > 0: the ISO rows' T_r is at least this (launch/schindler/execution.yaml: 0.02)
+# The ISO/TS 15066 values (a_max, T_r, C, Z_d, Z_r) are the cell file's `safety` section, shared with RS4 and the
+# ground-truth check (rossini_description/cells/<cell>.yaml).
 alpha_min: 0.2              # eq. 3.21
 input_timeout: 0.1          # [s] joint states, RS4 separation and human shells older than this: alpha = 0
 use_separation: true        # require RS4 (delta_s, stop)

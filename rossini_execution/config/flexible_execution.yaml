@@ -1,10 +1,9 @@
 # Parameters of the execution nodelet for the section 3.5 experiment (launch/flexible_execution.launch),
 # loaded over config/execution.yaml. README.md "Section 3.5 experiment" explains each work-around.
 use_separation: false   # RS4 is not run in this experiment (see the launch file): delta_s = 1, no RS4 stop
-# The PRBT's own stopping performance (rossini_core::ssmPreset): a = 1.54 m/s^2 at the flange, T_r = 50 ms.
-# Table 4.3 is the UR10e's (a = 3.71 m/s^2, T_r = 2 ms): with it the rows of (3.16) bind only inside the
-# protective distance, and the approach run shows no scaling.
-ssm_preset: prbt_sec3_5
+# The ISO/TS 15066 values are the PRBT's own stopping performance, in rossini_description/cells/prbt_bench.yaml
+# (a = 1.54 m/s^2 at the flange, T_r = 50 ms). Table 4.3 is the UR10e's (a = 3.71 m/s^2, T_r = 2 ms): with it the
+# rows of (3.16) bind only inside the protective distance, and the approach run shows no scaling.
 # As in section 3.5, the horizon check (Alg. 4) replans when the path would collide with the human; that the
 # robot merely comes too close is left to the scaling and to beta (eq. 3.21). New plans still keep
 # human_clearance (0.21 m) from him, out of the protective distance. With horizon_clearance = human_clearance

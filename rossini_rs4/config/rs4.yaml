@@ -9,7 +9,7 @@ background_dilation: 2      # [voxels] dilation of the learned background (depth
 frozen_frames: 3            # identical clouds in a row with new stamps that make a camera frozen (not fused); 0: off
 speed_time_constant: 0.2    # [s] human speed filter
 reference_robot_speed: 1.0  # [m/s] delta_s = min(1, v_max / reference_robot_speed)
-ssm_preset: table4_3        # rossini_core::ssmPreset: table4_3 | fig3_2 | prbt_sec3_5
+# The ISO/TS 15066 values (a_max, T_r, C, Z_d, Z_r) are the cell file's `safety` section, shared with execution.
 octree_free_space: false    # also store the observed free voxels in the OcTree
 # watchdog_time: 0.083      # [s] default: two frame periods of the slowest camera
 # cameras: [cam_nw, cam_ne] # default: every camera of the cell

@@ -1,6 +1,7 @@
 /// rostest (load_failures.test): a nodelet whose onInit fails names the cause in the log, where the nodelet manager
 /// itself says only that the load failed. The test loads RS4 and the simulated depth camera into a manager with a
-/// camera the cell does not have and a cell file that does not exist, and waits for the FATAL line on /rosout.
+/// camera the cell does not have, a cell file that does not exist, a retired safety parameter and a cell without
+/// safety values, and waits for the FATAL line on /rosout.
 #include <nodelet/NodeletLoad.h>
 #include <ros/ros.h>
 #include <rosgraph_msgs/Log.h>
@@ -84,6 +85,19 @@ TEST_F(LoadFailures, Rs4NamesTheUnknownCamera) {
 TEST_F(LoadFailures, Rs4NamesTheMissingCellFile) {
   EXPECT_FALSE(load("/rs4_missing_cell", "rossini_rs4/SeparationMonitorNodelet"));
   EXPECT_TRUE(logged({"rs4", "/nonexistent/rossini/cell.yaml"})) << "errors:" << errors();
+}
+
+// The ISO/TS 15066 values are the cell file's: an ssm_preset of an older launch is refused, not ignored, and a cell
+// without them is refused, naming the file.
+TEST_F(LoadFailures, Rs4RefusesARetiredSafetyParameter) {
+  EXPECT_FALSE(load("/rs4_retired_preset", "rossini_rs4/SeparationMonitorNodelet"));
+  EXPECT_TRUE(logged({"rs4", "/rs4_retired_preset/ssm_preset is no longer read", "'safety' section", "lab.yaml"}))
+      << "errors:" << errors();
+}
+
+TEST_F(LoadFailures, Rs4RefusesACellWithoutSafetyValues) {
+  EXPECT_FALSE(load("/rs4_no_safety", "rossini_rs4/SeparationMonitorNodelet"));
+  EXPECT_TRUE(logged({"rs4", "sim_test_cell.yaml", "no 'safety' section", "RS4 needs"})) << "errors:" << errors();
 }
 
 TEST_F(LoadFailures, TheDepthCameraNamesTheUnknownCamera) {

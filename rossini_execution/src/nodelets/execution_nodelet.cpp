@@ -81,13 +81,10 @@ class ExecutionNodelet : public nodelet::Nodelet {
     bool command_when_idle = true;
     /// ids of the cell's static geometry to leave out (Table 6.1 without section 6.1.4's obstacles)
     std::vector<std::string> ignore_static_geometry;
-    double rate = 0.0;  ///< [Hz] control rate, T_r = 1 / rate; <= 0: the model's control.rate
-    std::string ssm_preset = "table4_3";
-    double ssm_reaction_time =
-        0.0;                     ///< [s] > 0: the ISO rows' T_r is at least this (ssmForCommandPeriod); 0: the preset's
-    double horizon_rate = 20.0;  ///< [Hz] Alg. 4 horizon checks
-    double speed_scale = 1.0;    ///< nominal trajectories use this fraction of the joint velocity limits
-    ExecutionControllerOptions controller;  ///< limits and ssm are filled from the robot model and ssm_preset
+    double rate = 0.0;                      ///< [Hz] control rate, T_r = 1 / rate; <= 0: the model's control.rate
+    double horizon_rate = 20.0;             ///< [Hz] Alg. 4 horizon checks
+    double speed_scale = 1.0;               ///< nominal trajectories use this fraction of the joint velocity limits
+    ExecutionControllerOptions controller;  ///< limits and ssm are filled from the robot model and the cell
     MotionSupervisorOptions supervisor;     ///< joint limits are filled from the robot model
     TaskExecutionOptions task;
   };
@@ -148,15 +145,13 @@ class ExecutionNodelet : public nodelet::Nodelet {
     co.limits.qdd_max = box.acceleration;
     co.limits.qdd_min = -co.limits.qdd_max;
     co.limits.T_r = 1.0 / rate;
-    co.ssm = rossini_core::ssmPreset(params_.ssm_preset);
-    if (params_.ssm_reaction_time > 0.0) co.ssm = rossini_core::ssmForCommandPeriod(co.ssm, params_.ssm_reaction_time);
     // A base that holds each command for its own period reacts no sooner than that (robots/<model>.yaml).
-    co.ssm = rossini_core::ssmForBase(co.ssm, model_);
+    co.ssm = rossini_core::ssmForBase(cell_.requireSafety("the execution layer"), model_);
     if (co.ssm.reaction_time < co.limits.T_r)
       NODELET_WARN(
-          "execution %s: the ISO rows' reaction time T_r = %.3f s (ssm_preset %s) is shorter than the command "
-          "period %.3f s; set ssm_reaction_time to the robot's real reaction time",
-          params_.robot.c_str(), co.ssm.reaction_time, params_.ssm_preset.c_str(), co.limits.T_r);
+          "execution %s: the ISO rows' reaction time T_r = %.3f s (%s, safety.reaction_time) is shorter than the "
+          "command period %.3f s; set it to the robot's real reaction time",
+          params_.robot.c_str(), co.ssm.reaction_time, cell_.file.c_str(), co.limits.T_r);
     MotionSupervisorOptions& so = params_.supervisor;
     so.dynamic.qd_max = co.limits.qd_max * params_.speed_scale;
     so.dynamic.qdd_max = co.limits.qdd_max;
@@ -203,12 +198,13 @@ class ExecutionNodelet : public nodelet::Nodelet {
         nh, rossini_ros::topics::kFollowJointTrajectoryAction,
         [this](const rossini_control_msgs::FollowJointTrajectoryGoalConstPtr& goal) { followTrajectory(goal); }, false);
     trajectory_server_->start();
+    const rossini_core::SsmParameters& ssm = controller_->options().ssm;
     NODELET_INFO(
-        "execution %s: %s (%zu joints), %s commands on %s at %.0f Hz, SSM %s with T_r %.3f s, alpha_min %.2f, beta %s, "
-        "RS4 %s, shells %s",
+        "execution %s: %s (%zu joints), %s commands on %s at %.0f Hz, SSM of the cell (a_max %.2f m/s^2, T_r %.3f s, "
+        "C + Z_d + Z_r %.3f m), alpha_min %.2f, beta %s, RS4 %s, shells %s",
         params_.robot.c_str(), model_.model.c_str(), joint_names_.size(), params_.control_interface.c_str(),
-        command_pub_.getTopic().c_str(), 1.0 / controller_->options().limits.T_r, params_.ssm_preset.c_str(),
-        controller_->options().ssm.reaction_time, params_.controller.limits.alpha_min,
+        command_pub_.getTopic().c_str(), 1.0 / controller_->options().limits.T_r, ssm.max_deceleration,
+        ssm.reaction_time, ssm.constantTerms(), params_.controller.limits.alpha_min,
         params_.supervisor.beta_enabled ? "on" : "off", params_.controller.use_separation ? "required" : "off",
         params_.controller.use_shells ? "required" : "off");
   }
@@ -225,10 +221,8 @@ class ExecutionNodelet : public nodelet::Nodelet {
     p.command_when_idle = optionalParam(pnh, "command_when_idle", p.command_when_idle);
     p.ignore_static_geometry = optionalParam(pnh, "ignore_static_geometry", p.ignore_static_geometry);
     p.rate = optionalParam(pnh, "rate", p.rate);
-    p.ssm_preset = optionalParam(pnh, "ssm_preset", p.ssm_preset);
-    p.ssm_reaction_time = optionalParam(pnh, "ssm_reaction_time", p.ssm_reaction_time);
-    if (!(p.ssm_reaction_time >= 0.0))
-      throw std::runtime_error("parameter " + pnh.resolveName("ssm_reaction_time") + " must be >= 0 s");
+    for (const char* retired : {"ssm_preset", "ssm_reaction_time"})
+      rossini_ros::refuseRetiredParam(pnh, retired, rossini_ros::safetyValuesInCell(p.cell_file));
     p.horizon_rate = optionalParam(pnh, "horizon_rate", p.horizon_rate);
     p.speed_scale = optionalParam(pnh, "speed_scale", p.speed_scale);
     if (!(p.horizon_rate > 0.0))

@@ -4,8 +4,8 @@
 // nearest in time, moved by their velocity to the cycle's stamp, and the command the cycle sent, and checks every
 // link of the robot. A cycle whose joint state or ground truth has not arrived 0.2 s (sim) later is counted as
 // unchecked. Writes the tally as JSON to ~out every 2 s and at shutdown.
-// Parameters: ~cell_file, ~robot (required), ~description_dir, ~ssm_preset (default table4_3), ~ssm_reaction_time
-// (the execution layer's: T_r at least this [s]; 0: the preset's), ~out (required).
+// Parameters: ~cell_file, ~robot, ~out (required), ~description_dir. The ISO/TS 15066 values are the cell file's
+// `safety` section, as the execution layer's.
 #include "rossini_execution/ground_truth_check.h"
 
 #include <ros/ros.h>
@@ -41,17 +41,16 @@ class GroundTruthMonitor {
     robot_ = requiredParam<std::string>(pnh, "robot");
     out_ = requiredParam<std::string>(pnh, "out");
     const auto description_dir = rossini_ros::packagePathParam(pnh, "description_dir", "rossini_description");
-    const auto preset = optionalParam<std::string>(pnh, "ssm_preset", "table4_3");
+    for (const char* retired : {"ssm_preset", "ssm_reaction_time"})
+      rossini_ros::refuseRetiredParam(pnh, retired, rossini_ros::safetyValuesInCell(cell_file));
     const auto cell = rossini_core::loadCell(cell_file, description_dir);
     const auto& instance = cell.robot(robot_);
     const auto model = rossini_core::loadRobotModel(description_dir, instance.model);
     auto chain = model.chain();
     joint_names_ = chain.jointNames();
-    // The execution layer's T_r (ssm_reaction_time, from the same parameter files: launch/rossini.launch loads them
-    // here).
-    const double reaction_time = optionalParam(pnh, "ssm_reaction_time", 0.0);
-    rossini_core::SsmParameters ssm = rossini_core::ssmPreset(preset);
-    if (reaction_time > 0.0) ssm = rossini_core::ssmForCommandPeriod(ssm, reaction_time);
+    // The execution layer's values by the execution layer's rule: the cell's, T_r at least a slow base's period.
+    const rossini_core::SsmParameters ssm =
+        rossini_core::ssmForBase(cell.requireSafety("the ground-truth check"), model);
     check_ = std::make_unique<GroundTruthCheck>(std::move(chain), instance.base_pose.isometry(), ssm);
     // The zones the robot may never enter: the cell's human_only areas.
     std::vector<rossini_execution::ForbiddenZone> zones;
@@ -63,8 +62,8 @@ class GroundTruthMonitor {
     human_sub_ = nh.subscribe(rossini_ros::topics::kGroundTruthHuman, 50, &GroundTruthMonitor::onHuman, this);
     scaling_sub_ = nh.subscribe(rossini_ros::topics::kScalingState, 500, &GroundTruthMonitor::onScaling, this);
     timer_ = nh.createWallTimer(ros::WallDuration(2.0), [this](const ros::WallTimerEvent&) { write(); });
-    ROS_INFO("ground_truth_monitor: robot %s, eq. 3.14 with ssm preset %s and T_r %.3f s, tally in %s", robot_.c_str(),
-             preset.c_str(), ssm.reaction_time, out_.c_str());
+    ROS_INFO("ground_truth_monitor: robot %s, eq. 3.14 with the cell's a_max %.2f m/s^2 and T_r %.3f s, tally in %s",
+             robot_.c_str(), ssm.max_deceleration, ssm.reaction_time, out_.c_str());
   }
   ~GroundTruthMonitor() { write(); }
 

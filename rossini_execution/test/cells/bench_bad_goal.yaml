@@ -6,6 +6,14 @@ cell:
   description: "execution_inputs.test: goals in collision, unknown and robot-incapable tasks"
   frame: world
   bounds: {min: [-1.6, -1.6, 0.0], max: [1.6, 1.6, 2.6]}
+safety:   # ISO/TS 15066 speed and separation monitoring (eq. 3.4), read by RS4, execution, planners and checks.
+#   Source: Table 4.3.
+  max_deceleration: 3.71            # [m/s^2] a_max, absolute value
+  reaction_time: 0.002              # [s] T_r
+  intrusion_distance: 0.21          # [m] C
+  human_position_uncertainty: 0.0   # [m] Z_d
+  robot_position_uncertainty: 0.01  # [m] Z_r
+
 robots:
   - name: arm
     model: ur10e

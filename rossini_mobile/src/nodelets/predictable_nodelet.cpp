@@ -62,8 +62,7 @@ class PredictableNodelet : public nodelet::Nodelet {
     double low_level_gain = 5.0;      ///< [1/s] K_l of (6.12) (K_l period < 1)
     double input_timeout = 0.1;       ///< [s] capsules older than this (sim time): stop
     double goal_tolerance = 0.01;     ///< [rad | m] max joint error at the goal
-    std::string ssm_preset = "table4_3";
-    PredictableOptions optimizer;  ///< period from the model's control rate unless ~period is set
+    PredictableOptions optimizer;     ///< period from the model's control rate unless ~period is set
   };
 
   void onInit() override {
@@ -82,7 +81,7 @@ class PredictableNodelet : public nodelet::Nodelet {
           rossini_core::loadRobotModel(params_.description_dir, instance.model));
       if (!pnh.hasParam("period")) params_.optimizer.period = 1.0 / model_->control_rate;
       // A base that holds each command for its own period reacts no sooner than that (robots/<model>.yaml).
-      params_.optimizer.ssm = rossini_core::ssmForBase(params_.optimizer.ssm, *model_);
+      params_.optimizer.ssm = rossini_core::ssmForBase(cell.requireSafety("the predictable planner"), *model_);
       params_.optimizer.cube_horizon = std::max(params_.optimizer.cube_horizon, params_.optimizer.period);
       params_.optimizer.validate();
       if (!(params_.low_level_gain >= 0.0 && params_.low_level_gain * params_.optimizer.period < 1.0))
@@ -142,7 +141,7 @@ class PredictableNodelet : public nodelet::Nodelet {
     p.low_level_gain = optionalParam(pnh, "low_level_gain", p.low_level_gain);
     p.input_timeout = optionalParam(pnh, "input_timeout", p.input_timeout);
     p.goal_tolerance = optionalParam(pnh, "goal_tolerance", p.goal_tolerance);
-    p.ssm_preset = optionalParam(pnh, "ssm_preset", p.ssm_preset);
+    rossini_ros::refuseRetiredParam(pnh, "ssm_preset", rossini_ros::safetyValuesInCell(p.cell_file));
     PredictableOptions& o = p.optimizer;
     o.period = optionalParam(pnh, "period", o.period);
     o.position_gain = optionalParam(pnh, "position_gain", o.position_gain);
@@ -151,7 +150,6 @@ class PredictableNodelet : public nodelet::Nodelet {
     o.cube_horizon = optionalParam(pnh, "cube_horizon", o.cube_horizon);
     o.max_qp_solves = optionalParam(pnh, "max_qp_solves", o.max_qp_solves);
     try {
-      o.ssm = rossini_core::ssmPreset(p.ssm_preset);
       o.validate();
       CubeTubeOptions t = p.tubes;
       t.max_edge = p.lambda_h;

@@ -64,15 +64,14 @@ geometry_msgs::Point toPoint(const Vec3& v) {
 class SeparationMonitorNodelet : public nodelet::Nodelet {
  public:
   struct Params {
-    std::string cell_file;                ///< required
-    std::string description_dir;          ///< default: the rossini_description package
-    std::string robot;                    ///< robot instance; default: the cell's first robot
-    std::vector<std::string> cameras;     ///< default: every camera of the cell
-    double watchdog_time = -1.0;          ///< [s] < 0: two frame periods of the slowest camera
-    double max_cloud_age = -1.0;          ///< [s] a latest cloud taken longer ago is stale; < 0: watchdog + 1 period
-    std::string background_file;          ///< kept across a restart in the same launch (/run_id); empty: none
-    std::string ssm_preset = "table4_3";  ///< rossini_core::ssmPreset name
-    MonitorParams monitor;                ///< resolution, ranges, decay, padding, clusters, background, ...
+    std::string cell_file;             ///< required
+    std::string description_dir;       ///< default: the rossini_description package
+    std::string robot;                 ///< robot instance; default: the cell's first robot
+    std::vector<std::string> cameras;  ///< default: every camera of the cell
+    double watchdog_time = -1.0;       ///< [s] < 0: two frame periods of the slowest camera
+    double max_cloud_age = -1.0;       ///< [s] a latest cloud taken longer ago is stale; < 0: watchdog + 1 period
+    std::string background_file;       ///< kept across a restart in the same launch (/run_id); empty: none
+    MonitorParams monitor;             ///< resolution, ranges, decay, padding, clusters, background, ...
   };
 
  private:
@@ -115,6 +114,7 @@ class SeparationMonitorNodelet : public nodelet::Nodelet {
     frame_ = cell.frame;
     const rossini_core::RobotInstance& instance = cell.robot(params_.robot);
     const rossini_core::RobotModel model = rossini_core::loadRobotModel(params_.description_dir, instance.model);
+    params_.monitor.ssm = rossini_core::ssmForBase(params_.monitor.ssm, model);  // as the execution layer's rows
     chain_.emplace(model.chain());
     world_from_root_ = instance.base_pose.isometry();
     q_ = instance.home;
@@ -278,8 +278,8 @@ class SeparationMonitorNodelet : public nodelet::Nodelet {
     m.speed_time_constant = optionalParam(pnh, "speed_time_constant", m.speed_time_constant);
     m.reference_robot_speed = optionalParam(pnh, "reference_robot_speed", m.reference_robot_speed);
     m.octree_free_space = optionalParam(pnh, "octree_free_space", m.octree_free_space);
-    p.ssm_preset = optionalParam(pnh, "ssm_preset", p.ssm_preset);
-    m.ssm = rossini_core::ssmPreset(p.ssm_preset);
+    rossini_ros::refuseRetiredParam(pnh, "ssm_preset", rossini_ros::safetyValuesInCell(p.cell_file));
+    m.ssm = cell.requireSafety("RS4");
     try {
       m.validate();
     } catch (const std::invalid_argument& e) {

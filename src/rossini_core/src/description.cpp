@@ -226,6 +226,14 @@ Eigen::Isometry3d CameraSpec::opticalPose() const {
 
 double CameraSpec::focalLength() const { return (width / 2.0) / std::tan(horizontal_fov / 2.0); }
 
+const SsmParameters& CellDescription::requireSafety(const std::string& who) const {
+  if (!safety)
+    throw std::runtime_error(file + ": no 'safety' section: " + who +
+                             " needs the cell's ISO/TS 15066 values (max_deceleration [m/s^2], reaction_time [s], "
+                             "intrusion_distance, human_position_uncertainty, robot_position_uncertainty [m])");
+  return *safety;
+}
+
 const RobotInstance& CellDescription::robot(const std::string& n) const {
   for (const auto& r : robots)
     if (r.name == n) return r;
@@ -279,9 +287,32 @@ CellDescription withoutStaticGeometry(CellDescription cell, const std::vector<st
   return cell;
 }
 
+namespace {
+
+/// The `safety:` section: every value of eq. 3.4 given, with its unit in the key's documentation (no defaults: a
+/// safety value left out is an error, not a preset).
+SsmParameters loadSafety(const Field& f) {
+  f.allowKeys({"max_deceleration", "reaction_time", "intrusion_distance", "human_position_uncertainty",
+               "robot_position_uncertainty"});
+  SsmParameters p;
+  p.max_deceleration = f["max_deceleration"].positive();                         // [m/s^2], the absolute value of a_max
+  p.reaction_time = f["reaction_time"].nonNegative();                            // [s]
+  p.intrusion_distance = f["intrusion_distance"].nonNegative();                  // C [m]
+  p.human_position_uncertainty = f["human_position_uncertainty"].nonNegative();  // Z_d [m]
+  p.robot_position_uncertainty = f["robot_position_uncertainty"].nonNegative();  // Z_r [m]
+  try {
+    p.validate();
+  } catch (const std::invalid_argument& e) {
+    f.fail(e.what());
+  }
+  return p;
+}
+
+}  // namespace
+
 CellDescription loadCell(const std::string& path, const std::string& description_dir) {
   const Field root = loadYamlFile(path);
-  root.allowKeys({"cell", "robots", "static_geometry", "areas", "cameras", "objects", "tasks"});
+  root.allowKeys({"cell", "safety", "robots", "static_geometry", "areas", "cameras", "objects", "tasks"});
   CellDescription c;
   c.file = path;
 
@@ -297,6 +328,7 @@ CellDescription loadCell(const std::string& path, const std::string& description
   bounds.allowKeys({"min", "max"});
   c.bounds = {bounds["min"].vec3(), bounds["max"].vec3()};
   if (!(c.bounds.min.array() < c.bounds.max.array()).all()) bounds.fail("min must be below max on every axis");
+  if (const auto safety = root.optional("safety")) c.safety = loadSafety(*safety);
 
   // Robots, with their chains for checking configurations.
   std::map<std::string, KinematicChain> chains;

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -40,6 +41,12 @@ const char* kCell = R"(cell:
   description: "test cell"
   frame: world
   bounds: {min: [-2, -2, 0], max: [2, 2, 2]}
+safety:
+  max_deceleration: 3.71
+  reaction_time: 0.002
+  intrusion_distance: 0.21
+  human_position_uncertainty: 0.0
+  robot_position_uncertainty: 0.01
 robots:
   - {name: arm, model: two_link, base_pose: {xyz: [0, 0, 0.8], rpy: [0, 0, 0]}}
 static_geometry:
@@ -118,6 +125,11 @@ TEST_F(DescriptionLoaders, ValidFilesLoad) {
   EXPECT_EQ(c.areasContaining(rossini_core::Vec3(0.5, 0.5, 1.0)), std::vector<std::string>{"1"});
   EXPECT_EQ(c.static_geometry[1].type, rossini_core::GeometrySpec::Type::Cylinder);
   EXPECT_THROW(c.task("9"), std::out_of_range);
+  const rossini_core::SsmParameters table4_3 = rossini_core::ssmPreset("table4_3");
+  ASSERT_TRUE(c.safety.has_value());
+  EXPECT_DOUBLE_EQ(c.requireSafety("the test").max_deceleration, table4_3.max_deceleration);
+  EXPECT_DOUBLE_EQ(c.safety->reaction_time, table4_3.reaction_time);
+  EXPECT_DOUBLE_EQ(c.safety->constantTerms(), table4_3.constantTerms());
   // Removing static geometry by id (Table 6.1 without section 6.1.4's obstacles): unknown or repeated ids refuse.
   const std::string first = c.static_geometry[0].id, second = c.static_geometry[1].id;
   const auto open = rossini_core::withoutStaticGeometry(c, {first});
@@ -158,11 +170,54 @@ TEST_F(DescriptionLoaders, CellErrorsNameTheKeyAndReason) {
        "must be finite"},
       {"type: cylinder, radius: 0.1", "type: cone, radius: 0.1", "static_geometry[1].type", "must be box or cylinder"},
       {"area: 1}\ntasks", "area: 5}\ntasks", "objects[0].area", "area '5' is not defined"},
+      {"reaction_time: 0.002", "reaction_time: -0.1", "safety.reaction_time", "must be >= 0"},
+      {"max_deceleration: 3.71", "max_deceleration: 0", "safety.max_deceleration", "must be > 0"},
+      {"  intrusion_distance: 0.21\n", "", "safety.intrusion_distance", "missing required key"},
+      {"robot_position_uncertainty: 0.01", "robot_position_uncertainty: 0.01\n  stop_time: 0.3", "safety.stop_time",
+       "unknown key"},
   };
   for (const auto& c : cases) {
     const DescriptionError e = cellError(c.from, c.to);
     EXPECT_EQ(e.key(), c.key) << "replacing '" << c.from << "': " << e.what();
     EXPECT_NE(e.reason().find(c.reason), std::string::npos) << "replacing '" << c.from << "': " << e.what();
+  }
+}
+
+// An error names the line and column of the value, as a compiler does: <file>:<line>:<column>: <key>: <reason>.
+TEST_F(DescriptionLoaders, ErrorsNameLineAndColumn) {
+  const DescriptionError e = cellError("reaction_time: 0.002", "reaction_time: -0.1");
+  const std::string text(kCell);
+  const std::size_t at = text.find("reaction_time:");
+  const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
+  const int column =
+      1 + static_cast<int>(at - text.rfind('\n', at) - 1) + static_cast<int>(std::string("reaction_time: ").size());
+  EXPECT_EQ(e.line(), line) << e.what();
+  EXPECT_EQ(e.column(), column) << e.what();
+  EXPECT_EQ(std::string(e.what()).rfind(e.file() + ":" + std::to_string(line) + ":" + std::to_string(column) +
+                                            ": safety.reaction_time: must be >= 0",
+                                        0),
+            0u)
+      << e.what();
+  const DescriptionError unknown = cellError("frame: world", "frame: world\n  colour: red");
+  EXPECT_EQ(unknown.line(), 5) << unknown.what();  // the unknown key's own line
+  EXPECT_EQ(unknown.column(), 3) << unknown.what();
+}
+
+// A cell without a safety section loads (the simulator and the snapshots need none); a layer that needs the ISO/TS
+// 15066 values refuses it, naming the file.
+TEST_F(DescriptionLoaders, ACellWithoutSafetyValuesIsRefusedWhereTheyAreNeeded) {
+  const std::string section =
+      "safety:\n  max_deceleration: 3.71\n  reaction_time: 0.002\n  intrusion_distance: 0.21\n"
+      "  human_position_uncertainty: 0.0\n  robot_position_uncertainty: 0.01\n";
+  const std::string path = cell("unsafe", section, "");
+  const auto c = rossini_core::loadCell(path, dir_.string());
+  EXPECT_FALSE(c.safety.has_value());
+  try {
+    c.requireSafety("RS4");
+    ADD_FAILURE() << "no safety section, and no refusal";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("RS4"), std::string::npos) << e.what();
   }
 }
 

@@ -185,7 +185,13 @@ struct CellDescription {
   std::vector<CameraSpec> cameras;
   std::vector<ObjectSpec> objects;
   std::vector<TaskGoalsSpec> tasks;
+  /// The cell's ISO/TS 15066 speed and separation monitoring values (the `safety:` section, eq. 3.4: a_max, T_r, C,
+  /// Z_d, Z_r with their units): the one source of them for RS4, the execution layer, the planners and the
+  /// ground-truth check. nullopt: the file has no such section (a cell for the simulator or the snapshots only).
+  std::optional<SsmParameters> safety;
 
+  /// `safety`; throws std::runtime_error naming the file when it has none (`who` needs it).
+  const SsmParameters& requireSafety(const std::string& who) const;
   const RobotInstance& robot(const std::string& name) const;  ///< throws std::out_of_range naming it
   const AreaSpec& area(const std::string& id) const;          ///< throws std::out_of_range naming it
   const TaskGoalsSpec& task(const std::string& id) const;     ///< throws std::out_of_range naming it
@@ -195,7 +201,7 @@ struct CellDescription {
 
 /// Loads and validates a cell file. Robot models are loaded from description_dir to check goal vector
 /// lengths and joint limits. Unknown keys, missing keys, duplicate ids, dangling references, points
-/// outside the bounds and out-of-limit goals are errors.
+/// outside the bounds, out-of-limit goals and a safety section with a missing or out-of-range value are errors.
 CellDescription loadCell(const std::string& path, const std::string& description_dir);
 
 /// Per-joint limits whose box keeps a robot within all its limits.

@@ -27,6 +27,18 @@ T optionalParam(const ros::NodeHandle& nh, const std::string& name, const T& fal
   return requiredParam<T>(nh, name);
 }
 
+/// Refuses a parameter that is no longer read, so that a launch file written for an older rossini does not believe
+/// it still sets something (a safety value above all); `instead` says where the value lives now.
+inline void refuseRetiredParam(const ros::NodeHandle& nh, const std::string& name, const std::string& instead) {
+  if (nh.hasParam(name))
+    throw std::runtime_error("parameter " + nh.resolveName(name) + " is no longer read: " + instead);
+}
+
+/// The reason refuseRetiredParam gives for the ISO/TS 15066 values of an older launch (ssm_preset, ssm_reaction_time).
+inline std::string safetyValuesInCell(const std::string& cell_file) {
+  return "the ISO/TS 15066 values (a_max, T_r, C, Z_d, Z_r) are the cell file's 'safety' section (" + cell_file + ")";
+}
+
 /// A path parameter that defaults to `suffix` inside a package (e.g. `~description_dir` -> rossini_description).
 inline std::string packagePathParam(const ros::NodeHandle& pnh, const std::string& name, const std::string& package,
                                     const std::string& suffix = "") {
