@@ -6,6 +6,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra)
 
 find_package(catkin REQUIRED COMPONENTS rossini_core rossini_msgs rossini_control_msgs rossini_ros rossini_description roscpp roslib nodelet pluginlib actionlib
+  diagnostic_updater
   std_msgs std_srvs sensor_msgs)
 find_package(ompl REQUIRED)
 find_package(fcl REQUIRED)
@@ -20,7 +21,7 @@ catkin_package(
 # ROS-free core
 add_library(rossini_execution_core src/trajectory_scaler.cpp src/collision_checker.cpp src/joint_space_planner.cpp
   src/time_parametrization.cpp src/dynamic_planner.cpp src/braking_envelope.cpp src/execution_controller.cpp src/motion_supervisor.cpp
-  src/task_execution.cpp src/ground_truth_check.cpp)
+  src/task_execution.cpp src/ground_truth_check.cpp src/execution_health.cpp)
 target_include_directories(rossini_execution_core PUBLIC include)
 target_link_libraries(rossini_execution_core ${rossini_core_LIBRARIES} ${OMPL_LIBRARIES} fcl)
 
@@ -51,7 +52,7 @@ catkin_install_python(PROGRAMS scripts/flexible_execution_experiment.py DESTINAT
 
 if(CATKIN_ENABLE_TESTING)
   set(EXECUTION_TEST_DEFINITIONS ROSSINI_DESCRIPTION_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../rossini_description")
-  foreach(t trajectory_scaler braking_envelope dynamic_planner joint_space_planner ground_truth_check)
+  foreach(t trajectory_scaler braking_envelope dynamic_planner joint_space_planner ground_truth_check execution_health)
     rossini_add_gtest(test_${t} test/test_${t}.cpp LIBRARIES rossini_execution_core DEFINITIONS ${EXECUTION_TEST_DEFINITIONS})
   endforeach()
   rossini_add_gtest(test_time_parametrization test/test_time_parametrization.cpp LIBRARIES rossini_execution_core)

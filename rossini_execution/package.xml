@@ -22,6 +22,7 @@
   <depend>nodelet</depend>
   <depend>pluginlib</depend>
   <depend>actionlib</depend>
+  <depend>diagnostic_updater</depend>
   <depend>std_msgs</depend>
   <depend>std_srvs</depend>
   <depend>sensor_msgs</depend>

@@ -1,12 +1,14 @@
 /// rostest (execution_inputs.test): the execution nodelet refuses what it cannot do and fails safe on bad
 /// input, driven in lock step by LockstepCell on test/cells/bench_bad_goal.yaml (give_up_timeout 1 s):
 /// unknown and robot-incapable tasks, a goal in collision, NaN joint states, stale shells, a persistent
-/// RS4 stop, and preemption; the hold / unhold services, the speed-override outputs and the task status service.
+/// RS4 stop, and preemption; the hold / unhold services, the speed-override outputs, the task status service and the
+/// diagnostics.
 #include "lockstep_cell.h"
 
 #include <rossini_execution/execution_controller.h>
 #include <rossini_msgs/TaskStatus.h>
 
+#include <diagnostic_msgs/DiagnosticArray.h>
 #include <gtest/gtest.h>
 #include <ros/package.h>
 #include <ros/service.h>
@@ -19,6 +21,8 @@
 #include <cmath>
 #include <functional>
 #include <memory>
+#include <mutex>
+#include <optional>
 #include <thread>
 
 namespace {
@@ -288,6 +292,64 @@ TEST_F(ExecutionInputs, TheTaskStatusServiceReportsTheLatestGoalAndHowItEnded) {
   EXPECT_EQ(s.request_id, "run/43");
   EXPECT_EQ(s.error, Result::UNKNOWN_TASK);
   EXPECT_NE(s.reason.find("no_such_task"), std::string::npos) << s.reason;
+}
+
+// /diagnostics (once a wall second, ExecutionHealth): OK when idle with good inputs, ERROR naming the input while the
+// shells are missing or the joint states have stopped, WARN while a hold request holds a running task.
+TEST_F(ExecutionInputs, DiagnosticsSayWhatHoldsTheRobot) {
+  ros::NodeHandle nh;
+  std::mutex m;
+  std::optional<diagnostic_msgs::DiagnosticStatus> latest;
+  ros::Subscriber sub = nh.subscribe<diagnostic_msgs::DiagnosticArray>(
+      "/diagnostics", 10, [&](const diagnostic_msgs::DiagnosticArray::ConstPtr& msg) {
+        for (const auto& st : msg->status)
+          if (st.name.find("execution arm") != std::string::npos) {
+            std::lock_guard<std::mutex> lock(m);
+            latest = st;
+          }
+      });
+  std::string seen;
+  // Waits (wall time) for a fresh status of `level` whose message holds `part`, cycling with `in` unless `cycle` is
+  // false (the joint states stop).
+  const auto waitFor = [&](std::uint8_t level, const std::string& part, const CycleInputs& in, bool cycle = true) {
+    {
+      std::lock_guard<std::mutex> lock(m);
+      latest.reset();
+    }
+    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(5.0);
+    while (ros::WallTime::now() < deadline) {
+      if (cycle) {
+        if (!cell_->cycle(in)) return false;
+      } else {
+        ros::WallDuration(0.01).sleep();
+      }
+      std::lock_guard<std::mutex> lock(m);
+      if (latest) {
+        seen = std::to_string(latest->level) + " '" + latest->message + "'";
+        if (latest->level == level && latest->message.find(part) != std::string::npos) return true;
+      }
+    }
+    return false;
+  };
+  using diagnostic_msgs::DiagnosticStatus;
+  restAtHome();
+  EXPECT_TRUE(waitFor(DiagnosticStatus::OK, "idle", {})) << "last status: " << seen;
+  CycleInputs no_shells;
+  no_shells.publish_shells = false;
+  EXPECT_TRUE(waitFor(DiagnosticStatus::ERROR, "human shells", no_shells)) << "last status: " << seen;
+  // A task held by request (a pause does not abort it), then resumed to its end.
+  send("free");
+  ASSERT_TRUE(cycleUntil([] { return speed() > 0.2; }, 2.0));
+  std_srvs::Trigger hold;
+  ASSERT_TRUE(ros::service::call(rossini_ros::topics::kHoldService, hold));
+  EXPECT_TRUE(waitFor(DiagnosticStatus::WARN, "holding: held by", {})) << "last status: " << seen;
+  std_srvs::Trigger unhold;
+  ASSERT_TRUE(ros::service::call(rossini_ros::topics::kUnholdService, unhold));
+  ASSERT_TRUE(cycleUntil([] { return cell_->client->getState().isDone(); }, 10.0));
+  EXPECT_EQ(cell_->client->getState(), State::SUCCEEDED) << cell_->client->getResult()->reason;
+  EXPECT_TRUE(waitFor(DiagnosticStatus::OK, "idle", {})) << "last status: " << seen;
+  EXPECT_TRUE(waitFor(DiagnosticStatus::ERROR, "no joint states", {}, false)) << "last status: " << seen;
+  EXPECT_TRUE(waitFor(DiagnosticStatus::OK, "idle", {})) << "last status: " << seen;
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 ///   startPath). One goal at a time across both actions: a goal that arrives while the other action runs one is
 ///   refused, naming it.
 #include "rossini_execution/execution_controller.h"
+#include "rossini_execution/execution_health.h"
 #include "rossini_execution/motion_supervisor.h"
 #include "rossini_execution/task_execution.h"
 
@@ -29,6 +30,7 @@
 #include <rossini_ros/topics.h>
 
 #include <actionlib/server/simple_action_server.h>
+#include <diagnostic_updater/diagnostic_updater.h>
 #include <nodelet/nodelet.h>
 #include <ros/ros.h>
 #include <sensor_msgs/JointState.h>
@@ -98,6 +100,7 @@ class ExecutionNodelet : public nodelet::Nodelet {
     if (trajectory_server_) trajectory_server_->shutdown();
     // The callbacks use the members declared after the subscriptions, which are destroyed first.
     watchdog_.stop();
+    diagnostics_timer_.stop();
     for (ros::Subscriber* sub : {&joint_sub_, &shells_sub_, &separation_sub_}) sub->shutdown();
     hold_srv_.shutdown();
     unhold_srv_.shutdown();
@@ -189,6 +192,13 @@ class ExecutionNodelet : public nodelet::Nodelet {
     // Checked four times per input_timeout: silent joint states get a zero command within 1.25 input_timeout.
     watchdog_ = nh.createWallTimer(ros::WallDuration(params_.controller.input_timeout / 4.0),
                                    &ExecutionNodelet::onWatchdog, this);
+    health_.emplace(params_.controller.input_timeout);
+    updater_ = std::make_unique<diagnostic_updater::Updater>(nh, getMTPrivateNodeHandle(), getName());
+    updater_->setHardwareID(params_.robot);
+    updater_->add("execution " + params_.robot, this, &ExecutionNodelet::diagnose);
+    // Wall time: a stopped /clock must not silence the diagnostics that say the joint states stopped.
+    diagnostics_timer_ =
+        nh.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { updater_->force_update(); });
     task_status_ = std::make_unique<rossini_ros::TaskStatusService>(nh);
     server_ = std::make_unique<Server>(
         nh, rossini_ros::topics::kExecuteTaskAction,
@@ -342,6 +352,7 @@ class ExecutionNodelet : public nodelet::Nodelet {
     in.separation = separation_;
     last_joint_wall_ = ros::WallTime::now();
     const ControlOutput out = controller_->step(in);
+    health_->recordCycle(out, last_joint_wall_.toSec());
     last_output_ = out;
     last_protective_stop_ = out.protective_stop;
     have_output_ = true;
@@ -442,6 +453,15 @@ class ExecutionNodelet : public nodelet::Nodelet {
       s->velocity_limits.push_back(out.points[i].v_max);
     }
     scaling_pub_.publish(s);
+  }
+
+  /// /diagnostics (ExecutionHealth): error while an input holds the robot or the joint states have stopped, warning
+  /// while an RS4 stop, a hold request, a failed replan or a protective stop holds it.
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const ExecutionHealth::Status s = health_->status(ros::WallTime::now().toSec(), running_goal_);
+    stat.summary(static_cast<std::uint8_t>(s.level), s.message);
+    for (const auto& [key, value] : s.values) stat.add(key, value);
   }
 
   /// No joint state for longer than input_timeout (wall time: a stopped /clock must not hide it).
@@ -765,7 +785,8 @@ class ExecutionNodelet : public nodelet::Nodelet {
   ros::Publisher command_pub_, scaling_pub_, speed_scaling_pub_, speed_override_pub_;
   ros::ServiceServer hold_srv_, unhold_srv_;
   ros::Subscriber joint_sub_, shells_sub_, separation_sub_;
-  ros::WallTimer watchdog_;
+  ros::WallTimer watchdog_, diagnostics_timer_;
+  std::unique_ptr<diagnostic_updater::Updater> updater_;
 
   mutable std::mutex mutex_;  ///< guards everything below and controller_
   std::optional<HumanShells> shells_;
@@ -777,6 +798,7 @@ class ExecutionNodelet : public nodelet::Nodelet {
   bool last_protective_stop_ = false;
   Eigen::VectorXd last_q_;
   ros::WallTime last_joint_wall_;
+  std::optional<ExecutionHealth> health_;
 };
 
 }  // namespace rossini_execution
