@@ -7,7 +7,7 @@ add_compile_options(-Wall -Wextra)
 
 find_package(catkin REQUIRED COMPONENTS
   rossini_core rossini_msgs rossini_ros rossini_description roscpp roslib nodelet pluginlib std_msgs sensor_msgs geometry_msgs
-  visualization_msgs)
+  visualization_msgs tf2_ros)
 find_package(Eigen3 REQUIRED)
 # Only the reference generator and the tests use the simulator's human (test_depend in package.xml).
 find_package(rossini_sim QUIET)
@@ -39,6 +39,9 @@ add_dependencies(scene_map ${catkin_EXPORTED_TARGETS})
 add_executable(pose_array_skeleton src/nodes/pose_array_skeleton_node.cpp)
 target_link_libraries(pose_array_skeleton rossini_perception_core ${catkin_LIBRARIES})
 add_dependencies(pose_array_skeleton ${catkin_EXPORTED_TARGETS})
+add_executable(tf_skeleton src/nodes/tf_skeleton_node.cpp)
+target_link_libraries(tf_skeleton rossini_perception_core ${catkin_LIBRARIES})
+add_dependencies(tf_skeleton ${catkin_EXPORTED_TARGETS})
 
 # Benchmark (built, not run by the tests).
 add_executable(bench_perception bench/bench_perception.cpp)
@@ -56,7 +59,7 @@ endif()
 install(TARGETS rossini_perception_core rossini_perception_nodelets
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
-install(TARGETS human_monitor scene_map pose_array_skeleton bench_perception RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS human_monitor scene_map pose_array_skeleton tf_skeleton bench_perception RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY launch config data DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
@@ -85,5 +88,8 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/perception_sim.test)
   add_rostest(test/perception_inputs.test)
   add_rostest(test/pose_array_skeleton.test)
-  add_dependencies(tests human_monitor scene_map pose_array_skeleton rossini_perception_nodelets)
+  add_rostest_gtest(test_tf_skeleton test/tf_skeleton.test test/test_tf_skeleton.cpp)
+  target_link_libraries(test_tf_skeleton ${catkin_LIBRARIES})
+  add_dependencies(test_tf_skeleton tf_skeleton ${catkin_EXPORTED_TARGETS})
+  add_dependencies(tests human_monitor scene_map pose_array_skeleton tf_skeleton rossini_perception_nodelets)
 endif()

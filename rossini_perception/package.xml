@@ -23,6 +23,7 @@
   <depend>sensor_msgs</depend>
   <depend>geometry_msgs</depend>
   <depend>visualization_msgs</depend>
+  <depend>tf2_ros</depend>
   <depend>eigen</depend>
   <test_depend>gtest</test_depend>
   <test_depend>rostest</test_depend>

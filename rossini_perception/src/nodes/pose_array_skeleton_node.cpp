@@ -2,6 +2,8 @@
 /// order of ~joint_names; orientations ignored) → rossini_msgs/HumanSkeleton on topics::kHumanSkeleton, with
 /// finite-difference velocities (SkeletonAdapter). A sample in another frame than ~frame (the cell's, `world`) or
 /// malformed is not published, and the error names the fault: the safety shells then go stale and the robot holds.
+#include "skeleton_msg.h"
+
 #include "rossini_perception/skeleton_adapter.h"
 
 #include <geometry_msgs/PoseArray.h>
@@ -11,8 +13,6 @@
 #include <rossini_ros/node_main.h>
 #include <rossini_ros/params.h>
 #include <rossini_ros/topics.h>
-
-#include <boost/make_shared.hpp>
 
 #include <memory>
 #include <string>
@@ -54,20 +54,7 @@ class PoseArraySkeletonNode {
       ROS_ERROR_THROTTLE(1.0, "pose_array_skeleton: %s: not published", s.error.c_str());
       return;
     }
-    auto out = boost::make_shared<rossini_msgs::HumanSkeleton>();
-    out->header = msg->header;
-    out->names = s.names;
-    for (const auto& p : s.positions) {
-      geometry_msgs::Point q;
-      q.x = p.x(), q.y = p.y(), q.z = p.z();
-      out->positions.push_back(q);
-    }
-    for (const auto& v : s.velocities) {
-      geometry_msgs::Vector3 w;
-      w.x = v.x(), w.y = v.y(), w.z = v.z();
-      out->velocities.push_back(w);
-    }
-    pub_.publish(out);
+    pub_.publish(skeletonMsg(s, msg->header.stamp, msg->header.frame_id));
   }
 
   std::string frame_;
