@@ -11,8 +11,8 @@
 
   <buildtool_depend>catkin</buildtool_depend>
   <depend>eigen</depend>
-  <depend>orocos_kdl</depend>
-  <depend>urdfdom</depend>
+  <depend>liborocos-kdl-dev</depend>
+  <depend>liburdfdom-dev</depend>
   <depend>yaml-cpp</depend>
   <depend>glpk</depend>
   <test_depend>gtest</test_depend>
