@@ -4,6 +4,7 @@
 #include "rossini_perception/ros_conversions.h"
 #include "rossini_perception/safety_shells.h"
 
+#include <diagnostic_updater/diagnostic_updater.h>
 #include <nodelet/nodelet.h>
 #include <ros/ros.h>
 #include <rossini_core/input_guards.h>
@@ -43,6 +44,12 @@ class SafetyShellsNodelet : public nodelet::Nodelet {
     voxel_sub_ = nh.subscribe(topics::kHumanVoxels, 2, &SafetyShellsNodelet::onVoxels, this);
     joint_sub_ = nh.subscribe(topics::kJointStates, 20, &SafetyShellsNodelet::onJoints, this);
     timer_ = nh.createTimer(ros::Duration(1.0 / check_rate_), &SafetyShellsNodelet::onTimer, this);
+    updater_ = std::make_unique<diagnostic_updater::Updater>(nh, pnh, getName());
+    updater_->setHardwareID("perception");
+    updater_->add("safety shells", this, &SafetyShellsNodelet::diagnose);
+    // Wall time: a stopped /clock must not silence the diagnostics.
+    diagnostics_timer_ =
+        nh.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { updater_->force_update(); });
   }
 
  private:
@@ -214,6 +221,10 @@ class SafetyShellsNodelet : public nodelet::Nodelet {
       }
     }
     toMsg(all, rossini_msgs::Capsule::OWNER_ROBOT, *out);
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      robot_health_.record(*out);
+    }
     robot_pub_.publish(out);
     if (marker_pub_.getNumSubscribers() > 0) {
       auto m = boost::make_shared<visualization_msgs::MarkerArray>();
@@ -254,7 +265,27 @@ class SafetyShellsNodelet : public nodelet::Nodelet {
     publishHuman(out);
   }
 
+  /// /diagnostics: ERROR while the human or the robot shells published last are invalid (their reason), or none has
+  /// been published; the counts of valid and invalid messages since the start.
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    using diagnostic_msgs::DiagnosticStatus;
+    std::string problem;
+    for (const auto* h : {&human_health_, &robot_health_}) {
+      stat.add(h->what + " shells valid / invalid", std::to_string(h->valid) + " / " + std::to_string(h->invalid));
+      if (h->valid + h->invalid == 0)
+        problem += (problem.empty() ? "" : "; ") + ("no " + h->what + " shells published yet");
+      else if (!h->last_valid)
+        problem += (problem.empty() ? "" : "; ") + (h->what + " shells invalid: " + h->last_reason);
+    }
+    if (problem.empty())
+      stat.summary(DiagnosticStatus::OK, "human and robot shells valid");
+    else
+      stat.summary(DiagnosticStatus::ERROR, problem);
+  }
+
   void publishHuman(const boost::shared_ptr<rossini_msgs::CapsuleArray>& out) {
+    human_health_.record(*out);
     human_pub_.publish(out);
     if (marker_pub_.getNumSubscribers() > 0) {
       auto m = boost::make_shared<visualization_msgs::MarkerArray>();
@@ -263,7 +294,23 @@ class SafetyShellsNodelet : public nodelet::Nodelet {
     }
   }
 
+  /// What the diagnostics say about one output (under mutex_).
+  struct OutputHealth {
+    std::string what;
+    std::uint64_t valid = 0, invalid = 0;
+    bool last_valid = false;
+    std::string last_reason;
+    void record(const rossini_msgs::CapsuleArray& m) {
+      ++(m.valid ? valid : invalid);
+      last_valid = m.valid;
+      last_reason = m.reason;
+    }
+  };
+
   std::mutex mutex_;
+  OutputHealth human_health_{"human", 0, 0, false, ""}, robot_health_{"robot", 0, 0, false, ""};
+  std::unique_ptr<diagnostic_updater::Updater> updater_;
+  ros::WallTimer diagnostics_timer_;
   std::unique_ptr<HumanShells> human_;
   std::vector<RobotShells> robots_;
   std::vector<Eigen::VectorXd> robot_q_, robot_qdot_;
