@@ -23,21 +23,12 @@ namespace rossini_perception {
 class PoseArraySkeletonNode {
  public:
   PoseArraySkeletonNode(ros::NodeHandle nh, ros::NodeHandle pnh) {
-    const std::string description_dir = rossini_ros::packagePathParam(pnh, "description_dir", "rossini_description");
-    const std::string model_file =
-        rossini_ros::optionalParam<std::string>(pnh, "human_model", description_dir + "/human/human.yaml");
-    const auto names = rossini_ros::requiredParam<std::vector<std::string>>(pnh, "joint_names");
+    adapter_ = adapterFromParams(pnh);
     frame_ = rossini_ros::optionalParam<std::string>(pnh, "frame", "world");
-    const double max_gap = rossini_ros::optionalParam(pnh, "max_gap", 0.1);
-    try {
-      adapter_ = std::make_unique<SkeletonAdapter>(names, rossini_core::loadHumanModel(model_file).joints, max_gap);
-    } catch (const std::invalid_argument& e) {
-      throw std::runtime_error("parameter " + pnh.resolveName("joint_names") + ": " + e.what());
-    }
     pub_ = nh.advertise<rossini_msgs::HumanSkeleton>(rossini_ros::topics::kHumanSkeleton, 10);
     sub_ = pnh.subscribe("poses", 10, &PoseArraySkeletonNode::onPoses, this, ros::TransportHints().tcpNoDelay());
-    ROS_INFO("pose_array_skeleton: %zu joints from %s in frame %s to %s", names.size(), sub_.getTopic().c_str(),
-             frame_.c_str(), pub_.getTopic().c_str());
+    ROS_INFO("pose_array_skeleton: %zu joints from %s in frame %s to %s", adapter_->names().size(),
+             sub_.getTopic().c_str(), frame_.c_str(), pub_.getTopic().c_str());
   }
 
  private:

@@ -28,10 +28,8 @@ namespace rossini_perception {
 class TfSkeletonNode {
  public:
   TfSkeletonNode(ros::NodeHandle nh, ros::NodeHandle pnh) : listener_(buffer_, nh) {
-    const std::string description_dir = rossini_ros::packagePathParam(pnh, "description_dir", "rossini_description");
-    const std::string model_file =
-        rossini_ros::optionalParam<std::string>(pnh, "human_model", description_dir + "/human/human.yaml");
-    const auto names = rossini_ros::requiredParam<std::vector<std::string>>(pnh, "joint_names");
+    adapter_ = adapterFromParams(pnh);
+    const std::vector<std::string>& names = adapter_->names();
     frames_ = rossini_ros::requiredParam<std::vector<std::string>>(pnh, "frames");
     if (frames_.size() != names.size())
       throw std::runtime_error("parameter " + pnh.resolveName("frames") + " has " + std::to_string(frames_.size()) +
@@ -42,12 +40,6 @@ class TfSkeletonNode {
     max_age_ = rossini_ros::optionalParam(pnh, "max_age", 0.1);
     if (!(rate > 0.0)) throw std::runtime_error("parameter " + pnh.resolveName("rate") + " must be > 0 Hz");
     if (!(max_age_ > 0.0)) throw std::runtime_error("parameter " + pnh.resolveName("max_age") + " must be > 0 s");
-    const double max_gap = rossini_ros::optionalParam(pnh, "max_gap", 0.1);
-    try {
-      adapter_ = std::make_unique<SkeletonAdapter>(names, rossini_core::loadHumanModel(model_file).joints, max_gap);
-    } catch (const std::invalid_argument& e) {
-      throw std::runtime_error("parameter " + pnh.resolveName("joint_names") + ": " + e.what());
-    }
     pub_ = nh.advertise<rossini_msgs::HumanSkeleton>(rossini_ros::topics::kHumanSkeleton, 10);
     timer_ = nh.createTimer(ros::Duration(1.0 / rate), &TfSkeletonNode::onTimer, this);
     ROS_INFO("tf_skeleton: %zu joints from TF frames (%s, ...) in %s at %.0f Hz to %s", names.size(),
