@@ -21,7 +21,12 @@ const char* holdCauseName(HoldCause cause) {
 void ExecutionHealth::recordCycle(const ControlOutput& out, double wall) {
   have_cycle_ = true;
   last_wall_ = wall;
-  last_ = out;
+  last_.hold_cause = out.hold_cause;
+  last_.hold_reason = out.hold_reason;
+  last_.protective_stop = out.protective_stop;
+  last_.protective_detail = out.protective_detail;
+  last_.alpha = out.scaling.alpha;
+  last_.binding = out.scaling.binding;
   ++cycles_;
   ++held_cycles_.at(static_cast<std::size_t>(out.hold_cause));
   if (out.protective_stop) ++protective_stop_cycles_;
@@ -49,8 +54,8 @@ ExecutionHealth::Status ExecutionHealth::status(double wall, const std::string& 
   }
   const double age = wall - last_wall_;
   s.values.emplace_back("last cycle age [s]", number(age, "%.3f"));
-  s.values.emplace_back("alpha", number(last_.scaling.alpha, "%.3f"));
-  s.values.emplace_back("binding", last_.scaling.binding);
+  s.values.emplace_back("alpha", number(last_.alpha, "%.3f"));
+  s.values.emplace_back("binding", last_.binding);
   s.values.emplace_back("hold reason", last_.hold_reason);
   if (age > input_timeout_) {
     s.level = Level::Error;
@@ -79,9 +84,8 @@ ExecutionHealth::Status ExecutionHealth::status(double wall, const std::string& 
     s.message = "protective stop: " + last_.protective_detail;
     return s;
   }
-  s.message = (goal.empty() ? std::string("moving") : "running " + goal) + ", alpha " +
-              number(last_.scaling.alpha, "%.2f") +
-              (last_.scaling.binding.empty() ? "" : " (" + last_.scaling.binding + ")");
+  s.message = (goal.empty() ? std::string("moving") : "running " + goal) + ", alpha " + number(last_.alpha, "%.2f") +
+              (last_.binding.empty() ? "" : " (" + last_.binding + ")");
   return s;
 }
 

@@ -38,10 +38,19 @@ class ExecutionHealth {
 
  private:
   static constexpr std::size_t kCauses = 8;  ///< the values of HoldCause
+  /// What the status needs of the last cycle (not the whole ControlOutput: recordCycle runs every control cycle).
+  struct LastCycle {
+    HoldCause hold_cause = HoldCause::None;
+    std::string hold_reason;
+    bool protective_stop = false;
+    std::string protective_detail;
+    double alpha = 0.0;
+    std::string binding;
+  };
   double input_timeout_;
   bool have_cycle_ = false;
   double last_wall_ = 0.0;
-  ControlOutput last_;
+  LastCycle last_;
   std::uint64_t cycles_ = 0, protective_stop_cycles_ = 0;
   std::array<std::uint64_t, kCauses> held_cycles_{};  ///< by HoldCause (None and Idle counted too)
 };
