@@ -19,7 +19,6 @@ catkin_package(
 add_library(rossini_cognitive_core src/job.cpp src/task_assigner.cpp src/dynamic_scheduler.cpp
   src/scheduling_strategies.cpp src/job_simulation.cpp src/run_record.cpp src/scheduler_checkpoint.cpp src/andor_graph.cpp src/andor_scheduler.cpp)
 target_include_directories(rossini_cognitive_core PUBLIC include)
-target_include_directories(rossini_cognitive_core SYSTEM PUBLIC ${rossini_core_INCLUDE_DIRS})
 target_link_libraries(rossini_cognitive_core ${rossini_core_LIBRARIES} yaml-cpp)
 
 # The ROS side shared by the scheduler nodes: task events, the human's task, the ExecuteTask client.
@@ -33,11 +32,6 @@ target_link_libraries(assign rossini_cognitive_core)
 add_executable(simulate_job src/nodes/simulate_job_main.cpp)
 target_link_libraries(simulate_job rossini_cognitive_core)
 catkin_install_python(PROGRAMS tools/gantt.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-
-# Benchmark (run by ./rossini bench, not by the tests)
-add_executable(bench_cognitive bench/bench_cognitive.cpp)
-target_link_libraries(bench_cognitive rossini_cognitive_core)
-target_compile_definitions(bench_cognitive PRIVATE ROSSINI_JOBS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/jobs")
 
 # ROS nodes (thin wrappers over the core)
 add_executable(scheduler_node src/nodes/scheduler_node.cpp)
@@ -59,6 +53,10 @@ install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_
 install(DIRECTORY jobs launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
+  # Benchmark (run by ./rossini bench, not by the tests; reads the source tree's jobs, so it is not installed)
+    add_executable(bench_cognitive bench/bench_cognitive.cpp)
+  target_link_libraries(bench_cognitive rossini_cognitive_core)
+  target_compile_definitions(bench_cognitive PRIVATE ROSSINI_JOBS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/jobs")
   set(JOBS_DIR ROSSINI_JOBS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/jobs")
   foreach(t job andor dynamic_scheduler scheduler_checkpoint)
     rossini_add_gtest(test_${t} test/test_${t}.cpp LIBRARIES rossini_cognitive_core DEFINITIONS ${JOBS_DIR})
@@ -66,7 +64,7 @@ if(CATKIN_ENABLE_TESTING)
   rossini_add_gtest(test_task_assigner test/test_task_assigner.cpp LIBRARIES rossini_cognitive_core
     DEFINITIONS ${JOBS_DIR} ASSIGN_EXE="$<TARGET_FILE:assign>")
   add_dependencies(test_task_assigner assign)
-  add_executable(fake_execution_server test/fake_execution_server.cpp)
+    add_executable(fake_execution_server test/fake_execution_server.cpp)
   target_link_libraries(fake_execution_server rossini_cognitive_core ${catkin_LIBRARIES})
   add_dependencies(fake_execution_server ${catkin_EXPORTED_TARGETS})
   add_dependencies(tests fake_execution_server scheduler_node andor_scheduler_node human_agent hmi)
@@ -85,3 +83,7 @@ if(CATKIN_ENABLE_TESTING)
   find_package(roslaunch REQUIRED)
   roslaunch_add_file_check(launch)
 endif()
+
+# catkin_lint: the benchmarks and test helpers above are built with the tests and read the source tree
+# (cells, jobs, references), so they are not installed; every other executable is.
+#catkin_lint: ignore uninstalled_target

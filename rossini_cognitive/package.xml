@@ -20,6 +20,7 @@
   <exec_depend>python3-yaml</exec_depend>
   <test_depend>rostest</test_depend>
   <test_depend>rospy</test_depend>
+  <test_depend>roslaunch</test_depend>
   <test_depend>rossini_sim</test_depend>
   <depend>yaml-cpp</depend>
   <depend>glpk</depend>

@@ -10,7 +10,7 @@
   <license>BSD-3-Clause</license>
 
   <buildtool_depend>catkin</buildtool_depend>
-  <exec_depend>urdfdom_py</exec_depend>
+  <exec_depend>python3-numpy</exec_depend>  <!-- tools/datalogic_goals.py -->
   <test_depend>rossini_core</test_depend>
   <test_depend>liburdfdom-tools</test_depend>
   <test_depend>gtest</test_depend>

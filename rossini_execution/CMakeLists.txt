@@ -37,10 +37,6 @@ add_executable(ground_truth_monitor src/nodes/ground_truth_monitor_node.cpp)
 target_link_libraries(ground_truth_monitor rossini_execution_core ${catkin_LIBRARIES})
 add_dependencies(ground_truth_monitor ${catkin_EXPORTED_TARGETS})
 
-# Benchmark (run by ./rossini bench, not by the tests)
-add_executable(bench_execution bench/bench_execution.cpp)
-target_link_libraries(bench_execution rossini_execution_core)
-target_compile_definitions(bench_execution PRIVATE ROSSINI_DESCRIPTION_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../rossini_description")
 
 install(TARGETS rossini_execution_core rossini_execution_nodelets ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
@@ -51,6 +47,10 @@ install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 catkin_install_python(PROGRAMS scripts/flexible_execution_experiment.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
+  # Benchmark (run by ./rossini bench, not by the tests)
+    add_executable(bench_execution bench/bench_execution.cpp)
+  target_link_libraries(bench_execution rossini_execution_core)
+  target_compile_definitions(bench_execution PRIVATE ROSSINI_DESCRIPTION_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../rossini_description")
   set(EXECUTION_TEST_DEFINITIONS ROSSINI_DESCRIPTION_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../rossini_description")
   foreach(t trajectory_scaler braking_envelope dynamic_planner joint_space_planner ground_truth_check execution_health)
     rossini_add_gtest(test_${t} test/test_${t}.cpp LIBRARIES rossini_execution_core DEFINITIONS ${EXECUTION_TEST_DEFINITIONS})
@@ -84,3 +84,7 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_two_namespaces rossini_execution_core ${rossini_sim_LIBRARIES} ${catkin_LIBRARIES})
   add_dependencies(test_two_namespaces rossini_execution_nodelets ${catkin_EXPORTED_TARGETS})
 endif()
+
+# catkin_lint: the benchmarks and test helpers above are built with the tests and read the source tree
+# (cells, jobs, references), so they are not installed; every other executable is.
+#catkin_lint: ignore uninstalled_target

@@ -29,16 +29,6 @@ add_executable(cbf_controller src/nodes/cbf_node.cpp)
 target_link_libraries(cbf_controller ${catkin_LIBRARIES})
 add_dependencies(cbf_controller rossini_mobile_nodelets)
 
-# Benchmark (run by ./rossini bench, not by the tests)
-add_executable(bench_cbf bench/bench_cbf.cpp)
-target_link_libraries(bench_cbf rossini_mobile_core)
-target_compile_definitions(bench_cbf PRIVATE ROSSINI_DESCRIPTION_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../rossini_description")
-add_executable(bench_cube_tube bench/bench_cube_tube.cpp)
-target_link_libraries(bench_cube_tube rossini_mobile_core)
-target_compile_definitions(bench_cube_tube PRIVATE ROSSINI_DESCRIPTION_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../rossini_description")
-add_executable(bench_predictable bench/bench_predictable.cpp)
-target_link_libraries(bench_predictable rossini_mobile_core)
-target_compile_definitions(bench_predictable PRIVATE ROSSINI_DESCRIPTION_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../rossini_description")
 
 install(TARGETS rossini_mobile_core rossini_mobile_nodelets ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
@@ -50,6 +40,16 @@ install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 catkin_install_python(PROGRAMS scripts/cbf_transport.py scripts/predictable_experiment.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
+  # Benchmark (run by ./rossini bench, not by the tests)
+    add_executable(bench_cbf bench/bench_cbf.cpp)
+  target_link_libraries(bench_cbf rossini_mobile_core)
+  target_compile_definitions(bench_cbf PRIVATE ROSSINI_DESCRIPTION_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../rossini_description")
+    add_executable(bench_cube_tube bench/bench_cube_tube.cpp)
+  target_link_libraries(bench_cube_tube rossini_mobile_core)
+  target_compile_definitions(bench_cube_tube PRIVATE ROSSINI_DESCRIPTION_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../rossini_description")
+    add_executable(bench_predictable bench/bench_predictable.cpp)
+  target_link_libraries(bench_predictable rossini_mobile_core)
+  target_compile_definitions(bench_predictable PRIVATE ROSSINI_DESCRIPTION_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../rossini_description")
   set(MOBILE_TEST_DEFINITIONS ROSSINI_DESCRIPTION_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../rossini_description")
   rossini_add_gtest(test_cbf_controller test/test_cbf_controller.cpp LIBRARIES rossini_mobile_core
     DEFINITIONS ${MOBILE_TEST_DEFINITIONS})
@@ -73,3 +73,7 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_predictable_nodelet PRIVATE ${MOBILE_TEST_DEFINITIONS})
   add_dependencies(test_predictable_nodelet rossini_mobile_nodelets ${catkin_EXPORTED_TARGETS})
 endif()
+
+# catkin_lint: the benchmarks and test helpers above are built with the tests and read the source tree
+# (cells, jobs, references), so they are not installed; every other executable is.
+#catkin_lint: ignore uninstalled_target

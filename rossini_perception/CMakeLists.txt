@@ -9,13 +9,12 @@ find_package(catkin REQUIRED COMPONENTS
   rossini_core rossini_msgs rossini_ros rossini_description roscpp roslib nodelet pluginlib std_msgs sensor_msgs geometry_msgs
   visualization_msgs tf2_ros diagnostic_updater)
 find_package(Eigen3 REQUIRED)
-# Only the reference generator and the tests use the simulator's human (test_depend in package.xml).
-find_package(rossini_sim QUIET)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES rossini_perception_core rossini_perception_nodelets
-  CATKIN_DEPENDS rossini_core rossini_msgs rossini_ros roscpp nodelet sensor_msgs
+  CATKIN_DEPENDS geometry_msgs nodelet roscpp rossini_core rossini_msgs rossini_ros sensor_msgs std_msgs
+    visualization_msgs
 )
 
 include_directories(include)
@@ -36,28 +35,30 @@ foreach(node human_monitor scene_map pose_array_skeleton tf_skeleton)
   add_dependencies(${node} ${catkin_EXPORTED_TARGETS})
 endforeach()
 
-# Benchmark (built, not run by the tests).
-add_executable(bench_perception bench/bench_perception.cpp)
-target_link_libraries(bench_perception rossini_perception_core)
-target_compile_definitions(bench_perception PRIVATE ROSSINI_DESCRIPTION_DIR="${rossini_description_SOURCE_PREFIX}"
-  PERCEPTION_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
-
-if(rossini_sim_FOUND)
-  # Makes data/references/<job>/task_<id>.txt from the simulator's work_at template (README.md).
-  add_executable(make_dtw_references tools/make_dtw_references.cpp)
-  target_include_directories(make_dtw_references SYSTEM PRIVATE ${rossini_sim_INCLUDE_DIRS})
-  target_link_libraries(make_dtw_references rossini_perception_core ${rossini_sim_LIBRARIES} yaml-cpp)
-endif()
 
 install(TARGETS rossini_perception_core rossini_perception_nodelets
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
-install(TARGETS human_monitor scene_map pose_array_skeleton tf_skeleton bench_perception RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS human_monitor scene_map pose_array_skeleton tf_skeleton RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY launch config data DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
+  # Only the tests, the benchmark and the reference generator use the simulator's human (test_depend).
+  find_package(rossini_sim QUIET)
+  # Benchmark (built, not run by the tests).
+    add_executable(bench_perception bench/bench_perception.cpp)
+  target_link_libraries(bench_perception rossini_perception_core)
+  target_compile_definitions(bench_perception PRIVATE ROSSINI_DESCRIPTION_DIR="${rossini_description_SOURCE_PREFIX}"
+    PERCEPTION_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+
+  if(rossini_sim_FOUND)
+    # Makes data/references/<job>/task_<id>.txt from the simulator's work_at template (README.md).
+        add_executable(make_dtw_references tools/make_dtw_references.cpp)
+    target_include_directories(make_dtw_references SYSTEM PRIVATE ${rossini_sim_INCLUDE_DIRS})
+    target_link_libraries(make_dtw_references rossini_perception_core ${rossini_sim_LIBRARIES} yaml-cpp)
+  endif()
   find_package(rostest REQUIRED)
   find_package(roslaunch REQUIRED)
   roslaunch_add_file_check(launch/perception.launch "manager:=perception_manager")
@@ -89,3 +90,7 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(test_shells_diagnostics rossini_perception_nodelets ${catkin_EXPORTED_TARGETS})
   add_dependencies(tests human_monitor scene_map pose_array_skeleton tf_skeleton rossini_perception_nodelets)
 endif()
+
+# catkin_lint: the benchmarks and test helpers above are built with the tests and read the source tree
+# (cells, jobs, references), so they are not installed; every other executable is.
+#catkin_lint: ignore uninstalled_target

@@ -16,7 +16,8 @@ find_package(PCL REQUIRED COMPONENTS common kdtree search segmentation)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES rossini_rs4_core
-  CATKIN_DEPENDS rossini_core rossini_msgs rossini_ros roscpp nodelet sensor_msgs
+  CATKIN_DEPENDS geometry_msgs nodelet roscpp rossini_core rossini_msgs rossini_ros sensor_msgs std_msgs std_srvs
+    visualization_msgs
   DEPENDS OCTOMAP
 )
 
@@ -35,17 +36,6 @@ add_executable(separation_monitor src/nodes/separation_monitor_node.cpp)
 target_link_libraries(separation_monitor ${catkin_LIBRARIES})
 add_dependencies(separation_monitor rossini_rs4_nodelets)
 
-# Benchmark (run by ./rossini bench, not by the tests). The simulated depth cameras render its clouds, so
-# it is built only where rossini_sim is (a test_depend: RS4 itself does not need the simulator).
-find_package(rossini_sim QUIET)
-if(rossini_sim_FOUND)
-  add_executable(bench_rs4 bench/bench_rs4.cpp)
-  target_include_directories(bench_rs4 SYSTEM PRIVATE ${rossini_sim_INCLUDE_DIRS})
-  target_link_libraries(bench_rs4 rossini_rs4_core ${rossini_sim_LIBRARIES} ${catkin_LIBRARIES} ${OCTOMAP_LIBRARIES})
-  target_compile_definitions(bench_rs4 PRIVATE ROSSINI_DESCRIPTION_DIR="${rossini_description_SOURCE_PREFIX}")
-  install(TARGETS bench_rs4 RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-endif()
-
 install(TARGETS rossini_rs4_core rossini_rs4_nodelets
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
@@ -55,7 +45,12 @@ install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  find_package(rossini_sim REQUIRED)  # test_rs4_inputs plays the simulated cameras
+  find_package(rossini_sim REQUIRED)  # test_rs4_inputs and the benchmark play the simulated cameras
+  # Benchmark (run by ./rossini bench, not by the tests; reads the source tree's cells, so it is not installed)
+    add_executable(bench_rs4 bench/bench_rs4.cpp)
+  target_include_directories(bench_rs4 SYSTEM PRIVATE ${rossini_sim_INCLUDE_DIRS})
+  target_link_libraries(bench_rs4 rossini_rs4_core ${rossini_sim_LIBRARIES} ${catkin_LIBRARIES} ${OCTOMAP_LIBRARIES})
+  target_compile_definitions(bench_rs4 PRIVATE ROSSINI_DESCRIPTION_DIR="${rossini_description_SOURCE_PREFIX}")
   find_package(rostest REQUIRED)
   find_package(roslaunch REQUIRED)
   roslaunch_add_file_check(launch/rs4.launch)
@@ -71,3 +66,7 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_load_failures ${catkin_LIBRARIES})
   add_dependencies(test_load_failures rossini_rs4_nodelets rossini_sim_nodelets ${catkin_EXPORTED_TARGETS})
 endif()
+
+# catkin_lint: the benchmarks and test helpers above are built with the tests and read the source tree
+# (cells, jobs, references), so they are not installed; every other executable is.
+#catkin_lint: ignore uninstalled_target

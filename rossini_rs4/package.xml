@@ -27,7 +27,7 @@
   <depend>diagnostic_updater</depend>
   <depend>tf2_ros</depend>
   <depend>tf2_eigen</depend>
-  <depend>liboctomap-dev</depend>
+  <depend>octomap</depend>
   <depend>libpcl-all-dev</depend>
   <depend>eigen</depend>
   <test_depend>gtest</test_depend>

@@ -17,3 +17,7 @@ target_include_directories(bench_parsers SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(bench_parsers ${catkin_LIBRARIES} yaml-cpp)
 target_compile_definitions(bench_parsers PRIVATE ROSSINI_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/..")
 add_dependencies(bench_parsers ${catkin_EXPORTED_TARGETS})
+
+# catkin_lint: this package is the source tree's system suites (rostest runs check_*.py from here) and the
+# parser fuzzer of ./rossini bench; none of it is installed.
+#catkin_lint: ignore uninstalled_target uninstalled_script

@@ -40,8 +40,8 @@ add_library(rossini_core
   src/quadratic_program.cpp
 )
 target_include_directories(rossini_core PUBLIC include)
-target_include_directories(rossini_core SYSTEM PUBLIC ${EIGEN3_INCLUDE_DIRS} ${orocos_kdl_INCLUDE_DIRS}
-  ${urdfdom_INCLUDE_DIRS} ${GLPK_INCLUDE_DIR})
+# The external include directories reach other packages through catkin_package(DEPENDS ...).
+include_directories(SYSTEM ${EIGEN3_INCLUDE_DIRS} ${orocos_kdl_INCLUDE_DIRS} ${urdfdom_INCLUDE_DIRS} ${GLPK_INCLUDE_DIR})
 target_include_directories(rossini_core SYSTEM PRIVATE ${OSQP_INCLUDE_DIR})
 target_link_libraries(rossini_core ${orocos_kdl_LIBRARIES} ${urdfdom_LIBRARIES} yaml-cpp ${GLPK_LIBRARY} ${OSQP_LIBRARY} dl)
 

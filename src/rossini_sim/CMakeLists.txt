@@ -13,7 +13,7 @@ find_package(Eigen3 REQUIRED)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES rossini_sim_core rossini_sim_nodelets
-  CATKIN_DEPENDS rossini_core rossini_msgs rossini_ros roscpp nodelet sensor_msgs
+  CATKIN_DEPENDS geometry_msgs nodelet roscpp rosgraph_msgs rossini_core rossini_msgs rossini_ros sensor_msgs std_msgs
 )
 
 include_directories(include)
@@ -51,15 +51,11 @@ add_library(rossini_sim_nodelets src/nodelets/depth_camera_nodelet.cpp)
 target_link_libraries(rossini_sim_nodelets rossini_sim_core ${catkin_LIBRARIES})
 add_dependencies(rossini_sim_nodelets ${catkin_EXPORTED_TARGETS})
 
-# Benchmark (built, not run by the tests).
-add_executable(bench_sim bench/bench_sim.cpp)
-target_link_libraries(bench_sim rossini_sim_core ${catkin_LIBRARIES})
-target_compile_definitions(bench_sim PRIVATE ROSSINI_DESCRIPTION_DIR="${rossini_description_SOURCE_PREFIX}")
 
 install(TARGETS rossini_sim_core rossini_sim_nodelets
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
-install(TARGETS robot_sim sim_clock human_sim goal_cycler bench_sim RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS robot_sim sim_clock human_sim goal_cycler RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY launch config humans DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
@@ -67,6 +63,10 @@ install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION
 catkin_install_python(PROGRAMS scripts/fault_injector.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
+  # Benchmark (built, not run by the tests).
+    add_executable(bench_sim bench/bench_sim.cpp)
+  target_link_libraries(bench_sim rossini_sim_core ${catkin_LIBRARIES})
+  target_compile_definitions(bench_sim PRIVATE ROSSINI_DESCRIPTION_DIR="${rossini_description_SOURCE_PREFIX}")
   find_package(rostest REQUIRED)
   find_package(roslaunch REQUIRED)
   roslaunch_add_file_check(launch/sim.launch)
@@ -88,3 +88,7 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_sim_outputs ${catkin_LIBRARIES})
   add_dependencies(test_sim_outputs rossini_sim_nodelets robot_sim human_sim sim_clock ${catkin_EXPORTED_TARGETS})
 endif()
+
+# catkin_lint: the benchmarks and test helpers above are built with the tests and read the source tree
+# (cells, jobs, references), so they are not installed; every other executable is.
+#catkin_lint: ignore uninstalled_target

@@ -12,13 +12,13 @@ find_package(Qt5 REQUIRED COMPONENTS Widgets)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES rossini_snapshot_markers
-  CATKIN_DEPENDS rossini_msgs rossini_ros rossini_core visualization_msgs
+  CATKIN_DEPENDS geometry_msgs roscpp rossini_core rossini_msgs rossini_ros rviz std_msgs visualization_msgs
 )
 
 # Markers of cells and capsule arrays (no Qt, no rviz).
 add_library(rossini_snapshot_markers src/markers.cpp)
 target_include_directories(rossini_snapshot_markers PUBLIC include)
-target_include_directories(rossini_snapshot_markers SYSTEM PUBLIC ${catkin_INCLUDE_DIRS})
+include_directories(SYSTEM ${catkin_INCLUDE_DIRS})
 target_link_libraries(rossini_snapshot_markers ${catkin_LIBRARIES})
 add_dependencies(rossini_snapshot_markers ${catkin_EXPORTED_TARGETS})
 
