@@ -36,7 +36,7 @@ install(TARGETS cbf_controller RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINAT
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-# The experiment driver of the transport of section 6.2.5 (launch/cbf.launch)
+# The experiment driver of the transport of section 6.2.5 (rossini_bringup/launch/cbf.launch)
 catkin_install_python(PROGRAMS scripts/cbf_transport.py scripts/predictable_experiment.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)

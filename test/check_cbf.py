@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""rostest checker of the collaborative transport of thesis section 6.2.5 (test/cbf.test): runs launch/cbf.launch
+"""rostest checker of the collaborative transport of thesis section 6.2.5 (test/cbf.test): runs rossini_bringup/launch/cbf.launch
 once (no snapshots) in a roslaunch of its own on a loopback port, and asserts on the driver's summary.json
 (rossini_mobile/scripts/cbf_transport.py):
   - the run ended with the driver's exit, no process died; the controller ran a cycle for at least 90 % of the
@@ -22,7 +22,7 @@ once (no snapshots) in a roslaunch of its own on a loopback port, and asserts on
     the script was tuned; -0.03 m when the guided gripper ended 0.48 m from his body and his turn into the carry
     swung his shells into it: the robot at rest cannot back away faster than its acceleration limits).
 
-Parameters (private): ~launch, ~runner (tools/launch_runner.py), ~out, ~real_time_factor, ~duration (sim s),
+Parameters (private): ~launch, ~runner (rossini_bringup/scripts/launch_runner.py), ~out, ~real_time_factor, ~duration (sim s),
 ~timeout (wall s), ~port.
 """
 import json

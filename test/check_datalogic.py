@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""rostest checker of the Datalogic use case (test/datalogic.test, thesis section 4.3.2): runs launch/datalogic.launch
+"""rostest checker of the Datalogic use case (test/datalogic.test, thesis section 4.3.2): runs rossini_bringup/launch/datalogic.launch
 twice, each with a roslaunch of its own on its own loopback port: the operator late in T1 and T5 with the baseline
 scheduler, then with the proposed one (penalty). Every layer of Fig. 4.1 runs: three depth cameras, RS4, the
 perception shells and the OE-DTW monitor, the scheduler, the execution layer at 250 Hz. It asserts on the run
@@ -14,7 +14,7 @@ records and run_recorder summaries:
   - proposed run: T2 and T6 went to the robot (as the thesis narrates), the proposed makespan is below the
     baseline's, and the baseline kept the nominal assignment (T2 and T6 by the operator).
 
-Parameters (private): ~launch, ~runner (tools/launch_runner.py), ~job, ~out, ~real_time_factor, ~timeout (wall s per
+Parameters (private): ~launch, ~runner (rossini_bringup/scripts/launch_runner.py), ~job, ~out, ~real_time_factor, ~timeout (wall s per
 run), ~port (first port; run i uses port + i).
 """
 import json

@@ -1,11 +1,11 @@
 #!/usr/bin/python3
-"""rostest checker of the fault campaigns (test/faults.test, issue 21 item 1): runs launch/faults.launch three times,
+"""rostest checker of the fault campaigns (test/faults.test, issue 21 item 1): runs rossini_bringup/launch/faults.launch three times,
 twice on the Datalogic composition (every layer of Fig. 4.1) and once on the lab composition of section 4.3.1 (the
 tracker alone, no cameras), every process respawned when it dies, rossini_sim's fault_injector playing one campaign,
 each fault at a seeded random moment while the robot moves, and asserts, from the injector's faults.json, the run
 record, run_recorder's recorder.json and the ground-truth tally.
 
-Campaign `datalogic` (sensor faults, launch/faults/datalogic.yaml):
+Campaign `datalogic` (sensor faults, rossini_bringup/launch/faults/datalogic.yaml):
   - a camera that freezes, falls silent, delivers its clouds 2x RS4's watchdog late or names a frame without TF
     stops the robot (a zero joint command) within two of its frame periods plus 100 ms (RS4's watchdog check, one
     update, one control cycle and the transport: RS4 frame -> command was 36-44 ms at p95 at this rtf,
@@ -22,10 +22,10 @@ Campaign `datalogic` (sensor faults, launch/faults/datalogic.yaml):
     motion command while it stands still;
   - after that bound the robot moves no more while the fault lasts (a hold of another cause, such as an RS4 frame
     that came late, may stop it earlier), and it resumes within 1 s of the fault's end.
-Campaign `lab` (launch/faults/lab.yaml, rtf 2): the tracker and joint-state faults and the stalled clock with the
+Campaign `lab` (rossini_bringup/launch/faults/lab.yaml, rtf 2): the tracker and joint-state faults and the stalled clock with the
 same bounds (500 Hz control cycles), the scheduler killed while a robot task runs, the human monitor and the run
 recorder while the job runs.
-Campaign `datalogic_kills` (launch/faults/datalogic_kills.yaml): SIGKILL of each process in turn:
+Campaign `datalogic_kills` (rossini_bringup/launch/faults/datalogic_kills.yaml): SIGKILL of each process in turn:
   - a nodelet (camera, RS4, shells, execution layer) is unloaded within bondcpp's heartbeat timeout (4 s wall)
     plus 1 s and loaded again within 5 s after that; a plain node (human monitor, run recorder, scheduler) is back
     within 5 s of wall time (times the rtf in sim time);
@@ -42,7 +42,7 @@ killed execution layers, no process died but the killed ones, no ISO/TS 15066 ro
 commanded zero, and against the simulator's true human: no link too fast toward him, no contact while moving.
 
 The job of a composition is rossini_cognitive/jobs/<use case>.yaml, its input_timeout that of
-launch/<use case>/execution.yaml.
+rossini_bringup/launch/<use case>/execution.yaml.
 Parameters (private): ~launch, ~runner, ~out (a directory per campaign under it), ~datalogic_real_time_factor,
 ~lab_real_time_factor, ~timeout (wall s, per campaign), ~port (the campaigns use it and the next two), ~seed.
 """
@@ -63,7 +63,7 @@ from check_job_run import check_record  # noqa: E402
 from system_run import assert_ground_truth, run_launch  # noqa: E402
 
 CAMERA_PERIOD = 1.0 / 24.0  # [s] rossini_description/cells/datalogic.yaml
-# [s] control period: the ur10e at 250 Hz in the Datalogic cell (launch/datalogic/execution.yaml), at its 500 Hz in
+# [s] control period: the ur10e at 250 Hz in the Datalogic cell (rossini_bringup/launch/datalogic/execution.yaml), at its 500 Hz in
 # the lab cell (its model's rate)
 CONTROL_PERIODS = {"datalogic": 1.0 / 250.0, "lab": 1.0 / 500.0}
 TRACKER_PERIOD = 1.0 / 240.0  # [s] human_sim's skeleton (rossini_sim/config/human_sim.yaml)

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """rostest checker of the section 3.5 experiment (test/flexible.test at the repository root): runs
-launch/flexible_execution.launch four times, each in a roslaunch of its own on its own loopback port, with the
+rossini_bringup/launch/flexible_execution.launch four times, each in a roslaunch of its own on its own loopback port, with the
 scenarios of ./rossini demo flexible (no snapshots), and asserts on the experiment driver's summary.json:
   - every run: no task failed, at least duration / 6 tasks done (the robot keeps working: a task at least every
     6 s on average, about twice the 3.1 s sweep; measured 9-13 tasks in 40 s, the fewest in the hinder run, whose
@@ -12,14 +12,14 @@ scenarios of ./rossini demo flexible (no snapshots), and asserts on the experime
     0.02 at least) over the near cycles bound at velocity level (the driver leaves out acceleration-bound cycles:
     the re-acceleration after a protective stop is slow in either direction; a CI run at 34a9e8f failed the
     comparison over all cycles with 0.964 toward against 0.965 away, where 0.91 / 1.00 is usual);
-  - every run: no process died (tools/launch_runner.py's status), other than the driver's clean exit;
+  - every run: no process died (rossini_bringup/scripts/launch_runner.py's status), other than the driver's clean exit;
   - hinder (Fig. 3.5c-d): at least one replan around the hands (horizon, Alg. 4-5, or beta with him near);
   - very close, beta on (Fig. 3.5e, 3.9): at least one beta replan, and no sweep took 7.5 s or more (the
     operator stands there 6 s; a sweep takes ~3.1 s; measured 4.9-6.2 s);
   - very close, beta off (Fig. 3.5f): no beta replan, and one sweep took 7.5 s or more (measured 9.0-9.9 s):
     the robot waited for him to leave, then completed it.
 
-Parameters (private): ~launch (path of launch/flexible_execution.launch), ~runner (tools/launch_runner.py), ~scripts (directory of the prbt_*.yaml
+Parameters (private): ~launch (path of rossini_bringup/launch/flexible_execution.launch), ~runner (rossini_bringup/scripts/launch_runner.py), ~scripts (directory of the prbt_*.yaml
 human scripts), ~out, ~duration (sim s per run), ~timeout (wall s per run), ~port (first port; run i uses port + i).
 """
 import json

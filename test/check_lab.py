@@ -1,10 +1,10 @@
 #!/usr/bin/python3
-"""rostest checker of the lab use case (test/lab.test): runs launch/lab.launch three times,
+"""rostest checker of the lab use case (test/lab.test): runs rossini_bringup/launch/lab.launch three times,
 each with a roslaunch of its own on its own loopback port: the slow human with the baseline scheduler, then with
 the proposed one (penalty), then the human who hinders the robot (~hinder_script) with the proposed one. It asserts
 on their run records and run_recorder summaries:
   - every task of the job was done once, precedences kept (check_job_run.check_record), in every run;
-  - no process died in any run (tools/launch_runner.py's status), other than the scheduler's clean exit;
+  - no process died in any run (rossini_bringup/scripts/launch_runner.py's status), other than the scheduler's clean exit;
   - the safety invariant held in every run: no ISO/TS 15066 row exceeded (commanded speed toward the human
     <= v_max + 1e-9 in every control cycle), every cycle that used an RS4 stop commanded zero, and against the
     simulator's true human (ground_truth_monitor, >= 90 % of the cycles): no link faster toward him than eq. 3.14's
@@ -15,7 +15,7 @@ on their run records and run_recorder summaries:
   - hinder (isFA): the robot failed a task, the scheduler marked its area failed and gave the robot a task of
     another area next (the baseline would retry the same task), and the failed task was done later.
 
-Parameters (private): ~lab_launch (path of launch/lab.launch), ~runner (tools/launch_runner.py), ~job, ~hinder_script, ~out, ~real_time_factor,
+Parameters (private): ~lab_launch (path of rossini_bringup/launch/lab.launch), ~runner (rossini_bringup/scripts/launch_runner.py), ~job, ~hinder_script, ~out, ~real_time_factor,
 ~timeout (wall s per run), ~port (first port; run i uses port + i).
 """
 import json

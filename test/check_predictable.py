@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """rostest checker of the section 6.1.4 experiments (test/predictable.test at the repository root): runs
-launch/predictable.launch four times, the operator of launch/predictable/operator_approach.yaml in each, every run in
+rossini_bringup/launch/predictable.launch four times, the operator of rossini_bringup/launch/predictable/operator_approach.yaml in each, every run in
 a roslaunch of its own on its own loopback port: past the obstacles with a confident operator (lambda_h 0.3 m, large
 cubes) and an unconfident one (lambda_h 0.05 m), then without the obstacles (Table 6.1) the confident one and
 chapter 3's flexible execution layer. Asserts on the driver's summary.json

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""rostest checker of the Schindler use case (test/schindler.test, thesis section 4.3.3): runs launch/schindler.launch
+"""rostest checker of the Schindler use case (test/schindler.test, thesis section 4.3.3): runs rossini_bringup/launch/schindler.launch
 once (the thesis allows no rescheduling: baseline scheduler) in a roslaunch of its own on a loopback port. Every
 layer of Fig. 4.1 runs: three depth cameras, RS4, the perception shells and the OE-DTW monitor, the scheduler, the
 execution layer position controlled at T_r = 20 ms. It asserts on the run record and run_recorder's files:
@@ -16,7 +16,7 @@ execution layer position controlled at T_r = 20 ms. It asserts on the run record
     within a bin alpha also depends on the robot's direction and on the operator's speed, and a bin's mean moved by
     0.1 between runs. Session 12: means 0.00, 0.52, 0.86 (Spearman 0.77).
 
-Parameters (private): ~launch, ~runner (tools/launch_runner.py), ~job, ~out, ~real_time_factor, ~timeout (wall s),
+Parameters (private): ~launch, ~runner (rossini_bringup/scripts/launch_runner.py), ~job, ~out, ~real_time_factor, ~timeout (wall s),
 ~port.
 """
 import os
@@ -35,7 +35,7 @@ import alpha_distance  # noqa: E402
 from system_run import assert_fixed_allocation, assert_ground_truth, run_fixed_allocation_use_case  # noqa: E402
 
 THESIS_SCHEDULE = {"human": ["1", "7", "8"], "robot": ["2", "3", "4", "5", "6"]}  # section 4.3.3
-CONTROL_PERIOD_S = 0.02  # T_r (launch/schindler/execution.yaml: rate 50 Hz)
+CONTROL_PERIOD_S = 0.02  # T_r (rossini_bringup/launch/schindler/execution.yaml: rate 50 Hz)
 MIN_SPEARMAN = 0.3
 MIN_BAND_CYCLES = 30
 BAND_STEP = 0.1

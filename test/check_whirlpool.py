@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""rostest checker of the Whirlpool use case (test/whirlpool.test, thesis section 4.3.3): runs launch/whirlpool.launch
+"""rostest checker of the Whirlpool use case (test/whirlpool.test, thesis section 4.3.3): runs rossini_bringup/launch/whirlpool.launch
 once (the thesis allows no rescheduling: baseline scheduler) in a roslaunch of its own on a loopback port. Every
 layer of Fig. 4.1 runs: three depth cameras, RS4, the perception shells and the OE-DTW monitor, the scheduler, the
 execution layer position controlled at T_r = 100 ms. It asserts on the run record and run_recorder's files:
@@ -12,11 +12,11 @@ execution layer position controlled at T_r = 100 ms. It asserts on the run recor
     against the simulator's true human no link faster than eq. 3.14 allows (with T_r = 100 ms), no contact;
   - the cyan zone (human only, Fig. 4.11b): in no control cycle did a link of the true robot reach into it;
   - Fig. 4.13: the robot stopped in T6 while the operator was still at the gripper (he stays 4 s after screwing,
-    launch/whirlpool/human_start.yaml): a stop (tools/task_stop.py) of at least MIN_STOP_S starting within
+    rossini_bringup/launch/whirlpool/human_start.yaml): a stop (tools/task_stop.py) of at least MIN_STOP_S starting within
     STOP_WITHIN_S of T6's start, with RS4's d_min median below STOP_NEAR_M, after which the robot went on and T6
     succeeded. Session 13: 6.1 s from T6's start, d_min median 0.10 m.
 
-Parameters (private): ~launch, ~runner (tools/launch_runner.py), ~job, ~out, ~real_time_factor, ~timeout (wall s),
+Parameters (private): ~launch, ~runner (rossini_bringup/scripts/launch_runner.py), ~job, ~out, ~real_time_factor, ~timeout (wall s),
 ~port.
 """
 import json
@@ -36,7 +36,7 @@ import task_stop  # noqa: E402
 from system_run import assert_fixed_allocation, assert_ground_truth, run_fixed_allocation_use_case  # noqa: E402
 
 THESIS_SCHEDULE = {"human": ["5"], "robot": ["1", "2", "3", "4", "6"]}  # section 4.3.3
-CONTROL_PERIOD_S = 0.1  # T_r (launch/whirlpool/execution.yaml: rate 10 Hz)
+CONTROL_PERIOD_S = 0.1  # T_r (rossini_bringup/launch/whirlpool/execution.yaml: rate 10 Hz)
 MIN_STOP_S = 2.0        # [s] the operator stays 4 s at the machine when T6 starts
 STOP_WITHIN_S = 1.0     # [s] from T6's start
 STOP_NEAR_M = 0.5       # [m] RS4's d_min during the stop: he is at the gripper

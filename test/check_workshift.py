@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""rostest checker of the work shift of thesis section 2.7 (test/workshift.test): runs launch/workshift.launch
+"""rostest checker of the work shift of thesis section 2.7 (test/workshift.test): runs rossini_bringup/launch/workshift.launch
 three times, each with a roslaunch of its own on its own loopback port:
   - rescheduling: J1 then J2 with the dynamic scheduler of Alg. 1-3, the operator slow in level 1 of J1;
   - baseline: J1 alone without rescheduling, the same operator;
@@ -15,7 +15,7 @@ It asserts:
   - communication: T5 was done by the robot, T2 by the human;
   - J2's assignment has a pause exactly when its average weight needs one (workshift_checks.pause_needed).
 
-Parameters (private): ~launch (launch/workshift.launch), ~runner (tools/launch_runner.py), ~j1, ~j2 (job files),
+Parameters (private): ~launch (rossini_bringup/launch/workshift.launch), ~runner (rossini_bringup/scripts/launch_runner.py), ~j1, ~j2 (job files),
 ~out, ~real_time_factor, ~timeout (wall s per run), ~port (first port; run i uses port + i).
 """
 import json

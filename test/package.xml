@@ -3,7 +3,7 @@
   <name>rossini_system</name>
   <version>0.1.0</version>
   <description>
-    System suites of rossini: rostests of the whole architecture (launch/rossini.launch) at the repository root's
+    System suites of rossini: rostests of the whole architecture (rossini_bringup/launch/rossini.launch) at the repository root's
     test/ directory, and the fuzzer of every layer's parsers (bench/bench_parsers.cpp, run by ./rossini bench). They are not registered with catkin's run_tests: ./rossini test runs them after the package
     suites (./rossini test --only system runs only them).
   </description>
@@ -21,6 +21,7 @@
   <build_depend>sensor_msgs</build_depend>
   <build_depend>yaml-cpp</build_depend>
   <test_depend>rostest</test_depend>
+  <test_depend>rossini_bringup</test_depend>
   <test_depend>rossini_cognitive</test_depend>
   <test_depend>rossini_sim</test_depend>
   <test_depend>rossini_execution</test_depend>

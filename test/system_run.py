@@ -1,5 +1,5 @@
 """One run of a system launch for the checkers of this directory (check_lab.py, check_flexible.py, ...), through
-tools/launch_runner.py: a roslaunch of its own on its own loopback port, its log in OUT/launch.log and its
+rossini_bringup/scripts/launch_runner.py: a roslaunch of its own on its own loopback port, its log in OUT/launch.log and its
 status in OUT/status.json; the assertions on a run's ground-truth tally; and the run and the common assertions of
 a use case without rescheduling (check_schindler.py, check_whirlpool.py)."""
 import csv
@@ -50,7 +50,7 @@ def assert_ground_truth(test, out, name, control_cycles, checker):
 
 
 def run_fixed_allocation_use_case(test, name, default_port, default_timeout):
-    """One run of launch/<name>.launch with the checker's private parameters (~launch, ~runner, ~job, ~out,
+    """One run of rossini_bringup/launch/<name>.launch with the checker's private parameters (~launch, ~runner, ~job, ~out,
     ~real_time_factor, ~timeout [wall s], ~port), no snapshots, until the scheduler exits. Asserts that the job
     finished, that no process died, and that every task was done once with its precedences kept (check_record; the
     checker has put rossini_cognitive/test on sys.path). Returns (out, record, done, recorder, wall): the run

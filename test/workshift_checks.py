@@ -24,7 +24,7 @@ def scheduler_of(run):
 
 
 def run_args(run, j1, j2):
-    """(launch/workshift.launch arguments, number of jobs) of a run of the work shift."""
+    """(rossini_bringup/launch/workshift.launch arguments, number of jobs) of a run of the work shift."""
     both = "[%s, %s]" % (j1, j2)
     return {"rescheduling": (["scheduler:=rescheduling", "jobs:=" + both, "human_durations:=" + SLOW], 2),
             "baseline": (["scheduler:=baseline", "jobs:=[%s]" % j1, "human_durations:=" + SLOW], 1),

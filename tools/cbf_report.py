@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """Report of the collaborative transport of thesis section 6.2.5 (./rossini demo cbf): reads the run directory of
-launch/cbf.launch (summary.json, fig6_13.png and the snapshots of rossini_snapshot, snapshot_<t>.png) and writes
+rossini_bringup/launch/cbf.launch (summary.json, fig6_13.png and the snapshots of rossini_snapshot, snapshot_<t>.png) and writes
 OUT/report.md (the thesis' statements beside this run's figures, the phases, Fig. 6.13 and the snapshots of
 Fig. 6.12 a-h) and OUT/metrics.json (summary.json plus the wall time).
 
@@ -14,7 +14,7 @@ import os
 import re
 import sys
 
-# Fig. 6.12's captions, in the order of the snapshot times of launch/cbf.launch.
+# Fig. 6.12's captions, in the order of the snapshot times of rossini_bringup/launch/cbf.launch.
 FIG_6_12 = ["a: the operator walks to the load, the base follows (w_m >> w_b)",
             "b: he guides the gripper (sphere on the end effector, w_b >> w_m)",
             "c: the controller is off while he takes his end of the load",
@@ -57,7 +57,7 @@ def main():
              "to a load, guides the pick, lifts, carries it to the place table and places it. The robot is driven only "
              "by problem (6.34) (`rossini_mobile/CbfNodelet`, 500 Hz, OSQP); the operator's capsules come from the "
              "perception shells, the sphere of (6.22) is centred on his right wrist, R(t) and the phases come from "
-             "`launch/cbf/commands.yaml` (the voice assistant and the experimenter of the thesis). The load is a "
+             "`rossini_bringup/launch/cbf/commands.yaml` (the voice assistant and the experimenter of the thesis). The load is a "
              "picture: the simulator has no grasp or load dynamics.", "",
              "Run: `./rossini demo cbf`, %.0f s of sim time at rtf %s, %s s wall; %d control cycles (%d with the "
              "controller on)." % (s["duration_s"], a.rtf, fmt(a.wall, 0), s["cycles"], s["enabled_cycles"]), "",
@@ -95,7 +95,7 @@ def main():
                 s["max_iterations"]),
              "| braking cycles with the control on (stale or bad input, failed QP) | — | %d %s |"
              % (s["not_ok_enabled_cycles"], ", ".join(s["first_errors"])), "",
-             "## Phases (launch/cbf/commands.yaml)", "", "| from [s] | to [s] | mode | controller |", "|---|---|---|---|"]
+             "## Phases (rossini_bringup/launch/cbf/commands.yaml)", "", "| from [s] | to [s] | mode | controller |", "|---|---|---|---|"]
     for p in s["phases"]:
         lines.append("| %.1f | %.1f | %s | %s |" % (p["start"], p["end"], p["mode"] or "-", "on" if p["enabled"] else "off"))
     lines += ["", "## Fig. 6.13: the end effector in the safe set", "",

@@ -4,7 +4,7 @@ Datalogic (section 4.3.2).
 
 usage: lab_report.py [--use-case lab|datalogic] --baseline DIR --proposed DIR --out DIR [--performance FILE]
 
-Each DIR is the output of one run of launch/<use case>.launch: the scheduler's run record
+Each DIR is the output of one run of rossini_bringup/launch/<use case>.launch: the scheduler's run record
 (<job>_<scheduler>.yaml) and run_recorder's files (recorder.json, execution.csv, separation.csv, events.csv).
 Writes into --out:
   report.md     the KPIs beside the thesis' own (lab: Fig. 4.6, eq. 4.3; Datalogic: Fig. 4.9, eq. 4.4)

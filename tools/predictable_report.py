@@ -109,8 +109,8 @@ def main():
     os.makedirs(a.out, exist_ok=True)
     plots(a.out, runs)
     lines = ["# Section 6.1.4: the safe and predictable dynamic planner", "",
-             "`./rossini demo predictable` (launch/predictable.launch): mpo500_ur10e from q_i to q_f of the mobile_predictable",
-             "cell, the operator of launch/predictable/operator_approach.yaml walking to the side of the path ahead of the",
+             "`./rossini demo predictable` (rossini_bringup/launch/predictable.launch): mpo500_ur10e from q_i to q_f of the mobile_predictable",
+             "cell, the operator of rossini_bringup/launch/predictable/operator_approach.yaml walking to the side of the path ahead of the",
              "robot. `confident` / `unconfident`: the proposed planner past the two obstacles, lambda_h 0.3 / 0.05 m;",
              "`open`: confident, without the obstacles; `chapter3`: chapter 3's flexible execution layer (dynamic planner",
              "with beta replans, trajectory scaling 3.16) on the same cell without the obstacles, operator and goal."

@@ -4,7 +4,7 @@
 
 usage: use_case_report.py --use-case schindler|whirlpool --run DIR --out DIR [--performance FILE]
 
-DIR is the output of one run of launch/<use case>.launch: the scheduler's run record (<job>_<scheduler>.yaml) and
+DIR is the output of one run of rossini_bringup/launch/<use case>.launch: the scheduler's run record (<job>_<scheduler>.yaml) and
 run_recorder's files (recorder.json, execution.csv, separation.csv, events.csv). The thesis gives schedules and
 behaviours rather than timings for these use cases, so the report compares them point by point. Writes into --out:
   report.md          the schedule against the thesis', the behaviours the thesis describes, the safety figures
@@ -46,7 +46,7 @@ USE_CASES = {
             "Position control at T_r = 20 ms (eq. 3.20), and the ISO/TS 15066 rows with T_r = 20 ms and Table 4.3's "
             "other values (a = 3.71 m/s^2, C = 0.21 m, Z_r = 0.01 m): the thesis gives no SSM values for this arm.",
             "Task times: the operator takes Table 4.9's t_H = 20 s per task; the robot's time is that of its motions.",
-            "The operator's approaches are scripted (launch/schindler/human_start.yaml): the thesis does not say "
+            "The operator's approaches are scripted (rossini_bringup/launch/schindler/human_start.yaml): the thesis does not say "
             "what he did during Fig. 4.17.",
         ],
     },
@@ -68,7 +68,7 @@ USE_CASES = {
             "machine) ends at once and T3 (track the machine) is a fixed camera pose over it.",
             "The counterweight and the gripper are not in the collision model nor in the depth cameras.",
             "Task times: the operator takes Table 4.7's t_H = 20 s for T5; the robot's times are those of its motions.",
-            "The operator's moves are scripted (launch/whirlpool/human_start.yaml): he waits 1.6 m from the line while "
+            "The operator's moves are scripted (rossini_bringup/launch/whirlpool/human_start.yaml): he waits 1.6 m from the line while "
             "the robot works and stays 4 s at the machine after screwing (pressing the gripper's button) when the robot "
             "starts T6.",
         ],

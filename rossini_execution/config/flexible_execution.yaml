@@ -1,4 +1,4 @@
-# Parameters of the execution nodelet for the section 3.5 experiment (launch/flexible_execution.launch),
+# Parameters of the execution nodelet for the section 3.5 experiment (rossini_bringup/launch/flexible_execution.launch),
 # loaded over config/execution.yaml. README.md "Section 3.5 experiment" explains each work-around.
 use_separation: false   # RS4 is not run in this experiment (see the launch file): delta_s = 1, no RS4 stop
 # The ISO/TS 15066 values are the PRBT's own stopping performance, in rossini_description/cells/prbt_bench.yaml

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Experiment driver of thesis section 3.5 (launch/flexible_execution.launch).
+"""Experiment driver of thesis section 3.5 (rossini_bringup/launch/flexible_execution.launch).
 
 Sends ExecuteTask "1" (q_i -> q_f) and "2" (q_f -> q_i), alternating, for `~duration` sim seconds; records
 every rossini_msgs/ScalingState, the replans the execution nodelet reports in the ExecuteTask feedback (its

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Experiment driver of the collaborative transport of thesis section 6.2.5 (launch/cbf.launch).
+"""Experiment driver of the collaborative transport of thesis section 6.2.5 (rossini_bringup/launch/cbf.launch).
 
 Plays the timed command script `~commands` (sim time; what the thesis' operator said to the voice assistant and
 what the experimenter switched): R(t) on /mobile/cbf_radius, the phase's rossini_msgs/CbfMode on /mobile/cbf_mode
@@ -14,7 +14,7 @@ the load on the pick table and the place target), and at
                   effector and the operator's follow joint [m] (one row per `~record_period`)
   fig6_13.png     the distance end effector - centre against the safe set [0, R(t)] over time (Fig. 6.13)
   summary.json    the figures test/check_cbf.py asserts and the report prints
-  progress.json   every 5 s of sim time: the controller, its mode, R and the distance (tools/launch_runner.py)
+  progress.json   every 5 s of sim time: the controller, its mode, R and the distance (rossini_bringup/scripts/launch_runner.py)
 then exits (the node is required: the launch ends with it). Exits non-zero naming what is missing if no CbfState or
 joint state arrives, or the enable service does not come up.
 """
@@ -403,7 +403,7 @@ def main():
                 rospy.loginfo("cbf_transport: t %.0f / %.0f s: %s, mode '%s', R %.2f m, |x_ee - centre| %.2f m, "
                               "min safety h %.3f m", now, duration, "on" if s["enabled"] else "off", s["mode"], s["R"],
                               s["d"], s["min_safety_h"])
-                with open(os.path.join(out, "progress.json"), "w") as f:   # printed by tools/launch_runner.py
+                with open(os.path.join(out, "progress.json"), "w") as f:   # printed by rossini_bringup/scripts/launch_runner.py
                     json.dump({"sim_t": round(now, 1), "controller": "on" if s["enabled"] else "off",
                                "mode": s["mode"], "R": round(s["R"], 2), "ee_to_centre": round(s["d"], 2)}, f)
             next_progress = now + 5.0

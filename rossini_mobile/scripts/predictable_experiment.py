@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Experiment driver of thesis section 6.1.4 (launch/predictable.launch): the safe and predictable dynamic planner
+"""Experiment driver of thesis section 6.1.4 (rossini_bringup/launch/predictable.launch): the safe and predictable dynamic planner
 (rossini_mobile/PredictableNodelet, `~controller` predictable) or chapter 3's flexible execution layer
 (rossini_execution/ExecutionNodelet, `~controller` flexible, for Table 6.1) takes the mobile manipulator from q_i to
 q_f while the scripted operator comes close.
@@ -14,7 +14,7 @@ writes into `~out`:
                          cube and path deviation, the worst ISO row (speed toward the operator, v_max), the measured
                          base x, y, yaw and arm joints, the reference and command velocities, QPs, solve time
   summary.json           the figures test/check_predictable.py asserts and tools/predictable_report.py prints
-  progress.json          every 2 s of sim time (tools/launch_runner.py prints it)
+  progress.json          every 2 s of sim time (rossini_bringup/scripts/launch_runner.py prints it)
 then exits (the node is required: the launch ends with it). Exits non-zero naming what is missing if no
 PredictableState arrives or the goal is refused.
 """

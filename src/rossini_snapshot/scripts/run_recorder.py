@@ -4,7 +4,7 @@
 Subscribes the execution layer's ScalingState (every message is checked for the ISO/TS 15066 rows, one in
 ~decimation is stored), RS4's Separation, the scheduler's TaskEvents and the ExecuteTask results. Prints a
 progress line every ~progress_period sim seconds (sim time, current tasks, alpha, d_min, replans; the same
-fields in ~out/progress.json, which tools/launch_runner.py prints), asks the
+fields in ~out/progress.json, which rossini_bringup/scripts/launch_runner.py prints), asks the
 snapshot renderer for a picture at key events (a robot task that fails, a reassignment, the first protective
 stop, the first time in each robot task that the robot has stood stopped for STOPPED_FOR s with a trajectory: the
 Whirlpool robot stopped in T6, thesis Fig. 4.13) when ~snapshots is true, and on shutdown writes into ~out:

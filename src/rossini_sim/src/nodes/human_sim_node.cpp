@@ -273,7 +273,7 @@ class HumanSimNode {
       const std::size_t segment = sim_->segmentIndex();
       sim_->step(dt, lookup);
       if (sim_->segmentIndex() != segment) {
-        // Progress for people and for the command scripts timed against the human script (launch/cbf/).
+        // Progress for people and for the command scripts timed against the human script (rossini_bringup/launch/cbf/).
         const double t = (last_step_ + ros::Duration((i + 1) * dt)).toSec();
         if (sim_->finished())
           ROS_INFO("human_sim: t %.3f s: the script has ended", t);

@@ -6,7 +6,7 @@
   <arg name="cell" default="lab"/>
   <arg name="robot" default="arm"/>
   <arg name="model" default="ur10e" doc="robot model of the cell's robot (for robot_description)"/>
-  <arg name="human_script" default="$(find rossini_rs4)/test/scripts/lab_late_walk_in.yaml"/>
+  <arg name="human_script" default="$(find rossini_sim)/humans/lab_late_walk_in.yaml"/>
   <arg name="real_time_factor" default="1.0"/>
   <arg name="out" default="$(env PWD)/out/rs4"/>
   <arg name="times" default="[9.0, 14.0]"/>
