@@ -127,7 +127,11 @@ TaskStep TaskExecution::startPath(const std::vector<Eigen::VectorXd>& points, co
   std::vector<Eigen::VectorXd> waypoints{q};
   waypoints.insert(waypoints.end(), points.begin(), points.end());
   TaskStep step;
-  if ((q - points.back()).lpNorm<Eigen::Infinity>() <= kAtGoal) return nextGoal();
+  // Done at once only when no point leads away: a path out and back (a pick that returns home) ends where it starts.
+  const bool moves = std::any_of(points.begin(), points.end(), [&q](const Eigen::VectorXd& p) {
+    return (q - p).lpNorm<Eigen::Infinity>() > kAtGoal;
+  });
+  if (!moves) return nextGoal();
   const std::vector<KeepOutBox> keep_out = humanOnlyAreas();
   if (!keep_out.empty()) {
     keep_out_set_ = true;

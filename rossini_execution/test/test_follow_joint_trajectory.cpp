@@ -357,11 +357,22 @@ TEST_F(FollowJointTrajectory, NoCommandWhileIdle) {
   ASSERT_FALSE(cell_->command.empty());
   for (double v : cell_->command) EXPECT_EQ(v, 0.0) << "the last command before the silence";
   EXPECT_LT(speed(), 1e-3);
+  // RS4 falls silent while no goal runs: the layer holds, but there is nothing of its own to brake.
+  CycleInputs rs4_silent;
+  rs4_silent.publish_separation = false;
+  int commanded_on_hold = 0;
+  for (int i = 0; i < 250; ++i) {
+    ASSERT_TRUE(cell_->cycle(rs4_silent));
+    if (cell_->commanded) ++commanded_on_hold;
+  }
+  EXPECT_EQ(commanded_on_hold, 0) << "an input hold while idle commanded the arm";
+  for (int i = 0; i < 50; ++i) ASSERT_TRUE(cell_->cycle({}));
   fjt_->sendGoal(sweep(1.0));
   ASSERT_TRUE(cycleUntil([] { return cell_->commanded && speed() > 1e-3; }, 2.0)) << "commands did not resume";
   ASSERT_TRUE(cycleUntil([] { return fjt_->getState().isDone(); }, 5.0));
   EXPECT_EQ(fjt_->getState(), State::SUCCEEDED);
   RecordProperty("idle_cycles_commanded", std::to_string(commanded));
+  RecordProperty("hold_cycles_commanded_while_idle", std::to_string(commanded_on_hold));
 }
 
 }  // namespace

@@ -521,6 +521,17 @@ TEST(TaskExecution, APathIsFollowedWithoutReplanning) {
   // Ending where the robot stands: done at once.
   s = f.task.startPath({f.lab.arm.home}, {1.0}, f.atRest(f.lab.arm.home));
   EXPECT_EQ(s.outcome, TaskOutcome::Success) << s.reason;
+
+  // Out and back (a pick that returns home) ends where it starts, and is followed all the way.
+  s = f.task.startPath({f.lab.arm.home, points.back(), f.lab.arm.home}, {0.0, 2.0, 4.0}, f.atRest(f.lab.arm.home));
+  ASSERT_EQ(s.outcome, TaskOutcome::Running) << s.reason;
+  ASSERT_EQ(s.command, TaskStep::Command::Follow);
+  double farthest = 0.0;
+  for (double t = 0.0; t <= s.trajectory->endTime(); t += 0.01)
+    farthest = std::max(farthest, (s.trajectory->position(t) - f.lab.arm.home).lpNorm<Eigen::Infinity>());
+  EXPECT_GT(farthest, (points.back() - f.lab.arm.home).lpNorm<Eigen::Infinity>() - 0.05) << "the turn point";
+  EXPECT_NEAR(s.trajectory->endTime(), 4.0, 0.02);
+  EXPECT_LT((s.trajectory->position(s.trajectory->endTime()) - f.lab.arm.home).norm(), 1e-9);
 }
 
 // A straight segment between two free points that passes through the cell is refused, naming the segment.

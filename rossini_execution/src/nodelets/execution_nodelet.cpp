@@ -367,10 +367,11 @@ class ExecutionNodelet : public nodelet::Nodelet {
 
   /// Whether this cycle publishes its command (under mutex_): always with command_when_idle; else while a goal runs
   /// or the controller has a trajectory, and after that until a cycle that commands zero with the robot at rest
-  /// (that cycle's command is the last one).
+  /// (that cycle's command is the last one). An input hold without a trajectory (a camera gone while idle, inputs
+  /// not yet there at start) commands nothing: the arm is the user's controller's until a goal comes.
   bool commandDue(const ControlOutput& out, const Eigen::VectorXd& q_dot) {
     if (params_.command_when_idle) return true;
-    if (goal_active_ || out.hold_cause != HoldCause::Idle) {
+    if (goal_active_ || controller_->hasTrajectory()) {
       silent_ = false;
       return true;
     }
@@ -781,7 +782,7 @@ class ExecutionNodelet : public nodelet::Nodelet {
   std::mutex goal_mutex_;     ///< held by the action thread that runs a goal (either action)
   std::string running_goal_;  ///< what it runs, for the refusal of the other (under mutex_)
   bool goal_active_ = false;  ///< a goal runs (under mutex_)
-  bool silent_ = false;       ///< command_when_idle false: idle and at rest, no commands (under mutex_)
+  bool silent_ = true;        ///< command_when_idle false: idle and at rest, no commands (under mutex_)
   ros::Publisher command_pub_, scaling_pub_, speed_scaling_pub_, speed_override_pub_;
   ros::ServiceServer hold_srv_, unhold_srv_;
   ros::Subscriber joint_sub_, shells_sub_, separation_sub_;
