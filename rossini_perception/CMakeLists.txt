@@ -7,7 +7,7 @@ add_compile_options(-Wall -Wextra)
 
 find_package(catkin REQUIRED COMPONENTS
   rossini_core rossini_msgs rossini_ros rossini_description roscpp roslib nodelet pluginlib std_msgs sensor_msgs geometry_msgs
-  visualization_msgs tf2_ros diagnostic_updater)
+  visualization_msgs tf2_ros tf2_eigen diagnostic_updater)
 find_package(Eigen3 REQUIRED)
 
 catkin_package(
@@ -85,6 +85,9 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest_gtest(test_tf_skeleton test/tf_skeleton.test test/test_tf_skeleton.cpp)
   target_link_libraries(test_tf_skeleton ${catkin_LIBRARIES})
   add_dependencies(test_tf_skeleton tf_skeleton ${catkin_EXPORTED_TARGETS})
+  add_rostest_gtest(test_robot_bases test/robot_bases.test test/test_robot_bases.cpp)
+  target_link_libraries(test_robot_bases ${catkin_LIBRARIES})
+  add_dependencies(test_robot_bases rossini_perception_nodelets ${catkin_EXPORTED_TARGETS})
   add_rostest_gtest(test_shells_diagnostics test/shells_diagnostics.test test/test_shells_diagnostics.cpp)
   target_link_libraries(test_shells_diagnostics ${rossini_core_LIBRARIES} ${catkin_LIBRARIES})
   add_dependencies(test_shells_diagnostics rossini_perception_nodelets ${catkin_EXPORTED_TARGETS})

@@ -24,6 +24,7 @@
   <depend>geometry_msgs</depend>
   <depend>visualization_msgs</depend>
   <depend>tf2_ros</depend>
+  <depend>tf2_eigen</depend>
   <depend>diagnostic_updater</depend>
   <depend>eigen</depend>
   <test_depend>gtest</test_depend>

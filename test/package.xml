@@ -20,12 +20,16 @@
   <build_depend>rossini_msgs</build_depend>
   <build_depend>sensor_msgs</build_depend>
   <build_depend>yaml-cpp</build_depend>
+  <!-- integration/cell.launch, the user's cell of integration.test -->
+  <exec_depend>nodelet</exec_depend>
+  <exec_depend>rossini_description</exec_depend>
+  <exec_depend>rossini_execution</exec_depend>
+  <exec_depend>rossini_perception</exec_depend>
+  <exec_depend>rossini_rs4</exec_depend>
+  <exec_depend>rossini_sim</exec_depend>
   <test_depend>rostest</test_depend>
   <test_depend>rossini_bringup</test_depend>
   <test_depend>rossini_cognitive</test_depend>
-  <test_depend>rossini_sim</test_depend>
-  <test_depend>rossini_execution</test_depend>
-  <test_depend>rossini_perception</test_depend>
   <test_depend>rossini_snapshot</test_depend>
   <test_depend>rossini_mobile</test_depend>
 </package>

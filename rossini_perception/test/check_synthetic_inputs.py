@@ -200,7 +200,7 @@ class SyntheticInputs(unittest.TestCase):
             self.skeleton_frame = "kinect_link"
             self.wait_for("invalid human shells (frame)",
                           lambda: self.human is not None and not self.human.valid and "kinect_link" in self.human.reason)
-            self.assertIn("expected 'world'", self.human.reason)
+            self.assertIn("expected the cell frame 'world'", self.human.reason)
             self.skeleton_frame = "world"
             self.wait_for("valid human shells in world again", lambda: self.human is not None and self.human.valid)
             # 6. stale skeleton

@@ -5,16 +5,19 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra)
 
-find_package(catkin REQUIRED COMPONENTS roscpp roslib nodelet sensor_msgs visualization_msgs rossini_msgs rossini_core)
+find_package(catkin REQUIRED COMPONENTS roscpp roslib nodelet sensor_msgs visualization_msgs rossini_msgs rossini_core
+  tf2_ros tf2_eigen geometry_msgs)
 include_directories(include SYSTEM ${catkin_INCLUDE_DIRS})
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES rossini_ros
-  CATKIN_DEPENDS roscpp roslib nodelet sensor_msgs visualization_msgs rossini_msgs rossini_core
+  CATKIN_DEPENDS geometry_msgs nodelet roscpp roslib rossini_core rossini_msgs sensor_msgs tf2_eigen tf2_ros
+    visualization_msgs
 )
 
-add_library(rossini_ros src/joint_state.cpp src/capsules.cpp src/point_cloud.cpp src/task_status.cpp)
+add_library(rossini_ros src/joint_state.cpp src/capsules.cpp src/point_cloud.cpp src/task_status.cpp
+  src/robot_bases.cpp)
 target_link_libraries(rossini_ros ${catkin_LIBRARIES})
 add_dependencies(rossini_ros ${catkin_EXPORTED_TARGETS})
 

@@ -18,5 +18,8 @@
   <depend>visualization_msgs</depend>
   <depend>rossini_msgs</depend>
   <depend>rossini_core</depend>
+  <depend>tf2_ros</depend>        <!-- robot_bases.h -->
+  <depend>tf2_eigen</depend>
+  <depend>geometry_msgs</depend>
   <test_depend>gtest</test_depend>
 </package>

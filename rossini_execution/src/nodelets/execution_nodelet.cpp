@@ -26,6 +26,7 @@
 #include <rossini_ros/capsules.h>
 #include <rossini_ros/joint_state.h>
 #include <rossini_ros/params.h>
+#include <rossini_ros/robot_bases.h>
 #include <rossini_ros/task_status.h>
 #include <rossini_ros/topics.h>
 
@@ -123,6 +124,8 @@ class ExecutionNodelet : public nodelet::Nodelet {
     params_ = readParameters(pnh);
     cell_ = rossini_core::withoutStaticGeometry(rossini_core::loadCell(params_.cell_file, params_.description_dir),
                                                 params_.ignore_static_geometry);
+    for (const auto& line : rossini_ros::applyRobotBasesFromTf(cell_, pnh, params_.description_dir))
+      NODELET_INFO("execution %s: %s", params_.robot.c_str(), line.c_str());
     if (!params_.ignore_static_geometry.empty())
       NODELET_WARN("execution %s: plans ignore %zu of the cell's static geometry (parameter ignore_static_geometry)",
                    params_.robot.c_str(), params_.ignore_static_geometry.size());

@@ -9,6 +9,7 @@
 #include <ros/ros.h>
 #include <rossini_core/input_guards.h>
 #include <rossini_msgs/HumanSkeleton.h>
+#include <rossini_ros/robot_bases.h>
 #include <rossini_ros/topics.h>
 #include <sensor_msgs/JointState.h>
 #include <sensor_msgs/PointCloud2.h>
@@ -82,7 +83,10 @@ class SafetyShellsNodelet : public nodelet::Nodelet {
     rp.latency = optionalParam(pnh, "robot_latency", rp.latency);
     rp.reaction_time = optionalParam(pnh, "robot_reaction_time", rp.reaction_time);
     rp.padding = optionalParam(pnh, "robot_padding", rp.padding);
-    const auto cell = rossini_core::loadCell(cell_file, description_dir);
+    auto cell = rossini_core::loadCell(cell_file, description_dir);
+    for (const auto& line : rossini_ros::applyRobotBasesFromTf(cell, pnh, description_dir))
+      NODELET_INFO("safety shells: %s", line.c_str());
+    frame_ = cell.frame;
     for (const auto& r : cell.robots) {
       const auto model = rossini_core::loadRobotModel(description_dir, r.model);
       robots_.emplace_back(r.name, model.chain(), r.base_pose.isometry(), rp);
@@ -128,9 +132,9 @@ class SafetyShellsNodelet : public nodelet::Nodelet {
                             skeleton_sub_.getTopic().c_str());
       return;
     }
-    if (msg->header.frame_id != "world") {
+    if (msg->header.frame_id != frame_) {
       // Refused, not relabelled: a skeleton in another frame is somewhere else. The shells go stale and say why.
-      frame_error_ = "skeleton in frame '" + msg->header.frame_id + "', expected 'world'";
+      frame_error_ = "skeleton in frame '" + msg->header.frame_id + "', expected the cell frame '" + frame_ + "'";
       NODELET_ERROR_THROTTLE(5.0, "safety shells: %s; ignored", frame_error_.c_str());
       return;
     }
@@ -148,7 +152,7 @@ class SafetyShellsNodelet : public nodelet::Nodelet {
     if ((ros::Time::now() - s.stamp).toSec() > skeleton_timeout_) return;  // the timer publishes the envelope
     auto out = boost::make_shared<rossini_msgs::CapsuleArray>();
     out->header.stamp = s.stamp;
-    out->header.frame_id = "world";
+    out->header.frame_id = frame_;
     out->valid = true;
     toMsg(human_->update(s.p, s.v), rossini_msgs::Capsule::OWNER_HUMAN, *out);
     publishHuman(out);
@@ -165,9 +169,10 @@ class SafetyShellsNodelet : public nodelet::Nodelet {
       NODELET_ERROR_THROTTLE(5.0, "safety shells: bad cloud on %s: %s", voxel_sub_.getTopic().c_str(), e.what());
       return;
     }
-    if (msg->header.frame_id != "world") {
-      NODELET_ERROR_THROTTLE(5.0, "safety shells: voxel cloud on %s in frame '%s', expected 'world'; ignored",
-                             voxel_sub_.getTopic().c_str(), msg->header.frame_id.c_str());
+    if (msg->header.frame_id != frame_) {
+      NODELET_ERROR_THROTTLE(5.0,
+                             "safety shells: voxel cloud on %s in frame '%s', expected the cell frame '%s'; ignored",
+                             voxel_sub_.getTopic().c_str(), msg->header.frame_id.c_str(), frame_.c_str());
       return;
     }
     std::lock_guard<std::mutex> lock(mutex_);
@@ -202,7 +207,7 @@ class SafetyShellsNodelet : public nodelet::Nodelet {
     if (!any) return;
     auto out = boost::make_shared<rossini_msgs::CapsuleArray>();
     out->header.stamp = msg->header.stamp;
-    out->header.frame_id = "world";
+    out->header.frame_id = frame_;
     out->valid = malformed.empty();
     out->reason = malformed;
     std::vector<Shell> all;
@@ -242,7 +247,7 @@ class SafetyShellsNodelet : public nodelet::Nodelet {
     if (!frozen && age >= 0.0 && age <= skeleton_timeout_) return;  // fresh: onSkeleton publishes
     auto out = boost::make_shared<rossini_msgs::CapsuleArray>();
     out->header.stamp = now;
-    out->header.frame_id = "world";
+    out->header.frame_id = frame_;
     out->valid = false;
     char buf[200];
     if (frozen)
@@ -317,7 +322,8 @@ class SafetyShellsNodelet : public nodelet::Nodelet {
   std::vector<bool> robot_seen_;
   double skeleton_timeout_ = 0.1, voxel_timeout_ = 0.5, check_rate_ = 50.0;
   rossini_core::FrozenInputDetector skeleton_frozen_;
-  std::string frame_error_;  ///< why the last skeleton was refused for its frame; empty when it was not
+  std::string frame_error_;      ///< why the last skeleton was refused for its frame; empty when it was not
+  std::string frame_ = "world";  ///< the cell frame: every input and output of the shells is in it
   std::vector<std::string> last_names_;
   std::vector<std::size_t> index_;
   std::deque<SkeletonSample> history_;

@@ -30,6 +30,7 @@ class HumanMonitorNode {
     const double rate = optionalParam(pnh, "rate", 50.0);
     if (!(timeout_ > 0 && rate > 0)) throw std::runtime_error("skeleton_timeout and rate must be > 0");
     const auto cell = rossini_core::loadCell(cell_file, description_dir);
+    frame_ = cell.frame;
     areas_ = std::make_unique<AreaMonitor>(cell.areas, ap);
     auto references = loadTaskReferences(refs);
     for (const auto& [id, r] : references)
@@ -55,6 +56,11 @@ class HumanMonitorNode {
 
   void onSkeleton(const rossini_msgs::HumanSkeleton::ConstPtr& msg) {
     if (msg->positions.size() != msg->names.size()) return;
+    if (msg->header.frame_id != frame_) {  // the areas are in the cell frame: a skeleton elsewhere is not compared
+      ROS_ERROR_THROTTLE(5.0, "human_monitor: skeleton in frame '%s', expected the cell frame '%s'; ignored",
+                         msg->header.frame_id.c_str(), frame_.c_str());
+      return;
+    }
     JointMap joints;
     for (std::size_t i = 0; i < msg->names.size(); ++i) {
       const auto& p = msg->positions[i];
@@ -71,7 +77,7 @@ class HumanMonitorNode {
     const ros::Time now = ros::Time::now();
     if (now.isZero()) return;
     auto s = boost::make_shared<rossini_msgs::HumanState>();
-    s->header.frame_id = "world";
+    s->header.frame_id = frame_;
     s->header.stamp = last_stamp_.isZero() ? now : last_stamp_;
     s->valid = !last_stamp_.isZero() && (now - last_stamp_).toSec() <= timeout_;
     // While invalid the last known areas are held (the human may still be there): consumers that ignore
@@ -94,6 +100,7 @@ class HumanMonitorNode {
   std::unique_ptr<AreaMonitor> areas_;
   std::unique_ptr<TaskProgressEstimator> progress_;
   double timeout_ = 0.2;
+  std::string frame_;  ///< the cell frame
   ros::Time last_stamp_;
   ros::Publisher pub_;
   ros::Subscriber skeleton_sub_, task_sub_;

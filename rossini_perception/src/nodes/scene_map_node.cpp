@@ -28,7 +28,9 @@ class SceneMapNode {
     p.angle_tolerance = optionalParam(pnh, "angle_tolerance", p.angle_tolerance);
     const double rate = optionalParam(pnh, "rate", 1.0);
     if (!(rate > 0)) throw std::runtime_error("rate must be > 0");
-    map_ = std::make_unique<SceneMap>(rossini_core::loadCell(cell_file, description_dir), p);
+    const auto cell = rossini_core::loadCell(cell_file, description_dir);
+    frame_ = cell.frame;
+    map_ = std::make_unique<SceneMap>(cell, p);
     pub_ = nh.advertise<rossini_msgs::SceneObjects>(topics::kSceneObjects, 1, true);
     event_pub_ = pnh.advertise<std_msgs::String>("events", 20);
     sub_ = nh.subscribe(topics::kSimObjects, 5, &SceneMapNode::onObjects, this);
@@ -66,7 +68,7 @@ class SceneMapNode {
   void publish() {
     auto out = boost::make_shared<rossini_msgs::SceneObjects>();
     out->header.stamp = stamp_.isZero() ? ros::Time::now() : stamp_;
-    out->header.frame_id = "world";
+    out->header.frame_id = frame_;
     for (const auto& o : map_->objects()) {
       rossini_msgs::SceneObject m;
       m.id = o.id;
@@ -91,6 +93,7 @@ class SceneMapNode {
 
   std::unique_ptr<SceneMap> map_;
   ros::Time stamp_;
+  std::string frame_;  ///< the cell frame
   ros::Publisher pub_, event_pub_;
   ros::Subscriber sub_;
   ros::Timer timer_;

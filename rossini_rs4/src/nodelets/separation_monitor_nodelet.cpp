@@ -11,6 +11,7 @@
 #include <rossini_ros/joint_state.h>
 #include <rossini_ros/params.h>
 #include <rossini_ros/point_cloud.h>
+#include <rossini_ros/robot_bases.h>
 #include <rossini_ros/topics.h>
 
 #include <diagnostic_updater/diagnostic_updater.h>
@@ -108,8 +109,10 @@ class SeparationMonitorNodelet : public nodelet::Nodelet {
   void initialize() {
     ros::NodeHandle& nh = getNodeHandle();
     ros::NodeHandle& pnh = getPrivateNodeHandle();
-    const rossini_core::CellDescription cell =
+    rossini_core::CellDescription cell =
         rossini_core::loadCell(requiredParam<std::string>(pnh, "cell_file"), descriptionDir(pnh));
+    for (const auto& line : rossini_ros::applyRobotBasesFromTf(cell, pnh, descriptionDir(pnh)))
+      NODELET_INFO("rs4: %s", line.c_str());
     params_ = readParameters(pnh, cell);
     frame_ = cell.frame;
     const rossini_core::RobotInstance& instance = cell.robot(params_.robot);

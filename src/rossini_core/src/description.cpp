@@ -45,6 +45,23 @@ void checkConfigurationField(const Field& f, const Eigen::VectorXd& q, const Kin
 
 }  // namespace
 
+PoseSpec PoseSpec::fromIsometry(const Eigen::Isometry3d& t) {
+  const Eigen::Matrix3d r = t.linear();
+  if (!t.matrix().allFinite() || !(r.transpose() * r).isIdentity(1e-6) || r.determinant() < 0.0)
+    throw std::invalid_argument("PoseSpec::fromIsometry: not a finite rigid transform");
+  PoseSpec p;
+  p.xyz = t.translation();
+  // R = Rz(yaw) Ry(pitch) Rx(roll): r(2,0) = -sin(pitch), |(r(0,0), r(1,0))| = cos(pitch) (atan2, not asin: asin
+  // loses half the digits near +-pi/2).
+  const double pitch = std::atan2(-r(2, 0), std::hypot(r(0, 0), r(1, 0)));
+  if (std::abs(r(2, 0)) < 1.0 - 1e-9) {
+    p.rpy = Vec3(std::atan2(r(2, 1), r(2, 2)), pitch, std::atan2(r(1, 0), r(0, 0)));
+  } else {  // gimbal lock: only roll - yaw (or roll + yaw) is defined; take yaw = 0
+    p.rpy = Vec3(std::atan2(-r(1, 2), r(1, 1)), pitch, 0.0);
+  }
+  return p;
+}
+
 Eigen::Isometry3d PoseSpec::isometry() const {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   t.linear() = (Eigen::AngleAxisd(rpy.z(), Vec3::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Vec3::UnitY()) *
@@ -323,7 +340,11 @@ CellDescription loadCell(const std::string& path, const std::string& description
     cell["name"].fail("must equal the file name stem '" + fs::path(path).stem().string() + "'");
   c.description = cell["description"].str();
   c.frame = cell["frame"].str();
-  if (c.frame != "world") cell["frame"].fail("must be 'world'");
+  // A TF frame name: letters, digits, '_' and '/' (not leading; tf2 refuses a leading slash).
+  if (c.frame.empty() || c.frame.front() == '/' ||
+      c.frame.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_/") !=
+          std::string::npos)
+    cell["frame"].fail("must be a TF frame name (letters, digits, '_', '/', not starting with '/')");
   const Field bounds = cell["bounds"];
   bounds.allowKeys({"min", "max"});
   c.bounds = {bounds["min"].vec3(), bounds["max"].vec3()};

@@ -5,8 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <regex>
 
 namespace fs = std::filesystem;
@@ -175,12 +177,50 @@ TEST_F(DescriptionLoaders, CellErrorsNameTheKeyAndReason) {
       {"  intrusion_distance: 0.21\n", "", "safety.intrusion_distance", "missing required key"},
       {"robot_position_uncertainty: 0.01", "robot_position_uncertainty: 0.01\n  stop_time: 0.3", "safety.stop_time",
        "unknown key"},
+      {"frame: world", "frame: /world", "cell.frame", "must be a TF frame name"},
+      {"frame: world", "frame: \"my world\"", "cell.frame", "must be a TF frame name"},
   };
   for (const auto& c : cases) {
     const DescriptionError e = cellError(c.from, c.to);
     EXPECT_EQ(e.key(), c.key) << "replacing '" << c.from << "': " << e.what();
     EXPECT_NE(e.reason().find(c.reason), std::string::npos) << "replacing '" << c.from << "': " << e.what();
   }
+}
+
+// The cell frame is the integrator's (issue 20 item 4): any TF frame name, and every pose of the cell is in it.
+TEST_F(DescriptionLoaders, TheCellFrameIsTheFilesChoice) {
+  const auto c = rossini_core::loadCell(cell("cell_in_map", "frame: world", "frame: map"), dir_.string());
+  EXPECT_EQ(c.frame, "map");
+  const auto d =
+      rossini_core::loadCell(cell("cell_in_ns", "frame: world", "frame: cell_a/base_footprint"), dir_.string());
+  EXPECT_EQ(d.frame, "cell_a/base_footprint");
+}
+
+// A TF transform back to the cell file's xyz / rpy: the rpy give the same rotation (and the same angles away from
+// pitch = +-pi/2); non-rigid or non-finite transforms are refused.
+TEST(PoseSpec, FromIsometryInvertsIsometry) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI), half(-M_PI / 2 + 1e-3, M_PI / 2 - 1e-3), len(-2, 2);
+  for (int i = 0; i < 500; ++i) {
+    rossini_core::PoseSpec p;
+    p.xyz = rossini_core::Vec3(len(rng), len(rng), len(rng));
+    p.rpy = rossini_core::Vec3(angle(rng), half(rng), angle(rng));
+    const auto q = rossini_core::PoseSpec::fromIsometry(p.isometry());
+    EXPECT_LT((q.xyz - p.xyz).norm(), 1e-12);
+    EXPECT_LT((q.rpy - p.rpy).norm(), 1e-9) << "rpy " << p.rpy.transpose();
+    EXPECT_TRUE(q.isometry().isApprox(p.isometry(), 1e-12));
+  }
+  for (const double pitch : {M_PI / 2, -M_PI / 2}) {  // gimbal lock: the rotation is kept, the angles are not unique
+    rossini_core::PoseSpec p;
+    p.rpy = rossini_core::Vec3(0.4, pitch, -0.3);
+    EXPECT_TRUE(rossini_core::PoseSpec::fromIsometry(p.isometry()).isometry().isApprox(p.isometry(), 1e-9));
+  }
+  Eigen::Isometry3d scaled = Eigen::Isometry3d::Identity();
+  scaled.linear() *= 1.1;
+  EXPECT_THROW(rossini_core::PoseSpec::fromIsometry(scaled), std::invalid_argument);
+  Eigen::Isometry3d nan = Eigen::Isometry3d::Identity();
+  nan.translation().x() = std::nan("");
+  EXPECT_THROW(rossini_core::PoseSpec::fromIsometry(nan), std::invalid_argument);
 }
 
 // An error names the line and column of the value, as a compiler does: <file>:<line>:<column>: <key>: <reason>.

@@ -26,6 +26,9 @@ struct PoseSpec {
   Vec3 xyz = Vec3::Zero();
   Vec3 rpy = Vec3::Zero();
   Eigen::Isometry3d isometry() const;
+  /// The pose of a rigid transform (e.g. from TF): rpy the fixed-axis angles that isometry() turns back into it,
+  /// pitch in [-pi/2, pi/2]. @throws std::invalid_argument for a non-finite or non-rigid transform.
+  static PoseSpec fromIsometry(const Eigen::Isometry3d& t);
 };
 
 // ------------------------------------------------------------------ robot models
@@ -117,7 +120,7 @@ struct Aabb {
 struct RobotInstance {
   std::string name;      ///< instance name; TF prefix ("arm/base_link")
   std::string model;     ///< robots/<model>.yaml
-  PoseSpec base_pose;    ///< pose of the model's root link in `world`
+  PoseSpec base_pose;    ///< pose of the model's root link in the cell frame (from TF with ~robot_base_from_tf)
   Eigen::VectorXd home;  ///< the instance's home (the model's unless the cell overrides it)
 };
 
@@ -177,7 +180,7 @@ struct CellDescription {
   std::string file;
   std::string name;
   std::string description;
-  std::string frame;  ///< always "world"
+  std::string frame;  ///< the cell frame (TF name, e.g. "world"): every pose of the cell is in it
   Aabb bounds;        ///< monitored volume
   std::vector<RobotInstance> robots;
   std::vector<GeometrySpec> static_geometry;
