@@ -21,6 +21,7 @@ import json
 import os
 import pathlib
 import shlex
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -117,17 +118,23 @@ def main():
     t_start = time.monotonic()
     with tempfile.TemporaryDirectory(prefix="rossini_install_") as tmp:
         run_dir = (args.work or pathlib.Path(tmp)).resolve()
+        build = None
         if run_dir.is_relative_to(root):
-            sys.exit(f"check_install: the run directory {run_dir} is inside {root}, which the check hides")
-        run_dir.mkdir(parents=True, exist_ok=True)
-        (run_dir / "stop").unlink(missing_ok=True)
-        build = subprocess.run(["ninja", "-C", str(ws / "build"), "install"], stdout=subprocess.PIPE,
-                               stderr=subprocess.STDOUT, text=True)
-        if build.returncode != 0:
-            failure = "ninja install failed:\n" + build.stdout[-4000:]
-        elif os.geteuid() != 0:
-            failure = "the source tree can be hidden only as root (unshare -m); run the check as root"
+            failure = f"the run directory {run_dir} is inside {root}, which the check hides"
+        elif run_dir.exists() and any(run_dir.iterdir()) and not (run_dir / "inner.sh").exists():
+            failure = f"{run_dir} is not empty and not an earlier check's run directory"
         else:
+            # A run directory of an earlier check: nothing of it may stand for this run's results.
+            if run_dir.exists():
+                shutil.rmtree(run_dir)
+            run_dir.mkdir(parents=True)
+            build = subprocess.run(["ninja", "-C", str(ws / "build"), "install"], stdout=subprocess.PIPE,
+                                   stderr=subprocess.STDOUT, text=True)
+        if failure is None and build.returncode != 0:
+            failure = "ninja install failed:\n" + build.stdout[-4000:]
+        elif failure is None and os.geteuid() != 0:
+            failure = "the source tree can be hidden only as root (unshare -m); run the check as root"
+        elif failure is None:
             script = run_dir / "inner.sh"
             script.write_text(inner_script(root, install, run_dir, args.port, int(args.timeout) + 60))
             with open(run_dir / "namespace.log", "w") as log:
