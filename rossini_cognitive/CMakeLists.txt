@@ -5,7 +5,8 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra)
 
-find_package(catkin REQUIRED COMPONENTS rossini_core rossini_msgs rossini_ros roscpp actionlib std_msgs)
+find_package(catkin REQUIRED COMPONENTS rossini_core rossini_msgs rossini_ros roscpp actionlib std_msgs
+  diagnostic_updater)
 find_package(yaml-cpp REQUIRED)
 include_directories(SYSTEM ${catkin_INCLUDE_DIRS})
 
@@ -17,7 +18,8 @@ catkin_package(
 
 # ROS-free core: job model, task assignment, the dynamic and AND/OR schedulers (links no ROS library).
 add_library(rossini_cognitive_core src/job.cpp src/task_assigner.cpp src/dynamic_scheduler.cpp
-  src/scheduling_strategies.cpp src/job_simulation.cpp src/run_record.cpp src/scheduler_checkpoint.cpp src/andor_graph.cpp src/andor_scheduler.cpp)
+  src/scheduling_strategies.cpp src/job_simulation.cpp src/run_record.cpp src/scheduler_checkpoint.cpp src/andor_graph.cpp src/andor_scheduler.cpp
+  src/scheduler_health.cpp)
 target_include_directories(rossini_cognitive_core PUBLIC include)
 target_link_libraries(rossini_cognitive_core ${rossini_core_LIBRARIES} yaml-cpp)
 
@@ -58,7 +60,7 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(bench_cognitive rossini_cognitive_core)
   target_compile_definitions(bench_cognitive PRIVATE ROSSINI_JOBS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/jobs")
   set(JOBS_DIR ROSSINI_JOBS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/jobs")
-  foreach(t job andor dynamic_scheduler scheduler_checkpoint)
+  foreach(t job andor dynamic_scheduler scheduler_checkpoint scheduler_health)
     rossini_add_gtest(test_${t} test/test_${t}.cpp LIBRARIES rossini_cognitive_core DEFINITIONS ${JOBS_DIR})
   endforeach()
   rossini_add_gtest(test_task_assigner test/test_task_assigner.cpp LIBRARIES rossini_cognitive_core
@@ -77,6 +79,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/andor_substitution.test)
   add_rostest(test/andor_errors.test)
   add_rostest(test/andor_parallel.test)
+  add_rostest(test/scheduler_diagnostics.test)
   add_rostest_gtest(test_robot_task_client test/robot_task_client.test test/test_robot_task_client.cpp)
   target_link_libraries(test_robot_task_client rossini_cognitive_ros ${catkin_LIBRARIES})
   add_dependencies(test_robot_task_client ${catkin_EXPORTED_TARGETS})

@@ -16,11 +16,13 @@
   <depend>roscpp</depend>
   <depend>actionlib</depend>
   <depend>std_msgs</depend>
+  <depend>diagnostic_updater</depend>
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
   <test_depend>rostest</test_depend>
   <test_depend>rospy</test_depend>
   <test_depend>roslaunch</test_depend>
+  <test_depend>diagnostic_msgs</test_depend>  <!-- check_scheduler_diagnostics.py -->
   <test_depend>rossini_sim</test_depend>
   <depend>yaml-cpp</depend>
   <depend>glpk</depend>

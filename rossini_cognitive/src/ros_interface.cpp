@@ -39,6 +39,8 @@ RobotTaskClient::RobotTaskClient(ros::NodeHandle& nh, std::string who)
       client_(std::make_unique<Client>(nh, topics::kExecuteTaskAction, false)),
       status_client_(nh.serviceClient<rossini_msgs::TaskStatus>(topics::kTaskStatusService)) {}
 
+bool RobotTaskClient::connected() const { return client_->isServerConnected(); }
+
 bool RobotTaskClient::ready() {
   if (!client_->isServerConnected()) {
     ROS_WARN_THROTTLE(5.0, "%s: waiting for the execution layer's action server %s", who_.c_str(),

@@ -63,6 +63,8 @@ class RobotTaskClient {
 
   /// True when the action server is connected. A goal whose server went away is reported failed here.
   bool ready();
+  /// Whether the action server is connected, and nothing else (for the diagnostics).
+  bool connected() const;
   /// Sends the task; `done` is called once with its result. Refused (returns false, logs) while a goal is
   /// active or the server is not connected. `request_id` goes with the goal (the task status service
   /// reports it).

@@ -9,6 +9,9 @@
 #include "rossini_cognitive/ros_interface.h"
 #include "rossini_cognitive/run_record.h"
 #include "rossini_cognitive/scheduler_checkpoint.h"
+#include "rossini_cognitive/scheduler_health.h"
+
+#include <diagnostic_updater/diagnostic_updater.h>
 
 #include <ros/ros.h>
 #include <rossini_core/input_guards.h>
@@ -96,6 +99,12 @@ class SchedulerNode {
     ros::param::param<std::string>("/run_id", run_id_, "");
     if (!params_.state_file.empty()) resumeFromStateFile();
     timer_ = nh_.createTimer(ros::Duration(1.0 / params_.tick_rate), &SchedulerNode::tick, this);
+    updater_ = std::make_unique<diagnostic_updater::Updater>(nh_, pnh, ros::this_node::getName());
+    updater_->setHardwareID("none");
+    updater_->add("scheduler", this, &SchedulerNode::diagnose);
+    // Wall time: without /clock the diagnostics must still say so.
+    diagnostics_timer_ =
+        nh_.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { updater_->force_update(); });
     ROS_INFO("scheduler: %zu job(s), %s scheduler", jobs_.size(), params_.scheduler.c_str());
   }
 
@@ -112,6 +121,7 @@ class SchedulerNode {
     if (!assignment_.ok()) {
       ROS_ERROR("scheduler: job '%s' cannot be assigned (%s): %s", job.name.c_str(), toString(assignment_.status),
                 assignment_.message.c_str());
+      stopped_ = "job '" + job.name + "' cannot be assigned (" + toString(assignment_.status) + ")";
       return false;
     }
     scheduler_ = std::make_unique<DynamicScheduler>(job, assignment_, variant_, schedulerParams());
@@ -257,6 +267,7 @@ class SchedulerNode {
     if (actions.robot_start || actions.human_start) publishSchedule();
     if (scheduler_->stuck()) {
       ROS_ERROR("scheduler: job cannot progress: %s", scheduler_->stuckReason().c_str());
+      stopped_ = "job '" + scheduler_->job().name + "' cannot progress: " + scheduler_->stuckReason();
       finishJob(false);
     } else if (scheduler_->finished()) {
       finishJob(true);
@@ -358,6 +369,33 @@ class SchedulerNode {
   }
 
   void onHumanState(const rossini_msgs::HumanState::ConstPtr& s) { last_state_ = s; }
+
+  /// /diagnostics (schedulerHealth): error without the execution layer or when the shift stopped early, warning
+  /// while the operator's HumanState is missing, stale or invalid.
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
+    SchedulerStatusInputs s;
+    s.scheduler = params_.scheduler;
+    s.jobs = jobs_.size();
+    s.job_index = std::min(job_index_, jobs_.empty() ? 0 : jobs_.size() - 1);
+    s.shift_over = done_;
+    s.stopped = stopped_;
+    s.execution_connected = robot_.connected();
+    s.waiting_for_clock = ros::Time::now().isZero();
+    if (scheduler_) {
+      s.job = scheduler_->job().name;
+      s.robot_task = scheduler_->robotTask();
+      s.human_task = scheduler_->humanTask();
+      s.job_time = now();
+    }
+    if (last_state_) {
+      s.human_state_age = (ros::Time::now() - last_state_->header.stamp).toSec();
+      s.human_state_valid = last_state_->valid;
+    }
+    s.human_state_timeout = params_.human_state_timeout;
+    const SchedulerHealth h = schedulerHealth(s);
+    stat.summary(static_cast<std::uint8_t>(h.level), h.message);
+    for (const auto& [key, value] : h.values) stat.add(key, value);
+  }
 
   bool onAssignJob(rossini_msgs::AssignJob::Request& req, rossini_msgs::AssignJob::Response& res) {
     try {
@@ -469,6 +507,9 @@ class SchedulerNode {
   rossini_core::RateLimiter command_limit_;
   ros::ServiceServer assign_srv_;
   ros::Timer timer_;
+  std::string stopped_;  ///< why the shift stopped early ("" when it did not)
+  std::unique_ptr<diagnostic_updater::Updater> updater_;
+  ros::WallTimer diagnostics_timer_;
 };
 
 }  // namespace
