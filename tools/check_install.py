@@ -149,7 +149,7 @@ def main():
                     except subprocess.TimeoutExpired:
                         launcher.kill()
                         launcher.wait()
-            visible = (run_dir / "namespace.log").read_text()
+            namespace_log = (run_dir / "namespace.log").read_text()
             # Under ROOT only the first directory of the install space's path may be left (.ws of .ws/install).
             allowed = {install.relative_to(root).parts[0]} if install.is_relative_to(root) else set()
             listing = (run_dir / "visible.txt").read_text().split() if (run_dir / "visible.txt").exists() else None
@@ -166,7 +166,7 @@ def main():
                 failure = f"a process of the launch died or the runner wrote no status: {status}"
             if failure:
                 log_tail = (run_dir / "launch.log").read_text()[-3000:] if (run_dir / "launch.log").exists() else ""
-                failure += "\n--- namespace ---\n" + visible[-2000:] + "\n--- launch.log (end) ---\n" + log_tail
+                failure += "\n--- namespace ---\n" + namespace_log[-2000:] + "\n--- launch.log (end) ---\n" + log_tail
     wall = time.monotonic() - t_start
     args.junit.parent.mkdir(parents=True, exist_ok=True)
     case = ('<testcase classname="install" name="datalogic_from_install_space" time="%.1f">' % wall
