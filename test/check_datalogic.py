@@ -23,15 +23,13 @@ import sys
 import time
 import unittest
 
-import rospkg
 import rospy
 import rostest
 import yaml
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, os.path.join(rospkg.RosPack().get_path("rossini_cognitive"), "test"))
-from check_job_run import check_record  # noqa: E402
-from system_run import assert_ground_truth, run_launch  # noqa: E402
+from system_run import assert_safe_run, read_suite_params, run_launch  # noqa: E402
+from check_job_run import check_record  # noqa: E402  (on sys.path through system_run)
 
 
 def agent_of(record, task):
@@ -69,19 +67,11 @@ class DatalogicUseCase(unittest.TestCase):
         self.assertGreater(rec["separation_valid_frames"], 0.8 * rec["separation_frames"],
                            "%s: RS4 was invalid in more than 20 %% of its frames" % scheduler)
         self.assertGreater(rec["rs4_row_cycles"], 0, "%s: no control cycle had an RS4 row" % scheduler)
-        self.assertEqual(rec["iso_row_violations"], 0, "%s: commanded speed toward the human above v_max" % scheduler)
-        self.assertEqual(rec["rs4_stop_violations"], 0, "%s: a cycle that used an RS4 stop moved the robot" % scheduler)
-        assert_ground_truth(self, out, scheduler, rec["control_cycles"], "check_datalogic")
+        assert_safe_run(self, out, scheduler, rec, "check_datalogic")
         return record
 
     def test_datalogic(self):
-        self.launch = rospy.get_param("~launch")
-        self.runner = rospy.get_param("~runner")
-        self.out = rospy.get_param("~out")
-        self.rtf = float(rospy.get_param("~real_time_factor", 1.0))
-        self.timeout = float(rospy.get_param("~timeout", 400.0))
-        self.port = int(rospy.get_param("~port", 11490))
-        self.runs = 0
+        read_suite_params(self, 11490, 400.0)
         with open(rospy.get_param("~job")) as f:
             job = yaml.safe_load(f)
         baseline = self.run_and_check("baseline", job)

@@ -58,9 +58,8 @@ import rostest
 import yaml
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, os.path.join(rospkg.RosPack().get_path("rossini_cognitive"), "test"))
-from check_job_run import check_record  # noqa: E402
 from system_run import assert_ground_truth, run_launch  # noqa: E402
+from check_job_run import check_record  # noqa: E402  (on sys.path through system_run)
 
 CAMERA_PERIOD = 1.0 / 24.0  # [s] rossini_description/cells/datalogic.yaml
 # [s] control period: the ur10e at 250 Hz in the Datalogic cell (rossini_bringup/launch/datalogic/execution.yaml), at its 500 Hz in

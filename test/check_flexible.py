@@ -31,7 +31,7 @@ import rospy
 import rostest
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from system_run import run_launch  # noqa: E402
+from system_run import read_suite_params, run_launch  # noqa: E402
 
 
 # [s] the longest mean task time that still counts as the robot working. The sweep takes about 3.1 s. The
@@ -71,14 +71,9 @@ class FlexibleExecution(unittest.TestCase):
         return s
 
     def test_section_3_5(self):
-        self.launch = rospy.get_param("~launch")
-        self.runner = rospy.get_param("~runner")
+        read_suite_params(self, 11480, 240.0)
         self.scripts = rospy.get_param("~scripts")
-        self.out = rospy.get_param("~out")
         self.duration = float(rospy.get_param("~duration", 40.0))
-        self.timeout = float(rospy.get_param("~timeout", 240.0))
-        self.port = int(rospy.get_param("~port", 11480))
-        self.runs = 0
 
         a = self.run_and_check("approach", "prbt_approach.yaml", "true")
         self.assertGreaterEqual(a["iso_bound_moving_cycles"], 10, "approach: the ISO/TS 15066 rows hardly slowed the robot")

@@ -24,15 +24,13 @@ import sys
 import time
 import unittest
 
-import rospkg
 import rospy
 import rostest
 import yaml
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, os.path.join(rospkg.RosPack().get_path("rossini_cognitive"), "test"))
-from check_job_run import check_record  # noqa: E402
-from system_run import assert_ground_truth, run_launch  # noqa: E402
+from system_run import assert_safe_run, read_suite_params, run_launch  # noqa: E402
+from check_job_run import check_record  # noqa: E402  (on sys.path through system_run)
 
 
 def run_lab(runner, launch, scheduler, out, rtf, port, timeout, human_script=None):
@@ -87,19 +85,11 @@ class LabUseCase(unittest.TestCase):
                       "%d robot task failures", name, record["kpis"]["makespan"], time.time() - t0, rec["control_cycles"],
                       rec["max_speed_ratio"], rec["replans"], sum(1 for r in rec["robot_task_results"] if r["error"] != 0))
         self.assertGreater(rec["control_cycles"], 1000, "%s: the execution layer hardly ran" % name)
-        self.assertEqual(rec["iso_row_violations"], 0, "%s: commanded speed toward the human above v_max" % name)
-        self.assertEqual(rec["rs4_stop_violations"], 0, "%s: a cycle that used an RS4 stop moved the robot" % name)
-        assert_ground_truth(self, out, name, rec["control_cycles"], "check_lab")
+        assert_safe_run(self, out, name, rec, "check_lab")
         return record, rec
 
     def test_lab_scenarios(self):
-        self.launch = rospy.get_param("~lab_launch")
-        self.runner = rospy.get_param("~runner")
-        self.out = rospy.get_param("~out")
-        self.rtf = float(rospy.get_param("~real_time_factor", 1.0))
-        self.timeout = float(rospy.get_param("~timeout", 400.0))
-        self.port = int(rospy.get_param("~port", 11470))
-        self.runs = 0
+        read_suite_params(self, 11470, 400.0, launch_param="~lab_launch")
         with open(rospy.get_param("~job")) as f:
             job = yaml.safe_load(f)
         area = task_areas(job)

@@ -30,7 +30,7 @@ import rospy
 import rostest
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from system_run import run_launch  # noqa: E402
+from system_run import read_suite_params, run_launch  # noqa: E402
 
 CONFIDENT, UNCONFIDENT = 0.3, 0.05   # [m] lambda_h
 MIN_GAIN = 0.5                       # [s] the confident robot's lead at q_f
@@ -71,13 +71,8 @@ class Predictable(unittest.TestCase):
         return s
 
     def test_section_6_1_4(self):
-        self.launch = rospy.get_param("~launch")
-        self.runner = rospy.get_param("~runner")
-        self.out = rospy.get_param("~out")
+        read_suite_params(self, 11520, 150.0)
         self.duration = float(rospy.get_param("~duration", 40.0))
-        self.timeout = float(rospy.get_param("~timeout", 150.0))
-        self.port = int(rospy.get_param("~port", 11520))
-        self.runs = 0
         c = self.run_one("confident", CONFIDENT)
         u = self.run_one("unconfident", UNCONFIDENT)
         self.assertLess(c["time_to_goal"] + MIN_GAIN, u["time_to_goal"],

@@ -23,16 +23,13 @@ import os
 import sys
 import unittest
 
-import rospkg
 import rospy
 import rostest
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
-sys.path.insert(0, os.path.join(HERE, "..", "tools"))
-sys.path.insert(0, os.path.join(rospkg.RosPack().get_path("rossini_cognitive"), "test"))
-import alpha_distance  # noqa: E402
-from system_run import assert_fixed_allocation, assert_ground_truth, run_fixed_allocation_use_case  # noqa: E402
+from system_run import assert_fixed_allocation, run_fixed_allocation_use_case  # noqa: E402
+import alpha_distance  # noqa: E402  (tools/, on sys.path through system_run)
 
 THESIS_SCHEDULE = {"human": ["1", "7", "8"], "robot": ["2", "3", "4", "5", "6"]}  # section 4.3.3
 CONTROL_PERIOD_S = 0.02  # T_r (rossini_bringup/launch/schindler/execution.yaml: rate 50 Hz)
@@ -59,8 +56,7 @@ class SchindlerUseCase(unittest.TestCase):
                                 for b in bands),
                       ", ".join("[%.1f, %.1f) n %d alpha %.2f" % b for b in binned))
 
-        assert_fixed_allocation(self, out, done, rec, THESIS_SCHEDULE, CONTROL_PERIOD_S, 1000)
-        assert_ground_truth(self, out, "schindler", rec["control_cycles"], "check_schindler")
+        assert_fixed_allocation(self, "schindler", out, done, rec, THESIS_SCHEDULE, CONTROL_PERIOD_S, 1000)
 
         self.assertGreater(len(samples), 200, "too few moving control cycles with an RS4 distance")
         self.assertIsNotNone(rho)

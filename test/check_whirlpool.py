@@ -24,16 +24,13 @@ import os
 import sys
 import unittest
 
-import rospkg
 import rospy
 import rostest
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
-sys.path.insert(0, os.path.join(HERE, "..", "tools"))
-sys.path.insert(0, os.path.join(rospkg.RosPack().get_path("rossini_cognitive"), "test"))
-import task_stop  # noqa: E402
-from system_run import assert_fixed_allocation, assert_ground_truth, run_fixed_allocation_use_case  # noqa: E402
+from system_run import assert_fixed_allocation, run_fixed_allocation_use_case  # noqa: E402
+import task_stop  # noqa: E402  (tools/, on sys.path through system_run)
 
 THESIS_SCHEDULE = {"human": ["5"], "robot": ["1", "2", "3", "4", "6"]}  # section 4.3.3
 CONTROL_PERIOD_S = 0.1  # T_r (rossini_bringup/launch/whirlpool/execution.yaml: rate 10 Hz)
@@ -58,8 +55,7 @@ class WhirlpoolUseCase(unittest.TestCase):
                       truth["min_zone_clearance_m"] if truth["min_zone_clearance_m"] is not None else float("nan"),
                       window, stop)
 
-        assert_fixed_allocation(self, out, done, rec, THESIS_SCHEDULE, CONTROL_PERIOD_S, 200)
-        assert_ground_truth(self, out, "whirlpool", rec["control_cycles"], "check_whirlpool")
+        assert_fixed_allocation(self, "whirlpool", out, done, rec, THESIS_SCHEDULE, CONTROL_PERIOD_S, 200)
 
         self.assertEqual(truth["forbidden_zones"], 1, "the cell's cyan zone was not watched")
         self.assertEqual(truth["zone_intrusions"], 0,

@@ -23,15 +23,13 @@ import os
 import sys
 import unittest
 
-import rospkg
 import rospy
 import rostest
 import yaml
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, os.path.join(rospkg.RosPack().get_path("rossini_cognitive"), "test"))
-from check_job_run import check_record  # noqa: E402
-from system_run import run_launch  # noqa: E402
+from system_run import read_suite_params, run_launch  # noqa: E402
+from check_job_run import check_record  # noqa: E402  (on sys.path through system_run)
 import workshift_checks as ws  # noqa: E402
 
 class WorkShift(unittest.TestCase):
@@ -56,14 +54,8 @@ class WorkShift(unittest.TestCase):
         return out
 
     def test_work_shift(self):
-        self.launch = rospy.get_param("~launch")
-        self.runner = rospy.get_param("~runner")
+        read_suite_params(self, 11460, 400.0)
         self.j1_file, self.j2_file = rospy.get_param("~j1"), rospy.get_param("~j2")
-        self.out = rospy.get_param("~out")
-        self.rtf = float(rospy.get_param("~real_time_factor", 1.0))
-        self.timeout = float(rospy.get_param("~timeout", 400.0))
-        self.port = int(rospy.get_param("~port", 11460))
-        self.runs = 0
         with open(self.j1_file) as f:
             self.j1 = yaml.safe_load(f)
         with open(self.j2_file) as f:

@@ -1,15 +1,35 @@
 """One run of a system launch for the checkers of this directory (check_lab.py, check_flexible.py, ...), through
 rossini_bringup/scripts/launch_runner.py: a roslaunch of its own on its own loopback port, its log in OUT/launch.log and its
 status in OUT/status.json; the assertions on a run's ground-truth tally; and the run and the common assertions of
-a use case without rescheduling (check_schindler.py, check_whirlpool.py)."""
+a use case without rescheduling (check_schindler.py, check_whirlpool.py). Importing it also puts the checkers'
+other modules on sys.path: ../tools (task_stop, alpha_distance) and rossini_cognitive/test (check_job_run)."""
 import csv
 import json
 import os
 import subprocess
+import sys
 import time
 
+import rospkg
 import rospy
 import yaml
+
+for _path in (os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools"),
+              os.path.join(rospkg.RosPack().get_path("rossini_cognitive"), "test")):
+    if _path not in sys.path:
+        sys.path.insert(0, _path)
+
+
+def read_suite_params(test, default_port, default_timeout, launch_param="~launch"):
+    """Puts the private parameters every system checker reads on `test`: launch (`launch_param`), runner, out,
+    rtf (~real_time_factor, default 1), timeout [wall s], port, and runs = 0 (the port offset of the next run)."""
+    test.launch = rospy.get_param(launch_param)
+    test.runner = rospy.get_param("~runner")
+    test.out = rospy.get_param("~out")
+    test.rtf = float(rospy.get_param("~real_time_factor", 1.0))
+    test.timeout = float(rospy.get_param("~timeout", default_timeout))
+    test.port = int(rospy.get_param("~port", default_port))
+    test.runs = 0
 
 
 def run_launch(runner, launch, out, port, timeout, expect_exit, launch_args, outputs=(), ignore_death=()):
@@ -49,6 +69,14 @@ def assert_ground_truth(test, out, name, control_cycles, checker):
     test.assertEqual(truth["contacts"], 0, "%s: the moving robot touched the true human: %s" % (name, truth["first_violations"]))
 
 
+def assert_safe_run(test, out, name, recorder, checker):
+    """The safety invariant of a composed run: no ISO/TS 15066 row exceeded and no cycle that used an RS4 stop
+    moving the robot (run_recorder's recorder.json), and the ground-truth tally (assert_ground_truth)."""
+    test.assertEqual(recorder["iso_row_violations"], 0, "%s: commanded speed toward the human above v_max" % name)
+    test.assertEqual(recorder["rs4_stop_violations"], 0, "%s: a cycle that used an RS4 stop moved the robot" % name)
+    assert_ground_truth(test, out, name, recorder["control_cycles"], checker)
+
+
 def run_fixed_allocation_use_case(test, name, default_port, default_timeout):
     """One run of rossini_bringup/launch/<name>.launch with the checker's private parameters (~launch, ~runner, ~job, ~out,
     ~real_time_factor, ~timeout [wall s], ~port), no snapshots, until the scheduler exits. Asserts that the job
@@ -56,20 +84,16 @@ def run_fixed_allocation_use_case(test, name, default_port, default_timeout):
     checker has put rossini_cognitive/test on sys.path). Returns (out, record, done, recorder, wall): the run
     directory, the run record, check_record's tasks, run_recorder's recorder.json and the wall time [s]."""
     from check_job_run import check_record
-    launch = rospy.get_param("~launch")
-    runner = rospy.get_param("~runner")
-    out = rospy.get_param("~out")
-    rtf = float(rospy.get_param("~real_time_factor", 1.0))
-    timeout = float(rospy.get_param("~timeout", default_timeout))
-    port = int(rospy.get_param("~port", default_port))
+    read_suite_params(test, default_port, default_timeout)
+    out = test.out
     with open(rospy.get_param("~job")) as f:
         job = yaml.safe_load(f)
     t0 = time.time()
-    args = ["out:=" + out, "real_time_factor:=%s" % rtf, "snapshots:=false"]
-    ended, died = run_launch(runner, launch, out, port, timeout, "scheduler", args)
+    args = ["out:=" + out, "real_time_factor:=%s" % test.rtf, "snapshots:=false"]
+    ended, died = run_launch(test.runner, test.launch, out, test.port, test.timeout, "scheduler", args)
     records = [f for f in os.listdir(out) if f.startswith(name + "_") and f.endswith(".yaml")]
     test.assertTrue(ended != "timeout" and records,
-                    "the job did not finish within %.0f s wall; see %s/launch.log" % (timeout, out))
+                    "the job did not finish within %.0f s wall; see %s/launch.log" % (test.timeout, out))
     test.assertEqual(died, [], "processes died; see %s/launch.log" % out)
     with open(os.path.join(out, records[0])) as f:
         record = yaml.safe_load(f)
@@ -79,11 +103,10 @@ def run_fixed_allocation_use_case(test, name, default_port, default_timeout):
     return out, record, done, recorder, time.time() - t0
 
 
-def assert_fixed_allocation(test, out, done, recorder, schedule, control_period, min_cycles):
-    """The assertions every use case without rescheduling shares: the thesis' `schedule` ({agent: [task ids]}), no
-    reassignment, at least `min_cycles` control cycles at a median period within 10 % of `control_period` [s] (the
-    arm's T_r), RS4 in the loop (valid in > 80 % of its frames, its rows in some cycle), no ISO/TS 15066 row
-    exceeded and no cycle that used an RS4 stop moving the robot."""
+def assert_fixed_allocation(test, name, out, done, recorder, schedule, control_period, min_cycles):
+    """The assertions every use case without rescheduling (`name`, as in run_fixed_allocation_use_case) shares: the
+    thesis' `schedule` ({agent: [task ids]}), no reassignment, at least `min_cycles` control cycles at a median period within 10 % of `control_period` [s] (the
+    arm's T_r), RS4 in the loop (valid in > 80 % of its frames, its rows in some cycle), and assert_safe_run."""
     for agent, tasks in schedule.items():
         for t in tasks:
             test.assertEqual(done[t]["agent"], agent, "T%s should be done by the %s (thesis 4.3.3)" % (t, agent))
@@ -98,5 +121,4 @@ def assert_fixed_allocation(test, out, done, recorder, schedule, control_period,
     test.assertGreater(recorder["separation_valid_frames"], 0.8 * recorder["separation_frames"],
                        "RS4 was invalid in more than 20 % of its frames")
     test.assertGreater(recorder["rs4_row_cycles"], 0, "no control cycle had an RS4 row")
-    test.assertEqual(recorder["iso_row_violations"], 0, "commanded speed toward the human above v_max")
-    test.assertEqual(recorder["rs4_stop_violations"], 0, "a cycle that used an RS4 stop moved the robot")
+    assert_safe_run(test, out, name, recorder, "check_" + name)
