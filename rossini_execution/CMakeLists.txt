@@ -6,16 +6,19 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra)
 
 find_package(catkin REQUIRED COMPONENTS rossini_core rossini_msgs rossini_control_msgs rossini_ros rossini_description roscpp roslib nodelet pluginlib actionlib
-  diagnostic_updater
+  diagnostic_updater dynamic_reconfigure
   std_msgs std_srvs sensor_msgs)
 find_package(ompl REQUIRED)
 find_package(fcl REQUIRED)
 include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${OMPL_INCLUDE_DIRS})
 
+# Tuning values that are not safety limits, changed at run time (alpha_min, beta replans, horizon rate)
+generate_dynamic_reconfigure_options(cfg/ExecutionTuning.cfg)
+
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES rossini_execution_core
-  CATKIN_DEPENDS rossini_core rossini_msgs rossini_control_msgs rossini_ros roscpp nodelet actionlib sensor_msgs std_msgs std_srvs
+  CATKIN_DEPENDS rossini_core rossini_msgs rossini_control_msgs rossini_ros roscpp nodelet actionlib dynamic_reconfigure sensor_msgs std_msgs std_srvs
 )
 
 # ROS-free core
@@ -28,7 +31,7 @@ target_link_libraries(rossini_execution_core ${rossini_core_LIBRARIES} ${OMPL_LI
 # Nodelet (thin ROS wrapper) and the same in a process of its own
 add_library(rossini_execution_nodelets src/nodelets/execution_nodelet.cpp)
 target_link_libraries(rossini_execution_nodelets rossini_execution_core ${catkin_LIBRARIES})
-add_dependencies(rossini_execution_nodelets ${catkin_EXPORTED_TARGETS})
+add_dependencies(rossini_execution_nodelets ${catkin_EXPORTED_TARGETS} ${PROJECT_NAME}_gencfg)
 add_executable(execution src/nodes/execution_node.cpp)
 target_link_libraries(execution ${catkin_LIBRARIES})
 add_dependencies(execution rossini_execution_nodelets)

@@ -23,6 +23,7 @@
   <depend>pluginlib</depend>
   <depend>actionlib</depend>
   <depend>diagnostic_updater</depend>
+  <depend>dynamic_reconfigure</depend>
   <depend>std_msgs</depend>
   <depend>std_srvs</depend>
   <depend>sensor_msgs</depend>

@@ -81,6 +81,13 @@ HumanShells toRootFrame(const HumanShells& world, const Eigen::Isometry3d& root_
   return out;
 }
 
+void ExecutionController::setAlphaMin(double alpha_min) {
+  if (!(alpha_min >= 0.0 && alpha_min < 1.0))
+    throw std::invalid_argument("alpha_min must be in [0, 1), not " + std::to_string(alpha_min));
+  options_.limits.alpha_min = alpha_min;
+  scaler_ = TrajectoryScaler(options_.limits);
+}
+
 ExecutionController::ExecutionController(rossini_core::KinematicChain chain, const Eigen::Isometry3d& base,
                                          ExecutionControllerOptions options)
     : chain_(std::move(chain)),

@@ -19,6 +19,12 @@ void MotionSupervisorOptions::validate() const {
     throw std::invalid_argument("horizon_clearance must be in [0, human_clearance] m");
 }
 
+void MotionSupervisor::setBetaReplanning(bool enabled, double period) {
+  if (!(period >= 0.0)) throw std::invalid_argument("beta_replan_period must be >= 0 s, not " + std::to_string(period));
+  options_.beta_enabled = enabled;
+  options_.beta_replan_period = period;
+}
+
 MotionSupervisor::MotionSupervisor(const rossini_core::KinematicChain& chain, const Eigen::Isometry3d& base,
                                    const std::vector<rossini_core::GeometrySpec>& static_geometry,
                                    MotionSupervisorOptions options)

@@ -216,3 +216,23 @@ TEST(MotionSupervisor, HorizonClearanceLeavesNearPathsToTheScalingWhilePlansKeep
   EXPECT_GT(lab.checker.humanDistance(after.position(s_held + 0.2)), d_held);
   EXPECT_NEAR((after.position(after.endTime()) - b).norm(), 0.0, 1e-6);
 }
+
+// dynamic_reconfigure's beta_enabled and beta_replan_period reach the running supervisor: off, a raised beta plans
+// nothing; on again, at most one beta replan per period; a negative period is refused and changes nothing.
+TEST(MotionSupervisor, BetaReplanningIsSwitchedAtRunTime) {
+  Lab lab;
+  const Eigen::VectorXd a = lab.cell.task("4").goals.back(), b = lab.cell.task("8").goals.back();
+  seedPlanner(7);
+  auto s = supervisor(lab, 0.21);
+  ASSERT_EQ(s->plan(a, b), "");
+  const double mid = 0.5 * s->trajectory().endTime();
+  ASSERT_TRUE(s->tick(1.0, mid, true).replanned) << "beta on (the default): a raised beta replans";
+  s->setBetaReplanning(false, 0.5);
+  EXPECT_FALSE(s->tick(2.0, mid, true).replanned) << "beta off: no replan";
+  s->setBetaReplanning(true, 10.0);
+  EXPECT_FALSE(s->tick(3.0, mid, true).replanned) << "within 10 s of the last beta replan";
+  EXPECT_TRUE(s->tick(11.5, mid, true).replanned) << "10 s after the last beta replan";
+  EXPECT_THROW(s->setBetaReplanning(false, -1.0), std::invalid_argument);
+  EXPECT_TRUE(s->options().beta_enabled);
+  EXPECT_EQ(s->options().beta_replan_period, 10.0);
+}

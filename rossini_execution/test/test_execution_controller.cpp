@@ -535,3 +535,45 @@ TEST(ExecutionController, ReplaceKeepsTheTrajectoryTimeAndClearHolds) {
   EXPECT_EQ(out.q_dot_cmd.norm(), 0.0);
   EXPECT_EQ(out.hold_reason, "idle: no trajectory");
 }
+
+// dynamic_reconfigure's alpha_min reaches the running controller: set at run time, the controller runs on exactly as
+// one configured with it from the start (the same alpha and beta in every cycle, with a forearm that slows and stops
+// the robot), and alpha is the same as with the default (alpha_min is the threshold of beta, eq. 3.21, nothing
+// else); a value outside [0, 1) is refused and changes nothing.
+TEST(ExecutionController, AlphaMinIsSetAtRunTime) {
+  seedPlanner(3);
+  Loop low, switched, configured;
+  configured.options.limits.alpha_min = 0.9;
+  configured.controller =
+      ExecutionController(configured.lab.model.chain(), configured.lab.arm.base_pose.isometry(), configured.options);
+  const JointTrajectory traj = low.plan();
+  for (Loop* loop : {&low, &switched, &configured}) loop->controller.follow(traj);
+  const double T = traj.endTime();
+  const rossini_core::Vec3 target =
+      low.lab.arm.base_pose.isometry() * low.lab.checker.chain().tipPose(traj.position(0.5 * T)).translation();
+  const rossini_core::Vec3 start = target + rossini_core::Vec3(0.0, -1.0, 0.0);
+  const double depart = std::max(0.0, 0.5 * T - 1.0);
+  int beta_cycles = 0;
+  for (int i = 0; i < 2500; ++i) {
+    if (i == 50) switched.controller.setAlphaMin(0.9);
+    const double travelled = std::clamp(low.t - depart, 0.0, 0.7);
+    const rossini_core::Vec3 c = start + rossini_core::Vec3(0.0, travelled, 0.0);
+    for (Loop* loop : {&low, &switched, &configured}) {
+      loop->shells.capsules = {{c - rossini_core::Vec3(0.15, 0, 0), c + rossini_core::Vec3(0.15, 0, 0), 0.06}};
+      loop->shells.velocities = {travelled > 0.0 && travelled < 0.7 ? rossini_core::Vec3(0.0, 1.0, 0.0)
+                                                                    : rossini_core::Vec3::Zero()};
+    }
+    const ControlOutput a = low.cycle(), b = switched.cycle(), c9 = configured.cycle();
+    ASSERT_EQ(a.scaling.alpha, b.scaling.alpha) << "cycle " << i;
+    ASSERT_EQ(b.scaling.alpha, c9.scaling.alpha) << "cycle " << i;
+    if (i >= 50) {
+      ASSERT_EQ(b.scaling.beta, c9.scaling.beta) << "cycle " << i;
+    }
+    ASSERT_TRUE(!b.scaling.beta || b.scaling.alpha <= 0.9) << "cycle " << i;
+    beta_cycles += b.scaling.beta;
+  }
+  EXPECT_GT(beta_cycles, 0) << "test setup: the forearm never raised beta";
+  EXPECT_THROW(switched.controller.setAlphaMin(1.0), std::invalid_argument);
+  EXPECT_THROW(switched.controller.setAlphaMin(-0.1), std::invalid_argument);
+  EXPECT_EQ(switched.controller.options().limits.alpha_min, 0.9);
+}

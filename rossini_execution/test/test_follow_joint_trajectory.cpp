@@ -4,9 +4,12 @@
 /// points and slowed by the ISO/TS 15066 rows near an operator, never above them; bad goals are refused before the
 /// robot moves; one goal at a time across FollowJointTrajectory and ExecuteTask; a cancel brakes the robot; a stop
 /// that does not clear aborts; ExecuteTask takes a goal configuration. The nodelet runs as in a ros_control cell
-/// (~command_topic a group controller's, ~command_when_idle false): no command while idle.
+/// (~command_topic a group controller's, ~command_when_idle false): no command while idle. Its tuning values
+/// (dynamic_reconfigure) change at run time and /diagnostics reports the values in use.
 #include "lockstep_cell.h"
 
+#include <diagnostic_msgs/DiagnosticArray.h>
+#include <dynamic_reconfigure/Reconfigure.h>
 #include <rossini_control_msgs/FollowJointTrajectoryAction.h>
 
 #include <gtest/gtest.h>
@@ -373,6 +376,93 @@ TEST_F(FollowJointTrajectory, NoCommandWhileIdle) {
   EXPECT_EQ(fjt_->getState(), State::SUCCEEDED);
   RecordProperty("idle_cycles_commanded", std::to_string(commanded));
   RecordProperty("hold_cycles_commanded_while_idle", std::to_string(commanded_on_hold));
+}
+
+/// The execution nodelet's /diagnostics values (the latest status of "execution arm").
+class ExecutionDiagnostics {
+ public:
+  ExecutionDiagnostics() : sub_(ros::NodeHandle().subscribe("/diagnostics", 10, &ExecutionDiagnostics::on, this)) {}
+  /// Waits (wall time) until `key` is `want` within 1e-6 (numbers) or equal (text); false after `timeout` s.
+  bool waitFor(const std::string& key, const std::string& want, double timeout = 5.0) {
+    const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(timeout);
+    while (ros::WallTime::now() < end) {
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        const auto it = std::find_if(values_.begin(), values_.end(), [&](const auto& kv) { return kv.key == key; });
+        if (it != values_.end() && matches(it->value, want)) return true;
+      }
+      ros::WallDuration(0.05).sleep();
+    }
+    return false;
+  }
+
+ private:
+  static bool matches(const std::string& got, const std::string& want) {
+    try {
+      return std::abs(std::stod(got) - std::stod(want)) < 1e-6;
+    } catch (const std::exception&) {
+      return got == want;
+    }
+  }
+  void on(const diagnostic_msgs::DiagnosticArray& a) {
+    for (const auto& s : a.status) {
+      if (s.name.find("execution arm") == std::string::npos) continue;
+      std::lock_guard<std::mutex> lock(mutex_);
+      values_ = s.values;
+    }
+  }
+  std::mutex mutex_;
+  std::vector<diagnostic_msgs::KeyValue> values_;
+  ros::Subscriber sub_;
+};
+
+dynamic_reconfigure::Reconfigure::Response reconfigure(double alpha_min, bool beta, double horizon_rate) {
+  dynamic_reconfigure::Reconfigure srv;
+  dynamic_reconfigure::DoubleParameter d;
+  d.name = "alpha_min", d.value = alpha_min;
+  srv.request.config.doubles.push_back(d);
+  d.name = "horizon_rate", d.value = horizon_rate;
+  srv.request.config.doubles.push_back(d);
+  dynamic_reconfigure::BoolParameter b;
+  b.name = "beta_enabled", b.value = beta;
+  srv.request.config.bools.push_back(b);
+  EXPECT_TRUE(ros::service::call("/execution/set_parameters", srv)) << "no dynamic_reconfigure service";
+  return srv.response;
+}
+
+double configured(const dynamic_reconfigure::Reconfigure::Response& r, const std::string& name) {
+  for (const auto& d : r.config.doubles)
+    if (d.name == name) return d.value;
+  return std::nan("");
+}
+
+// dynamic_reconfigure: alpha_min, beta on/off and the horizon rate change while the nodelet runs; /diagnostics reads
+// alpha_min back from the controller; a value outside the .cfg's range is clamped to it (alpha_min < 1), never
+// taken; a goal still runs to its end at the new horizon rate.
+TEST_F(FollowJointTrajectory, TuningValuesChangeAtRunTime) {
+  ExecutionDiagnostics diagnostics;
+  double alpha_min0 = 0.0, horizon_rate0 = 0.0;
+  bool beta0 = true;
+  ASSERT_TRUE(ros::param::get("/execution/alpha_min", alpha_min0));
+  ASSERT_TRUE(ros::param::get("/execution/horizon_rate", horizon_rate0));
+  ASSERT_TRUE(ros::param::get("/execution/beta_enabled", beta0));
+  EXPECT_TRUE(diagnostics.waitFor("alpha_min", std::to_string(alpha_min0))) << "the start value is not the one read";
+
+  const auto set = reconfigure(0.55, false, 10.0);
+  EXPECT_EQ(configured(set, "alpha_min"), 0.55);
+  EXPECT_TRUE(diagnostics.waitFor("alpha_min", "0.55"));
+  EXPECT_TRUE(diagnostics.waitFor("beta replans", "off"));
+  EXPECT_TRUE(diagnostics.waitFor("horizon rate [Hz]", "10"));
+  restAtHome();
+  EXPECT_EQ(runGoal(sweep(1.0), 5.0), State::SUCCEEDED);
+
+  const auto clamped = reconfigure(1.5, true, 20.0);
+  EXPECT_EQ(configured(clamped, "alpha_min"), 0.99) << "the .cfg's maximum";
+  EXPECT_TRUE(diagnostics.waitFor("alpha_min", "0.99"));
+  EXPECT_TRUE(diagnostics.waitFor("beta replans", "on"));
+
+  reconfigure(alpha_min0, beta0, horizon_rate0);
+  EXPECT_TRUE(diagnostics.waitFor("alpha_min", std::to_string(alpha_min0)));
 }
 
 }  // namespace

@@ -210,6 +210,9 @@ class ExecutionController {
   bool lastBeta() const { return last_beta_; }
   const rossini_core::KinematicChain& chain() const { return chain_; }
   const ExecutionControllerOptions& options() const { return options_; }
+  /// Sets alpha_min, the threshold of beta (eq. 3.21), at run time. A tuning value, not a safety limit: the ISO/TS
+  /// 15066 rows bound alpha whatever it is. Throws std::invalid_argument outside [0, 1) and keeps the old value.
+  void setAlphaMin(double alpha_min);
 
  private:
   /// Why the inputs do not allow motion, or "" (and delta_s set); `cause` says which input.

@@ -92,6 +92,9 @@ class MotionSupervisor {
   Tick tick(double now, double s, bool beta, const Eigen::VectorXd* held_at = nullptr);
   int replans() const { return dynamic_->replans(); }
   const MotionSupervisorOptions& options() const { return options_; }
+  /// Turns the beta replans (Alg. 5) on or off and sets their least period [s] at run time, from the next tick().
+  /// Throws std::invalid_argument for a period < 0 s and keeps the old values.
+  void setBetaReplanning(bool enabled, double period);
 
  private:
   /// Pads the keep-distance checker's humans so that `q` just clears them (see horizon_clearance).

@@ -12,6 +12,8 @@
 ///   user's script, its path followed under the same scaling and stops, without replanning (TaskExecution::
 ///   startPath). One goal at a time across both actions: a goal that arrives while the other action runs one is
 ///   refused, naming it.
+/// - dynamic_reconfigure (cfg/ExecutionTuning.cfg): alpha_min, the beta replans and the horizon rate, the tuning
+///   values that are not safety limits, change at run time; /diagnostics reports the values in use.
 #include "rossini_execution/execution_controller.h"
 #include "rossini_execution/execution_health.h"
 #include "rossini_execution/motion_supervisor.h"
@@ -32,8 +34,10 @@
 
 #include <actionlib/server/simple_action_server.h>
 #include <diagnostic_updater/diagnostic_updater.h>
+#include <dynamic_reconfigure/server.h>
 #include <nodelet/nodelet.h>
 #include <ros/ros.h>
+#include <rossini_execution/ExecutionTuningConfig.h>
 #include <sensor_msgs/JointState.h>
 #include <std_msgs/Float64.h>
 #include <std_msgs/Float64MultiArray.h>
@@ -42,6 +46,7 @@
 #include <pluginlib/class_list_macros.hpp>
 
 #include <boost/make_shared.hpp>
+#include <boost/thread/recursive_mutex.hpp>
 
 #include <algorithm>
 #include <atomic>
@@ -66,6 +71,7 @@ using Result = rossini_msgs::ExecuteTaskResult;
 using Server = actionlib::SimpleActionServer<rossini_msgs::ExecuteTaskAction>;
 using TrajectoryServer = actionlib::SimpleActionServer<rossini_control_msgs::FollowJointTrajectoryAction>;
 using TrajectoryResult = rossini_control_msgs::FollowJointTrajectoryResult;
+using TuningServer = dynamic_reconfigure::Server<ExecutionTuningConfig>;
 
 }  // namespace
 
@@ -97,6 +103,7 @@ class ExecutionNodelet : public nodelet::Nodelet {
   /// would wait for the task to end by itself, e.g. after give_up_timeout, with those members already gone).
   ~ExecutionNodelet() override {
     unloading_ = true;
+    tuning_server_.reset();
     if (server_) server_->shutdown();
     if (trajectory_server_) trajectory_server_->shutdown();
     // The callbacks use the members declared after the subscriptions, which are destroyed first.
@@ -207,6 +214,7 @@ class ExecutionNodelet : public nodelet::Nodelet {
         nh, rossini_ros::topics::kExecuteTaskAction,
         [this](const rossini_msgs::ExecuteTaskGoalConstPtr& goal) { execute(goal); }, false);
     server_->start();
+    startTuning();
     trajectory_server_ = std::make_unique<TrajectoryServer>(
         nh, rossini_ros::topics::kFollowJointTrajectoryAction,
         [this](const rossini_control_msgs::FollowJointTrajectoryGoalConstPtr& goal) { followTrajectory(goal); }, false);
@@ -274,6 +282,48 @@ class ExecutionNodelet : public nodelet::Nodelet {
     s.give_up_timeout = optionalParam(pnh, "give_up_timeout", s.give_up_timeout);
     p.task.give_up_timeout = s.give_up_timeout;  // one rule for the supervisor's horizon and the task's progress
     return p;
+  }
+
+  /// The dynamic_reconfigure server, started with the values read at configure() (not the .cfg defaults).
+  void startTuning() {
+    horizon_rate_ = params_.horizon_rate;
+    beta_enabled_ = params_.supervisor.beta_enabled;
+    beta_replan_period_ = params_.supervisor.beta_replan_period;
+    tuning_server_ = std::make_unique<TuningServer>(tuning_mutex_, getMTPrivateNodeHandle());
+    ExecutionTuningConfig initial;
+    initial.alpha_min = params_.controller.limits.alpha_min;
+    initial.beta_enabled = params_.supervisor.beta_enabled;
+    initial.beta_replan_period = params_.supervisor.beta_replan_period;
+    initial.horizon_rate = params_.horizon_rate;
+    tuning_server_->updateConfig(initial);
+    tuning_server_->setCallback([this](ExecutionTuningConfig& c, std::uint32_t) { onTuning(c); });
+  }
+
+  /// alpha_min reaches the controller at once (under the lock of the control loop); the beta replans reach the
+  /// supervisor at the action thread's next tick (it is the action thread's); the horizon rate at its next sleep.
+  void onTuning(ExecutionTuningConfig& c) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    try {
+      controller_->setAlphaMin(c.alpha_min);
+    } catch (const std::invalid_argument& e) {
+      NODELET_ERROR("execution %s: reconfigure refused: %s", params_.robot.c_str(), e.what());
+      c.alpha_min = controller_->options().limits.alpha_min;
+    }
+    beta_enabled_ = c.beta_enabled;
+    beta_replan_period_ = c.beta_replan_period;
+    beta_pending_ = true;
+    horizon_rate_ = c.horizon_rate;
+    NODELET_INFO("execution %s: tuning: alpha_min %.2f, beta %s (at most one replan per %.2f s), horizon %.1f Hz",
+                 params_.robot.c_str(), c.alpha_min, c.beta_enabled ? "on" : "off", c.beta_replan_period,
+                 c.horizon_rate);
+  }
+
+  /// In the action thread, before a tick: the beta replans as dynamic_reconfigure last set them.
+  void applyBetaTuning() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!beta_pending_) return;
+    supervisor_->setBetaReplanning(beta_enabled_, beta_replan_period_);
+    beta_pending_ = false;
   }
 
   // ---------------------------------------------------------------- inputs
@@ -466,6 +516,10 @@ class ExecutionNodelet : public nodelet::Nodelet {
     const ExecutionHealth::Status s = health_->status(ros::WallTime::now().toSec(), running_goal_);
     stat.summary(static_cast<std::uint8_t>(s.level), s.message);
     for (const auto& [key, value] : s.values) stat.add(key, value);
+    stat.add("alpha_min", controller_->options().limits.alpha_min);
+    stat.add("beta replans", beta_enabled_ ? "on" : "off");
+    stat.add("beta replan period [s]", beta_replan_period_);
+    stat.add("horizon rate [Hz]", horizon_rate_.load());
   }
 
   /// No joint state for longer than input_timeout (wall time: a stopped /clock must not hide it).
@@ -488,7 +542,7 @@ class ExecutionNodelet : public nodelet::Nodelet {
   /// after at most one wall second even if this process's clock does not advance (ros::Rate on sim time
   /// was seen to block the action thread for good), so that preemption and the checks keep running.
   void sleepTick() const {
-    const double period = 1.0 / params_.horizon_rate;
+    const double period = 1.0 / horizon_rate_;
     const ros::Time start = ros::Time::now();
     const ros::WallTime cap = ros::WallTime::now() + ros::WallDuration(std::max(1.0, period));
     while (ros::ok() && !unloading_ && (ros::Time::now() - start).toSec() < period && ros::WallTime::now() < cap) {
@@ -562,6 +616,7 @@ class ExecutionNodelet : public nodelet::Nodelet {
       if (!step.again) sleepTick();
       TaskInputs in = taskInputs(preempted());
       in.preempt_requested |= !ros::ok() || unloading_;  // shutting down or unloaded: brake and hold
+      applyBetaTuning();
       step = task_->tick(in);
     }
   }
@@ -770,7 +825,8 @@ class ExecutionNodelet : public nodelet::Nodelet {
     trajectory_server_->setAborted(r, r.error_string);
   }
 
-  std::atomic<bool> unloading_{false};  ///< set by the destructor: the action thread ends its task
+  std::atomic<bool> unloading_{false};      ///< set by the destructor: the action thread ends its task
+  std::atomic<double> horizon_rate_{20.0};  ///< [Hz] dynamic_reconfigure's horizon_rate (params_.horizon_rate at start)
   Params params_;
   rossini_core::CellDescription cell_;
   rossini_core::RobotModel model_;
@@ -803,6 +859,12 @@ class ExecutionNodelet : public nodelet::Nodelet {
   Eigen::VectorXd last_q_;
   ros::WallTime last_joint_wall_;
   std::optional<ExecutionHealth> health_;
+  bool beta_enabled_ = true;         ///< dynamic_reconfigure's beta_enabled (the supervisor's after the next tick)
+  double beta_replan_period_ = 0.5;  ///< [s] dynamic_reconfigure's beta_replan_period
+  bool beta_pending_ = false;        ///< not yet handed to the supervisor
+
+  boost::recursive_mutex tuning_mutex_;          ///< dynamic_reconfigure's own
+  std::unique_ptr<TuningServer> tuning_server_;  ///< last: its callback uses the members above
 };
 
 }  // namespace rossini_execution
