@@ -32,7 +32,7 @@ set_target_properties(rossini_snapshot_overlay PROPERTIES POSITION_INDEPENDENT_C
 # provides the X display and execs it. Distinct names keep roslaunch's executable lookup unambiguous.
 set(CMAKE_AUTOMOC ON)
 add_executable(snapshot_renderer_app
-  src/snapshot_renderer_main.cpp
+  src/nodes/snapshot_renderer_node.cpp
   src/snapshot_renderer.cpp
   include/rossini_snapshot/snapshot_renderer.h)
 target_include_directories(snapshot_renderer_app PRIVATE include)
@@ -41,13 +41,13 @@ target_link_libraries(snapshot_renderer_app rossini_snapshot_overlay ${catkin_LI
 add_dependencies(snapshot_renderer_app ${catkin_EXPORTED_TARGETS})
 set(CMAKE_AUTOMOC OFF)
 
-add_executable(cell_markers src/cell_markers_main.cpp)
+add_executable(cell_markers src/nodes/cell_markers_node.cpp)
 target_link_libraries(cell_markers rossini_snapshot_markers ${catkin_LIBRARIES})
 
-add_executable(capsule_markers src/capsule_markers_main.cpp)
+add_executable(capsule_markers src/nodes/capsule_markers_node.cpp)
 target_link_libraries(capsule_markers rossini_snapshot_markers ${catkin_LIBRARIES})
 
-add_executable(static_robot_tf src/static_robot_tf_main.cpp)
+add_executable(static_robot_tf src/nodes/static_robot_tf_node.cpp)
 target_include_directories(static_robot_tf SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(static_robot_tf ${catkin_LIBRARIES})
 

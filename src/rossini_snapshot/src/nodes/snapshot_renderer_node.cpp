@@ -1,4 +1,4 @@
-/// @file snapshot_renderer_main.cpp
+/// @file snapshot_renderer_node.cpp
 /// snapshot_renderer_app: the Qt application around SnapshotRenderer. Start it through the
 /// scripts/snapshot_renderer wrapper, which provides an X display (Xvfb) when none is set.
 #include "rossini_snapshot/snapshot_renderer.h"

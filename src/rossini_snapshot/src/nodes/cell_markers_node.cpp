@@ -1,4 +1,4 @@
-/// @file cell_markers_main.cpp
+/// @file cell_markers_node.cpp
 /// cell_markers: loads a cell file (rossini_core::loadCell) and publishes its static geometry, work areas,
 /// objects and cameras once as a latched visualization_msgs/MarkerArray on kCellMarkers.
 /// Parameters: ~cell (required, path of cells/<cell>.yaml), ~description_dir (default: the

@@ -1,4 +1,4 @@
-/// @file static_robot_tf_main.cpp
+/// @file static_robot_tf_node.cpp
 /// static_robot_tf: publishes a robot at its zero configuration as static TF, without a simulator or
 /// joint_state_publisher: parent_frame -> <prefix>/<root link> at the base pose, then every joint's
 /// origin (the joint transform at q = 0) as <prefix>/<parent link> -> <prefix>/<child link>.

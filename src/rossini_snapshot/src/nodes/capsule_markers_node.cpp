@@ -1,4 +1,4 @@
-/// @file capsule_markers_main.cpp
+/// @file capsule_markers_node.cpp
 /// capsule_markers: shows rossini_msgs/CapsuleArray in rviz. Subscribes to topics::kHumanShells (the
 /// perception layer's dynamic safety shells) and republishes each array as a
 /// visualization_msgs/MarkerArray on kHumanCapsuleMarkers (remap either to show another capsule source).
