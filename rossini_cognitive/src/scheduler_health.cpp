@@ -21,9 +21,12 @@ SchedulerHealth schedulerHealth(const SchedulerStatusInputs& s) {
               {"job of shift", std::to_string(s.job_index + (s.shift_over ? 0 : 1)) + " of " + std::to_string(s.jobs)},
               {"robot task", s.robot_task.value_or("")},
               {"human task", s.human_task.value_or("")},
-              {"execution layer", s.execution_connected ? "connected" : "not connected"},
-              {"human state age [s]", s.human_state_age ? seconds(*s.human_state_age) : "none received"},
+              {"execution layer", !s.robot_present        ? "not needed (no robot)"
+                                  : s.execution_connected ? "connected"
+                                                          : "not connected"},
               {"job time [s]", seconds(s.job_time)}};
+  if (s.reads_human_state)
+    h.values.emplace_back("human state age [s]", s.human_state_age ? seconds(*s.human_state_age) : "none received");
   if (!s.stopped.empty()) {
     h.level = SchedulerHealth::Level::Error;
     h.message = "shift stopped: " + s.stopped;
@@ -33,7 +36,7 @@ SchedulerHealth schedulerHealth(const SchedulerStatusInputs& s) {
     h.message = "shift over (" + std::to_string(s.jobs) + " job" + (s.jobs == 1 ? "" : "s") + ")";
     return h;
   }
-  if (!s.execution_connected) {
+  if (s.robot_present && !s.execution_connected) {
     h.level = SchedulerHealth::Level::Error;
     h.message = "no execution layer: its ExecuteTask action server is not connected (" + job +
                 (s.robot_task ? ", robot task " + *s.robot_task + " in flight" : std::string(", waiting")) + ")";
@@ -46,7 +49,7 @@ SchedulerHealth schedulerHealth(const SchedulerStatusInputs& s) {
   }
   const bool running = !s.job.empty();
   const bool human_ok = s.human_state_age && *s.human_state_age <= s.human_state_timeout && s.human_state_valid;
-  if (running && !human_ok) {
+  if (running && s.reads_human_state && !human_ok) {
     h.level = SchedulerHealth::Level::Warn;
     h.message = !s.human_state_age ? "no HumanState received: t_res and the occupied areas come from the task model"
                 : !s.human_state_valid

@@ -1,11 +1,15 @@
 #!/usr/bin/python3
-"""rostest checker of the scheduler's /diagnostics (scheduler_diagnostics.test).
+"""rostest checker of a scheduler's /diagnostics (scheduler_diagnostics.test: scheduler_node; andor_diagnostics.test:
+andor_scheduler_node).
 
 1. Without an execution layer the scheduler's status is an ERROR that says its ExecuteTask server is not connected.
 2. This checker then starts the fake execution server (rossini_cognitive/fake_execution_server, the execution
-   layer's ExecuteTask action): the status becomes OK and names the running job J1 and the tasks of robot and human.
+   layer's ExecuteTask action): the status becomes OK and names the running job and the tasks of robot and human.
 3. It stops the server again: ERROR, naming the missing server.
 Each step waits for the condition (30 s wall at most), not for a time.
+
+Parameters (private): ~status (the status name after the node's, "scheduler" or "andor_scheduler"), ~job_name (the
+job the OK status names), ~server (the fake server's private parameters, a dict).
 """
 import threading
 import time
@@ -19,6 +23,7 @@ from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 
 class SchedulerDiagnostics(unittest.TestCase):
     def setUp(self):
+        self.status_name = rospy.get_param("~status", "scheduler")
         self.lock = threading.Lock()
         self.status = None
         self.seen = []  # (level, message) of every distinct status, for the failure message
@@ -26,7 +31,7 @@ class SchedulerDiagnostics(unittest.TestCase):
 
     def on_diagnostics(self, msg):
         for s in msg.status:
-            if s.name.endswith(": scheduler"):
+            if s.name.endswith(": " + self.status_name):
                 with self.lock:
                     self.status = s
                     if not self.seen or self.seen[-1] != (s.level, s.message):
@@ -49,16 +54,18 @@ class SchedulerDiagnostics(unittest.TestCase):
                           "no error without the execution layer")
         self.assertIn(("execution layer", "not connected"), [(v.key, v.value) for v in s.values])
 
-        rospy.set_param("/execution/job", rospy.get_param("~job"))  # the server's ~job: the robot times t_R
+        for key, value in rospy.get_param("~server", {}).items():
+            rospy.set_param("/execution/" + key, value)
         launch = roslaunch.scriptapi.ROSLaunch()
         launch.start()
         server = launch.launch(roslaunch.core.Node("rossini_cognitive", "fake_execution_server", name="execution",
                                                    namespace="/", output="screen"))
         try:
-            s = self.wait_for(DiagnosticStatus.OK, "job 'J1'", "not OK with the execution layer and a job")
+            job = rospy.get_param("~job_name")
+            s = self.wait_for(DiagnosticStatus.OK, "job '%s'" % job, "not OK with the execution layer and a job")
             values = dict((v.key, v.value) for v in s.values)
             self.assertEqual(values["execution layer"], "connected")
-            self.assertEqual(values["job"], "J1")
+            self.assertEqual(values["job"], job)
             self.assertIn("robot", s.message)
             self.assertIn("human", s.message)
         finally:

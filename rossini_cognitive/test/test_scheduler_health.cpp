@@ -1,4 +1,4 @@
-// The scheduler's diagnostics (scheduler_health.h): what is an error (no execution layer, a stopped shift), what a
+// The schedulers' diagnostics (scheduler_health.h): what is an error (no execution layer, a stopped shift), what a
 // warning (the operator's HumanState missing, stale or invalid; no clock), and what is fine.
 #include "rossini_cognitive/scheduler_health.h"
 
@@ -78,6 +78,26 @@ TEST(SchedulerHealth, AStoppedShiftIsAnErrorAndAFinishedOneIsOk) {
   const SchedulerHealth h = rossini_cognitive::schedulerHealth(s);
   EXPECT_EQ(h.level, Level::Ok) << h.message;
   EXPECT_EQ(h.message, "shift over (2 jobs)");
+}
+
+// The AND/OR scheduler reads no HumanState (only the operator's DONE), and an AND/OR job can go on without its robot
+// (actor removed): then neither the operator's state nor the execution layer is judged.
+TEST(SchedulerHealth, AnAndOrSchedulerIsJudgedOnlyOnWhatItUses) {
+  SchedulerStatusInputs s = running();
+  s.scheduler = "and_or";
+  s.reads_human_state = false;
+  s.human_state_age.reset();
+  SchedulerHealth h = rossini_cognitive::schedulerHealth(s);
+  EXPECT_EQ(h.level, Level::Ok) << h.message;
+  EXPECT_EQ(value(h, "human state age [s]"), "(missing)");
+  s.execution_connected = false;
+  EXPECT_EQ(rossini_cognitive::schedulerHealth(s).level, Level::Error) << "with its robot it needs the execution layer";
+  s.robot_present = false;
+  s.robot_task.reset();
+  h = rossini_cognitive::schedulerHealth(s);
+  EXPECT_EQ(h.level, Level::Ok) << h.message;
+  EXPECT_EQ(value(h, "execution layer"), "not needed (no robot)");
+  EXPECT_EQ(h.message, "job 'j1': robot idle, human on task 5");
 }
 
 }  // namespace

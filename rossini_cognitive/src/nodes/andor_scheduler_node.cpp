@@ -2,10 +2,14 @@
 // interfaces: robot tasks go to the execution layer (ExecuteTask action; a failed result is a failed task
 // and gets recovery), the human's task is published on /cognitive/human_task and confirmed with
 // HumanCommand DONE, events go to /cognitive/task_events. Actors can be removed or added at run time on
-// /cognitive/actor_command; the operator's expertise level is read from and saved to ~skills_file.
+// /cognitive/actor_command; the operator's expertise level is read from and saved to ~skills_file. Its health goes
+// to /diagnostics once a wall second (scheduler_health.h: an error without the execution layer while a robot takes
+// tasks, or when the job cannot progress).
 #include "rossini_cognitive/andor_scheduler.h"
 #include "rossini_cognitive/ros_interface.h"
+#include "rossini_cognitive/scheduler_health.h"
 
+#include <diagnostic_updater/diagnostic_updater.h>
 #include <ros/ros.h>
 #include <rossini_msgs/HumanCommand.h>
 #include <rossini_msgs/TaskEvent.h>
@@ -78,6 +82,12 @@ class AndOrSchedulerNode {
     command_sub_ = nh_.subscribe(topics::kHumanCommand, 10, &AndOrSchedulerNode::onHumanCommand, this);
     actor_sub_ = nh_.subscribe(topics::kActorCommand, 10, &AndOrSchedulerNode::onActorCommand, this);
     timer_ = nh_.createTimer(ros::Duration(1.0 / params_.tick_rate), &AndOrSchedulerNode::tick, this);
+    updater_ = std::make_unique<diagnostic_updater::Updater>(nh_, pnh, ros::this_node::getName());
+    updater_->setHardwareID("none");
+    updater_->add("andor_scheduler", this, &AndOrSchedulerNode::diagnose);
+    // Wall time: without /clock the diagnostics must still say so.
+    diagnostics_timer_ =
+        nh_.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { updater_->force_update(); });
     ROS_INFO("andor_scheduler: job '%s', operator %s at level %d, robot %s", scheduler_->graph().name.c_str(),
              params_.operator_name.c_str(), level, params_.robot ? "present" : "absent");
   }
@@ -98,6 +108,7 @@ class AndOrSchedulerNode {
         return;
       }
       started_ = true;
+      t0_ = ros::Time::now();
     }
     const std::size_t logged = scheduler_->log().size();
     for (const auto& a : scheduler_->step()) {
@@ -119,6 +130,28 @@ class AndOrSchedulerNode {
   }
 
   bool hasRobot() const { return robot_present_; }
+
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
+    SchedulerStatusInputs s;
+    s.scheduler = "and_or";
+    s.jobs = 1;
+    s.shift_over = done_;
+    s.stopped = stopped_;
+    s.execution_connected = robot_client_.connected();
+    s.robot_present = hasRobot();
+    s.reads_human_state = false;
+    s.waiting_for_clock = ros::Time::now().isZero();
+    if (started_) {
+      s.job = scheduler_->graph().name;
+      s.job_time = (ros::Time::now() - t0_).toSec();
+      for (const auto& [task, actor] : scheduler_->running())
+        if (actor == params_.robot_name) s.robot_task = task;
+      if (!human_task_.empty()) s.human_task = human_task_;
+    }
+    const SchedulerHealth h = schedulerHealth(s);
+    stat.summary(static_cast<std::uint8_t>(h.level), h.message);
+    for (const auto& [key, value] : h.values) stat.add(key, value);
+  }
 
   void sendRobotTask(const std::string& task) {
     const auto done = [this](const std::string& t, const RobotTaskClient::Result& r) {
@@ -180,6 +213,8 @@ class AndOrSchedulerNode {
 
   void finish(bool completed) {
     done_ = true;
+    if (!completed)
+      stopped_ = "job '" + scheduler_->graph().name + "' cannot progress (no actor can take any remaining task)";
     if (completed && !params_.skills_file.empty()) {
       bool rose = false;
       for (const auto& t : human_executed_)
@@ -215,6 +250,8 @@ class AndOrSchedulerNode {
   bool robot_present_ = params_.robot;
   bool started_ = false;
   bool done_ = false;
+  std::string stopped_;  ///< why the job ended unfinished ("" otherwise), for the diagnostics
+  ros::Time t0_;         ///< when the job started
   std::string human_task_;
   std::vector<std::string> human_executed_;
   TaskEventPublisher events_;
@@ -222,6 +259,8 @@ class AndOrSchedulerNode {
   RobotTaskClient robot_client_;
   ros::Subscriber command_sub_, actor_sub_;
   ros::Timer timer_;
+  std::unique_ptr<diagnostic_updater::Updater> updater_;
+  ros::WallTimer diagnostics_timer_;
 };
 
 }  // namespace
