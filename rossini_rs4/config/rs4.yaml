@@ -11,5 +11,6 @@ speed_time_constant: 0.2    # [s] human speed filter
 reference_robot_speed: 1.0  # [m/s] delta_s = min(1, v_max / reference_robot_speed)
 # The ISO/TS 15066 values (a_max, T_r, C, Z_d, Z_r) are the cell file's `safety` section, shared with execution.
 octree_free_space: false    # also store the observed free voxels in the OcTree
+octomap_rate: 1.0           # [Hz] the OcTree on /rs4/octomap_binary (rossini_msgs/Octomap) while subscribed; 0: never
 # watchdog_time: 0.083      # [s] default: two frame periods of the slowest camera
 # cameras: [cam_nw, cam_ne] # default: every camera of the cell

@@ -752,6 +752,13 @@ const SeparationResult& SeparationMonitor::update(const std::vector<CameraCloud>
   return result_;
 }
 
+std::vector<std::int8_t> binaryMapData(const octomap::OcTree& tree) {
+  std::stringstream bytes(std::ios::out | std::ios::binary);
+  tree.writeBinaryData(bytes);
+  const std::string data = bytes.str();
+  return std::vector<std::int8_t>(data.begin(), data.end());
+}
+
 const octomap::OcTree& SeparationMonitor::octree() const {
   if (!tree_stale_) return *tree_;
   tree_->clear();

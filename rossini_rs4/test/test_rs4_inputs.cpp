@@ -4,9 +4,12 @@
 // the separation_monitor node: valid after the background; an unknown frame, a cloud without z, an empty cloud, delayed
 // clouds each give valid = false, stop = true with a reason naming the camera (and frame), and recovery; a silent
 // camera gives stop within the watchdog time. ~reset learns the background again (stop meanwhile); ~clear_bbx forgets
-// it in a box, so that an object learned there is seen (as human) again.
+// it in a box, so that an object learned there is seen (as human) again. The voxel map is published as
+// octomap_msgs/Octomap's binary map (rossini_msgs/Octomap), and decodes into the voxels the Separation counted.
 #include <rossini_core/description.h>
+#include <rossini_core/geometry.h>
 #include <rossini_msgs/BoundingBoxQuery.h>
+#include <rossini_msgs/Octomap.h>
 #include <rossini_msgs/Separation.h>
 #include <rossini_ros/topics.h>
 #include <rossini_sim/depth_camera_simulator.h>
@@ -22,10 +25,13 @@
 #include <tf2_ros/static_transform_broadcaster.h>
 
 #include <gtest/gtest.h>
+#include <octomap/OcTree.h>
 
+#include <cmath>
 #include <functional>
 #include <mutex>
 #include <optional>
+#include <sstream>
 #include <thread>
 
 namespace {
@@ -299,6 +305,66 @@ TEST_F(Rs4Inputs, ResetAndClearTheBackground) {
   const auto empty = waitFor(kValid, 5);
   ASSERT_TRUE(empty) << lastReason();
   EXPECT_EQ(empty->second.human_voxels, 0u);
+}
+
+// rs4/octomap_binary: octomap_msgs/Octomap on the wire (its MD5 sum), a binary OcTree at the monitor's resolution in
+// the cell frame, whose occupied voxels are the ones the Separation of the same frame counted, an object in front of
+// the bench among them.
+TEST_F(Rs4Inputs, TheVoxelMapIsPublishedAsAnOctomap) {
+  EXPECT_STREQ(ros::message_traits::md5sum<rossini_msgs::Octomap>(), "9a45536b45c5e409cd49f04bb2d9999f")
+      << "octomap_msgs/Octomap's MD5 sum";
+  std::mutex map_mutex;
+  std::optional<rossini_msgs::Octomap> map;
+  const ros::Subscriber sub = nh_.subscribe<rossini_msgs::Octomap>(rossini_ros::topics::kOctomapBinary, 1,
+                                                                   [&](const rossini_msgs::Octomap::ConstPtr& m) {
+                                                                     std::lock_guard<std::mutex> lock(map_mutex);
+                                                                     map = *m;
+                                                                   });
+  ASSERT_TRUE(waitFor(kValid, 60)) << lastReason();
+  // An object in front of the bench, not in the learned background.
+  const rossini_core::Vec3 a(0.0, -0.9, 0.5), b(0.0, -0.9, 1.1);
+  std::vector<rossini_core::Capsule> with_object = robot_caps_;
+  with_object.push_back({a, b, 0.12});
+  camera_->setCapsules(with_object);
+  bool got = false;
+  for (int f = 0; f < 100 && !got; ++f) {
+    frame();
+    std::lock_guard<std::mutex> lock(map_mutex);
+    got = map && map->header.stamp.toSec() > now_ - 0.5;  // a map of a frame with the object
+  }
+  camera_->setCapsules(robot_caps_);
+  ASSERT_TRUE(got) << "no map on " << sub.getTopic() << " within 100 frames";
+  rossini_msgs::Octomap m;
+  {
+    std::lock_guard<std::mutex> lock(map_mutex);
+    m = *map;
+  }
+  double resolution = 0.0;
+  ASSERT_TRUE(ros::param::get("/rs4/resolution", resolution));
+  EXPECT_TRUE(m.binary);
+  EXPECT_EQ(m.id, "OcTree");
+  EXPECT_DOUBLE_EQ(m.resolution, resolution);
+  EXPECT_EQ(m.header.frame_id, cell_.frame);
+  octomap::OcTree tree(m.resolution);
+  std::stringstream in(std::string(m.data.begin(), m.data.end()), std::ios::in | std::ios::binary);
+  tree.readBinaryData(in);
+  std::size_t occupied = 0, near_object = 0;
+  for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
+    if (!tree.isNodeOccupied(*it)) continue;
+    occupied += static_cast<std::size_t>(std::pow(8, 16 - it.getDepth()));
+    const octomap::point3d c = it.getCoordinate();
+    const rossini_core::Vec3 p(c.x(), c.y(), c.z());
+    if (rossini_core::capsuleDistance({p, p, 0.0}, {a, b, 0.12}).distance < 2 * resolution) ++near_object;
+  }
+  EXPECT_GT(near_object, 0u) << "the object's voxels are not in the map";
+  std::optional<rossini_msgs::Separation> same;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (const auto& [t, s] : received_)
+      if (s.header.stamp == m.header.stamp) same = s;
+  }
+  ASSERT_TRUE(same) << "no Separation stamped like the map";
+  EXPECT_EQ(occupied, same->occupied_voxels);
 }
 
 }  // namespace

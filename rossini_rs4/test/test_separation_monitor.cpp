@@ -8,12 +8,16 @@
 #include <fstream>
 #include <iterator>
 #include <limits>
+#include <sstream>
 
 using rossini_core::Capsule;
+using rossini_rs4::binaryMapData;
 using rossini_rs4::CameraCloud;
+using rossini_rs4::LabelledVoxel;
 using rossini_rs4::MonitorParams;
 using rossini_rs4::SeparationMonitor;
 using rossini_rs4::Vec3;
+using rossini_rs4::VoxelLabel;
 
 namespace {
 
@@ -432,6 +436,40 @@ TEST(SeparationMonitor, OctreeHoldsTheOccupiedVoxels) {
   EXPECT_EQ(occupied, r.occupied_voxels);
   EXPECT_DOUBLE_EQ(m.octree().getResolution(), 0.05);
   EXPECT_GT(m.memoryUsage(), 0u);
+}
+
+// The map as RS4 publishes it (rossini_msgs/Octomap, octomap_msgs/Octomap's layout): its bytes decode with octomap's
+// own reader into the same tree, the human's voxels occupied and the free space around them not.
+TEST(SeparationMonitor, TheBinaryMapDecodesIntoTheSameOccupancy) {
+  SeparationMonitor m(params());
+  double t = 0.0;
+  learn(m, kBehindRobot, t);
+  const auto& r = m.update(renderAll(Scene{{kFloor, human(0.6)}, {kRobot}}, kBehindRobot, t), {kRobot}, t);
+  ASSERT_GT(r.human_voxels, 0u);
+  const std::vector<std::int8_t> data = binaryMapData(m.octree());
+  ASSERT_FALSE(data.empty());
+  octomap::OcTree decoded(m.octree().getResolution());
+  std::stringstream in(std::string(data.begin(), data.end()), std::ios::in | std::ios::binary);
+  decoded.readBinaryData(in);
+  std::size_t leaves = 0;
+  for (auto it = m.octree().begin_leafs(), end = m.octree().end_leafs(); it != end; ++it) {
+    ++leaves;
+    const octomap::OcTreeNode* n = decoded.search(it.getKey(), it.getDepth());
+    ASSERT_NE(n, nullptr) << "a leaf at " << it.getCoordinate() << " is missing after decoding";
+    EXPECT_EQ(decoded.isNodeOccupied(n), m.octree().isNodeOccupied(*it)) << it.getCoordinate();
+  }
+  EXPECT_GT(leaves, 0u);
+  EXPECT_EQ(decoded.getNumLeafNodes(), m.octree().getNumLeafNodes());
+  std::size_t human = 0;
+  for (const LabelledVoxel& v : m.labelledVoxels()) {
+    if (v.label != VoxelLabel::Human) continue;
+    ++human;
+    const octomap::OcTreeNode* n = decoded.search(v.centre.x(), v.centre.y(), v.centre.z());
+    ASSERT_NE(n, nullptr) << "human voxel " << v.centre.transpose() << " not in the decoded map";
+    EXPECT_TRUE(decoded.isNodeOccupied(n)) << "human voxel " << v.centre.transpose();
+  }
+  EXPECT_GT(human, 0u);
+  EXPECT_EQ(std::string(m.octree().getTreeType()), "OcTree");
 }
 
 TEST(SeparationMonitor, FrozenCameraIsNotFusedUntilItsDataChanges) {

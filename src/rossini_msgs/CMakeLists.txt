@@ -12,6 +12,7 @@ add_message_files(FILES
   HumanSkeleton.msg
   HumanState.msg
   LinkSeparation.msg
+  Octomap.msg
   PredictableState.msg
   ScalingState.msg
   SceneObject.msg

@@ -132,6 +132,10 @@ struct LabelledVoxel {
   VoxelLabel label;
 };
 
+/// The bytes of OcTree::writeBinaryData for `tree`: octomap_msgs/Octomap's `data` of a binary map (what
+/// octomap_msgs::binaryMapToMsg fills; `id` is tree.getTreeType(), `resolution` tree.getResolution()).
+std::vector<std::int8_t> binaryMapData(const octomap::OcTree& tree);
+
 class SeparationMonitor {
  public:
   explicit SeparationMonitor(const MonitorParams& params);

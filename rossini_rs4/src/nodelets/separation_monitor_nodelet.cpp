@@ -7,6 +7,7 @@
 
 #include <rossini_core/description.h>
 #include <rossini_msgs/BoundingBoxQuery.h>
+#include <rossini_msgs/Octomap.h>
 #include <rossini_msgs/Separation.h>
 #include <rossini_ros/joint_state.h>
 #include <rossini_ros/params.h>
@@ -72,6 +73,7 @@ class SeparationMonitorNodelet : public nodelet::Nodelet {
     double watchdog_time = -1.0;       ///< [s] < 0: two frame periods of the slowest camera
     double max_cloud_age = -1.0;       ///< [s] a latest cloud taken longer ago is stale; < 0: watchdog + 1 period
     std::string background_file;       ///< kept across a restart in the same launch (/run_id); empty: none
+    double octomap_rate = 1.0;         ///< [Hz] the OcTree on rs4/octomap_binary while subscribed; 0: never
     MonitorParams monitor;             ///< resolution, ranges, decay, padding, clusters, background, ...
   };
 
@@ -132,6 +134,7 @@ class SeparationMonitorNodelet : public nodelet::Nodelet {
     voxels_pub_ = nh.advertise<sensor_msgs::PointCloud2>(rossini_ros::topics::kLabelledVoxels, 2);
     human_pub_ = nh.advertise<sensor_msgs::PointCloud2>(rossini_ros::topics::kHumanVoxels, 2);
     markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>(rossini_ros::topics::kVoxelMarkers, 2);
+    octomap_pub_ = nh.advertise<rossini_msgs::Octomap>(rossini_ros::topics::kOctomapBinary, 1);
     publishStop(true);
 
     cameras_.resize(params_.cameras.size());
@@ -263,6 +266,9 @@ class SeparationMonitorNodelet : public nodelet::Nodelet {
     p.max_cloud_age = optionalParam(pnh, "max_cloud_age", p.max_cloud_age);
     if (p.max_cloud_age <= 0.0) p.max_cloud_age = p.watchdog_time + 1.0 / slowest;
     p.background_file = optionalParam(pnh, "background_file", p.background_file);
+    p.octomap_rate = optionalParam(pnh, "octomap_rate", p.octomap_rate);
+    if (!(p.octomap_rate >= 0.0))
+      throw std::runtime_error("parameter " + pnh.resolveName("octomap_rate") + " must be >= 0 Hz");
     MonitorParams& m = p.monitor;
     m.bounds = cell.bounds;
     m.static_geometry = cell.static_geometry;
@@ -514,6 +520,25 @@ class SeparationMonitorNodelet : public nodelet::Nodelet {
       }
       human_pub_.publish(cloud);
     }
+    publishOctomap(stamp);
+  }
+
+  /// The OcTree (built on request: only here) as octomap_msgs/Octomap's binary map, at most at ~octomap_rate.
+  void publishOctomap(const ros::Time& stamp) {
+    if (params_.octomap_rate <= 0.0 || octomap_pub_.getNumSubscribers() == 0) return;
+    if (!last_octomap_.isZero() && stamp >= last_octomap_ &&
+        (stamp - last_octomap_).toSec() < 1.0 / params_.octomap_rate)
+      return;
+    last_octomap_ = stamp;
+    const octomap::OcTree& tree = monitor_->octree();
+    auto msg = boost::make_shared<rossini_msgs::Octomap>();
+    msg->header.stamp = stamp;
+    msg->header.frame_id = frame_;
+    msg->binary = true;
+    msg->id = tree.getTreeType();
+    msg->resolution = tree.getResolution();
+    msg->data = binaryMapData(tree);
+    octomap_pub_.publish(msg);
   }
 
   void publishMarkers(const std::vector<LabelledVoxel>& voxels, const SeparationResult& r, const ros::Time& stamp) {
@@ -619,7 +644,8 @@ class SeparationMonitorNodelet : public nodelet::Nodelet {
   std::vector<Camera> cameras_;
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
-  ros::Publisher separation_pub_, stop_pub_, voxels_pub_, human_pub_, markers_pub_;
+  ros::Publisher separation_pub_, stop_pub_, voxels_pub_, human_pub_, markers_pub_, octomap_pub_;
+  ros::Time last_octomap_;  ///< stamp of the last map sent
   ros::Subscriber joint_sub_;
   ros::ServiceServer reset_srv_, clear_bbx_srv_;
   ros::Timer timer_;

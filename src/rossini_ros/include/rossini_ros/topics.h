@@ -48,6 +48,8 @@ inline const std::string kLabelledVoxels = "rs4/voxels";
 /// sensor_msgs/PointCloud2 in `world`: centres of the voxels treated as human (human + unexplained occluded)
 inline const std::string kHumanVoxels = "rs4/human_voxels";
 inline const std::string kVoxelMarkers = "rs4/markers";  ///< visualization_msgs/MarkerArray (lazy)
+/// rossini_msgs/Octomap (octomap_msgs/Octomap's fields and MD5 sum) in the cell frame, binary, at ~octomap_rate (lazy)
+inline const std::string kOctomapBinary = "rs4/octomap_binary";
 
 // ---- perception (/perception/*)
 inline const std::string kHumanShells = "perception/human_capsules";  ///< rossini_msgs/CapsuleArray
