@@ -17,4 +17,7 @@ if(CATKIN_ENABLE_TESTING)
   find_program(CHECK_URDF check_urdf REQUIRED)
   rossini_add_gtest(test_descriptions test/test_descriptions.cpp LIBRARIES ${catkin_LIBRARIES}
     SYSTEM_INCLUDES ${catkin_INCLUDE_DIRS} DEFINITIONS ROSSINI_DESCRIPTION_DIR="${CMAKE_CURRENT_SOURCE_DIR}" CHECK_URDF="${CHECK_URDF}")
+  # rossini_core's link capsules from a URDF of a cell's own (rossini's UR10e without its capsule names among them)
+  rossini_add_gtest(test_link_capsules test/test_link_capsules.cpp LIBRARIES ${catkin_LIBRARIES}
+    SYSTEM_INCLUDES ${catkin_INCLUDE_DIRS} DEFINITIONS ROSSINI_DESCRIPTION_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 endif()

@@ -1,7 +1,7 @@
 /// rostest (load_failures.test): a nodelet whose onInit fails names the cause in the log, where the nodelet manager
 /// itself says only that the load failed. The test loads RS4 and the simulated depth camera into a manager with a
-/// camera the cell does not have, a cell file that does not exist, a retired safety parameter and a cell without
-/// safety values, and waits for the FATAL line on /rosout.
+/// camera the cell does not have, a cell file that does not exist, a retired safety parameter, a cell without
+/// safety values and a URDF of the cell's own that is not the robot's, and waits for the FATAL line on /rosout.
 #include <nodelet/NodeletLoad.h>
 #include <ros/ros.h>
 #include <rosgraph_msgs/Log.h>
@@ -98,6 +98,18 @@ TEST_F(LoadFailures, Rs4RefusesARetiredSafetyParameter) {
 TEST_F(LoadFailures, Rs4RefusesACellWithoutSafetyValues) {
   EXPECT_FALSE(load("/rs4_no_safety", "rossini_rs4/SeparationMonitorNodelet"));
   EXPECT_TRUE(logged({"rs4", "sim_test_cell.yaml", "no 'safety' section", "RS4 needs"})) << "errors:" << errors();
+}
+
+// ~robot_description names the cell's own URDF: one whose chain is not the model's, or a parameter that holds none,
+// is refused naming the parameter (rossini_ros::robotModelFor).
+TEST_F(LoadFailures, Rs4RefusesAUrdfThatIsNotTheRobots) {
+  EXPECT_FALSE(load("/rs4_wrong_urdf", "rossini_rs4/SeparationMonitorNodelet"));
+  EXPECT_TRUE(
+      logged({"rs4", "/rs4_wrong_urdf/robot_description", "/prbt_urdf", "prbt_joint_1", "robot model ur10e has"}))
+      << "errors:" << errors();
+  EXPECT_FALSE(load("/rs4_missing_urdf", "rossini_rs4/SeparationMonitorNodelet"));
+  EXPECT_TRUE(logged({"rs4", "/rs4_missing_urdf/robot_description", "/no_such_urdf", "holds no URDF"}))
+      << "errors:" << errors();
 }
 
 TEST_F(LoadFailures, TheDepthCameraNamesTheUnknownCamera) {

@@ -33,6 +33,7 @@ add_library(rossini_core
   src/ssm.cpp
   src/path.cpp
   src/kinematics.cpp
+  src/link_capsules.cpp
   src/description.cpp
   src/yaml_field.cpp
   src/atomic_file.cpp

@@ -17,7 +17,7 @@ catkin_package(
 )
 
 add_library(rossini_ros src/joint_state.cpp src/capsules.cpp src/point_cloud.cpp src/task_status.cpp
-  src/robot_bases.cpp)
+  src/robot_bases.cpp src/robot_model.cpp)
 target_link_libraries(rossini_ros ${catkin_LIBRARIES})
 add_dependencies(rossini_ros ${catkin_EXPORTED_TARGETS})
 

@@ -4,7 +4,9 @@
      three depth cameras and an operator. On top, the user includes the installed launches of rossini's layers
      (RS4, the safety shells, the execution layer) and points the execution layer at the controller's topic through
      a parameter file of the cell (execution.yaml here). No scheduler: the user's own client (MoveIt, a script)
-     sends FollowJointTrajectory goals to /cell/execution/follow_joint_trajectory. -->
+     sends FollowJointTrajectory goals to /cell/execution/follow_joint_trajectory. The arm's geometry is the user's
+     own URDF (/cell/robot_description, collision meshes: users_urdf.py), from which RS4, the shells and the execution
+     layer derive their link capsules (~robot_description, rossini_ros/robot_model.h). -->
 <launch>
   <arg name="out" doc="directory of the ground-truth check's ground_truth.json"/>
   <arg name="background_file" default="" doc="where RS4 keeps the background it learned (empty: learned at every start)"/>
@@ -25,6 +27,13 @@
       <arg name="camera_2" value="cam_ne"/>
       <arg name="camera_3" value="cam_top"/>
     </include>
+
+    <!-- the user's URDF; rossini's layers take their robot geometry from it -->
+    <param name="robot_description"
+           command="/usr/bin/python3 $(dirname)/users_urdf.py $(find rossini_description)/urdf/ur10e.urdf $(arg out)/users_meshes"/>
+    <param name="rs4/robot_description" value="robot_description"/>
+    <param name="safety_shells/robot_description" value="robot_description"/>
+    <param name="execution/robot_description" value="robot_description"/>
 
     <!-- rossini's safety layers, from their packages -->
     <include file="$(find rossini_rs4)/launch/rs4.launch">

@@ -29,6 +29,7 @@
 #include <rossini_ros/joint_state.h>
 #include <rossini_ros/params.h>
 #include <rossini_ros/robot_bases.h>
+#include <rossini_ros/robot_model.h>
 #include <rossini_ros/task_status.h>
 #include <rossini_ros/topics.h>
 
@@ -137,7 +138,9 @@ class ExecutionNodelet : public nodelet::Nodelet {
       NODELET_WARN("execution %s: plans ignore %zu of the cell's static geometry (parameter ignore_static_geometry)",
                    params_.robot.c_str(), params_.ignore_static_geometry.size());
     const rossini_core::RobotInstance& instance = cell_.robot(params_.robot);
-    model_ = rossini_core::loadRobotModel(params_.description_dir, instance.model);
+    std::string said;
+    model_ = rossini_ros::robotModelFor(pnh, params_.description_dir, instance.model, true, &said);
+    NODELET_INFO("execution %s: %s", params_.robot.c_str(), said.c_str());
     if (params_.control_interface.empty()) params_.control_interface = model_.control_interface;
     if (params_.control_interface != "velocity" && params_.control_interface != "position")
       throw std::runtime_error("parameter " + pnh.resolveName("control_interface") +

@@ -10,6 +10,7 @@
 #include <rossini_core/input_guards.h>
 #include <rossini_msgs/HumanSkeleton.h>
 #include <rossini_ros/robot_bases.h>
+#include <rossini_ros/robot_model.h>
 #include <rossini_ros/topics.h>
 #include <sensor_msgs/JointState.h>
 #include <sensor_msgs/PointCloud2.h>
@@ -87,8 +88,17 @@ class SafetyShellsNodelet : public nodelet::Nodelet {
     for (const auto& line : rossini_ros::applyRobotBasesFromTf(cell, pnh, description_dir))
       NODELET_INFO("safety shells: %s", line.c_str());
     frame_ = cell.frame;
+    // ~robot_description (rossini_ros/robot_model.h) is the URDF of one robot: ~robot, or the cell's only one.
+    const std::string users_robot =
+        optionalParam<std::string>(pnh, "robot", cell.robots.size() == 1 ? cell.robots.front().name : "");
+    if (pnh.hasParam("robot_description") && users_robot.empty())
+      throw std::runtime_error("parameter " + pnh.resolveName("robot_description") + ": the cell has " +
+                               std::to_string(cell.robots.size()) + " robots; say whose URDF it is with " +
+                               pnh.resolveName("robot"));
     for (const auto& r : cell.robots) {
-      const auto model = rossini_core::loadRobotModel(description_dir, r.model);
+      std::string said;
+      const auto model = rossini_ros::robotModelFor(pnh, description_dir, r.model, r.name == users_robot, &said);
+      NODELET_INFO("safety shells: %s: %s", r.name.c_str(), said.c_str());
       robots_.emplace_back(r.name, model.chain(), r.base_pose.isometry(), rp);
     }
     robot_q_.resize(robots_.size());

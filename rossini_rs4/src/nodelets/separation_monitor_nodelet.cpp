@@ -13,6 +13,7 @@
 #include <rossini_ros/params.h>
 #include <rossini_ros/point_cloud.h>
 #include <rossini_ros/robot_bases.h>
+#include <rossini_ros/robot_model.h>
 #include <rossini_ros/topics.h>
 
 #include <diagnostic_updater/diagnostic_updater.h>
@@ -118,7 +119,10 @@ class SeparationMonitorNodelet : public nodelet::Nodelet {
     params_ = readParameters(pnh, cell);
     frame_ = cell.frame;
     const rossini_core::RobotInstance& instance = cell.robot(params_.robot);
-    const rossini_core::RobotModel model = rossini_core::loadRobotModel(params_.description_dir, instance.model);
+    std::string said;
+    const rossini_core::RobotModel model =
+        rossini_ros::robotModelFor(pnh, params_.description_dir, instance.model, true, &said);
+    NODELET_INFO("rs4: %s", said.c_str());
     params_.monitor.ssm = rossini_core::ssmForBase(params_.monitor.ssm, model);  // as the execution layer's rows
     chain_.emplace(model.chain());
     world_from_root_ = instance.base_pose.isometry();

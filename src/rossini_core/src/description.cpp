@@ -79,7 +79,40 @@ Eigen::VectorXd RobotModel::accelerationLimits() const {
   return a;
 }
 
-KinematicChain RobotModel::chain() const { return KinematicChain::fromUrdfFile(urdf_path, root_link, tip_link); }
+KinematicChain RobotModel::chain() const {
+  return urdf_xml.empty() ? KinematicChain::fromUrdfFile(urdf_path, root_link, tip_link, capsules)
+                          : KinematicChain::fromUrdfString(urdf_xml, root_link, tip_link, capsules);
+}
+
+RobotModel withUrdf(RobotModel model, const std::string& urdf_xml, const std::string& urdf_name,
+                    CapsuleSource capsules) {
+  model.urdf_xml = urdf_xml;
+  model.urdf_name = urdf_name;
+  model.capsules = std::move(capsules);
+  const KinematicChain chain = [&] {
+    try {
+      return model.chain();
+    } catch (const std::exception& e) {
+      throw DescriptionError(urdf_name, "", e.what());
+    }
+  }();
+  std::vector<std::string> names;
+  for (const JointSpec& j : model.joints) names.push_back(j.name);
+  if (chain.jointNames() != names) {
+    std::string want, got;
+    for (const auto& n : names) want += (want.empty() ? "" : ", ") + n;
+    for (const auto& n : chain.jointNames()) got += (got.empty() ? "" : ", ") + n;
+    throw DescriptionError(urdf_name, "",
+                           "the chain " + model.root_link + " -> " + model.tip_link + " has the joints [" + got +
+                               "], robot model " + model.model + " has [" + want + "]");
+  }
+  if (!chain.withinLimits(model.home))
+    throw DescriptionError(urdf_name, "",
+                           "robot model " + model.model + "'s home configuration is outside this URDF's joint limits");
+  if (chain.linkCapsules().empty())
+    throw DescriptionError(urdf_name, "", "no link capsule: RS4, the shells and the ISO rows would not see the robot");
+  return model;
+}
 
 std::vector<std::string> robotModelNames(const std::string& description_dir) {
   std::vector<std::string> names;

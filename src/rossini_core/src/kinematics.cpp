@@ -2,6 +2,8 @@
 
 #include <urdf_parser/urdf_parser.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -41,23 +43,94 @@ KDL::Joint toKdlJoint(const urdf::Joint& j, const std::string& context) {
   }
 }
 
+/// A collision element as one capsule in its link's frame (link_capsules.h): a cylinder along its axis, a box along
+/// its longest edge, a sphere, an STL mesh's vertices (scaled) along their principal axis.
+LinkCapsuleSpec collisionCapsule(const urdf::Link& link, const urdf::Collision& col, const CapsuleSource& source) {
+  const Eigen::Isometry3d o = toEigen(toKdl(col.origin));
+  Capsule local;
+  switch (col.geometry->type) {
+    case urdf::Geometry::CYLINDER: {
+      const auto& cyl = static_cast<const urdf::Cylinder&>(*col.geometry);
+      local = {Vec3(0, 0, -cyl.length / 2.0), Vec3(0, 0, cyl.length / 2.0), cyl.radius};
+      break;
+    }
+    case urdf::Geometry::SPHERE: {
+      local = {Vec3::Zero(), Vec3::Zero(), static_cast<const urdf::Sphere&>(*col.geometry).radius};
+      break;
+    }
+    case urdf::Geometry::BOX: {
+      const urdf::Vector3& d = static_cast<const urdf::Box&>(*col.geometry).dim;
+      local = boxCapsule(Vec3(d.x, d.y, d.z));
+      break;
+    }
+    case urdf::Geometry::MESH: {
+      const auto& mesh = static_cast<const urdf::Mesh&>(*col.geometry);
+      std::string path = mesh.filename;
+      if (source.resolve_mesh)
+        path = source.resolve_mesh(mesh.filename);
+      else if (path.rfind("file://", 0) == 0)
+        path = path.substr(7);
+      else if (path.find("://") != std::string::npos)
+        throw std::runtime_error("link '" + link.name + "': mesh '" + mesh.filename + "' cannot be resolved here");
+      std::string ext = path.size() >= 4 ? path.substr(path.size() - 4) : "";
+      std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char ch) { return std::tolower(ch); });
+      if (ext != ".stl")
+        throw std::runtime_error("link '" + link.name + "': mesh '" + mesh.filename +
+                                 "': only STL meshes are read (convert it, or give a capsule side file)");
+      std::vector<Vec3> vertices = readStlVertices(path);
+      for (Vec3& v : vertices) v = v.cwiseProduct(Vec3(mesh.scale.x, mesh.scale.y, mesh.scale.z));
+      local = enclosingCapsule(vertices);
+      break;
+    }
+    default: throw std::runtime_error("link '" + link.name + "': a collision geometry of unknown type");
+  }
+  return {link.name, o * local.a, o * local.b, local.radius};
+}
+
+/// The capsules of one link from `source` (see CapsuleSource).
+std::vector<LinkCapsuleSpec> capsulesOfLink(const urdf::Link& link, const CapsuleSource& source) {
+  std::vector<LinkCapsuleSpec> out;
+  switch (source.kind) {
+    case CapsuleSource::Kind::Named:
+      for (const auto& col : link.collision_array) {
+        if (!col || col->name != "capsule" || !col->geometry) continue;
+        if (col->geometry->type != urdf::Geometry::CYLINDER)
+          throw std::runtime_error("link '" + link.name + "': collision 'capsule' must be a cylinder");
+        out.push_back(collisionCapsule(link, *col, source));
+      }
+      break;
+    case CapsuleSource::Kind::Collision:
+      for (const auto& col : link.collision_array)
+        if (col && col->geometry) out.push_back(collisionCapsule(link, *col, source));
+      break;
+    case CapsuleSource::Kind::SideFile:
+      for (const LinkCapsuleSpec& s : source.side)
+        if (s.link == link.name) out.push_back(s);
+      if (out.empty() && !link.collision_array.empty())
+        throw std::runtime_error(source.side_file + ": link '" + link.name +
+                                 "' has collision geometry but no capsule: RS4 and the shells would not see it");
+      break;
+  }
+  return out;
+}
+
 }  // namespace
 
 KinematicChain KinematicChain::fromUrdfFile(const std::string& path, const std::string& root_link,
-                                            const std::string& tip_link) {
+                                            const std::string& tip_link, const CapsuleSource& capsules) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot open URDF file");
   std::stringstream ss;
   ss << in.rdbuf();
   try {
-    return fromUrdfString(ss.str(), root_link, tip_link);
+    return fromUrdfString(ss.str(), root_link, tip_link, capsules);
   } catch (const std::exception& e) {
     throw std::runtime_error(path + ": " + e.what());
   }
 }
 
 KinematicChain KinematicChain::fromUrdfString(const std::string& urdf_xml, const std::string& root_link,
-                                              const std::string& tip_link) {
+                                              const std::string& tip_link, const CapsuleSource& capsules) {
   const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(urdf_xml);
   if (!model) throw std::runtime_error("the URDF does not parse");
   if (!model->getLink(root_link)) throw std::runtime_error("root link '" + root_link + "' is not in the URDF");
@@ -92,20 +165,18 @@ KinematicChain KinematicChain::fromUrdfString(const std::string& urdf_xml, const
   c.upper_ = Eigen::Map<Eigen::VectorXd>(upper.data(), static_cast<Eigen::Index>(upper.size()));
   c.velocity_ = Eigen::Map<Eigen::VectorXd>(velocity.data(), static_cast<Eigen::Index>(velocity.size()));
 
-  // Capsules: the root link and every link of the chain may carry one.
-  auto addCapsule = [&c](const urdf::Link& link, std::size_t segment) {
-    for (const auto& col : link.collision_array) {
-      if (!col || col->name != "capsule" || !col->geometry) continue;
-      if (col->geometry->type != urdf::Geometry::CYLINDER)
-        throw std::runtime_error("link '" + link.name + "': collision 'capsule' must be a cylinder");
-      const auto& cyl = static_cast<const urdf::Cylinder&>(*col->geometry);
-      const Eigen::Isometry3d o = toEigen(toKdl(col->origin));
-      const Vec3 half = o.linear().col(2) * (cyl.length / 2.0);
-      c.capsules_.push_back({link.name, segment, o.translation() - half, o.translation() + half, cyl.radius});
-    }
+  // Capsules: the root link and every link of the chain may carry them.
+  auto addCapsules = [&](const urdf::Link& link, std::size_t segment) {
+    for (const LinkCapsuleSpec& s : capsulesOfLink(link, capsules))
+      c.capsules_.push_back({link.name, segment, s.a, s.b, s.radius});
   };
-  addCapsule(*model->getLink(root_link), LinkCapsule::kRoot);
-  for (std::size_t i = 0; i < c.link_names_.size(); ++i) addCapsule(*model->getLink(c.link_names_[i]), i);
+  addCapsules(*model->getLink(root_link), LinkCapsule::kRoot);
+  for (std::size_t i = 0; i < c.link_names_.size(); ++i) addCapsules(*model->getLink(c.link_names_[i]), i);
+  if (capsules.kind == CapsuleSource::Kind::SideFile)
+    for (const LinkCapsuleSpec& s : capsules.side)
+      if (s.link != root_link && std::find(c.link_names_.begin(), c.link_names_.end(), s.link) == c.link_names_.end())
+        throw std::runtime_error(capsules.side_file + ": link '" + s.link + "' is not in the chain " + root_link +
+                                 " -> " + tip_link);
   return c;
 }
 

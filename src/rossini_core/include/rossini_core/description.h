@@ -59,6 +59,10 @@ struct RobotModel {
   std::string model;
   std::string description;
   std::string urdf_path;  ///< absolute path of the URDF
+  /// A URDF document used instead of urdf_path (a cell's own robot_description, set by withUrdf()); empty: the file
+  std::string urdf_xml;
+  std::string urdf_name;   ///< where urdf_xml came from, for the errors (e.g. the parameter's name)
+  CapsuleSource capsules;  ///< where the link capsules come from (rossini_description's: Named)
   std::string root_link;
   std::string tip_link;
   RobotKind kind = RobotKind::Arm;
@@ -71,9 +75,16 @@ struct RobotModel {
 
   /// Acceleration limits [rad/s^2 | m/s^2] in chain order.
   Eigen::VectorXd accelerationLimits() const;
-  /// Builds the kinematic chain of the URDF from root_link to tip_link.
+  /// Builds the kinematic chain of the URDF (urdf_xml, else the file) from root_link to tip_link.
   KinematicChain chain() const;
 };
+
+/// `model` on a cell's own URDF (a user's robot_description) instead of rossini_description's file: the chain
+/// root_link -> tip_link of `urdf_xml` must have the model's joints in the model's order and hold its home within its
+/// limits; its capsules come from `capsules`. The rest of the model (accelerations, rates, home, base) stays the
+/// robots/<model>.yaml's. Throws DescriptionError naming `urdf_name` and what does not fit.
+RobotModel withUrdf(RobotModel model, const std::string& urdf_xml, const std::string& urdf_name,
+                    CapsuleSource capsules);
 
 /// Loads robots/<model>.yaml from a description directory and checks it against its URDF (joint names
 /// and order, home within limits, positive accelerations).

@@ -7,6 +7,7 @@
 #pragma once
 
 #include "rossini_core/geometry.h"
+#include "rossini_core/link_capsules.h"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -20,9 +21,9 @@ namespace rossini_core {
 
 using Matrix6X = Eigen::Matrix<double, 6, Eigen::Dynamic>;
 
-/// A capsule rigidly attached to a link, in that link's frame. From the URDF collision element named
+/// A capsule rigidly attached to a link, in that link's frame. By default from the URDF collision element named
 /// "capsule": a cylinder whose axis is the z axis of the collision origin; the segment end points are
-/// origin +- (length / 2) z.
+/// origin +- (length / 2) z. CapsuleSource gives the other ways (every collision element, a side file).
 struct LinkCapsule {
   static constexpr std::size_t kRoot = static_cast<std::size_t>(-1);  ///< segment value of the root link
   std::string link;                                                   ///< URDF link name
@@ -39,12 +40,14 @@ class KinematicChain {
  public:
   /// Builds the chain from a URDF document. Throws std::runtime_error naming the URDF/link when the
   /// document does not parse, the links do not exist, tip is not below root, or a joint type is
-  /// unsupported (floating, planar).
+  /// unsupported (floating, planar). `capsules` says where the link capsules come from; with Kind::Collision a link's
+  /// mesh that cannot be read, and with Kind::SideFile a side capsule of a link outside the chain or a link with
+  /// collision geometry and no side capsule (RS4 and the shells would not see it), throw naming the link.
   static KinematicChain fromUrdfString(const std::string& urdf_xml, const std::string& root_link,
-                                       const std::string& tip_link);
+                                       const std::string& tip_link, const CapsuleSource& capsules = {});
   /// Same from a file; errors name the file.
-  static KinematicChain fromUrdfFile(const std::string& path, const std::string& root_link,
-                                     const std::string& tip_link);
+  static KinematicChain fromUrdfFile(const std::string& path, const std::string& root_link, const std::string& tip_link,
+                                     const CapsuleSource& capsules = {});
 
   /// Number of movable joints n.
   std::size_t dof() const { return joint_names_.size(); }
