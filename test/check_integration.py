@@ -1,5 +1,6 @@
 #!/usr/bin/python3
-"""rostest checker of rossini in a user's cell (test/integration.test, issue 20 item 8).
+"""The user's client in a user's cell (test/integration/users_cell.launch, run by test/check_users_cell.py; issue 20
+item 8): a rostest-style node that checks what rossini does.
 
 The launch is test/integration/cell.launch: a user's cell in the namespace /cell (the simulated arm with a
 ros_control-style velocity group controller topic, three depth cameras, an operator) that includes rossini's RS4,
@@ -21,7 +22,12 @@ It asserts, all in sim time:
   - idle again: within 2 s of the result the layer reports it has stopped commanding, and then nothing on the
     command topic for IDLE_S.
 
-Parameters (private): ~cell_file, ~ground_truth (the ground-truth check's JSON), ~timeout (wall s for the whole run).
+It also measures the separation -> command path: for each RS4 Separation the execution layer used, the sim time
+from its stamp (the newest cloud's) to the control cycle that first used it (ScalingState's separation_stamp).
+
+Parameters (private): ~cell_file, ~ground_truth (the ground-truth check's JSON), ~timeout (wall s for the whole run),
+~result_file (optional: the figures of the run as JSON, for test/check_users_cell.py, which runs this node in the
+user's cell on one host and split over two).
 """
 import json
 import math
@@ -93,6 +99,8 @@ class Recorder:
         self.joint_state = None
         self.command_times = []
         self.cycles = []     # (stamp, alpha, binding, protective_stop, commanded, rows_kept)
+        self.latencies = []  # [s] sim: cycle stamp - the stamp of the Separation it used first
+        self.last_separation_stamp = None
         self.scaling = []    # execution/speed_scaling values
         self.override = []   # execution/speed_override values
         self.subs = [
@@ -120,6 +128,9 @@ class Recorder:
     def on_cycle(self, m):
         kept = all(v <= lim + 1e-9 for v, lim in zip(m.velocities_toward_human, m.velocity_limits))
         with self.lock:
+            if not m.separation_stamp.is_zero() and m.separation_stamp != self.last_separation_stamp:
+                self.last_separation_stamp = m.separation_stamp
+                self.latencies.append((m.header.stamp - m.separation_stamp).to_sec())
             self.cycles.append((m.header.stamp.to_sec(), m.alpha, m.binding, m.protective_stop, m.commanded, kept))
 
     def on_scaling(self, m):
@@ -240,9 +251,23 @@ class UserCell(unittest.TestCase):
         self.assertGreater(tally["moving_cycles"], 0, tally)
         self.assertEqual(tally["violations"], 0, tally)
         self.assertEqual(tally["contacts"], 0, tally)
+        with rec.lock:
+            latencies = sorted(rec.latencies)
+        self.assertGreater(len(latencies), 0, "no control cycle used an RS4 Separation")
+        p50, p95 = latencies[len(latencies) // 2], latencies[int(0.95 * (len(latencies) - 1))]
         rospy.loginfo("integration: goal %.2f s (nominal %.1f), least alpha near the operator %.3f, %d cycles bound "
-                      "by him, ground truth: %d moving cycles, 0 violations, min distance %s m", duration, NOMINAL_S,
-                      least_near, bound, tally["moving_cycles"], tally["min_distance_m"])
+                      "by him, ground truth: %d moving cycles, 0 violations, min distance %s m; separation -> command "
+                      "%.1f / %.1f / %.1f ms (median / p95 / max, %d frames)", duration, NOMINAL_S, least_near, bound,
+                      tally["moving_cycles"], tally["min_distance_m"], 1e3 * p50, 1e3 * p95, 1e3 * latencies[-1],
+                      len(latencies))
+        result_file = rospy.get_param("~result_file", "")
+        if result_file:
+            with open(result_file, "w") as f:
+                json.dump({"goal_s": duration, "least_alpha_near": least_near, "bound_cycles": bound,
+                           "moving_cycles": tally["moving_cycles"], "violations": tally["violations"],
+                           "min_distance_m": tally["min_distance_m"], "separation_frames": len(latencies),
+                           "latency_separation_to_command_s": {"median": p50, "p95": p95, "max": latencies[-1]}},
+                          f, indent=1)
 
 
 if __name__ == "__main__":

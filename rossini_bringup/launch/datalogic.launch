@@ -22,7 +22,9 @@
   <arg name="out" default="$(env PWD)/out/datalogic"/>
   <arg name="scheduler_respawn" default="false" doc="see launch/rossini.launch (launch/faults.launch sets it)"/>
   <arg name="respawn" default="false" doc="see launch/rossini.launch (launch/faults.launch sets it)"/>
+  <arg name="host" default="all" doc="all | sensing | control: see launch/rossini.launch (two machines, one master)"/>
   <include file="$(dirname)/rossini.launch">
+    <arg name="host" value="$(arg host)"/>
     <arg name="cell" value="datalogic"/>
     <arg name="robot" value="arm"/>
     <arg name="model" value="ur10e"/>

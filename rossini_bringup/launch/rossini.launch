@@ -6,7 +6,11 @@
      and the evaluation its true remaining time on /sim/ground_truth/human_state), human_sim his body (walks to
      the task and does the task's own wrist motion, varied per execution, timed by that plan). Perception's
      human_monitor (OE-DTW, section 2.7) estimates t_res from the tracked wrists and publishes the HumanState the
-     scheduler reads (human_state:=model swaps in human_agent's task model instead). scene_map is not started. -->
+     scheduler reads (human_state:=model swaps in human_agent's task model instead). scene_map is not started.
+     host:=sensing | control places it on two machines with one master (issue 20 item 9; run host:=sensing where the
+     master is, then host:=control with ROS_MASTER_URI pointing there): the sensing host has the simulated hardware
+     (clock, robot, operator, cameras) with RS4 and perception in the sensing manager, and the snapshots; the control
+     host the execution layer, the scheduler, the ground-truth check, the run recorder and the bag. -->
 <launch>
   <arg name="cell" default="lab"/>
   <arg name="robot" default="arm"/>
@@ -43,8 +47,13 @@
   <arg name="robot_rate" default="" doc="[Hz] the simulated robot's integration and joint-state rate; empty: its model's control rate"/>
   <arg name="beta" default="false" doc="beta replans (alpha at alpha_min asks for a new trajectory): off in the chapter 4 compositions, as thesis 4.2.4 runs them"/>
   <arg name="cell_file" default="$(find rossini_description)/cells/$(arg cell).yaml"/>
+  <arg name="host" default="all" doc="all | sensing | control: which part of the architecture this roslaunch runs"/>
+  <arg name="sensing" value="$(eval host in ('all', 'sensing'))"/>
+  <arg name="control" value="$(eval host in ('all', 'control'))"/>
 
   <param name="robot_description" textfile="$(find rossini_description)/urdf/$(arg model).urdf"/>
+
+  <group if="$(arg sensing)">
 
   <include file="$(find rossini_sim)/launch/sim.launch">
     <arg name="cell" value="$(arg cell)"/>
@@ -78,6 +87,9 @@
     <arg name="respawn" value="$(arg respawn)"/>
   </include>
 
+  </group>
+
+  <group if="$(arg control)">
   <node pkg="nodelet" type="nodelet" name="execution_manager" args="manager" output="screen"/>
   <include file="$(find rossini_execution)/launch/execution.launch">
     <arg name="manager" value="execution_manager"/>
@@ -98,6 +110,9 @@
     <param name="state_file" value="$(arg out)/scheduler_state.yaml"/>
     <param name="shutdown_when_done" value="$(eval not scheduler_respawn)"/>
   </node>
+  </group>
+
+  <group if="$(arg sensing)">
   <node pkg="rossini_cognitive" type="human_agent" name="human_agent" output="screen">
     <param name="job" value="$(arg job)"/>
     <rosparam if="$(eval jobs != '')" param="jobs" subst_value="true">$(arg jobs)</rosparam>
@@ -119,6 +134,9 @@
       <arg name="render_on_demand" value="true"/>
     </include>
   </group>
+  </group>
+
+  <group if="$(arg control)">
   <node if="$(arg ground_truth_check)" pkg="rossini_execution" type="ground_truth_monitor" name="ground_truth_monitor" output="screen">
     <!-- the ISO/TS 15066 values: the cell file's safety section, as the execution layer's -->
     <param name="cell_file" value="$(arg cell_file)"/>
@@ -133,4 +151,5 @@
   </node>
   <node if="$(eval bag != '')" pkg="rosbag" type="record" name="rosbag_record"
         args="-O $(arg bag) /cognitive/task_events /cognitive/schedule /cognitive/human_task /perception/human_state /sim/ground_truth/human_state /execution/scaling_state /rs4/separation /perception/human_capsules /joint_states /sim/ground_truth/human_capsules /tf /tf_static"/>
+  </group>
 </launch>

@@ -4,10 +4,12 @@ checkers of test/lab.test and test/flexible.test (issue 19, item 5).
 
     launch_runner.py --port P --log FILE [--until FILE] [--timeout S] [--progress FILE] [--label TEXT]
                      [--cpu FILE] [--expect-exit NODE,...] [--ignore-death NODE,...] [--status FILE]
-                     LAUNCH_FILE [arg:=value ...]
+                     [--ip ADDRESS] [--master URI] LAUNCH_FILE [arg:=value ...]
 
 The launch runs in this process through the roslaunch API (a master of its own on 127.0.0.1:P; refused if the
-port is taken), its output goes to --log. It ends when roslaunch shuts down (a required node ended), when the
+port is taken), its output goes to --log. On a host of a launch split over two (issue 20 item 9): --ip is the
+address this host's nodes give (ROS_IP; the master's too, at ADDRESS:P); --master URI joins the master of the other
+host instead of starting one (waiting up to 60 s wall for it). It ends when roslaunch shuts down (a required node ended), when the
 file --until exists, at --timeout wall seconds, or on SIGINT/SIGTERM. Processes that die are reported by
 roslaunch's process monitor (typed: name and exit code), not found in the log. While it runs, every 5 s:
   --progress FILE  a JSON object written by the launch (e.g. run_recorder.py) is printed as "key value | ...";
@@ -27,10 +29,21 @@ import sys
 import time
 
 
-def port_taken(port):
+def port_taken(ip, port):
     with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as s:
         s.settimeout(0.5)
-        return s.connect_ex(("127.0.0.1", port)) == 0
+        return s.connect_ex((ip, port)) == 0
+
+
+def wait_for_master(timeout):
+    """True once the master of ROS_MASTER_URI answers (within `timeout` wall seconds)."""
+    import rosgraph
+    deadline = time.time() + timeout
+    while time.time() < deadline:
+        if rosgraph.Master("/launch_runner").is_online():
+            return True
+        time.sleep(0.2)
+    return False
 
 
 def process_cpu(root_pid):
@@ -87,6 +100,8 @@ def parse_args():
     ap.add_argument("--expect-exit", default="", help="comma-separated node names that may end with exit code 0")
     ap.add_argument("--ignore-death", default="", help="comma-separated node names whose death is not a failure")
     ap.add_argument("--status")
+    ap.add_argument("--ip", default="127.0.0.1", help="ROS_IP of this launch's nodes (and of its master)")
+    ap.add_argument("--master", help="join this master (http://host:port) instead of starting one")
     ap.add_argument("launch")
     ap.add_argument("args", nargs="*")
     a = ap.parse_args()
@@ -115,7 +130,7 @@ def watch(a, say):
     signal.signal(signal.SIGINT, on_signal)
     signal.signal(signal.SIGTERM, on_signal)
     uuid = roslaunch.rlutil.get_or_generate_uuid(None, False)
-    parent = roslaunch.parent.ROSLaunchParent(uuid, [(a.launch, a.args)], port=a.port, process_listeners=[Deaths()],
+    parent = roslaunch.parent.ROSLaunchParent(uuid, [(a.launch, a.args)], port=None if a.master else a.port, process_listeners=[Deaths()],
                                               show_summary=False)
     t0 = time.time()
     ended = "shutdown"
@@ -163,17 +178,20 @@ def main():
     if not os.path.isfile(a.launch):
         print("launch_runner: no launch file %s" % a.launch, file=sys.stderr)
         return 2
-    if port_taken(a.port):
-        print("launch_runner: something already listens on 127.0.0.1:%d (a ROS master of another run?); "
-              "choose another port" % a.port, file=sys.stderr)
+    if not a.master and port_taken(a.ip, a.port):
+        print("launch_runner: something already listens on %s:%d (a ROS master of another run?); "
+              "choose another port" % (a.ip, a.port), file=sys.stderr)
         return 2
-    os.environ.update(ROS_MASTER_URI="http://127.0.0.1:%d" % a.port, ROS_IP="127.0.0.1")
+    os.environ.update(ROS_MASTER_URI=a.master or "http://%s:%d" % (a.ip, a.port), ROS_IP=a.ip)
     os.environ.pop("ROS_HOSTNAME", None)
     say = os.fdopen(os.dup(1), "w", buffering=1)  # the caller's stdout, for progress lines
     os.makedirs(os.path.dirname(os.path.abspath(a.log)), exist_ok=True)
     log = open(a.log, "w")
     os.dup2(log.fileno(), 1)
     os.dup2(log.fileno(), 2)
+    if a.master and not wait_for_master(60.0):
+        say.write("[rossini] %s: no ROS master at %s within 60 s\n" % (a.label, a.master))
+        return 2
     ended, wall, died = watch(a, say)
     bad = [d for d in died if failed(a, d)]
     for d in bad:
