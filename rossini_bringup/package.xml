@@ -14,7 +14,9 @@
   <buildtool_depend>catkin</buildtool_depend>
   <exec_depend>nodelet</exec_depend>
   <exec_depend>roslaunch</exec_depend>  <!-- scripts/launch_runner.py -->
-  <exec_depend>rosbag</exec_depend>
+  <exec_depend>rosbag</exec_depend>           <!-- and scripts/replay_summary.py -->
+  <exec_depend>python3-matplotlib</exec_depend>  <!-- the reports' plots -->
+  <exec_depend>python3-yaml</exec_depend>
   <exec_depend>rossini_cognitive</exec_depend>
   <exec_depend>rossini_description</exec_depend>
   <exec_depend>rossini_execution</exec_depend>

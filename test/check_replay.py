@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """rostest checker of test/replay.test: records a bag of the lab cell's RS4 inputs (rs4.launch bag:=..., ~duration s
 of sim time, two 320 x 240 cameras, the operator walking in after RS4 has learned the empty cell), plays it into
-replay.launch and compares the replayed RS4 with the recorded one (tools/replay_summary.py pairs the frames by
+replay.launch and compares the replayed RS4 with the recorded one (rossini_bringup/scripts/replay_summary.py pairs the frames by
 stamp). It asserts:
   - the recording: at least MIN_FRAME_SHARE of the frames two cameras give at 24 Hz, RS4 valid in most, and the
     operator seen in at least MIN_HUMAN_FRAMES (the premise);
@@ -24,7 +24,7 @@ import rostest
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from system_run import read_suite_params, run_launch  # noqa: E402
-import replay_summary  # noqa: E402  (tools/, on sys.path through system_run)
+import replay_summary  # noqa: E402  (rossini_bringup/scripts, on sys.path through system_run)
 
 MIN_FRAME_SHARE = 0.8
 MIN_HUMAN_FRAMES = 24  # one second of frames

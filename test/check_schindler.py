@@ -10,7 +10,7 @@ execution layer position controlled at T_r = 20 ms. It asserts on the run record
   - RS4 ran: valid in > 80 % of its frames, its rows reached the execution layer;
   - the safety invariant: no ISO/TS 15066 row exceeded, no cycle that used an RS4 stop moved the robot, and
     against the simulator's true human no link faster than eq. 3.14 allows (with T_r = 20 ms), no contact;
-  - Fig. 4.17: alpha falls as RS4's d_min falls. Over the recorded moving control cycles (tools/alpha_distance.py):
+  - Fig. 4.17: alpha falls as RS4's d_min falls. Over the recorded moving control cycles (rossini_bringup/scripts/alpha_distance.py):
     the rank correlation of d_min and alpha is > MIN_SPEARMAN, and the mean alpha rises from band to band of d_min
     (below 0.5 m, 0.5-1 m, beyond 1 m; at least MIN_BAND_CYCLES each) by at least BAND_STEP. Bands, not 0.1 m bins:
     within a bin alpha also depends on the robot's direction and on the operator's speed, and a bin's mean moved by
@@ -29,7 +29,7 @@ import rostest
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 from system_run import assert_fixed_allocation, run_fixed_allocation_use_case  # noqa: E402
-import alpha_distance  # noqa: E402  (tools/, on sys.path through system_run)
+import alpha_distance  # noqa: E402  (rossini_bringup/scripts, on sys.path through system_run)
 
 THESIS_SCHEDULE = {"human": ["1", "7", "8"], "robot": ["2", "3", "4", "5", "6"]}  # section 4.3.3
 CONTROL_PERIOD_S = 0.02  # T_r (rossini_bringup/launch/schindler/execution.yaml: rate 50 Hz)

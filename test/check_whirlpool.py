@@ -12,7 +12,7 @@ execution layer position controlled at T_r = 100 ms. It asserts on the run recor
     against the simulator's true human no link faster than eq. 3.14 allows (with T_r = 100 ms), no contact;
   - the cyan zone (human only, Fig. 4.11b): in no control cycle did a link of the true robot reach into it;
   - Fig. 4.13: the robot stopped in T6 while the operator was still at the gripper (he stays 4 s after screwing,
-    rossini_bringup/launch/whirlpool/human_start.yaml): a stop (tools/task_stop.py) of at least MIN_STOP_S starting within
+    rossini_bringup/launch/whirlpool/human_start.yaml): a stop (rossini_bringup/scripts/task_stop.py) of at least MIN_STOP_S starting within
     STOP_WITHIN_S of T6's start, with RS4's d_min median below STOP_NEAR_M, after which the robot went on and T6
     succeeded. Session 13: 6.1 s from T6's start, d_min median 0.10 m.
 
@@ -30,7 +30,7 @@ import rostest
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 from system_run import assert_fixed_allocation, run_fixed_allocation_use_case  # noqa: E402
-import task_stop  # noqa: E402  (tools/, on sys.path through system_run)
+import task_stop  # noqa: E402  (rossini_bringup/scripts, on sys.path through system_run)
 
 THESIS_SCHEDULE = {"human": ["5"], "robot": ["1", "2", "3", "4", "6"]}  # section 4.3.3
 CONTROL_PERIOD_S = 0.1  # T_r (rossini_bringup/launch/whirlpool/execution.yaml: rate 10 Hz)

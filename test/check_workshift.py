@@ -10,7 +10,7 @@ It asserts:
     no ISO/TS 15066 row exceeded in any control cycle;
   - with the slow operator Alg. 2 anticipated a robot task into level 1, and the rescheduled J1 ends no later
     than the baseline (within 2 s). It cannot end much sooner here: the operator's own tasks (T7-T9, which the
-    robot cannot do, and T5) are the critical path of J1 in both runs (tools/workshift_report.py says why);
+    robot cannot do, and T5) are the critical path of J1 in both runs (rossini_bringup/scripts/workshift_report.py says why);
   - J2's assignment after the slow J1 keeps the estimated K_1,av <= K_1,av,max;
   - communication: T5 was done by the robot, T2 by the human;
   - J2's assignment has a pause exactly when its average weight needs one (workshift_checks.pause_needed).

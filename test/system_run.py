@@ -2,7 +2,8 @@
 rossini_bringup/scripts/launch_runner.py: a roslaunch of its own on its own loopback port, its log in OUT/launch.log and its
 status in OUT/status.json; the assertions on a run's ground-truth tally; and the run and the common assertions of
 a use case without rescheduling (check_schindler.py, check_whirlpool.py). Importing it also puts the checkers'
-other modules on sys.path: ../tools (task_stop, alpha_distance) and rossini_cognitive/test (check_job_run)."""
+other modules on sys.path: rossini_bringup/scripts (task_stop, alpha_distance, replay_summary, workshift_checks) and
+rossini_cognitive/test (check_job_run)."""
 import csv
 import json
 import os
@@ -14,7 +15,7 @@ import rospkg
 import rospy
 import yaml
 
-for _path in (os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools"),
+for _path in (os.path.join(rospkg.RosPack().get_path("rossini_bringup"), "scripts"),
               os.path.join(rospkg.RosPack().get_path("rossini_cognitive"), "test")):
     if _path not in sys.path:
         sys.path.insert(0, _path)

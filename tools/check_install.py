@@ -8,11 +8,12 @@ Usage: check_install.py --root ROOT --ws WS --port P --junit FILE [--timeout S] 
    space is mounted back at its own path, so nothing of the source tree, the build tree or the devel space can be
    read. There, with a clean environment that sources WS/install/setup.bash alone, the installed
    rossini_bringup/launch_runner.py runs the installed rossini_bringup/datalogic.launch (every layer: depth cameras,
-   RS4, shells, OE-DTW monitor, MILP scheduler, execution, simulator) on 127.0.0.1:P, without snapshots.
+   RS4, shells, OE-DTW monitor, MILP scheduler, execution, simulator) on 127.0.0.1:P, without snapshots. Before
+   it, each installed report tool of rossini_bringup (REPORT_TOOLS) answers --help (its imports found there).
 3. From outside, a ROS node on that master waits until RS4 has published a Separation and the robot has finished a
    task (a TaskEvent SUCCEEDED of the robot), then stops the launch. It fails if that does not happen within
-   --timeout wall seconds, if a process of the launch died, or if rospack inside found a package outside the
-   install space.
+   --timeout wall seconds, if a process of the launch died, if rospack inside found a package outside the
+   install space, or if a report tool is missing or failed.
 
 Writes one JUnit test case to FILE; exit status 0 when it passed.
 """
@@ -29,6 +30,11 @@ import time
 from xml.sax.saxutils import quoteattr
 
 PACKAGES = ["rossini_bringup", "rossini_rs4", "rossini_execution", "rossini_cognitive", "rossini_description"]
+# The reports and tables of ./rossini demo and replay (rossini_bringup/scripts), and the Gantt chart they draw
+REPORT_TOOLS = [("rossini_bringup", t) for t in ("lab_report.py", "use_case_report.py", "workshift_report.py",
+                                                  "cbf_report.py", "predictable_report.py", "replay_summary.py",
+                                                  "flexible_table.py", "composition_row.py", "demo_performance.py")]
+REPORT_TOOLS.append(("rossini_cognitive", "gantt.py"))
 
 
 def inner_script(root, install, run_dir, port, launch_timeout):
@@ -46,9 +52,12 @@ def inner_script(root, install, run_dir, port, launch_timeout):
     env = (f"HOME={shlex.quote(str(run_dir))} PATH=/usr/bin:/bin ROS_IP=127.0.0.1 ROS_HOSTNAME=127.0.0.1 "
            f"ROS_HOME={shlex.quote(str(run_dir / 'ros_home'))} ROS_MASTER_URI=http://127.0.0.1:{port}")
     where = " ".join(f'"$(rospack find {p})"' for p in PACKAGES)
+    tools = "; ".join(f'if "$(catkin_find --first-only {pkg} {t})" --help >/dev/null 2>&1; then echo "{t} ok"; '
+                      f'else echo "{t} FAILED"; fi' for pkg, t in REPORT_TOOLS)
     body = (f"source {shlex.quote(str(install / 'setup.bash'))} && "
             f"ls -A {shlex.quote(str(root))} > {shlex.quote(str(run_dir / 'visible.txt'))} && "
             f"echo \"packages: {where}\" > {shlex.quote(str(run_dir / 'rospack.txt'))} && "
+            f"{{ {tools}; }} > {shlex.quote(str(run_dir / 'tools.txt'))} 2>&1 && "
             f"exec \"$(catkin_find --first-only rossini_bringup launch_runner.py)\" --port {port} "
             f"--log {shlex.quote(str(run_dir / 'launch.log'))} --status {shlex.quote(str(run_dir / 'status.json'))} "
             f"--until {shlex.quote(str(run_dir / 'stop'))} --timeout {launch_timeout} --label install "
@@ -158,6 +167,9 @@ def main():
             where = (run_dir / "rospack.txt").read_text() if (run_dir / "rospack.txt").exists() else ""
             if failure is None and (not where or any(str(install) not in w for w in where.split()[1:])):
                 failure = f"rospack found a package outside {install}: {where.strip()}"
+            said = (run_dir / "tools.txt").read_text().splitlines() if (run_dir / "tools.txt").exists() else []
+            if failure is None and said != [f"{t} ok" for _, t in REPORT_TOOLS]:
+                failure = f"installed report tools missing or failing (--help): {said}"
             try:
                 status = json.loads((run_dir / "status.json").read_text())
             except (OSError, ValueError):

@@ -37,7 +37,7 @@
     <arg name="execution_overrides" value="$(dirname)/schindler/execution.yaml"/>
     <!-- the arm interpolates each set-point over T_r = 20 ms (schindler/execution.yaml: rate 50 Hz) -->
     <arg name="position_period" value="0.02"/>
-    <!-- 25 of the 50 cycles a second in execution.csv, for the alpha against d_min relation (tools/alpha_distance.py) -->
+    <!-- 25 of the 50 cycles a second in execution.csv, for the alpha against d_min relation (rossini_bringup/scripts/alpha_distance.py) -->
     <arg name="record_decimation" value="2"/>
     <arg name="rs4" value="true"/>
     <arg name="cameras" value="[cam_nw, cam_ne, cam_top]"/>

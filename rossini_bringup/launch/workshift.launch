@@ -6,7 +6,7 @@
      tracker's skeleton gives the human shells.
      The operator (human_agent) is slow in level 1 of J1 by default: T7 and T8 take 30 s (nominal 25 s) and T5
      15 s (nominal 10 s; the thesis measured t_H5 = 15 s). human_messages scripts the communication run
-     (test/workshift_checks.py: delegate T5, reassign T2 when the robot starts T1). -->
+     (rossini_bringup/scripts/workshift_checks.py: delegate T5, reassign T2 when the robot starts T1). -->
 <launch>
   <arg name="scheduler" default="rescheduling" doc="rescheduling (Alg. 1-3) | baseline"/>
   <arg name="jobs" default="[$(find rossini_cognitive)/jobs/j1.yaml, $(find rossini_cognitive)/jobs/j2.yaml]"/>

@@ -13,7 +13,7 @@ writes into `~out`:
   predictable_state.csv  t (since the goal), ok, error, trajectory_time, per control point its position (at q^v),
                          cube and path deviation, the worst ISO row (speed toward the operator, v_max), the measured
                          base x, y, yaw and arm joints, the reference and command velocities, QPs, solve time
-  summary.json           the figures test/check_predictable.py asserts and tools/predictable_report.py prints
+  summary.json           the figures test/check_predictable.py asserts and rossini_bringup/scripts/predictable_report.py prints
   progress.json          every 2 s of sim time (rossini_bringup/scripts/launch_runner.py prints it)
 then exits (the node is required: the launch ends with it). Exits non-zero naming what is missing if no
 PredictableState arrives or the goal is refused.

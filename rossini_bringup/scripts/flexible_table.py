@@ -3,9 +3,9 @@
 
     flexible_table.py OUT_DIR
 """
+import argparse
 import json
 import os
-import sys
 
 SCENARIOS = ("approach", "hinder", "very_close", "very_close_no_beta")
 COLUMNS = [("scenario", 20, None), ("beta", 5, "beta_enabled"), ("done", 5, "tasks_done"), ("failed", 6, "tasks_failed"),
@@ -17,7 +17,9 @@ COLUMNS = [("scenario", 20, None), ("beta", 5, "beta_enabled"), ("done", 5, "tas
 
 
 def main():
-    out = sys.argv[1]
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("out", help="the output directory of ./rossini demo flexible (one directory per scenario)")
+    out = ap.parse_args().out
     print("  " + " ".join(name.ljust(w) for name, w, _ in COLUMNS))
     for sc in SCENARIOS:
         with open(os.path.join(out, sc, "summary.json")) as f:

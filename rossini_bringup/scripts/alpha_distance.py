@@ -1,5 +1,5 @@
 """The trajectory scaling against the human-robot distance over one run (thesis Fig. 4.17, "Monitoring of the human
-operator": the robot's speed scaling alpha falls as the operator comes closer). Shared by tools/use_case_report.py
+operator": the robot's speed scaling alpha falls as the operator comes closer). Shared by rossini_bringup/scripts/use_case_report.py
 and test/check_schindler.py, so that the report shows what the test asserts.
 
 A run directory holds run_recorder's execution.csv (one control cycle in ~decimation: t, alpha, ..., hold_reason) and

@@ -5,8 +5,8 @@ the five processes that used the most CPU (percent of one core), as a markdown t
 
     composition_row.py METRICS_JSON
 """
+import argparse
 import json
-import sys
 
 
 def ms(latency):
@@ -16,9 +16,9 @@ def ms(latency):
 
 
 def main():
-    if len(sys.argv) != 2:
-        sys.exit(__doc__)
-    with open(sys.argv[1]) as f:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("metrics", help="metrics.json of ./rossini demo datalogic")
+    with open(ap.parse_args().metrics) as f:
         m = json.load(f)
     runs = {"baseline": "baseline", "proposed": m.get("proposed", {}).get("scheduler", "penalty")}
     print("| run | makespan [s] | makespan / wall | RS4 frame -> command [ms] | tracker -> command [ms] "

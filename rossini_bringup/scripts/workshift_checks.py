@@ -1,6 +1,6 @@
 """The work shift of thesis section 2.7: its three runs (rescheduling, baseline, communication) and the figures
 the thesis reports, computed from the scheduler's run records. Shared by test/check_workshift.py,
-tools/workshift_report.py and ./rossini demo workshift, which reads the launch arguments of a run from
+rossini_bringup/scripts/workshift_report.py and ./rossini demo workshift, which reads the launch arguments of a run from
 `workshift_checks.py args RUN J1 J2` (one per line).
 """
 import os

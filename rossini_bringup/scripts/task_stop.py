@@ -1,5 +1,5 @@
 """The robot stopped during one of its tasks (thesis Fig. 4.13: "the robot is stopped during the execution of T6 in
-order to be compliant with the safety standards"). Shared by tools/use_case_report.py and test/check_whirlpool.py, so
+order to be compliant with the safety standards"). Shared by rossini_bringup/scripts/use_case_report.py and test/check_whirlpool.py, so
 that the report shows what the test asserts.
 
 A run directory holds run_recorder's execution.csv (t, alpha, ..., hold_reason; with record_decimation 1 every control
