@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Packaging checks of the workspace, offline: rosdep keys and catkin_lint (issue 20 item 5).
+"""Packaging checks of the workspace, offline: rosdep keys, catkin_lint and the Noetic keys (issue 20 item 5).
 
 Usage: check_packaging.py ROOT --junit FILE [--work DIR]
 
@@ -9,8 +9,12 @@ Usage: check_packaging.py ROOT --junit FILE [--work DIR]
    as ros/rosdistro's base.yaml names them), through a rosdep home of its own with an empty rosdistro index, so
    that nothing is fetched.
 2. catkin_lint -W1 --strict with that database: no error and no warning in any package.
+3. Noetic: every key of every package.xml as ROS Noetic reads it (format-3 conditions evaluated with
+   ROS_DISTRO=noetic) is in ros/rosdistro's index: released in noetic/distribution.yaml, or a system key of
+   rosdep/base.yaml or python.yaml with a rule for Ubuntu focal. The index is read from deps/rosdep/noetic-index.yaml,
+   an excerpt of those three files at the commits it names (the index itself needs the network).
 
-Writes one JUnit test case per check to FILE and prints what failed. Exit status 0 when both pass.
+Writes one JUnit test case per check to FILE and prints what failed. Exit status 0 when all pass.
 """
 import argparse
 import os
@@ -21,6 +25,7 @@ import tempfile
 from xml.sax.saxutils import quoteattr
 
 DEBIAN_ROS_RULES = pathlib.Path("/usr/share/python3-rosdep2/debian.yaml")
+NOETIC = {"ROS_DISTRO": "noetic", "ROS_VERSION": "1", "ROS_PYTHON_VERSION": "3"}
 
 
 def package_dirs(root):
@@ -76,6 +81,44 @@ def check_catkin_lint(env, pkgs):
     return None
 
 
+def noetic_keys(pkgs):
+    """{key: [package.xml files that use it]} of every dependency as Noetic reads it, the workspace's own excluded."""
+    from catkin_pkg.package import parse_package
+    parsed = [parse_package(os.path.join(d, "package.xml")) for d in pkgs]
+    ours = {p.name for p in parsed}
+    keys = {}
+    for p, d in zip(parsed, pkgs):
+        p.evaluate_conditions(NOETIC)
+        deps = (p.build_depends + p.buildtool_depends + p.build_export_depends + p.buildtool_export_depends +
+                p.exec_depends + p.test_depends + p.doc_depends)
+        for dep in deps:
+            if dep.evaluated_condition is not False and dep.name not in ours:
+                keys.setdefault(dep.name, set()).add(os.path.relpath(os.path.join(d, "package.xml")))
+    return keys
+
+
+def check_noetic_index(root, pkgs):
+    import yaml
+    index_file = root / "deps" / "rosdep" / "noetic-index.yaml"
+    try:
+        index = yaml.safe_load(index_file.read_text())
+    except (OSError, yaml.YAMLError) as e:
+        return f"{index_file}: {e}"
+    released = index.get("noetic_packages") or {}
+    system = {k: v for k, v in (index.get("system_keys") or {}).items() if v.get("ubuntu_focal")}
+    unknown = {k: sorted(files) for k, files in noetic_keys(pkgs).items() if k not in released and k not in system}
+    if unknown:
+        return ("keys that ros/rosdistro (%s) has neither released for Noetic nor as a system key for Ubuntu focal:\n"
+                % index_file.name + "\n".join(f"  {k}: {', '.join(files)}" for k, files in sorted(unknown.items())))
+    # The rules this machine's rosdep check uses for the system keys must be the index's Debian rules.
+    ours = yaml.safe_load((root / "deps" / "rosdep" / "debian-system.yaml").read_text()) or {}
+    differ = [f"  {k}: deps/rosdep/debian-system.yaml {v.get('debian')}, the index {system[k].get('debian_bookworm')}"
+              for k, v in sorted(ours.items()) if k in system and v.get("debian") != system[k].get("debian_bookworm")]
+    if differ:
+        return "system keys whose Debian packages differ from ros/rosdistro's:\n" + "\n".join(differ)
+    return None
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("root", type=pathlib.Path)
@@ -87,7 +130,8 @@ def main():
     with tempfile.TemporaryDirectory(prefix="rossini_packaging_") as tmp:
         work = args.work or pathlib.Path(tmp)
         env = offline_rosdep_env(root, work)
-        results = [("rosdep_keys", check_rosdep(root, env, pkgs)), ("catkin_lint", check_catkin_lint(env, pkgs))]
+        results = [("rosdep_keys", check_rosdep(root, env, pkgs)), ("catkin_lint", check_catkin_lint(env, pkgs)),
+                   ("noetic_keys", check_noetic_index(root, pkgs))]
     cases = []
     for name, failure in results:
         if failure:

@@ -3,8 +3,8 @@
 # Debian's own ROS (python3-rosdep2) ships rules for ROS packages only (/usr/share/python3-rosdep2/debian.yaml);
 # the system keys are ros/rosdistro's rosdep/base.yaml and python.yaml, which need the network. These are the same
 # keys, with the Debian package each one names there, so that tools/check_packaging.py can run rosdep and
-# catkin_lint offline. Checked by that script: every key resolves and its package is installed. Not checked
-# offline: that ros/rosdistro still has the key (on Noetic, rosdep install resolves them against it).
+# catkin_lint offline. Checked by that script: every key resolves and its package is installed, and each line names
+# the Debian packages of the key's rule in deps/rosdep/noetic-index.yaml (the excerpt of ros/rosdistro).
 eigen:
   debian: [libeigen3-dev]
 glpk:
