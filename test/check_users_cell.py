@@ -110,6 +110,7 @@ class UsersCell(unittest.TestCase):
             self.fail("two hosts need network namespaces (root): %s" % e)
         sensing, control = os.path.join(self.out, "sensing"), os.path.join(self.out, "control")
         port = self.port + 1
+        a = b = None
         try:
             a = subprocess.Popen(runner_command(hosts.a, self.runner, self.launch, sensing, port, self.timeout,
                                                 ["--ip", HOST_A], ["out:=" + sensing, "host:=sensing", rtf]))
@@ -121,8 +122,7 @@ class UsersCell(unittest.TestCase):
             a.send_signal(signal.SIGINT)
             a.wait(timeout=60)
         finally:
-            for p in ("a", "b"):
-                proc = locals().get(p)
+            for proc in (a, b):
                 if proc is not None and proc.poll() is None:
                     proc.kill()
             hosts.remove()
