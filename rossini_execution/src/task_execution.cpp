@@ -24,6 +24,7 @@ const char* toString(TaskOutcome outcome) {
 void TaskExecutionOptions::validate() const {
   if (!(give_up_timeout > 0.0)) throw std::invalid_argument("give_up_timeout must be > 0 s");
   if (!(min_progress > 0.0)) throw std::invalid_argument("min_progress must be > 0 s");
+  if (!(replan_progress > 0.0)) throw std::invalid_argument("replan_progress must be > 0 s");
 }
 
 TaskExecution::TaskExecution(const rossini_core::CellDescription& cell, std::string robot, Eigen::VectorXd home,
@@ -143,6 +144,7 @@ TaskStep TaskExecution::startPath(const std::vector<Eigen::VectorXd>& points, co
   if (!failure.empty()) return end(TaskOutcome::NoPlan, failure);
   phase_ = Phase::Following;
   best_remaining_ = std::numeric_limits<double>::infinity();
+  replaced_ = false;
   progress_time_ = now();
   step.command = TaskStep::Command::Follow;
   step.trajectory = &supervisor_.trajectory();
@@ -234,6 +236,7 @@ TaskStep TaskExecution::plan(const TaskInputs& in) {
     if (plan_failure_.empty()) {
       phase_ = Phase::Following;
       best_remaining_ = std::numeric_limits<double>::infinity();
+      replaced_ = false;
       progress_time_ = now();
       TaskStep step;
       step.command = TaskStep::Command::Follow;
@@ -258,7 +261,6 @@ TaskStep TaskExecution::follow(const TaskInputs& in) {
   if (in.preempt_requested) return end(TaskOutcome::Preempted, "preempted: the robot brakes to a stop");
   const ControllerSnapshot& c = in.controller;
   if (c.finished) return nextGoal();
-  const double end_time = supervisor_.trajectory().endTime();
   TaskStep step;
   const std::string goal =
       mode_ == Mode::Path ? std::string("the trajectory: ") : "goal " + std::to_string(goal_) + ": ";
@@ -272,16 +274,28 @@ TaskStep TaskExecution::follow(const TaskInputs& in) {
       step.replan = t.horizon ? ReplanKind::Horizon : ReplanKind::Beta;
       step.replanned = t.reason;
       ++replans_;
+      replaced_ = true;
+      moving_since_s_ = c.s;
     }
     step.hold = t.failing ? "replanning failed: " + t.reason : "";
     if (t.gave_up) return end(TaskOutcome::InfeasibleHorizon, goal + t.reason);
   }
+  const double end_time = supervisor_.trajectory().endTime();  // of the replaced trajectory after a replan
   // Progress: the trajectory time left falls min_progress below its least value so far. (Counting s alone,
   // a held robot's beta replans, each a new law from rest along which s runs on while the robot barely moves
-  // before it is held again, looked like progress, and the task never gave up.)
+  // before it is held again, looked like progress, and the task never gave up.) A replan that lengthened the
+  // time left (a way around the human) becomes the reference once the robot has followed replan_progress of it
+  // without rest or beta: with the old reference only, chapter 3's robot going round the operator at alpha 0.43
+  // was given up after 10 s (fresh-clone CI at 8a9bdeb, test/predictable.test).
+  if (c.alpha <= kAtRestAlpha || c.beta) moving_since_s_ = c.s;
   if (end_time - c.s <= best_remaining_ - options_.min_progress) {
     best_remaining_ = end_time - c.s;
     progress_time_ = now();
+    replaced_ = false;
+  } else if (replaced_ && c.s - moving_since_s_ >= options_.replan_progress) {
+    best_remaining_ = end_time - c.s;
+    progress_time_ = now();
+    replaced_ = false;
   } else if (c.hold_cause == HoldCause::External) {
     progress_time_ = now();  // a pause someone asked for is not a robot that cannot go on
   } else if (now() - progress_time_ > options_.give_up_timeout) {

@@ -22,10 +22,10 @@ constexpr double kTimeout = 2.0;  // [s] give_up_timeout of these tests
 
 struct Fixture {
   /// `human_clearance`: the planner's and the horizon's padding of the human [m]
-  explicit Fixture(double human_clearance = 0.21)
+  explicit Fixture(double human_clearance = 0.21, TaskExecutionOptions options = {kTimeout, kMinTaskProgress})
       : supervisor(lab.model.chain(), lab.arm.base_pose.isometry(), lab.cell.static_geometry,
                    supervisorOptions(lab, human_clearance)),
-        task(lab.cell, "arm", lab.arm.home, supervisor, {kTimeout, kMinTaskProgress}, [this] { return time; }) {}
+        task(lab.cell, "arm", lab.arm.home, supervisor, options, [this] { return time; }) {}
   Lab lab;
   MotionSupervisor supervisor;
   double time = 0.0;  // [s] the clock of the TaskExecution
@@ -277,6 +277,71 @@ TEST(TaskExecution, ProgressAlongTheTrajectoryKeepsTheTaskAlive) {
     s = f.task.tick(in);
   }
   EXPECT_EQ(s.outcome, TaskOutcome::Stopped) << s.reason;
+}
+
+// A replan around the human lengthens the trajectory time left; the robot follows the new path steadily but
+// slowly. Against the least time left before the replan that would be no progress for give_up_timeout (chapter 3
+// on the mobile manipulator was aborted so while going round the operator at alpha 0.43); followed without rest
+// or beta for replan_progress, the new path is the reference. Then the robot is held and replanned from rest
+// again and again, s running on for less than replan_progress each time: no progress, the task gives up.
+TEST(TaskExecution, AReplanAroundTheHumanIsProgressOnceTheRobotFollowsIt) {
+  constexpr double kRate = 0.3;             // [s/s] trajectory time per second: alpha 0.3
+  constexpr double kReplanProgress = 0.25;  // [s] of the replaced trajectory
+  seedPlanner(1);
+  Fixture f(0.02, {kTimeout, kMinTaskProgress, kReplanProgress});
+  TaskInputs in = f.atRest(f.lab.cell.task("4").goals.back());
+  TaskStep s = f.task.start("8", {}, in);
+  s = f.task.tick(in);
+  ASSERT_EQ(s.command, TaskStep::Command::Follow);
+  const JointTrajectory planned = *s.trajectory;
+  const Eigen::Isometry3d base = f.lab.arm.base_pose.isometry();
+  const auto tool = [&](double t) { return base * f.lab.model.chain().tipPose(planned.position(t)).translation(); };
+  std::optional<rossini_core::Vec3> ahead;
+  for (double t = 0.05; t < planned.endTime() && !ahead; t += 0.01)
+    if ((tool(t) - tool(0.0)).norm() > 0.15 && (tool(t) - tool(planned.endTime())).norm() > 0.15) ahead = tool(t);
+  ASSERT_TRUE(ahead) << "no point of the path is 0.15 m from both its ends";
+  in.controller.alpha = kRate;
+  f.time += 0.05;
+  s = f.task.tick(in);  // following, at s = 0: the time left is the planned trajectory's
+  ASSERT_EQ(s.replan, ReplanKind::None) << s.replanned;
+  in.human = std::vector<rossini_core::Capsule>{{*ahead, *ahead, 0.03}};
+  f.time += 0.05;
+  s = f.task.tick(in);
+  ASSERT_EQ(s.replan, ReplanKind::Horizon) << s.replanned;
+  const double lengthened = s.trajectory->endTime() - planned.endTime();
+  // The old reference alone gives up: at kRate, s does not make up the lengthening within give_up_timeout.
+  ASSERT_GT(lengthened, kRate * kTimeout + kMinTaskProgress) << "the way around is too short to test the rule";
+  const double replanned = f.time;
+  while (f.time < replanned + 3.0 * kTimeout) {
+    f.time += 0.05;
+    in.controller.s += 0.05 * kRate;
+    s = f.task.tick(in);
+    ASSERT_EQ(s.outcome, TaskOutcome::Running) << "at " << f.time - replanned << " s: " << s.reason;
+  }
+  // Held, replanned from rest, s runs on for 0.1 s (< replan_progress) before the robot is held again.
+  const double held = f.time;
+  int beta_replans = 0;
+  while (s.outcome == TaskOutcome::Running && f.time < held + 3.0 * kTimeout) {
+    in.controller.alpha = 0.0;
+    in.controller.beta = true;
+    f.time += 0.05;
+    s = f.task.tick(in);
+    if (s.replan != ReplanKind::Beta) continue;
+    ++beta_replans;
+    in.controller.alpha = kRate;
+    in.controller.beta = false;
+    for (int i = 0; i < 4 && s.outcome == TaskOutcome::Running; ++i) {
+      f.time += 0.05;
+      in.controller.s += 0.025;
+      s = f.task.tick(in);
+    }
+  }
+  EXPECT_EQ(s.outcome, TaskOutcome::Stopped) << s.reason;
+  EXPECT_GE(beta_replans, 2);
+  // Counted from the last progress before the hold: at most min_progress of trajectory time (at kRate) earlier.
+  EXPECT_GT(f.time - held, kTimeout - kMinTaskProgress / kRate - 0.05);
+  EXPECT_LT(f.time - held, kTimeout + 0.5);
+  RecordProperty("lengthened", std::to_string(lengthened));
 }
 
 TEST(TaskExecution, CarriesOutATaskInClosedLoop) {

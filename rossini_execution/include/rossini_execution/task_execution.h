@@ -17,8 +17,12 @@
 /// - Give-up rules: planning that fails for give_up_timeout (NoPlan; InvalidInput if no usable joint state
 ///   came), a horizon that stays infeasible (the supervisor's own timeout: InfeasibleHorizon), and no
 ///   progress for give_up_timeout: the trajectory time left has not fallen min_progress below its least value
-///   so far. The cause then names the outcome: a persistent stop or the human staying too close (Stopped),
-///   a hold because replanning fails (InfeasibleHorizon), bad input (InvalidInput).
+///   so far. A replan may lengthen the time left (a way around the human); the replaced trajectory becomes the
+///   new reference once the robot has followed replan_progress of its time without coming to rest or asking
+///   for a replan (beta), which counts as progress. (A held robot's beta replans, each a new law from rest along
+///   which s runs on for a moment before the robot is held again, do not.) The cause then names the outcome: a
+///   persistent stop or the human staying too close (Stopped), a hold because replanning fails (InfeasibleHorizon), bad
+///   input (InvalidInput).
 ///
 /// Times are the clock given at construction [s] (sim time in the nodelet); it is read when the old nodelet
 /// read it, so that a replan's planning time counts toward the timeouts.
@@ -49,6 +53,8 @@ const char* toString(TaskOutcome outcome);
 struct TaskExecutionOptions {
   double give_up_timeout = 10.0;           ///< [s] see the file comment; > 0
   double min_progress = kMinTaskProgress;  ///< [s] of trajectory time left that counts as progress; > 0
+  /// [s] of a replaced trajectory's time followed without rest or beta that makes it the reference; > 0
+  double replan_progress = 1.0;
   /// Throws std::invalid_argument naming the field that is out of range.
   void validate() const;
 };
@@ -162,6 +168,8 @@ class TaskExecution {
   double plan_start_ = 0.0;
   std::string plan_failure_;
   double best_remaining_ = std::numeric_limits<double>::infinity();  ///< [s] of trajectory time left
+  bool replaced_ = false;        ///< a replan replaced the trajectory, which is not the reference of progress yet
+  double moving_since_s_ = 0.0;  ///< [s] trajectory time when the robot last was at rest or asked for beta
   double progress_time_ = 0.0;
   int replans_ = 0;
   bool keep_out_set_ = false;
