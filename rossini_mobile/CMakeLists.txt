@@ -61,6 +61,10 @@ if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   rossini_add_gtest(test_cbf_closed_loop test/test_cbf_closed_loop.cpp LIBRARIES rossini_mobile_core ${rossini_sim_LIBRARIES}
     SYSTEM_INCLUDES ${rossini_sim_INCLUDE_DIRS} DEFINITIONS ${MOBILE_TEST_DEFINITIONS})
+  find_package(rossini_rs4 REQUIRED)  # RS4 on the simulated cameras with the base driving
+  rossini_add_gtest(test_rs4_mobile_base test/test_rs4_mobile_base.cpp
+    LIBRARIES rossini_mobile_core ${rossini_sim_LIBRARIES} ${rossini_rs4_LIBRARIES}
+    SYSTEM_INCLUDES ${rossini_sim_INCLUDE_DIRS} ${rossini_rs4_INCLUDE_DIRS} DEFINITIONS ${MOBILE_TEST_DEFINITIONS})
   # The nodelet in lock step with a simulated robot and a scripted operator (rostest, sim time)
   add_rostest_gtest(test_cbf_nodelet test/cbf_nodelet.test test/test_cbf_nodelet.cpp)
   target_include_directories(test_cbf_nodelet SYSTEM PRIVATE ${rossini_sim_INCLUDE_DIRS})

@@ -31,6 +31,7 @@
   <test_depend>gtest</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>rossini_sim</test_depend>
+  <test_depend>rossini_rs4</test_depend>
   <test_depend>rosgraph_msgs</test_depend>
 
   <export>
