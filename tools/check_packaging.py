@@ -13,6 +13,9 @@ Usage: check_packaging.py ROOT --junit FILE [--work DIR]
    ROS_DISTRO=noetic) is in ros/rosdistro's index: released in noetic/distribution.yaml, or a system key of
    rosdep/base.yaml or python.yaml with a rule for Ubuntu focal. The index is read from deps/rosdep/noetic-index.yaml,
    an excerpt of those three files at the commits it names (the index itself needs the network).
+4. Nodelet loaders: every `nodelet load` node of the packages' launch files (launch/**/*.launch) remaps /clock to
+   LOADER_CLOCK, so that under sim time the loader processes do not each take every /clock message
+   (docs/integration.md, "Nodelet loaders in simulation").
 
 Writes one JUnit test case per check to FILE and prints what failed. Exit status 0 when all pass.
 """
@@ -26,6 +29,7 @@ from xml.sax.saxutils import quoteattr
 
 DEBIAN_ROS_RULES = pathlib.Path("/usr/share/python3-rosdep2/debian.yaml")
 NOETIC = {"ROS_DISTRO": "noetic", "ROS_VERSION": "1", "ROS_PYTHON_VERSION": "3"}
+LOADER_CLOCK = "/clock_unused_by_nodelet_loaders"
 
 
 def package_dirs(root):
@@ -119,6 +123,26 @@ def check_noetic_index(root, pkgs):
     return None
 
 
+def check_nodelet_loaders(pkgs):
+    from xml.etree import ElementTree
+    missing = []
+    for d in pkgs:
+        for f in sorted(pathlib.Path(d).glob("launch/**/*.launch")):
+            try:
+                tree = ElementTree.parse(f)
+            except ElementTree.ParseError as e:
+                missing.append(f"  {f}: not XML: {e}")
+                continue
+            for node in tree.iter("node"):
+                if node.get("pkg") != "nodelet" or not (node.get("args") or "").startswith("load "):
+                    continue
+                if not any(r.get("from") == "/clock" and r.get("to") == LOADER_CLOCK for r in node.findall("remap")):
+                    missing.append(f"  {os.path.relpath(f)}: node '{node.get('name')}' ({node.get('args')})")
+    if missing:
+        return f"nodelet loaders without <remap from=\"/clock\" to=\"{LOADER_CLOCK}\"/>:\n" + "\n".join(missing)
+    return None
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("root", type=pathlib.Path)
@@ -131,7 +155,7 @@ def main():
         work = args.work or pathlib.Path(tmp)
         env = offline_rosdep_env(root, work)
         results = [("rosdep_keys", check_rosdep(root, env, pkgs)), ("catkin_lint", check_catkin_lint(env, pkgs)),
-                   ("noetic_keys", check_noetic_index(root, pkgs))]
+                   ("noetic_keys", check_noetic_index(root, pkgs)), ("nodelet_loaders", check_nodelet_loaders(pkgs))]
     cases = []
     for name, failure in results:
         if failure:

@@ -41,6 +41,7 @@
   </include>
 
   <node pkg="nodelet" type="nodelet" name="cbf" args="load rossini_mobile/CbfNodelet sim_sensing_manager" output="screen">
+    <remap from="/clock" to="/clock_unused_by_nodelet_loaders"/>  <!-- docs/integration.md, "Nodelet loaders in simulation" -->
     <rosparam command="load" file="$(dirname)/cbf/cbf.yaml"/>
     <param name="cell_file" value="$(arg cell_file)"/>
   </node>

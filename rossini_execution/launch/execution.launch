@@ -12,6 +12,7 @@
   <arg name="beta" default="" doc="true | false: overrides beta_enabled of the parameter files"/>
   <node pkg="nodelet" type="nodelet" name="$(arg name)" args="load rossini_execution/ExecutionNodelet $(arg manager)" output="screen"
         respawn="$(arg respawn)" respawn_delay="1.0">
+    <remap from="/clock" to="/clock_unused_by_nodelet_loaders"/>  <!-- docs/integration.md, "Nodelet loaders in simulation" -->
     <rosparam command="load" file="$(find rossini_execution)/config/execution.yaml"/>
     <rosparam if="$(eval overrides != '')" command="load" file="$(arg overrides)"/>
     <param name="cell_file" value="$(arg cell_file)"/>

@@ -12,6 +12,7 @@
 
   <node if="$(arg shells)" pkg="nodelet" type="nodelet" name="safety_shells"
         args="load rossini_perception/SafetyShellsNodelet $(arg manager)" respawn="$(arg respawn)" respawn_delay="1.0">
+    <remap from="/clock" to="/clock_unused_by_nodelet_loaders"/>  <!-- docs/integration.md, "Nodelet loaders in simulation" -->
     <rosparam command="load" file="$(find rossini_perception)/config/safety_shells.yaml"/>
     <param name="cell_file" value="$(arg cell_file)"/>
   </node>

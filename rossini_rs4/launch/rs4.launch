@@ -12,6 +12,7 @@
   <arg name="respawn" default="false" doc="true: roslaunch starts the nodelet loader again when its process dies (fault campaigns)"/>
   <node pkg="nodelet" type="nodelet" name="$(arg name)" args="load rossini_rs4/SeparationMonitorNodelet $(arg manager)" output="screen"
         respawn="$(arg respawn)" respawn_delay="1.0">
+    <remap from="/clock" to="/clock_unused_by_nodelet_loaders"/>  <!-- docs/integration.md, "Nodelet loaders in simulation" -->
     <rosparam command="load" file="$(find rossini_rs4)/config/rs4.yaml"/>
     <param name="cell_file" value="$(arg cell_file)"/>
     <param name="robot" value="$(arg robot)"/>
