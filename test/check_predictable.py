@@ -1,9 +1,10 @@
 #!/usr/bin/python3
 """rostest checker of the section 6.1.4 experiments (test/predictable.test at the repository root): runs
-rossini_bringup/launch/predictable.launch four times, the operator of rossini_bringup/launch/predictable/operator_approach.yaml in each, every run in
-a roslaunch of its own on its own loopback port: past the obstacles with a confident operator (lambda_h 0.3 m, large
-cubes) and an unconfident one (lambda_h 0.05 m), then without the obstacles (Table 6.1) the confident one and
-chapter 3's flexible execution layer. Asserts on the driver's summary.json
+rossini_bringup/launch/predictable.launch four times, every run in a roslaunch of its own on its own loopback port: past
+the obstacles with a confident operator (lambda_h 0.3 m, large cubes) and an unconfident one (lambda_h 0.05 m), who
+stands at the edge of the path (rossini_bringup/launch/predictable/operator_approach.yaml), then without the obstacles
+(Table 6.1) the confident one and chapter 3's flexible execution layer, the operator beside the path
+(operator_beside.yaml). Asserts on the driver's summary.json
 (rossini_mobile/scripts/predictable_experiment.py):
   - every run: the robot reached q_f within ~duration, no process died;
   - every run of the proposed planner: the ISO/TS 15066 rows (3.14) of every
@@ -11,12 +12,13 @@ chapter 3's flexible execution layer. Asserts on the driver's summary.json
     within the QP's tolerance; a CI run at 05aa918 failed an earlier ratio check on a row at v_max = 0), the
     operator constrained the robot (at least 5 ISO-bound cycles), no control point farther from its nominal path
     than a cube's diagonal (sqrt(3) lambda_h), and no cycle stopped for bad input after the goal;
-  - confident against unconfident (Fig. 6.4-6.6): the confident robot deviates from its path and keeps going
-    (arrives at least 0.5 s sooner; measured 5.12 s against 6.59 s in session 17), the unconfident one stays
-    within its small cubes (deviation at most sqrt(3) 0.05 m);
+  - confident against unconfident (Fig. 6.4-6.6): the confident robot deviates from its path farther than the
+    unconfident one's cubes allow and arrives at least 0.5 s sooner (measured in session 26: 8.63-8.93 s and 0.176 m
+    against 11.31-11.42 s and 0.039 m), the unconfident one stays within its small cubes (deviation at most
+    sqrt(3) 0.05 m);
   - Table 6.1: without the obstacles the proposed planner's end effector path is not longer than chapter 3's (within
-    2 cm) and its time at least 1 s shorter (measured 2.91 against 2.98-8.94 m and 5.33-5.40 against 9.26-16.78 s in
-    session 17: chapter 3 replanned around the operator 1-6 times), and chapter 3 replanned at least once.
+    2 cm) and its time at least 1 s shorter (measured in session 26: 2.92 against 4.26-8.86 m and 5.80-5.87 against
+    10.68-17.13 s, chapter 3 replanning round the operator once), and chapter 3 replanned at least once.
 
 Parameters (private): ~launch, ~runner, ~out, ~duration (sim s after the goal), ~timeout (wall s per run), ~port.
 """
@@ -75,6 +77,9 @@ class Predictable(unittest.TestCase):
         self.duration = float(rospy.get_param("~duration", 40.0))
         c = self.run_one("confident", CONFIDENT)
         u = self.run_one("unconfident", UNCONFIDENT)
+        self.assertGreater(c["max_path_deviation"], math.sqrt(3.0) * UNCONFIDENT,
+                           "the confident robot (%.3f m) did not leave its path farther than the unconfident one may"
+                           % c["max_path_deviation"])
         self.assertLess(c["time_to_goal"] + MIN_GAIN, u["time_to_goal"],
                         "the confident robot (%.2f s) is not faster to q_f than the unconfident one (%.2f s)"
                         % (c["time_to_goal"], u["time_to_goal"]))

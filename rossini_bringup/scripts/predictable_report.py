@@ -110,10 +110,11 @@ def main():
     plots(a.out, runs)
     lines = ["# Section 6.1.4: the safe and predictable dynamic planner", "",
              "`./rossini demo predictable` (rossini_bringup/launch/predictable.launch): mpo500_ur10e from q_i to q_f of the mobile_predictable",
-             "cell, the operator of rossini_bringup/launch/predictable/operator_approach.yaml walking to the side of the path ahead of the",
-             "robot. `confident` / `unconfident`: the proposed planner past the two obstacles, lambda_h 0.3 / 0.05 m;",
+             "cell. `confident` / `unconfident`: the proposed planner past the two obstacles, lambda_h 0.3 / 0.05 m, the operator",
+             "of rossini_bringup/launch/predictable/operator_approach.yaml standing at the edge of the path ahead of the robot;",
              "`open`: confident, without the obstacles; `chapter3`: chapter 3's flexible execution layer (dynamic planner",
-             "with beta replans, trajectory scaling 3.16) on the same cell without the obstacles, operator and goal."
+             "with beta replans, trajectory scaling 3.16) on the same cell without the obstacles and goal; in these two the operator",
+             "of operator_beside.yaml stands beside the path."
              + (" Wall time of the demo: %.0f s." % a.wall if a.wall else ""), "",
              "| run | controller | lambda_h [m] | time to q_f [s] | end effector path [m] | base path [m] | max path deviation [m] "
              "| ISO-bound cycles | max speed - v_max [m/s] | replans | solve median / p99 [us] |",

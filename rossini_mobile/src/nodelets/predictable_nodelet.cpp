@@ -62,7 +62,10 @@ class PredictableNodelet : public nodelet::Nodelet {
     double low_level_gain = 5.0;      ///< [1/s] K_l of (6.12) (K_l period < 1)
     double input_timeout = 0.1;       ///< [s] capsules older than this (sim time): stop
     double goal_tolerance = 0.01;     ///< [rad | m] max joint error at the goal
-    PredictableOptions optimizer;     ///< period from the model's control rate unless ~period is set
+    /// (0, 1]: share of the velocity box that q_des(t) uses (TOPP-RA); the rest is the headroom with which q^v and the
+    /// robot make up a slowdown (the ISO rows, the base's 50 Hz) before q_des ends
+    double trajectory_speed = 0.9;
+    PredictableOptions optimizer;  ///< period from the model's control rate unless ~period is set
   };
 
   void onInit() override {
@@ -141,6 +144,7 @@ class PredictableNodelet : public nodelet::Nodelet {
     p.low_level_gain = optionalParam(pnh, "low_level_gain", p.low_level_gain);
     p.input_timeout = optionalParam(pnh, "input_timeout", p.input_timeout);
     p.goal_tolerance = optionalParam(pnh, "goal_tolerance", p.goal_tolerance);
+    p.trajectory_speed = optionalParam(pnh, "trajectory_speed", p.trajectory_speed);
     rossini_ros::refuseRetiredParam(pnh, "ssm_preset", rossini_ros::safetyValuesInCell(p.cell_file));
     PredictableOptions& o = p.optimizer;
     o.period = optionalParam(pnh, "period", o.period);
@@ -169,6 +173,8 @@ class PredictableNodelet : public nodelet::Nodelet {
       throw std::runtime_error("parameter " + pnh.resolveName("input_timeout") + " must be > 0 s");
     if (!(p.goal_tolerance > 0.0))
       throw std::runtime_error("parameter " + pnh.resolveName("goal_tolerance") + " must be > 0");
+    if (!(p.trajectory_speed > 0.0 && p.trajectory_speed <= 1.0))
+      throw std::runtime_error("parameter " + pnh.resolveName("trajectory_speed") + " must be in (0, 1]");
     return p;
   }
 
@@ -227,8 +233,10 @@ class PredictableNodelet : public nodelet::Nodelet {
       waypoints = path.waypoints.size();
       CubeTubeOptions tubes = params_.tubes;
       tubes.max_edge = lambda_h;
+      // With q_des at the box limits, a lag of q^v or of the robot (a slowdown at the operator, the base's 50 Hz
+      // commands) could never be made up before q_des ends, and the time to q_f depended on it (test/predictable.test).
       plan = makePredictablePlan(*chain_, path.waypoints, limits_.acceleration, capsules_, obstacles_, tubes,
-                                 params_.blend, 0.01, limits_.velocity);
+                                 params_.blend, 0.01, params_.trajectory_speed * limits_.velocity);
       // The blended corners leave the checked polyline: q_des itself is checked (unpadded) every 10 ms.
       const rossini_execution::CollisionChecker unpadded(*chain_, world_from_root_, static_geometry_, 0.0);
       for (double t = 0.0; t <= plan.trajectory->duration() + 0.005; t += 0.01) {
