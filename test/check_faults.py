@@ -33,7 +33,8 @@ Campaign `datalogic_kills` (rossini_bringup/launch/faults/datalogic_kills.yaml):
     a camera two frame periods plus 100 ms (RS4's watchdog), RS4 or the shells input_timeout plus two control
     cycles and 50 ms (the execution layer's staleness rule); the execution layer gone commands nothing;
   - the robot resumes within 2 s after the nodelet is back;
-  - the killed execution layer ends its task at once, as unloaded (one failed robot attempt per kill, sent again),
+  - the killed execution layer ends its task at once, as unloaded (one failed robot attempt per kill whose nodelet
+    was unloaded while a robot task ran, sent again; a task that succeeded before the unload is not failed),
     the killed recorder resumes its record (one `restarts` span per kill, under its checkpoint period plus 5 s of
     wall time), the killed scheduler resumes
     (one `resumed` event per kill).
@@ -120,8 +121,18 @@ class FaultCampaign(unittest.TestCase):
         check_record(self, record, self.job)
         kills = [r["target"] for r in faults["faults"] if r["kind"] == "kill"]
         failed = [e for e in record["executed"] if e["agent"] == "robot" and not e["success"]]
-        self.assertEqual(len(failed), kills.count("execution"),
-                         "robot attempts failed other than those of a killed execution layer: %s" % failed)
+        # A killed execution layer fails the robot task it runs when its nodelet is unloaded (its loader's bond
+        # breaks 2-3 s after the kill); a task that succeeded before then is not failed, and one that started or
+        # ended within 0.5 s of the unload may go either way (CI at 1eb2926: task 2 succeeded and task 4 started
+        # 0.1 s before the unload; task 4 went on with the respawned layer).
+        execution_kills = [r for r in faults["faults"] if r["kind"] == "kill" and r["target"] == "execution"]
+        near = [r for r in execution_kills if r.get("robot_events_near_gone", 0) > 0]
+        in_task = [r for r in execution_kills if r not in near and r.get("robot_task") is not None
+                   and not r.get("robot_task_succeeded_before_gone")]
+        self.assertTrue(len(in_task) <= len(failed) <= len(in_task) + len(near),
+                        "robot attempts failed other than those of a killed execution layer: %s (kills of the "
+                        "execution layer while a robot task ran: %s; with a task event within 0.5 s of the unload: %s)"
+                        % (failed, in_task, near))
         for e in failed:
             self.assertIn("the execution layer was unloaded", e.get("detail", ""), e)
         resumed = [e for e in record["events"] if e["kind"] == "resumed"]

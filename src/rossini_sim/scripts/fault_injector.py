@@ -27,7 +27,11 @@ cease and the robot's own command watchdog brakes it before the execution layer'
 the same in wall time (`stop_wall_s`, `last_moving_in_fault_wall_s`). A kill records when the node was gone and
 back (a new registration with the master, or for a nodelet its output topic without and with a publisher again),
 the first zero command after it was gone (`stop_s`, from gone), the last motion command while it was down
-(`last_moving_down_s`, from gone) and the first motion after it was back (`resume_s`, from back). When the scheduler reports JOB_FINISHED it writes ~out (JSON) and exits 0: the launch makes
+(`last_moving_down_s`, from gone) and the first motion after it was back (`resume_s`, from back), and the robot
+task the scheduler last started before the node was gone (`robot_task`, from its TaskEvents; null for none) and
+whether that task succeeded before then (`robot_task_succeeded_before_gone`: a nodelet stays loaded until its
+loader's bond breaks, 2-3 s after the kill, and a task may end, and the next start, meanwhile), and how many robot
+TaskEvents came within 0.5 s of the moment it was seen gone (`robot_events_near_gone`: then either outcome is right). When the scheduler reports JOB_FINISHED it writes ~out (JSON) and exits 0: the launch makes
 it required, so that the run ends there.
 
 Parameters: ~faults (list above), ~robot (the cell's robot: its command topic), ~out (JSON file), ~gap [s]
@@ -77,6 +81,7 @@ class FaultInjector:
         self.lock = threading.Lock()
         self.commands = []  # (sim time, moving?, wall time) of every command
         self.finished = None
+        self.robot_events = []  # (stamp [s, sim], event, task id) of the scheduler's robot TaskEvents
         self.pub = rospy.Publisher("/sim/faults", SimFault, queue_size=10)
         rospy.Subscriber("/sim/%s/joint_group_velocity_controller/command" % robot, Float64MultiArray, self.on_command,
                          queue_size=500, tcp_nodelay=True)
@@ -101,6 +106,21 @@ class FaultInjector:
     def on_event(self, e):
         if e.event == TaskEvent.JOB_FINISHED:
             self.finished = e
+        if e.agent == TaskEvent.AGENT_ROBOT and e.event in (TaskEvent.STARTED, TaskEvent.SUCCEEDED, TaskEvent.FAILED):
+            with self.lock:
+                self.robot_events.append((e.header.stamp.to_sec(), e.event, e.task_id))
+
+    def last_robot_start(self, t):
+        """(task id, sim time) of the last robot task started at or before sim time t, or (None, None)."""
+        with self.lock:
+            starts = [(stamp, task_id) for stamp, event, task_id in self.robot_events
+                      if event == TaskEvent.STARTED and stamp <= t]
+        return (max(starts)[1], max(starts)[0]) if starts else (None, None)
+
+    def succeeded_between(self, task, t_from, t_to):
+        with self.lock:
+            return any(event == TaskEvent.SUCCEEDED and task_id == task and t_from <= stamp <= t_to
+                       for stamp, event, task_id in self.robot_events)
 
     def since(self, t):
         """(sim time, moving?) of the commands from sim time t on."""
@@ -169,6 +189,17 @@ class FaultInjector:
             back = self.wait("%s to come back" % node, registered_again, self.resume_timeout, 0.05)
         t_back = rospy.get_time()
         row.update(gone=gone, gone_s=t_gone - t0, back=back, back_s=t_back - t0)
+        # The task the scheduler last gave the robot before the node was gone (it may have started after the kill,
+        # on the nodelet still loaded). A result the old nodelet sent just before it was unloaded may be stamped by
+        # the scheduler a little after the poll saw the output gone (every 0.05 s); the respawned one is back only
+        # seconds later.
+        task, started = self.last_robot_start(t_gone)
+        row["robot_task"] = task
+        row["robot_task_succeeded_before_gone"] = task is not None and self.succeeded_between(task, started,
+                                                                                               t_gone + 0.5)
+        # A start or an end this close to the poll that saw the node gone may have met either nodelet.
+        with self.lock:
+            row["robot_events_near_gone"] = sum(1 for stamp, _, _ in self.robot_events if abs(stamp - t_gone) <= 0.5)
         first_zero = next((t for t, m in self.since(t_gone) if not m), None)
         row["stop_s"] = first_zero - t_gone if first_zero is not None else None
         moving = [t for t, m in self.since(t_gone) if m and t < t_back - CLOCK_SKEW]
