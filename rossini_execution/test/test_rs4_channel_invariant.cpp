@@ -131,27 +131,12 @@ void tallyDetection(const rossini_rs4::SeparationResult& r, const std::vector<Ca
 }
 
 /// One camera: the simulator and its cloud in `world`.
-struct Camera {
-  rossini_sim::DepthCameraSimulator sim;
-  std::vector<std::uint8_t> buffer;
-  rossini_rs4::CameraCloud render(const std::vector<Capsule>& capsules, double stamp, const std::string& name) {
-    sim.setCapsules(capsules);
-    buffer.resize(static_cast<std::size_t>(sim.width() * sim.height()) * 12);
-    sim.render(buffer.data(), 12);
-    rossini_rs4::CameraCloud c;
-    c.camera = name;
-    c.stamp = stamp;
-    const Eigen::Isometry3d pose = sim.config().optical_pose;
-    c.origin = pose.translation();
-    c.points.reserve(static_cast<std::size_t>(sim.width() * sim.height()));
-    const float* f = reinterpret_cast<const float*>(buffer.data());
-    for (int i = 0; i < sim.width() * sim.height(); ++i) {
-      const Eigen::Vector3f p(f[3 * i], f[3 * i + 1], f[3 * i + 2]);
-      c.points.push_back(p.allFinite() ? Eigen::Vector3f((pose * p.cast<double>()).cast<float>()) : p);
-    }
-    return c;
-  }
-};
+/// One frame of `camera` with `capsules` (in `world`) as RS4 takes it.
+rossini_rs4::CameraCloud renderCloud(rossini_sim::DepthCameraSimulator& camera, const std::vector<Capsule>& capsules,
+                                     double stamp, const std::string& name) {
+  camera.setCapsules(capsules);
+  return {name, camera.config().optical_pose.translation(), stamp, camera.renderWorld()};
+}
 
 SeparationInput toInput(const rossini_rs4::SeparationResult& r, const rossini_core::KinematicChain& chain) {
   SeparationInput s;
@@ -186,13 +171,11 @@ ExecutionControllerOptions rs4OnlyOptions(const rossini_execution_test::Lab& lab
 }
 
 /// The lab's four depth cameras (built once: the simulators precompute their rays).
-std::vector<Camera>& labCameras(const rossini_execution_test::Lab& lab) {
-  static std::vector<Camera> cameras;
+std::vector<rossini_sim::DepthCameraSimulator>& labCameras(const rossini_execution_test::Lab& lab) {
+  static std::vector<rossini_sim::DepthCameraSimulator> cameras;
   if (cameras.empty())
     for (const auto& spec : lab.cell.cameras)
-      cameras.push_back(
-          {rossini_sim::DepthCameraSimulator(rossini_sim::DepthCameraConfig::fromSpec(spec), lab.cell.static_geometry),
-           {}});
+      cameras.emplace_back(rossini_sim::DepthCameraConfig::fromSpec(spec), lab.cell.static_geometry);
   return cameras;
 }
 
@@ -279,7 +262,7 @@ void runEpisode(unsigned seed, Tally& T) {
   const auto no_links = [](const std::string&) { return std::optional<Vec3>(); };
 
   // RS4 on the lab's four cameras; it learns the empty cell first.
-  std::vector<Camera>& cameras = labCameras(lab);
+  std::vector<rossini_sim::DepthCameraSimulator>& cameras = labCameras(lab);
   const rossini_rs4::MonitorParams mp = labMonitorParams(lab);
   rossini_rs4::SeparationMonitor rs4(mp);
   auto robotCapsules = [&](const Eigen::VectorXd& q) { return worldCapsules(chain, base, q); };
@@ -290,7 +273,7 @@ void runEpisode(unsigned seed, Tally& T) {
     const auto t0 = Clock::now();
     std::vector<rossini_rs4::CameraCloud> clouds;
     for (std::size_t c = 0; c < cameras.size(); ++c)
-      clouds.push_back(cameras[c].render(all, stamp, lab.cell.cameras[c].name));
+      clouds.push_back(renderCloud(cameras[c], all, stamp, lab.cell.cameras[c].name));
     const auto t1 = Clock::now();
     const rossini_rs4::SeparationResult r = rs4.update(clouds, robot_capsules, stamp);
     tallyDetection(r, robot_capsules, human_capsules, mp.bounds, T);
@@ -467,7 +450,7 @@ TEST(Rs4Detection, NoHumanNoStopOverTheLabJob) {
   ExecutionController controller(chain, base, o);
   rossini_sim::RobotSimulator robot(
       rossini_sim::RobotSimulatorConfig::fromModel(lab.model, lab.checker.chain(), 1.0 / kPeriod, 25), lab.arm.home);
-  std::vector<Camera>& cameras = labCameras(lab);
+  std::vector<rossini_sim::DepthCameraSimulator>& cameras = labCameras(lab);
   rossini_rs4::SeparationMonitor rs4(labMonitorParams(lab));
   long frames = 0, flagged = 0, held = 0, goals_reached = 0;
   std::string first_flag, first_hold;
@@ -475,7 +458,7 @@ TEST(Rs4Detection, NoHumanNoStopOverTheLabJob) {
     const std::vector<Capsule> robot_capsules = worldCapsules(chain, base, robot.position());
     std::vector<rossini_rs4::CameraCloud> clouds;
     for (std::size_t c = 0; c < cameras.size(); ++c)
-      clouds.push_back(cameras[c].render(robot_capsules, stamp, lab.cell.cameras[c].name));
+      clouds.push_back(renderCloud(cameras[c], robot_capsules, stamp, lab.cell.cameras[c].name));
     return rs4.update(clouds, robot_capsules, stamp);
   };
   double t = 0.0;

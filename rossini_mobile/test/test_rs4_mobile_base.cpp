@@ -30,40 +30,16 @@ constexpr double kFramePeriod = 1.0 / 24.0;  ///< [s] the cell's cameras
 constexpr double kNear = 2.0;                ///< [m] frames with the true operator this close are counted
 constexpr double kBaseSpeed = 0.5;           ///< [m/s, rad/s] base and joint speeds of the drive (the thesis' walk)
 
-struct Camera {
-  rossini_sim::DepthCameraSimulator sim;
-  std::vector<std::uint8_t> buffer;
-  rossini_rs4::CameraCloud render(const std::vector<Capsule>& capsules, double stamp, const std::string& name) {
-    sim.setCapsules(capsules);
-    buffer.resize(static_cast<std::size_t>(sim.width() * sim.height()) * 12);
-    sim.render(buffer.data(), 12);
-    rossini_rs4::CameraCloud c;
-    c.camera = name;
-    c.stamp = stamp;
-    const Eigen::Isometry3d pose = sim.config().optical_pose;
-    c.origin = pose.translation();
-    c.points.reserve(static_cast<std::size_t>(sim.width() * sim.height()));
-    const float* f = reinterpret_cast<const float*>(buffer.data());
-    for (int i = 0; i < sim.width() * sim.height(); ++i) {
-      const Eigen::Vector3f p(f[3 * i], f[3 * i + 1], f[3 * i + 2]);
-      c.points.push_back(p.allFinite() ? Eigen::Vector3f((pose * p.cast<double>()).cast<float>()) : p);
-    }
-    return c;
-  }
-};
-
 struct MobileCell {
   rossini_core::CellDescription cell =
       rossini_core::loadCell(kDescriptionDir + "/cells/mobile_cbf.yaml", kDescriptionDir);
   const rossini_core::RobotInstance& arm = cell.robot("arm");
   rossini_core::RobotModel model = rossini_core::loadRobotModel(kDescriptionDir, arm.model);
   rossini_core::KinematicChain chain = model.chain();
-  std::vector<Camera> cameras;
+  std::vector<rossini_sim::DepthCameraSimulator> cameras;
   MobileCell() {
     for (const auto& spec : cell.cameras)
-      cameras.push_back(
-          {rossini_sim::DepthCameraSimulator(rossini_sim::DepthCameraConfig::fromSpec(spec), cell.static_geometry),
-           {}});
+      cameras.emplace_back(rossini_sim::DepthCameraConfig::fromSpec(spec), cell.static_geometry);
   }
   rossini_rs4::MonitorParams monitorParams() const {
     rossini_rs4::MonitorParams mp;
@@ -158,8 +134,11 @@ TEST(Rs4MobileBase, TheDrivingBaseIsRobotAndTheOperatorIsSeen) {
       std::vector<Capsule> all = robot;
       all.insert(all.end(), people.begin(), people.end());
       std::vector<rossini_rs4::CameraCloud> clouds;
-      for (std::size_t c = 0; c < m.cameras.size(); ++c)
-        clouds.push_back(m.cameras[c].render(all, t, m.cell.cameras[c].name));
+      for (std::size_t c = 0; c < m.cameras.size(); ++c) {
+        m.cameras[c].setCapsules(all);
+        clouds.push_back(
+            {m.cell.cameras[c].name, m.cameras[c].config().optical_pose.translation(), t, m.cameras[c].renderWorld()});
+      }
       return rs4.update(clouds, robot, t);
     };
     for (int i = 0; i < m.monitorParams().background_frames; ++i, t += kFramePeriod) frame({});

@@ -227,6 +227,19 @@ void DepthCameraSimulator::rasterCapsule(const CameraCapsule& capsule) {
   }
 }
 
+std::vector<Eigen::Vector3f> DepthCameraSimulator::renderWorld() {
+  std::vector<float> xyz(static_cast<std::size_t>(width()) * height() * 3);
+  render(reinterpret_cast<std::uint8_t*>(xyz.data()), 3 * sizeof(float));
+  const Eigen::Isometry3d& pose = config_.optical_pose;
+  std::vector<Eigen::Vector3f> points;
+  points.reserve(xyz.size() / 3);
+  for (std::size_t i = 0; i < xyz.size(); i += 3) {
+    const Eigen::Vector3f p(xyz[i], xyz[i + 1], xyz[i + 2]);
+    points.push_back(p.allFinite() ? Eigen::Vector3f((pose * p.cast<double>()).cast<float>()) : p);
+  }
+  return points;
+}
+
 void DepthCameraSimulator::render(std::uint8_t* data, std::size_t point_step) {
   std::fill(depth_.begin(), depth_.end(), std::numeric_limits<float>::infinity());
   for (const auto& b : boxes_) rasterBox(b);

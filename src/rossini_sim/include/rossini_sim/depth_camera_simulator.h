@@ -58,6 +58,9 @@ class DepthCameraSimulator {
   /// Renders one frame into `data`: width * height points, row-major (row 0 = image top), each point
   /// three float32 x, y, z [m] at byte offsets 0, 4, 8 of a point_step-byte record.
   void render(std::uint8_t* data, std::size_t point_step);
+  /// Renders one frame as render() does and returns its points in `world` [m] (through config().optical_pose), one per
+  /// pixel in the same order; a pixel without a return stays NaN. For lock-step tests that feed RS4 directly.
+  std::vector<Eigen::Vector3f> renderWorld();
 
   /// Depth [m] of the last frame at pixel (u, v) before noise and range limits; +inf when no hit.
   float rawDepth(int u, int v) const {
