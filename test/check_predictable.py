@@ -14,7 +14,7 @@ stands at the edge of the path (rossini_bringup/launch/predictable/operator_appr
     than a cube's diagonal (sqrt(3) lambda_h), and no cycle stopped for bad input after the goal;
   - confident against unconfident (Fig. 6.4-6.6): the confident robot deviates from its path farther than the
     unconfident one's cubes allow and arrives at least 0.5 s sooner (measured in session 26: 8.63-8.93 s and 0.176 m
-    against 11.31-11.42 s and 0.039 m), the unconfident one stays within its small cubes (deviation at most
+    against 11.31-11.76 s and 0.039 m), the unconfident one stays within its small cubes (deviation at most
     sqrt(3) 0.05 m);
   - Table 6.1: without the obstacles the proposed planner's end effector path is not longer than chapter 3's (within
     2 cm) and its time at least 1 s shorter (measured in session 26: 2.92 against 4.26-8.86 m and 5.80-5.87 against
