@@ -288,11 +288,8 @@ TaskStep TaskExecution::follow(const TaskInputs& in) {
   // without rest or beta: with the old reference only, chapter 3's robot going round the operator at alpha 0.43
   // was given up after 10 s (fresh-clone CI at 8a9bdeb, test/predictable.test).
   if (c.alpha <= kAtRestAlpha || c.beta) moving_since_s_ = c.s;
-  if (end_time - c.s <= best_remaining_ - options_.min_progress) {
-    best_remaining_ = end_time - c.s;
-    progress_time_ = now();
-    replaced_ = false;
-  } else if (replaced_ && c.s - moving_since_s_ >= options_.replan_progress) {
+  if (end_time - c.s <= best_remaining_ - options_.min_progress ||
+      (replaced_ && c.s - moving_since_s_ >= options_.replan_progress)) {
     best_remaining_ = end_time - c.s;
     progress_time_ = now();
     replaced_ = false;
