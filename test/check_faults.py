@@ -216,7 +216,8 @@ class FaultCampaign(unittest.TestCase):
                  "execution": CLOCK_SKEW}
         for row in faults["faults"]:
             what = "kill %s" % row["target"]
-            self.assertTrue(row["gone"] and row["back"], "%s: gone %s, back %s" % (what, row["gone"], row["back"]))
+            self.assertTrue(row["gone"] and row["back"], "%s: gone %s, back %s%s" % (
+                what, row["gone"], row["back"], (": " + row["error"]) if "error" in row else ""))
             if "output" not in row:
                 self.assertLess(row["back_s"], PYTHON_START * self.rtf, "%s: back after %.3f s" % (what, row["back_s"]))
                 continue

@@ -16,7 +16,8 @@ previous one was over:
   {kind: silence, target: clock,  duration: S}  /clock stalls for S s of wall time
   {kind: kill,    target: NODE [, output: TOPIC]}  SIGKILL of the node's process (roslaunch respawns it); for a
                   nodelet's loader, TOPIC is what the nodelet publishes: its manager unloads it when the loader's
-                  bond breaks (gone: no publisher of TOPIC) and the respawned loader loads it again (back)
+                  bond breaks (gone: the manager's links on TOPIC closed) and the respawned loader loads it again
+                  (back: the manager has new links on TOPIC)
 Sensor faults go to the simulator as rossini_msgs/SimFault on /sim/faults. For each fault it records, in sim
 time, when it began, when the execution layer first commanded zero after it (`stop_s`, from the start; a hold
 of another cause may come first), the last motion command while it lasted (`last_moving_in_fault_s`: after the
@@ -25,7 +26,7 @@ once the fault was over, when it first commanded motion again (`resume_s`, from 
 last command before that zero (`last_command_before_stop_s`: for silent joint states no cycle runs, the commands
 cease and the robot's own command watchdog brakes it before the execution layer's zero comes). A clock stall records
 the same in wall time (`stop_wall_s`, `last_moving_in_fault_wall_s`). A kill records when the node was gone and
-back (a new registration with the master, or for a nodelet its output topic without and with a publisher again),
+back (a new registration with the master, or for a nodelet its output topic's links closed and new ones made),
 the first zero command after it was gone (`stop_s`, from gone), the last motion command while it was down
 (`last_moving_down_s`, from gone) and the first motion after it was back (`resume_s`, from back), and the robot
 task the scheduler last started before the node was gone (`robot_task`, from its TaskEvents; null for none) and
@@ -165,19 +166,43 @@ class FaultInjector:
     def publishers(self, topic):
         return self.graph(topic, 0)
 
+    def output_links(self, node, topic):
+        """The connection ids of `node`'s outgoing links on `topic` (its slave API's getBusInfo); None when the
+        node does not answer. roscpp numbers each new connection afresh, so the links of a nodelet loaded again
+        differ from those of the one unloaded even when the unload and the load fall between two polls of the
+        master (which then lists the manager as publisher throughout)."""
+        try:
+            uri = rosgraph.Master(rospy.get_name()).lookupNode(node)
+            code, _, info = xmlrpc.client.ServerProxy(uri).getBusInfo(rospy.get_name())
+        except (rosgraph.MasterError, OSError, xmlrpc.client.Error):
+            return None
+        return {c[0] for c in info if len(c) > 4 and c[2] == "o" and c[4] == topic} if code == 1 else None
+
     def kill(self, f, row, t0):
         node = f["target"] if f["target"].startswith("/") else "/" + f["target"]
+        output = f.get("output")
+        if output:
+            managers = self.publishers(output) or []
+            manager = managers[0] if len(managers) == 1 else None
+            links = self.output_links(manager, output) if manager else None
+            if not links:  # nothing to tell the unloaded nodelet from the one loaded again: not killed
+                row.update(gone=False, back=False, error="%s: publishers %s, links %s; expected the nodelet's "
+                           "manager alone, linked to a subscriber" % (output, managers, links))
+                rospy.logerr("fault_injector: kill %s refused: %s", node, row["error"])
+                return row
+
+            def unloaded(now):  # the unloaded nodelet's links are closed (the manager itself still answers)
+                return now is not None and not (now & links)
         uri, pid = self.node_pid(node)
         os.kill(pid, signal.SIGKILL)
         rospy.logwarn("fault_injector: SIGKILL %s (pid %d) at %.3f s", node, pid, t0)
-        output = f.get("output")
         if output:  # a nodelet: gone when its manager unloaded it, back when the respawned loader loaded it again
             row["output"] = output
-            gone = self.wait("%s to be unloaded (%s without a publisher)" % (node, output),
-                             lambda: self.publishers(output) == [], self.resume_timeout, 0.05)
+            gone = self.wait("%s to be unloaded (%s without the links of %s)" % (node, output, manager),
+                             lambda: unloaded(self.output_links(manager, output)), self.resume_timeout, 0.05)
             t_gone = rospy.get_time()
-            back = gone and self.wait("%s to be loaded again" % node, lambda: bool(self.publishers(output)),
-                                      self.resume_timeout, 0.05)
+            back = gone and self.wait("%s to be loaded again (%s linked again)" % (node, output),
+                                      lambda: bool(self.output_links(manager, output)), self.resume_timeout, 0.05)
         else:
             gone, t_gone = True, t0
 
