@@ -2,8 +2,12 @@
 """rostest checker of the collaborative transport of thesis section 6.2.5 (test/cbf.test): runs rossini_bringup/launch/cbf.launch
 once (no snapshots) in a roslaunch of its own on a loopback port, and asserts on the driver's summary.json
 (rossini_mobile/scripts/cbf_transport.py):
-  - the run ended with the driver's exit, no process died; the controller ran a cycle for at least 90 % of the
-    500 Hz joint states of the run, and 90 % of them were matched to the measured joint state of the same stamp;
+  - the run ended with the driver's exit, no process died; the controller ran before it was first switched on
+    (a slow start-up, as on a cold clean clone, leaves it less of the run, not fewer of the steps it was up for), it
+    ran a cycle for at least 90 % of the simulator's 500 Hz steps from its first cycle to its last (an idle
+    machine: 99.7 %), no two cycles were as far apart as the robot's command watchdog (25 steps: the robot would
+    have braked itself; 8 ms at most seen), and 90 % of the cycles were matched to the measured joint state of
+    the same stamp;
   - no cycle with the controller on failed or braked for bad input (stale shells, a failed QP, ...);
   - follow (6.22): while the controller is on and the end effector has been inside the sphere since it was
     switched on (0.5 s after), |x_ee - centre| <= R(t) + FOLLOW_MARGIN (the soft follow row's slack: 0.049 m in
@@ -37,6 +41,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from system_run import run_launch  # noqa: E402
 
 CONTROL_RATE = 500.0    # [Hz] the model's (robots/mir100_ur10e.yaml)
+WATCHDOG_S = 25 / CONTROL_RATE  # [s] robot_sim's ~watchdog_cycles: without a command for as long, it brakes
 FOLLOW_MARGIN = 0.08    # [m] beyond R(t) while the controller is on: the soft follow row's slack (beta = 1)
 MAX_RETURN_S = 3.0      # [s] from switch-on with the operator out of reach until the end effector is inside
 SAFETY_MARGIN = 0.005   # [m] below d_safe: the safety rows' 1e-3 m/s of room over the run
@@ -64,6 +69,8 @@ class CbfTransport(unittest.TestCase):
         self.assertEqual(died, [], "processes died; see %s/launch.log" % out)
         with open(path) as f:
             s = json.load(f)
+        rospy.loginfo("check_cbf: cycles %.3f-%.3f s, max gap %.3f s", s["first_cycle_s"], s["last_cycle_s"],
+                      s["max_cycle_gap_s"])
         rospy.loginfo("check_cbf: %d cycles (%d on, %d active), follow excess %.4f m, returns %s, out of band %s, "
                       "min safety h %.4f m (max safety slack %.2e, %d safety QPs), lateral %.2e m/s, base-only: arm "
                       "%.4f rad/s base %.3f m/s, travel base %.2f m arm %.3f rad; arm-only: base %.4f m/s arm %.3f "
@@ -75,7 +82,13 @@ class CbfTransport(unittest.TestCase):
                       s["arm_travel_arm_only_rad"], s["solve_time_median_us"], s["solve_time_p99_us"],
                       s["solve_time_max_us"])
 
-        self.assertGreaterEqual(s["cycles"], 0.9 * CONTROL_RATE * duration, "too few control cycles")
+        first_on = min(p["start"] for p in s["phases"] if p["enabled"])
+        self.assertLess(s["first_cycle_s"], first_on, "the controller's first cycle came after its switch-on")
+        steps = round((s["last_cycle_s"] - s["first_cycle_s"]) * CONTROL_RATE) + 1
+        self.assertGreaterEqual(s["cycles"], 0.9 * steps, "control cycles missed: %d of the %d steps from %.3f to "
+                                "%.3f s" % (s["cycles"], steps, s["first_cycle_s"], s["last_cycle_s"]))
+        self.assertLess(s["max_cycle_gap_s"], WATCHDOG_S, "cycles %.3f s apart: the robot's watchdog braked it"
+                        % s["max_cycle_gap_s"])
         self.assertGreaterEqual(s["cycles_matched_to_joint_states"], 0.9 * s["cycles"],
                                 "too few cycles matched to a measured joint state")
         self.assertEqual(s["not_ok_enabled_cycles"], 0, "cycles with the controller on braked: %s" % s["first_errors"])

@@ -28,6 +28,8 @@
     <arg name="human_script" value="$(arg human_script)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
     <arg name="clock_step" value="0.002" doc="one joint state and one control cycle per message (500 Hz)"/>
+    <arg name="clock_wait_for" value="[/mobile/cbf_state, /perception/human_capsules, /mobile/cbf_radius]"
+         doc="the script's times hold from the controller, the shells and the driver on"/>
     <arg name="camera_1" value=""/>
     <arg name="camera_2" value=""/>
     <arg name="tracker_noise" value="$(arg tracker_noise)"/>

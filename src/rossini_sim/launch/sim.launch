@@ -6,6 +6,7 @@
   <arg name="human_script" default="$(find rossini_sim)/humans/lab_walk_in.yaml"/>
   <arg name="real_time_factor" default="1.0"/>
   <arg name="clock_step" default="" doc="[s] simulated time per /clock message; empty: config/sim_clock.yaml (1 ms). Every node of the simulation receives each one: keep it no finer than the fastest control period needs"/>
+  <arg name="clock_wait_for" default="" doc="a YAML list of topics: sim time starts only once each has a publisher (sim_clock ~wait_for); empty: at once"/>
   <arg name="manager" default="sim_sensing_manager"/>
   <arg name="start_manager" default="true"/>
   <arg name="camera_1" default="cam_nw"/>
@@ -25,6 +26,7 @@
     <rosparam command="load" file="$(find rossini_sim)/config/sim_clock.yaml"/>
     <param name="real_time_factor" value="$(arg real_time_factor)"/>
     <param if="$(eval clock_step != '')" name="step" value="$(arg clock_step)"/>
+    <rosparam if="$(eval clock_wait_for != '')" param="wait_for" subst_value="true">$(arg clock_wait_for)</rosparam>
   </node>
 
   <node pkg="rossini_sim" type="robot_sim" name="robot_sim_$(arg robot)" required="true">
