@@ -1,7 +1,8 @@
 /// gtests of the Optimizer of thesis section 6.1.3 (rossini_mobile/predictable_optimizer.h): the branch and bound of
 /// problem (6.10) against the enumeration of every cube choice (random problems and the optimizer's own problems), the
 /// closed loop along q_i -> q_f of the mobile_predictable cell inside the tubes, the ISO/TS 15066 rows recomputed
-/// independently over randomized operators, and the refusals.
+/// independently over randomized operators, section 6.1.4's operators against chapter 3's scaling (and how far a
+/// vanishing tube reduces to it), and the refusals.
 #include <rossini_mobile/predictable_optimizer.h>
 
 #include <rossini_core/description.h>
@@ -337,12 +338,31 @@ TEST(PredictableOptimizer, EveryProblemOfACycleWithAnOperatorMatchesItsEnumerati
 /// Section 6.1.4's first two experiments on the Table 6.1 path: an operator walks up beside the path ahead of the
 /// robot (to 0.05 m of the platform's capsule), stands there and leaves.
 struct Approach {
-  double arrival = -1.0;     ///< [s] when every joint is within 0.01 of q_f
-  double held_travel = 0.0;  ///< [m] the platform's net displacement while the operator stands, 2.5-5.5 s
-  double deviation = 0.0;    ///< [m] the largest distance of a control point from its nominal path
-  int relaxed = 0;           ///< cycles whose acceleration rows were dropped
-  double tool_path = 0.0;    ///< [m] the length of tool0's path until the arrival
+  double arrival = -1.0;         ///< [s] when every joint is within 0.01 of q_f
+  double held_travel = 0.0;      ///< [m] the platform's net displacement while the operator stands, 2.5-5.5 s
+  double deviation = 0.0;        ///< [m] the largest distance of a control point from its nominal path
+  int relaxed = 0;               ///< cycles whose acceleration rows were dropped
+  double tool_path = 0.0;        ///< [m] the length of tool0's path until the arrival
+  std::vector<double> progress;  ///< per cycle: the arc length of the nominal joint path nearest q, / its length
+  double joint_deviation = 0.0;  ///< the largest joint-space distance of q from the nominal joint path
+  std::vector<double> stops;     ///< [s] the cycles that stopped (only where the caller allows them)
+  std::string stop_reason;       ///< the first stop's
 };
+
+/// Where q is along the nominal joint path: the arc length s in [from - 0.05, from + 0.5] (the path's units) whose
+/// q(s) is nearest q, searched on a 1e-3 grid then refined to 1e-5; returns (s, |q - q(s)|).
+std::pair<double, double> alongPath(const rossini_core::BlendedPath& path, const Eigen::VectorXd& q, double from) {
+  const double lo = std::max(0.0, from - 0.05), hi = std::min(path.length(), from + 0.5);
+  double best = lo, best_d = (path.position(lo) - q).norm();
+  for (double step : {1e-3, 1e-5}) {
+    const double a = step == 1e-3 ? lo : std::max(lo, best - 1e-3), b = step == 1e-3 ? hi : std::min(hi, best + 1e-3);
+    for (double s = a; s <= b; s += step) {
+      const double d = (path.position(s) - q).norm();
+      if (d < best_d) best = s, best_d = d;
+    }
+  }
+  return {best, best_d};
+}
 
 /// The operator of the approach: walks from (2.0, -2.0) to (2.0, -0.5) in 1 s from t = 0.5 s, stands until 6 s,
 /// walks away in 1 s; returns its position and velocity.
@@ -355,7 +375,7 @@ std::pair<Vec3, Vec3> approachingOperator(double t) {
                                                                 0.0)};
 }
 
-Approach runApproach(double lambda_h) {
+Approach runApproach(double lambda_h, bool allow_stops = false) {
   const Scene& s = Scene::get();
   PredictableOptimizer opt = makeOptimizer(lambda_h);
   const double dt = opt.options().period;
@@ -367,7 +387,11 @@ Approach runApproach(double lambda_h) {
     const PredictableOutput out = opt.step(withHuman(s.reference(t), where, velocity));
     if (r.arrival < 0.0)
       r.tool_path += (s.chain.tipPose(out.q_v).translation() - s.chain.tipPose(q_before).translation()).norm();
-    EXPECT_FALSE(out.stopped) << "t = " << t << ": " << out.reason;
+    if (out.stopped && allow_stops) {
+      if (r.stops.empty()) r.stop_reason = out.reason;
+      r.stops.push_back(t);
+    }
+    EXPECT_TRUE(!out.stopped || allow_stops) << "t = " << t << ": " << out.reason;
     r.relaxed += out.acceleration_relaxed ? 1 : 0;
     for (std::size_t i = 0; i < out.points.size(); ++i) {
       double nearest = std::numeric_limits<double>::infinity();
@@ -378,6 +402,11 @@ Approach runApproach(double lambda_h) {
     if (cycle == std::lround(2.5 / dt)) held_from = out.q_v.head<2>();
     if (cycle == std::lround(5.5 / dt)) r.held_travel = (out.q_v.head<2>() - held_from).norm();
     if (r.arrival < 0.0 && (opt.virtualState() - s.qf).cwiseAbs().maxCoeff() < 0.01) r.arrival = t;
+    const rossini_core::BlendedPath& path = s.trajectory->path();
+    const auto [along, off] =
+        alongPath(path, opt.virtualState(), r.progress.empty() ? 0.0 : r.progress.back() * path.length());
+    r.progress.push_back(along / path.length());
+    r.joint_deviation = std::max(r.joint_deviation, off);
   }
   return r;
 }
@@ -418,6 +447,10 @@ Approach runChapter3() {
     q = q_next;
     q_dot = out.q_dot_cmd;
     if (r.arrival < 0.0 && (q - s.qf).cwiseAbs().maxCoeff() < 0.01) r.arrival = t;
+    const rossini_core::BlendedPath& path = s.trajectory->path();
+    const auto [along, off] = alongPath(path, q, r.progress.empty() ? 0.0 : r.progress.back() * path.length());
+    r.progress.push_back(along / path.length());
+    r.joint_deviation = std::max(r.joint_deviation, off);
   }
   return r;
 }
@@ -449,6 +482,47 @@ TEST(PredictableOptimizer, AConfidentOperatorIsPassedAnUnconfidentOneAndChapter3
   EXPECT_LT(confident.arrival, unconfident.arrival - 2.0);
   EXPECT_GT(confident.deviation, 0.05) << "the confident operator's robot should leave its nominal path";
   EXPECT_LT(unconfident.deviation, 0.05 * std::sqrt(3.0)) << "a point went farther than a cube's diagonal";
+}
+
+// Section 6.1.4: "if lambda_h = 0 the proposed approach reduces to the one in Chapter 3 where no replanning is
+// present". lambda_h at the smallest cube the planner builds (0.02 m, the nodelet's floor) against chapter 3's
+// scaling on the same path and operator: the control points keep to their nominal paths, and the robot is held
+// on its path while the operator stands beside it and goes on only after he left, as chapter 3's robot is; the
+// confident operator's robot (0.5 m) is not held. What does not reduce, measured and printed: the four control
+// points do not fix the nine joints, so the robot moves in their null space (far from the joint path) and is held
+// farther along the path than chapter 3's, whose scaling keeps the joints on it; and q^v reaches q_f through the
+// PD terms of (6.11) once q_des(t) is there, not on the nominal time law that chapter 3 resumes. And with cubes this
+// small the branch and bound finds no input within its budget for part of the hold: those cycles stop (the
+// fail-safe answer, as chapter 3's alpha = 0), and they may come only while the operator stands there.
+TEST(PredictableOptimizer, AVanishingTubeIsHeldOnItsPathLikeChapter3) {
+  const Approach vanishing = runApproach(0.02, true), confident = runApproach(0.5), chapter3 = runChapter3();
+  const double dt = PredictableOptions().period;
+  const auto at = [dt](const Approach& r, double t) {
+    return r.progress.at(static_cast<std::size_t>(std::lround(t / dt)));
+  };
+  std::printf(
+      "of the path at 4.0 / 5.5 / 8.0 s: lambda_h 0.02 m %.3f / %.3f / %.3f, chapter 3 %.3f / %.3f / %.3f, lambda_h "
+      "0.5 m %.3f / %.3f / %.3f; arrival %.2f / %.2f / %.2f s; largest control point distance from its path "
+      "%.4f / - / %.3f m; largest joint-space distance from the joint path %.3f / %.1e / %.3f\n",
+      at(vanishing, 4.0), at(vanishing, 5.5), at(vanishing, 8.0), at(chapter3, 4.0), at(chapter3, 5.5),
+      at(chapter3, 8.0), at(confident, 4.0), at(confident, 5.5), at(confident, 8.0), vanishing.arrival,
+      chapter3.arrival, confident.arrival, vanishing.deviation, confident.deviation, vanishing.joint_deviation,
+      chapter3.joint_deviation, confident.joint_deviation);
+  if (!vanishing.stops.empty())
+    std::printf("lambda_h 0.02 m: %zu cycles stopped, %.3f-%.3f s: %s\n", vanishing.stops.size(),
+                vanishing.stops.front(), vanishing.stops.back(), vanishing.stop_reason.c_str());
+  for (double t : vanishing.stops) ASSERT_TRUE(t > 1.5 && t < 6.5) << "a stop at " << t << " s, the operator away";
+  EXPECT_LE(vanishing.deviation, 0.02 * std::sqrt(3.0) + 1e-6) << "a control point left its cubes' diagonal";
+  // The operator stands beside the path from 1.5 s to 6 s: from 4 s on both are at rest on their paths.
+  constexpr double kHeld = 0.01;  // of the path's length over 1.5 s (chapter 3 creeps 0.004 as the distance turns)
+  EXPECT_LT(std::abs(at(vanishing, 5.5) - at(vanishing, 4.0)), kHeld);
+  EXPECT_LT(std::abs(at(chapter3, 5.5) - at(chapter3, 4.0)), kHeld);
+  EXPECT_LT(at(vanishing, 5.5), 0.9) << "the vanishing tube's robot went past the operator";
+  EXPECT_GT(vanishing.arrival, 6.0);
+  EXPECT_GT(chapter3.arrival, 6.0);
+  for (std::size_t k = 1; k < vanishing.progress.size(); ++k)
+    ASSERT_GT(vanishing.progress[k], vanishing.progress[k - 1] - 1e-3) << "it went back along its path at " << k * dt;
+  EXPECT_GT(at(confident, 5.5), 0.9) << "the confident operator's robot should have gone past him";
 }
 
 TEST(PredictableOptimizer, RefusesBadInputWithAStop) {
