@@ -3,7 +3,7 @@
 once (no snapshots) in a roslaunch of its own on a loopback port, and asserts on the driver's summary.json
 (rossini_mobile/scripts/cbf_transport.py):
   - the run ended with the driver's exit, no process died; the controller ran before it was first switched on
-    (a slow start-up, as on a cold clean clone, leaves it less of the run, not fewer of the steps it was up for), it
+    (sim_clock waits for it; a slow start-up would leave it less of the run, not fewer of the steps it was up for), it
     ran a cycle for at least 90 % of the simulator's 500 Hz steps from its first cycle to its last (an idle
     machine: 99.7 %), no two cycles were as far apart as the robot's command watchdog (25 steps: the robot would
     have braked itself; 8 ms at most seen), and 90 % of the cycles were matched to the measured joint state of

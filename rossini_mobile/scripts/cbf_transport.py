@@ -280,7 +280,6 @@ def summarize(states, commands, modes, duration, settle, band_margin, mode_settl
         "first_cycle_s": stamps[0] if stamps else float("nan"),
         "last_cycle_s": stamps[-1] if stamps else float("nan"),
         "max_cycle_gap_s": max(gaps) if gaps else float("nan"),
-        "cycle_gaps_over_10ms": sum(1 for g in gaps if g > 0.0105),
         "cycles_matched_to_joint_states": sum(1 for s in states if math.isfinite(s["lateral"])),
         "enabled_cycles": len(enabled),
         "active_cycles": len(active),

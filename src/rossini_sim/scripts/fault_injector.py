@@ -166,15 +166,14 @@ class FaultInjector:
     def publishers(self, topic):
         return self.graph(topic, 0)
 
-    def output_links(self, node, topic):
-        """The connection ids of `node`'s outgoing links on `topic` (its slave API's getBusInfo); None when the
-        node does not answer. roscpp numbers each new connection afresh, so the links of a nodelet loaded again
-        differ from those of the one unloaded even when the unload and the load fall between two polls of the
+    def output_links(self, uri, topic):
+        """The connection ids of the outgoing links on `topic` of the node at `uri` (its slave API's getBusInfo);
+        None when it does not answer. roscpp numbers each new connection afresh, so the links of a nodelet loaded
+        again differ from those of the one unloaded even when the unload and the load fall between two polls of the
         master (which then lists the manager as publisher throughout)."""
         try:
-            uri = rosgraph.Master(rospy.get_name()).lookupNode(node)
             code, _, info = xmlrpc.client.ServerProxy(uri).getBusInfo(rospy.get_name())
-        except (rosgraph.MasterError, OSError, xmlrpc.client.Error):
+        except (OSError, xmlrpc.client.Error):
             return None
         return {c[0] for c in info if len(c) > 4 and c[2] == "o" and c[4] == topic} if code == 1 else None
 
@@ -184,7 +183,11 @@ class FaultInjector:
         if output:
             managers = self.publishers(output) or []
             manager = managers[0] if len(managers) == 1 else None
-            links = self.output_links(manager, output) if manager else None
+            try:  # the manager outlives its nodelets: its URI is looked up once
+                manager_uri = rosgraph.Master(rospy.get_name()).lookupNode(manager) if manager else None
+            except rosgraph.MasterError:
+                manager_uri = None
+            links = self.output_links(manager_uri, output) if manager_uri else None
             if not links:  # nothing to tell the unloaded nodelet from the one loaded again: not killed
                 row.update(gone=False, back=False, error="%s: publishers %s, links %s; expected the nodelet's "
                            "manager alone, linked to a subscriber" % (output, managers, links))
@@ -199,10 +202,10 @@ class FaultInjector:
         if output:  # a nodelet: gone when its manager unloaded it, back when the respawned loader loaded it again
             row["output"] = output
             gone = self.wait("%s to be unloaded (%s without the links of %s)" % (node, output, manager),
-                             lambda: unloaded(self.output_links(manager, output)), self.resume_timeout, 0.05)
+                             lambda: unloaded(self.output_links(manager_uri, output)), self.resume_timeout, 0.05)
             t_gone = rospy.get_time()
             back = gone and self.wait("%s to be loaded again (%s linked again)" % (node, output),
-                                      lambda: bool(self.output_links(manager, output)), self.resume_timeout, 0.05)
+                                      lambda: bool(self.output_links(manager_uri, output)), self.resume_timeout, 0.05)
         else:
             gone, t_gone = True, t0
 

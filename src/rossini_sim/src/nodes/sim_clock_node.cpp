@@ -3,7 +3,7 @@
 /// /use_sim_time = true; this one paces itself on wall time only. A SimFault SILENCE for target "clock" stalls it:
 /// no /clock for `duration` seconds of wall time, then time goes on from where it stood (a stalled clock, issue 21).
 /// With ~wait_for (topic names), time starts only once each of them has a publisher: a scenario scripted in sim
-/// time then starts with its nodes up however slowly they load (a cold clean clone); none within ~wait_timeout
+/// time then starts with its nodes up however slowly they load (a loaded machine); none within ~wait_timeout
 /// seconds of wall time is a fatal error naming the topics still missing.
 #include "rossini_sim/ros_params.h"
 
