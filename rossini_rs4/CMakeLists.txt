@@ -25,7 +25,7 @@ include_directories(include)
 include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS} ${OCTOMAP_INCLUDE_DIRS} ${PCL_INCLUDE_DIRS})
 
 # ROS-free core (gtested without a master; links no ROS library).
-add_library(rossini_rs4_core src/separation_monitor.cpp)
+add_library(rossini_rs4_core src/separation_monitor.cpp src/cloud_set_assembler.cpp)
 target_link_libraries(rossini_rs4_core ${rossini_core_LIBRARIES} ${OCTOMAP_LIBRARIES} ${PCL_LIBRARIES})
 
 add_library(rossini_rs4_nodelets src/nodelets/separation_monitor_nodelet.cpp)
@@ -56,6 +56,7 @@ if(CATKIN_ENABLE_TESTING)
   roslaunch_add_file_check(launch/rs4.launch)
   rossini_add_gtest(test_separation_monitor test/test_separation_monitor.cpp LIBRARIES rossini_rs4_core
     DEFINITIONS ROSSINI_DESCRIPTION_DIR="${rossini_description_SOURCE_PREFIX}")
+  rossini_add_gtest(test_cloud_set_assembler test/test_cloud_set_assembler.cpp LIBRARIES rossini_rs4_core)
   add_rostest(test/rs4_sim.test DEPENDENCIES rossini_rs4_nodelets ${catkin_EXPORTED_TARGETS})
   add_rostest_gtest(test_rs4_inputs test/rs4_inputs.test test/test_rs4_inputs.cpp)
   target_include_directories(test_rs4_inputs SYSTEM PRIVATE ${rossini_sim_INCLUDE_DIRS})

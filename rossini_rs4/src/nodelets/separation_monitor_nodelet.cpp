@@ -1,8 +1,10 @@
 /// rossini_rs4/SeparationMonitorNodelet: the ROS wrapper of rossini_rs4::SeparationMonitor (README.md has the
-/// parameters, topics and fail-safe rules). Clouds of every camera are transformed to `world` with tf2; when
-/// every camera has delivered a new cloud the map is rebuilt and rossini_msgs/Separation published. A timer
+/// parameters, topics and fail-safe rules). Clouds of every camera are transformed to `world` with tf2 and handed
+/// to a CloudSetAssembler; when it completes a frame (one cloud per camera, chosen by stamp) the map is rebuilt and
+/// rossini_msgs/Separation published. A timer
 /// publishes the fail-safe state (valid = false, stop = true) while a camera is silent longer than the
 /// watchdog time, a cloud was rejected, or no joint state has arrived.
+#include "rossini_rs4/cloud_set_assembler.h"
 #include "rossini_rs4/separation_monitor.h"
 
 #include <rossini_core/description.h>
@@ -67,24 +69,24 @@ geometry_msgs::Point toPoint(const Vec3& v) {
 class SeparationMonitorNodelet : public nodelet::Nodelet {
  public:
   struct Params {
-    std::string cell_file;             ///< required
-    std::string description_dir;       ///< default: the rossini_description package
-    std::string robot;                 ///< robot instance; default: the cell's first robot
-    std::vector<std::string> cameras;  ///< default: every camera of the cell
-    double watchdog_time = -1.0;       ///< [s] < 0: two frame periods of the slowest camera
-    double max_cloud_age = -1.0;       ///< [s] a latest cloud taken longer ago is stale; < 0: watchdog + 1 period
-    std::string background_file;       ///< kept across a restart in the same launch (/run_id); empty: none
-    double octomap_rate = 1.0;         ///< [Hz] the OcTree on rs4/octomap_binary while subscribed; 0: never
-    MonitorParams monitor;             ///< resolution, ranges, decay, padding, clusters, background, ...
+    std::string cell_file;               ///< required
+    std::string description_dir;         ///< default: the rossini_description package
+    std::string robot;                   ///< robot instance; default: the cell's first robot
+    std::vector<std::string> cameras;    ///< default: every camera of the cell
+    std::vector<double> camera_periods;  ///< [s] one per camera, 1 / its rate in the cell (not a parameter)
+    double watchdog_time = -1.0;         ///< [s] < 0: two frame periods of the slowest camera
+    double max_cloud_age = -1.0;         ///< [s] a latest cloud taken longer ago is stale; < 0: watchdog + 1 period
+    std::string background_file;         ///< kept across a restart in the same launch (/run_id); empty: none
+    double octomap_rate = 1.0;           ///< [Hz] the OcTree on rs4/octomap_binary while subscribed; 0: never
+    MonitorParams monitor;               ///< resolution, ranges, decay, padding, clusters, background, ...
   };
 
  private:
   struct Camera {
     std::string name, topic, frame;
     ros::Subscriber sub;
-    CameraCloud cloud;
     bool received = false;
-    bool fresh = false;
+    double stamp = 0.0;  ///< [s] of its latest accepted cloud
     ros::Time last_receipt;
     std::string error;  ///< non-empty: the last cloud was rejected
   };
@@ -128,6 +130,7 @@ class SeparationMonitorNodelet : public nodelet::Nodelet {
     world_from_root_ = instance.base_pose.isometry();
     q_ = instance.home;
     monitor_ = std::make_unique<SeparationMonitor>(params_.monitor);
+    assembler_.emplace(params_.camera_periods);
     run_id_ = nh.param<std::string>("/run_id", "");
     restoreBackground();
 
@@ -147,7 +150,6 @@ class SeparationMonitorNodelet : public nodelet::Nodelet {
       c.name = params_.cameras[i];
       c.topic = rossini_ros::topics::cameraPoints(c.name);
       c.frame = rossini_ros::topics::cameraFrame(c.name);
-      c.cloud.camera = c.name;
       c.sub = nh.subscribe<sensor_msgs::PointCloud2>(
           c.topic, 2,
           boost::function<void(const sensor_msgs::PointCloud2::ConstPtr&)>(
@@ -263,6 +265,7 @@ class SeparationMonitorNodelet : public nodelet::Nodelet {
         throw std::runtime_error("parameter " + pnh.resolveName("cameras") + ": no camera '" + name + "' in " +
                                  p.cell_file);
       slowest = std::min(slowest, it->rate);
+      p.camera_periods.push_back(1.0 / it->rate);
       max_range = std::max(max_range, it->max_range);
     }
     p.watchdog_time = optionalParam(pnh, "watchdog_time", p.watchdog_time);
@@ -342,6 +345,7 @@ class SeparationMonitorNodelet : public nodelet::Nodelet {
     Camera& c = cameras_[i];
     c.last_receipt = ros::Time::now();
     c.received = true;
+    std::optional<std::vector<CameraCloud>> frame;
     try {
       if (msg->header.frame_id.empty())
         throw CloudError("camera " + c.name + ": cloud on " + c.topic + " has no frame_id");
@@ -353,20 +357,23 @@ class SeparationMonitorNodelet : public nodelet::Nodelet {
         throw CloudError("camera " + c.name + ": no transform " + frame_ + " <- '" + msg->header.frame_id +
                          "': " + e.what());
       }
-      c.cloud.points = toWorldPoints(*msg, world_from_cloud, c.name);
-      c.cloud.origin = world_from_cloud.translation();
-      c.cloud.stamp = msg->header.stamp.toSec();
-      c.fresh = true;
+      CameraCloud cloud;
+      cloud.camera = c.name;
+      cloud.points = toWorldPoints(*msg, world_from_cloud, c.name);
+      cloud.origin = world_from_cloud.translation();
+      cloud.stamp = msg->header.stamp.toSec();
+      c.stamp = cloud.stamp;
       if (!c.error.empty()) NODELET_INFO("rs4: camera %s recovered", c.name.c_str());
       c.error.clear();
+      frame = assembler_->add(i, std::move(cloud));
     } catch (const CloudError& e) {
-      c.fresh = false;
+      assembler_->forget(i);
       if (c.error != e.what()) NODELET_ERROR("rs4: %s", e.what());
       c.error = e.what();
       publishFailSafe(failSafeReason());
       return;
     }
-    if (std::all_of(cameras_.begin(), cameras_.end(), [](const Camera& cam) { return cam.fresh; })) runUpdate();
+    if (frame) runUpdate(*frame);
   }
 
   /// Non-empty when the monitor must report the fail-safe state.
@@ -382,26 +389,20 @@ class SeparationMonitorNodelet : public nodelet::Nodelet {
       else if ((now - c.last_receipt).toSec() > params_.watchdog_time)
         add("camera " + c.name + ": silent for " + std::to_string((now - c.last_receipt).toSec()) + " s (watchdog " +
             std::to_string(params_.watchdog_time) + " s) on " + c.topic);
-      else if ((now - ros::Time(c.cloud.stamp)).toSec() > params_.max_cloud_age)
-        add("camera " + c.name + ": its latest cloud was taken " +
-            std::to_string((now - ros::Time(c.cloud.stamp)).toSec()) + " s ago (max_cloud_age " +
-            std::to_string(params_.max_cloud_age) + " s): delayed on " + c.topic);
+      else if ((now - ros::Time(c.stamp)).toSec() > params_.max_cloud_age)
+        add("camera " + c.name + ": its latest cloud was taken " + std::to_string((now - ros::Time(c.stamp)).toSec()) +
+            " s ago (max_cloud_age " + std::to_string(params_.max_cloud_age) + " s): delayed on " + c.topic);
     }
     if (!have_joints_) add("no joint state of robot " + params_.robot + " on " + joint_sub_.getTopic());
     return reason;
   }
 
-  void runUpdate() {
+  /// `clouds`: one per camera, in camera order (a CloudSetAssembler frame).
+  void runUpdate(const std::vector<CameraCloud>& clouds) {
     const std::string fail = failSafeReason();
     if (!have_joints_) {
       publishFailSafe(fail);
       return;
-    }
-    std::vector<CameraCloud> clouds;
-    clouds.reserve(cameras_.size());
-    for (Camera& c : cameras_) {
-      clouds.push_back(c.cloud);  // copy: the monitor takes a consistent set
-      c.fresh = false;
     }
     std::vector<rossini_core::Capsule> robot;
     for (const auto& cap : chain_->capsules(q_))
@@ -645,6 +646,7 @@ class SeparationMonitorNodelet : public nodelet::Nodelet {
   static constexpr std::size_t kSweptConfigurations = 8;          ///< configurations of sweptRobot() at most
   std::deque<std::pair<double, Eigen::VectorXd>> joint_history_;  ///< (stamp [s], q), oldest first
   std::unique_ptr<SeparationMonitor> monitor_;
+  std::optional<CloudSetAssembler> assembler_;
   std::vector<Camera> cameras_;
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
