@@ -1,6 +1,7 @@
 #include "rossini_rs4/cloud_set_assembler.h"
 
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -35,12 +36,11 @@ std::optional<std::vector<CameraCloud>> CloudSetAssembler::add(std::size_t camer
   return complete();
 }
 
-std::optional<std::vector<CameraCloud>> CloudSetAssembler::complete() {
-  const std::deque<CameraCloud>& anchor = held_[anchor_];
-  if (anchor.empty() || !(anchor.back().stamp > last_used_[anchor_])) return std::nullopt;
-  const double t0 = anchor.back().stamp;
-  std::vector<const CameraCloud*> pick(periods_.size(), nullptr);
-  pick[anchor_] = &anchor.back();
+CloudSetAssembler::Pick CloudSetAssembler::pick(const CameraCloud& anchor,
+                                                std::vector<const CameraCloud*>& picked) const {
+  const double t0 = anchor.stamp;
+  picked.assign(periods_.size(), nullptr);
+  picked[anchor_] = &anchor;
   bool reused = false;
   for (std::size_t c = 0; c < periods_.size(); ++c) {
     if (c == anchor_) continue;
@@ -55,26 +55,41 @@ std::optional<std::vector<CameraCloud>> CloudSetAssembler::complete() {
     // The camera's next cloud comes a period after `before`: if `before` is within half a period of t0, nothing
     // later can be nearer, and waiting would only add latency.
     if (before != nullptr && t0 - before->stamp <= 0.5 * periods_[c])
-      pick[c] = before;
+      picked[c] = before;
     else if (after != nullptr)
-      pick[c] = before != nullptr && t0 - before->stamp <= after->stamp - t0 ? before : after;
+      picked[c] = before != nullptr && t0 - before->stamp <= after->stamp - t0 ? before : after;
     else
+      return Pick::Waiting;
+    reused = reused || !(picked[c]->stamp > last_used_[c]);
+  }
+  return reused ? Pick::Reused : Pick::Complete;
+}
+
+std::optional<std::vector<CameraCloud>> CloudSetAssembler::complete() {
+  const std::deque<CameraCloud>& anchors = held_[anchor_];
+  std::vector<const CameraCloud*> picked;
+  // Newest open frame first: a camera that was silent completes the frame nearest its new cloud, not the oldest
+  // one waiting. A frame that still waits for a camera does not hold up an older one that can be completed.
+  for (auto it = anchors.rbegin(); it != anchors.rend() && it->stamp > last_used_[anchor_]; ++it) {
+    const Pick p = pick(*it, picked);
+    if (p == Pick::Waiting) continue;
+    const double closed_before = last_used_[anchor_];
+    last_used_[anchor_] = it->stamp;  // this frame and every older one are closed
+    if (p == Pick::Reused) {
+      // The nearest cloud of some camera went into the last frame already (the first frame had to take a
+      // camera's first cloud after its anchor): this anchor has no frame of new clouds, the next one has.
       return std::nullopt;
-    reused = reused || !(pick[c]->stamp > last_used_[c]);
+    }
+    for (auto older = std::next(it); older != anchors.rend() && older->stamp > closed_before; ++older) ++superseded_;
+    std::vector<CameraCloud> frame;
+    frame.reserve(picked.size());
+    for (std::size_t c = 0; c < picked.size(); ++c) {
+      frame.push_back(*picked[c]);
+      last_used_[c] = picked[c]->stamp;
+    }
+    return frame;
   }
-  if (reused) {
-    // The nearest cloud of some camera went into the last frame already (the first frame had to take a camera's
-    // first cloud after its anchor): this anchor has no frame of new clouds, the next one has.
-    last_used_[anchor_] = t0;
-    return std::nullopt;
-  }
-  std::vector<CameraCloud> frame;
-  frame.reserve(pick.size());
-  for (std::size_t c = 0; c < pick.size(); ++c) {
-    frame.push_back(*pick[c]);
-    last_used_[c] = pick[c]->stamp;
-  }
-  return frame;
+  return std::nullopt;
 }
 
 }  // namespace rossini_rs4

@@ -17,8 +17,9 @@ using rossini_rs4::CloudSetAssembler;
 namespace {
 
 struct Stream {
-  double period;  ///< [s]
-  double phase;   ///< [s] stamp of its first cloud
+  double period;     ///< [s]
+  double phase;      ///< [s] stamp of its first cloud
+  double lag = 0.0;  ///< [s] added to every delivery delay (a camera slower to deliver than the others)
 };
 
 struct Delivery {
@@ -38,7 +39,8 @@ Frames assemble(const std::vector<Stream>& streams, double duration, double max_
   std::vector<Delivery> deliveries;
   for (std::size_t c = 0; c < streams.size(); ++c)
     for (double t = streams[c].phase; t < duration; t += streams[c].period)
-      deliveries.push_back({t + (max_delay > 0.0 ? delay(rng) : 0.0), c, std::round(t * 1000.0) / 1000.0});
+      deliveries.push_back(
+          {t + streams[c].lag + (max_delay > 0.0 ? delay(rng) : 0.0), c, std::round(t * 1000.0) / 1000.0});
   // A camera delivers in stamp order (one publisher, one connection): its delays must not reorder its clouds.
   std::stable_sort(deliveries.begin(), deliveries.end(),
                    [](const Delivery& a, const Delivery& b) { return a.arrival < b.arrival; });
@@ -116,6 +118,15 @@ TEST(CloudSetAssembler, WhenThePartnerBeforeIsNearerTheFrameIsCompletedWithoutWa
   }
 }
 
+TEST(CloudSetAssembler, ACameraThatDeliversLaterThanTheAnchorByMoreThanAPeriodStillCompletesEveryFrame) {
+  // Camera 1's clouds arrive 90 ms after they were taken, the anchor's at once: each frame is completed two anchor
+  // clouds later, with the same clouds as on time.
+  const Frames on_time = assemble({{kT, 0.010}, {kT, 0.029}}, 3.0, 0.0, 1);
+  const Frames late = assemble({{kT, 0.010}, {kT, 0.029, 0.090}}, 3.0, 0.005, 4);
+  EXPECT_GE(late.size(), on_time.size() - 3);
+  expectSameFramesOnceAligned(on_time, late);
+}
+
 TEST(CloudSetAssembler, ThreeCamerasAThirdOfAPeriodApartStillGiveOneFramePerPeriod) {
   // No phase puts all three within half a period of each other: the frame waits for the nearer later cloud
   // instead of starving.
@@ -160,8 +171,9 @@ TEST(CloudSetAssembler, ASilentCameraHoldsTheFrameARejectedCloudIsNotFusedAndARe
   EXPECT_FALSE(a.add(0, cloud(1.083)));
   auto f = a.add(1, cloud(1.090));
   ASSERT_TRUE(f);
-  EXPECT_DOUBLE_EQ((*f)[0].stamp, 1.083);
+  EXPECT_DOUBLE_EQ((*f)[0].stamp, 1.083) << "not the open frame nearest camera 1's new cloud";
   EXPECT_DOUBLE_EQ((*f)[1].stamp, 1.090);
+  EXPECT_EQ(a.superseded(), 2u) << "the frames of 1.000 and 1.042 were never completed";
   EXPECT_FALSE(a.add(1, cloud(1.132))) << "camera 0 has no new cloud";
   a.forget(1);  // camera 1's next cloud was rejected
   EXPECT_FALSE(a.add(0, cloud(1.125))) << "fused camera 1's cloud from before the rejected one";

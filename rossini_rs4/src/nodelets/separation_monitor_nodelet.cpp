@@ -626,6 +626,7 @@ class SeparationMonitorNodelet : public nodelet::Nodelet {
     stat.add("update rate [Hz]", rate);
     stat.add("latency [s]", last_latency_);
     stat.add("compute time [ms]", last_compute_ms_);
+    stat.add("frames superseded (a camera late)", assembler_->superseded());
     stat.add("occupied voxels", last_.occupied_voxels);
     stat.add("occluded voxels", last_.occluded_voxels);
     stat.add("human voxels", last_.human_voxels);
