@@ -28,7 +28,8 @@ cease and the robot's own command watchdog brakes it before the execution layer'
 the same in wall time (`stop_wall_s`, `last_moving_in_fault_wall_s`). A kill records when the node was gone and
 back (a new registration with the master, or for a nodelet its output topic's links closed and new ones made),
 the first zero command after it was gone (`stop_s`, from gone), the last motion command while it was down
-(`last_moving_down_s`, from gone) and the first motion after it was back (`resume_s`, from back), and the robot
+(`last_moving_down_s`, from gone; down until the start of the last poll, every 0.05 s of wall time, that still found
+it absent: `absent_until_s`, from the kill) and the first motion after it was back (`resume_s`, from back), and the robot
 task the scheduler last started before the node was gone (`robot_task`, from its TaskEvents; null for none) and
 whether that task succeeded before then (`robot_task_succeeded_before_gone`: a nodelet stays loaded until its
 loader's bond breaks, 2-3 s after the kill, and a task may end, and the next start, meanwhile), and how many robot
@@ -204,19 +205,28 @@ class FaultInjector:
             gone = self.wait("%s to be unloaded (%s without the links of %s)" % (node, output, manager),
                              lambda: unloaded(self.output_links(manager_uri, output)), self.resume_timeout, 0.05)
             t_gone = rospy.get_time()
-            back = gone and self.wait("%s to be loaded again (%s linked again)" % (node, output),
-                                      lambda: bool(self.output_links(manager_uri, output)), self.resume_timeout, 0.05)
         else:
             gone, t_gone = True, t0
+        # Down until the start of the last poll that still found it absent: the poll that sees it back comes up to
+        # one poll period (and the call's own time) after it was, and the robot may resume in between.
+        absent_at = [t_gone]
 
-            def registered_again():
+        def is_back():
+            t = rospy.get_time()
+            if output:
+                found = bool(self.output_links(manager_uri, output))
+            else:
                 try:
-                    return rosgraph.Master(rospy.get_name()).lookupNode(node) != uri
+                    found = rosgraph.Master(rospy.get_name()).lookupNode(node) != uri
                 except rosgraph.MasterError:
-                    return False
-            back = self.wait("%s to come back" % node, registered_again, self.resume_timeout, 0.05)
+                    found = False
+            if not found:
+                absent_at[0] = t
+            return found
+        back = gone and self.wait("%s to be %s" % (node, "loaded again (%s linked again)" % output if output
+                                                  else "registered again"), is_back, self.resume_timeout, 0.05)
         t_back = rospy.get_time()
-        row.update(gone=gone, gone_s=t_gone - t0, back=back, back_s=t_back - t0)
+        row.update(gone=gone, gone_s=t_gone - t0, back=back, back_s=t_back - t0, absent_until_s=absent_at[0] - t0)
         # The task the scheduler last gave the robot before the node was gone (it may have started after the kill,
         # on the nodelet still loaded). A result the old nodelet sent just before it was unloaded may be stamped by
         # the scheduler a little after the poll saw the output gone (every 0.05 s); the respawned one is back only
@@ -230,7 +240,7 @@ class FaultInjector:
             row["robot_events_near_gone"] = sum(1 for stamp, _, _ in self.robot_events if abs(stamp - t_gone) <= 0.5)
         first_zero = next((t for t, m in self.since(t_gone) if not m), None)
         row["stop_s"] = first_zero - t_gone if first_zero is not None else None
-        moving = [t for t, m in self.since(t_gone) if m and t < t_back - CLOCK_SKEW]
+        moving = [t for t, m in self.since(t_gone) if m and t < absent_at[0] - CLOCK_SKEW]
         row["last_moving_down_s"] = moving[-1] - t_gone if moving else None
         resumed = back and self.wait("the robot to resume", lambda: any(m for _, m in self.since(t_back)),
                                      self.resume_timeout)
