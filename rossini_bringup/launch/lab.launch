@@ -8,6 +8,7 @@
      and makes the execution layer use its separation: the architecture of Fig. 4.1 rather than the thesis' lab
      setup, heavier than two cores keep up with at rtf 1 with more than two cameras. -->
 <launch>
+  <arg name="job" default="$(find rossini_cognitive)/jobs/lab.yaml" doc="the job file (rossini_bringup/scripts/empty_cell.py runs a robot-only variant)"/>
   <arg name="scheduler" default="penalty"/>
   <arg name="human_slowdown" default="1.4"/>
   <arg name="human_script" default="$(dirname)/lab/human_start.yaml"/>
@@ -29,7 +30,7 @@
     <arg name="cell" value="lab"/>
     <arg name="robot" value="arm"/>
     <arg name="model" value="ur10e"/>
-    <arg name="job" value="$(find rossini_cognitive)/jobs/lab.yaml"/>
+    <arg name="job" value="$(arg job)"/>
     <arg name="human_script" value="$(arg human_script)"/>
     <arg name="scheduler" value="$(arg scheduler)"/>
     <arg name="scheduler_respawn" value="$(arg scheduler_respawn)"/>
