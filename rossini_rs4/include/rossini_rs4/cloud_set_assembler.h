@@ -41,7 +41,6 @@ class CloudSetAssembler {
   void clear();
 
   std::size_t anchor() const { return anchor_; }
-  std::size_t cameras() const { return periods_.size(); }
   /// Open frames closed without a frame because a newer one was completed first (since construction).
   std::size_t superseded() const { return superseded_; }
 
