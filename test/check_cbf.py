@@ -24,7 +24,11 @@ once (no snapshots) in a roslaunch of its own on a loopback port, and asserts on
     all) while the fastest arm joint travelled at least MIN_ARM_TRAVEL. Session 15: base 4.34 m and arm 0.076 rad,
     then base 0.008 m (at most 0.006 m/s) and arm 0.67 rad; min safety h 0.059 m (0.009-0.063 m in the runs while
     the script was tuned; -0.03 m when the guided gripper ended 0.48 m from his body and his turn into the carry
-    swung his shells into it: the robot at rest cannot back away faster than its acceleration limits).
+    swung his shells into it: the robot at rest cannot back away faster than its acceleration limits);
+  - the pick reached the load: where the end effector was when the load was taken (the script's `load: carried`) is
+    within GRIP_TOLERANCE of the grip point on the cell's load (summary.json gripper_at_pick). Session 29: 0.115 and
+    0.116 m in two runs (0.078 m across, 0.084 m above the top face), 0.58 m short before the approach was changed.
+    Where the gripper ends at the place is reported (gripper_at_place), not asserted: 0.92 m short of the target.
 
 Parameters (private): ~launch, ~runner (rossini_bringup/scripts/launch_runner.py), ~out, ~real_time_factor, ~duration (sim s),
 ~timeout (wall s), ~port.
@@ -53,13 +57,16 @@ MAX_ARM_TRAVEL = 0.25   # [rad] the fastest arm joint in the base-only phases
 MAX_BASE_SPEED = 0.02   # [m/s] in the arm-only phases
 MAX_BASE_TRAVEL = 0.05  # [m] in the arm-only phases
 MIN_ARM_TRAVEL = 0.3    # [rad] the fastest arm joint in the arm-only phases: the operator did guide it
+# [m] gripper to the load's grip point when the load is taken: the last R of the guide (0.05 m) plus his open-loop lead
+# (the scripted hand does not see the gripper; 0.115 m measured)
+GRIP_TOLERANCE = 0.15
 
 
 class CbfTransport(unittest.TestCase):
     def test_transport(self):
         out = rospy.get_param("~out")
         rtf = float(rospy.get_param("~real_time_factor", 1.0))
-        duration = float(rospy.get_param("~duration", 44.0))
+        duration = float(rospy.get_param("~duration", 46.0))
         args = ["out:=" + out, "real_time_factor:=%s" % rtf, "duration:=%s" % duration, "snapshots:=false"]
         ended, died = run_launch(rospy.get_param("~runner"), rospy.get_param("~launch"), out,
                                  int(rospy.get_param("~port", 11470)), float(rospy.get_param("~timeout", 240.0)),
@@ -111,6 +118,10 @@ class CbfTransport(unittest.TestCase):
         self.assertLessEqual(s["max_base_speed_arm_only_m_s"], MAX_BASE_SPEED, "the base moved with w_b >> w_m")
         self.assertLessEqual(s["base_travel_arm_only_m"], MAX_BASE_TRAVEL, "the base moved with w_b >> w_m")
         self.assertGreaterEqual(s["arm_travel_arm_only_rad"], MIN_ARM_TRAVEL, "the arm did not follow his hand")
+        grip = s["gripper_at_pick"]
+        self.assertIsNotNone(grip, "the command script never takes the load (load: carried)")
+        rospy.loginfo("check_cbf: gripper at the pick %s, at the place %s", grip, s["gripper_at_place"])
+        self.assertLessEqual(grip["distance"], GRIP_TOLERANCE, "the gripper did not reach the load: %s" % grip)
 
 
 if __name__ == "__main__":

@@ -12,11 +12,11 @@
 <launch>
   <arg name="human_script" default="$(dirname)/cbf/human_transport.yaml"/>
   <arg name="commands" default="$(dirname)/cbf/commands.yaml"/>
-  <arg name="duration" default="44.0" doc="[s] sim time of the run (the driver exits then)"/>
+  <arg name="duration" default="46.0" doc="[s] sim time of the run (the driver exits then)"/>
   <arg name="real_time_factor" default="1.0"/>
   <arg name="out" default="$(env PWD)/out/cbf"/>
   <arg name="snapshots" default="true"/>
-  <arg name="snapshot_times" default="[9.0, 14.0, 17.6, 20.6, 28.5, 33.5, 37.0, 42.5]" doc="Fig. 6.12 a-h"/>
+  <arg name="snapshot_times" default="[10.5, 16.5, 19.9, 22.8, 30.5, 34.0, 39.0, 44.5]" doc="Fig. 6.12 a-h"/>
   <arg name="tracker_noise" default="0.0005" doc="[m] OptiTrack in the thesis"/>
   <arg name="cell_file" value="$(find rossini_description)/cells/mobile_cbf.yaml"/>
 
@@ -51,6 +51,7 @@
   <node pkg="rossini_mobile" type="cbf_transport.py" name="cbf_transport" output="screen" required="true">
     <param name="out" value="$(arg out)"/>
     <param name="commands" value="$(arg commands)"/>
+    <param name="cell_file" value="$(arg cell_file)"/>
     <param name="duration" value="$(arg duration)"/>
   </node>
 

@@ -25,6 +25,14 @@ FIG_6_12 = ["a: the operator walks to the load, the base follows (w_m >> w_b)",
             "h: placed, he steps back (controller off)"]
 
 
+def where(g):
+    """The gripper against its grip point (summary.json gripper_at_pick / gripper_at_place)."""
+    if not g:
+        return "not recorded"
+    return ("%.3f m from the grip point (%.3f m across, %+.3f m in height) at %.1f s: end effector %s, grip point %s"
+            % (g["distance"], g["horizontal"], g["vertical"], g["t"], g["end_effector"], g["point"]))
+
+
 def fmt(x, digits=3):
     if x is None or (isinstance(x, float) and not math.isfinite(x)):
         return "n/a"
@@ -94,7 +102,10 @@ def main():
              % (fmt(s["solve_time_median_us"], 0), fmt(s["solve_time_p99_us"], 0), fmt(s["solve_time_max_us"], 0),
                 s["max_iterations"]),
              "| braking cycles with the control on (stale or bad input, failed QP) | — | %d %s |"
-             % (s["not_ok_enabled_cycles"], ", ".join(s["first_errors"])), "",
+             % (s["not_ok_enabled_cycles"], ", ".join(s["first_errors"])),
+             "| gripper when the load is taken (6.12c) | at the load | %s |" % where(s.get("gripper_at_pick")),
+             "| gripper when the load is placed (6.12h) | at the place target | %s |" % where(s.get("gripper_at_place")),
+             "",
              "## Phases (rossini_bringup/launch/cbf/commands.yaml)", "", "| from [s] | to [s] | mode | controller |", "|---|---|---|---|"]
     for p in s["phases"]:
         lines.append("| %.1f | %.1f | %s | %s |" % (p["start"], p["end"], p["mode"] or "-", "on" if p["enabled"] else "off"))

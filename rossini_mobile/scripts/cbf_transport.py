@@ -11,9 +11,12 @@ the load on the pick table and the place target), and at
 `~duration` writes into `~out`:
   cbf_state.csv   t, enabled, ok, mode, R, distance |x_ee - centre|, h_follow, min_safety_h, slacks, solve time,
                   the measured base lateral speed, the fastest arm joint, the base's forward speed, the end
-                  effector and the operator's follow joint [m] (one row per `~record_period`)
+                  effector and the operator's follow joint [m], the base pose (x, y [m], yaw [rad]) (one row per
+                  `~record_period`)
   fig6_13.png     the distance end effector - centre against the safe set [0, R(t)] over time (Fig. 6.13)
-  summary.json    the figures test/check_cbf.py asserts and the report prints
+  summary.json    the figures test/check_cbf.py asserts and the report prints, among them where the gripper was
+                  when the load was taken and when it was placed against the grip points of the cell's load
+                  (`~cell_file`, the script's `load: {object, target, grip}`)
   progress.json   every 5 s of sim time: the controller, its mode, R and the distance (rossini_bringup/scripts/launch_runner.py)
 then exits (the node is required: the launch ends with it). Exits non-zero naming what is missing if no CbfState or
 joint state arrives, or the enable service does not come up.
@@ -85,6 +88,33 @@ def load_script(path):
     return modes, commands, load
 
 
+def grip_points(cell_file, load):
+    """(pick, place) [m, cell frame]: the gripper's point on the load where it lies on the pick table and where it
+    lies on the place target. `load` is the script's {object, target, grip}: the cell's two box objects (their boxes
+    axis-aligned but for yaw) and the grip point in the load's own frame (centre of its box). The placed load lies on
+    the target's top face, centred on it. Raises ValueError naming what is missing."""
+    with open(cell_file) as f:
+        cell = yaml.safe_load(f)
+    objects = {o.get("id"): o for o in cell.get("objects") or []}
+    names = (load.get("object"), load.get("target"))
+    for n in names:
+        if n not in objects or objects[n].get("type") != "box":
+            raise ValueError("%s: no box object '%s' (the command script's load.object / load.target)" % (cell_file, n))
+    grip = load.get("grip")
+    if not (isinstance(grip, list) and len(grip) == 3):
+        raise ValueError("the command script's load.grip: expected [x, y, z] in the load's frame [m]")
+    obj, target = objects[names[0]], objects[names[1]]
+
+    def at(centre, yaw):
+        c, s = math.cos(yaw), math.sin(yaw)
+        return (centre[0] + c * grip[0] - s * grip[1], centre[1] + s * grip[0] + c * grip[1], centre[2] + grip[2])
+
+    pick = at(obj["pose"]["xyz"], obj["pose"].get("rpy", [0, 0, 0])[2])
+    t = target["pose"]["xyz"]
+    placed = (t[0], t[1], t[2] + target["size"][2] / 2.0 + obj["size"][2] / 2.0)
+    return pick, at(placed, target["pose"].get("rpy", [0, 0, 0])[2]), obj["size"]
+
+
 def chain_joints(urdf):
     """The URDF's moving joints in file order (for the mir100_ur10e model: base_x, base_y, base_yaw, the arm)."""
     root = ElementTree.fromstring(urdf)
@@ -106,7 +136,7 @@ class Recorder:
         self.lock = threading.Lock()
         self.joint_names = joint_names
         self.index = None
-        self.speeds = {}       # stamp -> (lateral, forward, fastest arm joint)
+        self.speeds = {}       # stamp -> (lateral, forward, fastest arm joint, (base x, y, yaw))
         self.states = []       # dicts, one per CbfState
         self.last_state = None
 
@@ -124,7 +154,7 @@ class Recorder:
         forward = c * v[0] + s * v[1]
         arm = max(abs(x) for x in v[3:])
         with self.lock:
-            self.speeds[m.header.stamp.to_sec()] = (lateral, forward, arm)
+            self.speeds[m.header.stamp.to_sec()] = (lateral, forward, arm, tuple(p[:3]))
             if len(self.speeds) > 2000:
                 for k in sorted(self.speeds)[:1000]:
                     del self.speeds[k]
@@ -132,7 +162,7 @@ class Recorder:
     def on_state(self, m):
         t = m.header.stamp.to_sec()
         with self.lock:
-            lateral, forward, arm = self.speeds.get(t, (float("nan"),) * 3)
+            lateral, forward, arm, base = self.speeds.get(t, (float("nan"),) * 3 + ((float("nan"),) * 3,))
             self.states.append({
                 "t": t, "enabled": m.enabled, "ok": m.ok, "error": m.error, "mode": m.mode, "R": m.radius,
                 "d": m.follow_distance, "h_follow": m.h_follow, "min_safety_h": m.min_safety_h,
@@ -140,16 +170,16 @@ class Recorder:
                 "orientation_slack": m.orientation_slack, "solve_time": m.solve_time, "lateral": lateral,
                 "forward": forward, "arm": arm, "iterations": m.iterations, "safety_stage": m.safety_stage,
                 "ee": (m.end_effector.x, m.end_effector.y, m.end_effector.z),
-                "wrist": (m.follow_joint.x, m.follow_joint.y, m.follow_joint.z)})
+                "wrist": (m.follow_joint.x, m.follow_joint.y, m.follow_joint.z), "base": base})
             self.last_state = m
 
 
 class Markers:
     """The safe set and the (pictured) load for the snapshots."""
 
-    def __init__(self, load):
+    def __init__(self, size):
         self.pub = rospy.Publisher(MARKER_TOPIC, MarkerArray, queue_size=1, latch=True)
-        self.size = load.get("size", [1.0, 0.3, 0.15])
+        self.size = size
         self.state = "at_pick"
         self.grip = None   # (end effector, wrist) when the load was taken
 
@@ -209,7 +239,22 @@ def phases_of(commands, duration):
     return out
 
 
-def summarize(states, commands, modes, duration, settle, band_margin, mode_settle):
+def gripper_at(states, commands, state, point):
+    """Where the end effector was at the command that set the load to `state` (the last cycle before it), and its
+    distance to `point`: {t, end_effector, point, distance, horizontal, vertical} or None without such a command."""
+    c = next((c for c in commands if c.get("load") == state), None)
+    if c is None:
+        return None
+    before = [s for s in states if s["t"] <= float(c["t"])]
+    if not before:
+        return None
+    ee = before[-1]["ee"]
+    return {"t": float(c["t"]), "end_effector": [round(x, 4) for x in ee], "point": [round(x, 4) for x in point],
+            "distance": round(math.dist(ee, point), 4), "horizontal": round(math.dist(ee[:2], point[:2]), 4),
+            "vertical": round(ee[2] - point[2], 4)}
+
+
+def summarize(states, commands, modes, duration, settle, band_margin, mode_settle, grips):
     """The figures of summary.json over the recorded cycles. Outside the sphere counts from band_margin [m] beyond R
     on (the soft follow row's slack within it is reported as follow_max_excess_m); the speeds per kind of mode from
     mode_settle [s] after the mode started (the robot brakes from the last phase's motion first)."""
@@ -311,6 +356,8 @@ def summarize(states, commands, modes, duration, settle, band_margin, mode_settl
         "solve_time_max_us": 1e6 * max(solve) if solve else float("nan"),
         "max_iterations": max((s["iterations"] for s in enabled), default=0),
         "phases": [{"start": a, "end": b, "mode": m, "enabled": e} for a, b, m, e in phases_of(commands, duration)],
+        "gripper_at_pick": gripper_at(states, commands, "carried", grips[0]),
+        "gripper_at_place": gripper_at(states, commands, "placed", grips[1]),
     }
 
 
@@ -350,8 +397,9 @@ def main():
     mode_settle = float(rospy.get_param("~mode_settle", 1.0))
     try:
         modes, commands, load = load_script(rospy.get_param("~commands"))
-    except (OSError, ValueError, yaml.YAMLError) as e:
-        rospy.logfatal("cbf_transport: bad command script: %s", e)
+        pick, place, size = grip_points(rospy.get_param("~cell_file"), load)
+    except (OSError, ValueError, KeyError, TypeError, yaml.YAMLError) as e:
+        rospy.logfatal("cbf_transport: bad command script or cell: %s", e)
         sys.exit(2)
     os.makedirs(out, exist_ok=True)
     for f in ("summary.json", "cbf_state.csv", "fig6_13.png"):
@@ -359,7 +407,7 @@ def main():
             os.remove(os.path.join(out, f))
 
     rec = Recorder(chain_joints(rospy.get_param("robot_description")))
-    markers = Markers(load)
+    markers = Markers(size)
     rospy.Subscriber(JOINTS_TOPIC, JointState, rec.on_joints, queue_size=200, tcp_nodelay=True)
     rospy.Subscriber(STATE_TOPIC, CbfState, rec.on_state, queue_size=200, tcp_nodelay=True)
     radius_pub = rospy.Publisher(RADIUS_TOPIC, Float64, queue_size=10, latch=True)
@@ -419,16 +467,17 @@ def main():
     if not states:
         rospy.logfatal("cbf_transport: no CbfState recorded")
         sys.exit(3)
-    summary = summarize(states, commands, modes, duration, settle, band_margin, mode_settle)
+    summary = summarize(states, commands, modes, duration, settle, band_margin, mode_settle, (pick, place))
     with open(os.path.join(out, "cbf_state.csv"), "w", newline="") as f:
         w = csv.writer(f)
         keys = ["t", "enabled", "ok", "mode", "R", "d", "h_follow", "min_safety_h", "follow_slack", "orientation_slack",
                 "max_safety_slack", "solve_time", "lateral", "forward", "arm"]
-        w.writerow(keys + ["ee_x", "ee_y", "ee_z", "wrist_x", "wrist_y", "wrist_z"])
+        w.writerow(keys + ["ee_x", "ee_y", "ee_z", "wrist_x", "wrist_y", "wrist_z", "base_x", "base_y", "base_yaw"])
         next_t = -math.inf
         for s in states:
             if s["t"] >= next_t:
-                w.writerow([int(s[k]) if isinstance(s[k], bool) else s[k] for k in keys] + list(s["ee"]) + list(s["wrist"]))
+                w.writerow([int(s[k]) if isinstance(s[k], bool) else s[k] for k in keys] + list(s["ee"]) + list(s["wrist"])
+                           + list(s["base"]))
                 next_t = s["t"] + record_period
     plot(states, summary, os.path.join(out, "fig6_13.png"))
     with open(os.path.join(out, "summary.json"), "w") as f:

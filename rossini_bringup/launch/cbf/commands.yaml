@@ -15,18 +15,25 @@ modes:
   pick:     {centre: end_effector, base_weight: 1.0, arm_weight: 0.01, orientation: false}
   carry:    {centre: follow_joint, base_weight: 0.01, arm_weight: 1.0, orientation: true}
   place:    {centre: end_effector, base_weight: 1.0, arm_weight: 0.01, orientation: false}
-load:   # the pictured load while carried (cells/mobile_cbf.yaml object load) [m]
-  size: [1.0, 0.3, 0.15]
-commands:   # the operator's segments start at (human_sim's log): walk off 2.3 s, approach 6.7-10.9, guide 12.0-15.5,
-            # his end 17.0-18.4, lift 19.9-21.1, carry 25.1-32.3, place 34.3-38.5, away 40.5 (+-0.05 s from run to run)
+load:   # the cell's (cells/mobile_cbf.yaml) load on the pick table and the target it is placed on; the robot grips
+        # its -x end 0.15 m in, on the top face: [m] in the load's box frame (where the gripper ends, summary.json)
+  object: load
+  target: load_place_target
+  grip: [-0.35, -0.1, 0.075]
+commands:   # the operator's segments start at (human_sim's log): walk off 2.0 s, along the table 6.2-13.3, faces it
+            # 13.3-13.6, guide 14.5-17.7, his end 19.7-20.3, lift 21.8-23.1, carry 27.1-35.4, place 37.4-40.6, away 42.6
+            # (+-0.05 s from run to run). Where he leads the gripper is open loop (he cannot see it in a script): the
+            # approach brings the end effector to about (2.69, 1.35) m, 0.4 m in front of the grip point, and his
+            # guiding reach of about 0.35 m moves it there (summary.json gripper_at_pick)
   - {t: 0.0, mode: approach, radius: 1.0}    # the controller starts off (cbf.yaml start_enabled)
-  - {t: 4.4, enable: true}                   # "follow me": the base catches up
-  - {t: 11.2, mode: pick}                    # he stands at the load: the sphere jumps to the end effector
-  - {t: 11.4, radius: 0.15}
-  - {t: 16.0, enable: false}                 # he takes his end of the load
-  - {t: 18.8, enable: true, load: carried}   # guiding resumes from where the end effector is: both lift
-  - {t: 21.4, radius: 1.3}                   # lifted; R grows (2.3 s at 0.5 m/s) ...
-  - {t: 24.1, mode: carry}                   # ... before the sphere goes back to his wrist, 0.9 m from the gripper
-  - {t: 32.7, mode: place}                   # at the place table
-  - {t: 32.9, radius: 0.15}
-  - {t: 39.0, enable: false, load: placed}   # placed: the robot holds, he lets go and steps back
+  - {t: 4.4, enable: true}                   # "follow me" (he is passing the robot's back): the base turns to him
+  - {t: 13.9, mode: pick}                    # he stands at the load: the sphere jumps to the end effector
+  - {t: 14.1, radius: 0.1}
+  - {t: 17.6, radius: 0.05}                  # "closer": the gripper closes on the point he led it to
+  - {t: 18.9, enable: false}                 # he takes his end of the load
+  - {t: 20.8, enable: true, load: carried, radius: 0.15}   # guiding resumes from where the end effector is: both lift
+  - {t: 23.4, radius: 1.3}                   # lifted; R grows (2.3 s at 0.5 m/s) ...
+  - {t: 26.1, mode: carry}                   # ... before the sphere goes back to his wrist, 0.9 m from the gripper
+  - {t: 35.6, mode: place}                   # at the place table
+  - {t: 35.8, radius: 0.15}
+  - {t: 41.0, enable: false, load: placed}   # placed: the robot holds, he lets go and steps back
