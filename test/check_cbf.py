@@ -25,10 +25,12 @@ once (no snapshots) in a roslaunch of its own on a loopback port, and asserts on
     then base 0.008 m (at most 0.006 m/s) and arm 0.67 rad; min safety h 0.059 m (0.009-0.063 m in the runs while
     the script was tuned; -0.03 m when the guided gripper ended 0.48 m from his body and his turn into the carry
     swung his shells into it: the robot at rest cannot back away faster than its acceleration limits);
-  - the pick reached the load: where the end effector was when the load was taken (the script's `load: carried`) is
-    within GRIP_TOLERANCE of the grip point on the cell's load (summary.json gripper_at_pick). Session 29: 0.115 and
-    0.116 m in two runs (0.078 m across, 0.084 m above the top face), 0.58 m short before the approach was changed.
-    Where the gripper ends at the place is reported (gripper_at_place), not asserted: 0.92 m short of the target.
+  - the pick reached the load and the place put it on its stand: where the end effector was when the load was taken
+    (the script's `load: carried`) is within GRIP_TOLERANCE of the grip point on the cell's load (summary.json
+    gripper_at_pick), and where it was when the load was placed (`load: placed`) within GRIP_TOLERANCE of the same
+    point on the load lying on the cell's place target (gripper_at_place). Session 29: pick 0.115 and 0.116 m in two
+    runs, 0.58 m short before the approach was changed; the place 0.92 m short. Session 30 (the stand where his walk
+    leaves the load, see cells/mobile_cbf.yaml): pick 0.080-0.086 m and place 0.047-0.065 m in three runs.
 
 Parameters (private): ~launch, ~runner (rossini_bringup/scripts/launch_runner.py), ~out, ~real_time_factor, ~duration (sim s),
 ~timeout (wall s), ~port.
@@ -57,8 +59,8 @@ MAX_ARM_TRAVEL = 0.25   # [rad] the fastest arm joint in the base-only phases
 MAX_BASE_SPEED = 0.02   # [m/s] in the arm-only phases
 MAX_BASE_TRAVEL = 0.05  # [m] in the arm-only phases
 MIN_ARM_TRAVEL = 0.3    # [rad] the fastest arm joint in the arm-only phases: the operator did guide it
-# [m] gripper to the load's grip point when the load is taken: the last R of the guide (0.05 m) plus his open-loop lead
-# (the scripted hand does not see the gripper; 0.115 m measured)
+# [m] gripper to the load's grip point when the load is taken or placed: the last R of the guide (0.05 m) plus his
+# open-loop lead (the scripted hand does not see the gripper)
 GRIP_TOLERANCE = 0.15
 
 
@@ -122,6 +124,9 @@ class CbfTransport(unittest.TestCase):
         self.assertIsNotNone(grip, "the command script never takes the load (load: carried)")
         rospy.loginfo("check_cbf: gripper at the pick %s, at the place %s", grip, s["gripper_at_place"])
         self.assertLessEqual(grip["distance"], GRIP_TOLERANCE, "the gripper did not reach the load: %s" % grip)
+        place = s["gripper_at_place"]
+        self.assertIsNotNone(place, "the command script never places the load (load: placed)")
+        self.assertLessEqual(place["distance"], GRIP_TOLERANCE, "the load was not placed on its target: %s" % place)
 
 
 if __name__ == "__main__":

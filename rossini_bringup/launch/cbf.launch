@@ -40,6 +40,10 @@
     <arg name="cell_file" value="$(arg cell_file)"/>
     <arg name="monitor" value="false"/>
     <arg name="scene" value="false"/>
+    <!-- The controller reacts every 2 ms (the cell's T_r) and takes the shells' velocities into (6.25): the shells
+         grow by speed x (latency + 2 ms), not by the 0.1 s reaction of a slower consumer. With 0.1 s, his first step
+         with the load grew them by 0.02 m into a link of the robot at rest (it cannot back away at once). -->
+    <arg name="shells_reaction_time" value="0.002"/>
   </include>
 
   <node pkg="nodelet" type="nodelet" name="cbf" args="load rossini_mobile/CbfNodelet sim_sensing_manager" output="screen">

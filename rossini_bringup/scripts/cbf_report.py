@@ -20,7 +20,7 @@ FIG_6_12 = ["a: the operator walks to the load, the base follows (w_m >> w_b)",
             "c: the controller is off while he takes his end of the load",
             "d: both lift",
             "e: the operator carries the load, the base follows",
-            "f: at the place table",
+            "f: at the place stand",
             "g: both place",
             "h: placed, he steps back (controller off)"]
 
@@ -62,7 +62,7 @@ def main():
     off = [p for p in s["phases"] if not p["enabled"]]
     lines = ["# Collaborative transport with the CBF-QP controller (thesis section 6.2.5)", "",
              "A UR10e on a differential-drive MiR100 (`mir100_ur10e`) follows and helps a simulated operator who walks "
-             "to a load, guides the pick, lifts, carries it to the place table and places it. The robot is driven only "
+             "to a load, guides the pick, lifts, carries it to the place stand and places it. The robot is driven only "
              "by problem (6.34) (`rossini_mobile/CbfNodelet`, 500 Hz, OSQP); the operator's capsules come from the "
              "perception shells, the sphere of (6.22) is centred on his right wrist, R(t) and the phases come from "
              "`rossini_bringup/launch/cbf/commands.yaml` (the voice assistant and the experimenter of the thesis). The load is a "

@@ -10,8 +10,12 @@
 # below are the NOMINAL q_des waypoints of the transport, not a hard-coded motion.
 # Fig. 6.11/6.12 are not in the text, so the following is ASSUMED:
 #   - floor 9 x 7 m. The robot starts at the origin and the operator starts near it, both far from the load.
-#   - the load is a 1.0 x 0.3 x 0.15 m box on a 0.7 m pick table at (3.0, 2.0). It goes to a place table at
-#     (5.5, -2.0). The robot grips one end (0.15 m from it) and the operator holds the other end.
+#   - the load is a 1.0 x 0.3 x 0.15 m box on a 0.7 m pick table at (3.0, 2.0). It goes to a 0.7 x 0.5 m place stand
+#     at (5.41, -1.29), turned -0.52 rad (-30 deg) along the gripper-to-operator line where his walk
+#     (rossini_bringup/launch/cbf/human_transport.yaml) leaves the load: the robot trails him in line, so the load
+#     arrives along his path (laid out from the runs of session 30). The robot grips one end (0.15 m from it) and the
+#     operator holds the other end. The load overhangs the stand 0.35 m at the robot's end: the gripper works 0.45 m
+#     from the base's centre, less than a full table's depth, and the stand keeps 0.14 m from the base's corner.
 #   - the arm mount comes from urdf/mir100_ur10e.urdf (arm_base_link 0.352 m up; shoulder_pan = 0 = platform forward).
 #     Gripper TCP 0.15 m beyond tool0, pointing down.
 #   - tracking: 8 OptiTrack Prime^x at 240 Hz in the thesis (robot link at 500 Hz). Here the RS4 uses six depth cameras.
@@ -37,7 +41,7 @@ robots:
 
 static_geometry:
   - {id: pick_table, type: box, size: [1.2, 0.6, 0.7], pose: {xyz: [3.0, 2.0, 0.35], rpy: [0, 0, 0]}}
-  - {id: place_table, type: box, size: [1.2, 0.6, 0.7], pose: {xyz: [5.5, -2.0, 0.35], rpy: [0, 0, 0]}}
+  - {id: place_table, type: box, size: [0.7, 0.5, 0.7], pose: {xyz: [5.41, -1.29, 0.35], rpy: [0, 0, -0.52]}}
 
 areas:   # (assumed)
   - {id: 1, name: "pick station", access: shared, min: [1.8, 0.6, 0.0], max: [4.2, 2.6, 2.0]}
@@ -54,7 +58,7 @@ cameras:   # ASSUMED placement, 2.9 m high along the two long walls
 
 objects:
   - {id: load, type: box, size: [1.0, 0.3, 0.15], pose: {xyz: [3.0, 1.85, 0.775], rpy: [0, 0, 0]}, area: 1}
-  - {id: load_place_target, type: box, size: [1.0, 0.3, 0.005], pose: {xyz: [5.5, -1.85, 0.7025], rpy: [0, 0, 0]}, area: 2}
+  - {id: load_place_target, type: box, size: [1.0, 0.3, 0.005], pose: {xyz: [5.25, -1.16, 0.7025], rpy: [0, 0, -0.52]}, area: 2}
 
 tasks:   # the phases of Fig. 6.12
   - task: 1   # approach and pick the load together (Fig. 6.12a-b), then lift it (Fig. 6.12c-d)
@@ -71,8 +75,8 @@ tasks:   # the phases of Fig. 6.12
     area: 2
     goals:   # underway, load lifted | at the place table, pre-place | place | release and retreat | fold
       - [4.000, 0.000, -0.900, -0.289, -1.667, 1.264, -1.168, -1.571, 0.000]
-      - [5.150, -1.200, -1.571, -0.288, -1.667, 1.264, -1.168, -1.571, 0.000]
-      - [5.150, -1.200, -1.571, -0.288, -1.740, 1.810, -1.641, -1.571, 0.000]
-      - [5.150, -1.200, -1.571, -0.288, -1.696, 1.383, -1.258, -1.571, 0.000]
-      - [5.150, -1.200, -1.571, 0.000, -2.200, 2.200, -1.570, -1.570, 0.000]
+      - [4.430, -0.950, -0.990, -0.288, -1.667, 1.264, -1.168, -1.571, 0.000]
+      - [4.430, -0.950, -0.990, -0.288, -1.740, 1.810, -1.641, -1.571, 0.000]
+      - [4.430, -0.950, -0.990, -0.288, -1.696, 1.383, -1.258, -1.571, 0.000]
+      - [4.430, -0.950, -0.990, 0.000, -2.200, 2.200, -1.570, -1.570, 0.000]
     human_location: [5.9, -1.3, 0.0]

@@ -47,13 +47,15 @@ ENABLE_SERVICE = "/mobile/cbf_enable"
 JOINTS_TOPIC = "/joint_states"
 MARKER_TOPIC = "/snapshot/cbf_markers"
 CENTRES = {"follow_joint": CbfMode.CENTRE_FOLLOW_JOINT, "end_effector": CbfMode.CENTRE_END_EFFECTOR}
-COMMAND_KEYS = {"t", "enable", "radius", "mode", "load"}
+COMMAND_KEYS = {"t", "enable", "radius", "ramp", "mode", "load"}
 LOAD_STATES = {"at_pick", "carried", "placed"}
 
 
 def load_script(path):
     """The command script: {modes: {name: {centre, base_weight, arm_weight, orientation}}, commands: [{t, enable?, radius?,
-    mode?, load?}]} in rising t. Raises ValueError naming the file and the entry."""
+    ramp?, mode?, load?}]} in rising t; `ramp` [s] (with radius) moves the published R linearly from the last one to the
+    new one over that time (a gentle "closer"), else R jumps (the controller's radius_rate_limit still bounds dR/dt).
+    Raises ValueError naming the file and the entry."""
     with open(path) as f:
         doc = yaml.safe_load(f)
     if not isinstance(doc, dict) or set(doc) - {"modes", "commands", "load"}:
@@ -79,6 +81,8 @@ def load_script(path):
             raise ValueError("%s.mode: '%s' is not in modes" % (where, c["mode"]))
         if "radius" in c and not float(c["radius"]) > 0:
             raise ValueError("%s.radius: must be > 0 m" % where)
+        if "ramp" in c and ("radius" not in c or not float(c["ramp"]) > 0):
+            raise ValueError("%s.ramp: needs a radius and must be > 0 s" % where)
         if "load" in c and c["load"] not in LOAD_STATES:
             raise ValueError("%s.load: '%s' is not one of %s" % (where, c["load"], sorted(LOAD_STATES)))
         commands.append(c)
@@ -429,12 +433,17 @@ def main():
     rospy.loginfo("cbf_transport: %d commands over %.0f s sim time, out %s", len(commands), duration, out)
     pending = list(commands)
     next_marker, next_progress = 0.0, 5.0
+    radius, ramp = None, None   # the last published R; (t0, t1, R0, R1) of a ramp under way
     while not rospy.is_shutdown() and rospy.Time.now().to_sec() < duration:
         now = rospy.Time.now().to_sec()
         while pending and float(pending[0]["t"]) <= now:
             c = pending.pop(0)
             if "radius" in c:
-                radius_pub.publish(Float64(float(c["radius"])))
+                if "ramp" in c and radius is not None:
+                    ramp = (now, now + float(c["ramp"]), radius, float(c["radius"]))
+                else:
+                    ramp, radius = None, float(c["radius"])
+                    radius_pub.publish(Float64(radius))
             if "mode" in c:
                 m = modes[c["mode"]]
                 mode_pub.publish(CbfMode(name=c["mode"], centre=CENTRES[m["centre"]], base_weight=float(m["base_weight"]),
@@ -444,6 +453,12 @@ def main():
             if "load" in c:
                 markers.state = c["load"]
             rospy.loginfo("cbf_transport: t %.2f s: %s", now, ", ".join("%s %s" % (k, v) for k, v in c.items() if k != "t"))
+        if ramp is not None:
+            t0, t1, r0, r1 = ramp
+            radius = r1 if now >= t1 else r0 + (r1 - r0) * (now - t0) / (t1 - t0)
+            radius_pub.publish(Float64(radius))
+            if now >= t1:
+                ramp = None
         if now >= next_marker:
             with rec.lock:
                 last = rec.last_state

@@ -19,9 +19,14 @@ segments:
   - {type: stand, duration: 1.5, arms: hold}
   - {type: reach, wrist: r, point: [3.5, 1.8, 1.05], speed: 0.1}     # both lift (6.12d)
   - {type: stand, duration: 4.0, arms: hold}                   # R grows, the sphere goes back to his wrist
-  - {type: walk_to, point: [3.9, 1.25], speed: 0.3, arms: hold}      # carry: he steps off the table away from the robot ...
-  - {type: walk_to, point: [5.95, -1.25], speed: 0.5, arms: hold}     # ... to the place table, the base follows (6.12e-f)
+  - {type: walk_to, point: [3.68, 1.4], speed: 0.15, arms: hold, turn_rate: 1.0}   # carry: he steps off the table away
+                                                               # from the robot, slowly, turning at 1 rad/s with the load
+                                                               # (at 0.3 m/s and 4 rad/s his shells grew up to 0.047 m
+                                                               # into a link of the robot at rest) ...
+  - {type: walk_to, point: [5.95, -1.25], speed: 0.5, arms: hold, turn_rate: 1.0}  # ... to the place table, the base
+                                                               # follows (6.12e-f)
   - {type: stand, duration: 2.0, arms: hold}
-  - {type: reach, wrist: r, point: [5.9, -1.65, 0.80], speed: 0.1}    # both place (6.12g)
+  - {type: reach, wrist: r, point: [5.9, -1.65, 0.92], speed: 0.12}    # both place (6.12g): he lowers his end onto the
+                                                                      # stand (cells/mobile_cbf.yaml)
   - {type: stand, duration: 2.0, arms: hold}                   # placed: the controller goes off
   - {type: walk_to, point: [6.6, -0.4], speed: 0.6}            # he lets go and steps back (6.12h)

@@ -69,10 +69,11 @@ HumanSegment readSegment(const Field& f, std::size_t index, const HumanScriptCon
   switch (s.type) {
     case Type::WalkTo:
     case Type::Leave:
-      f.allowKeys({"type", "point", "speed", "arms"});
+      f.allowKeys({"type", "point", "speed", "arms", "turn_rate"});
       s.point = floorPoint(f["point"]);
       s.speed = f["speed"].positive();
       s.hold_arms = readHoldArms(f);
+      s.turn_rate = optionalPositive(f, "turn_rate", s.turn_rate);
       break;
     case Type::Reach: {
       f.allowKeys({"type", "wrist", "point", "speed"});

@@ -71,20 +71,20 @@ Vec3 HumanSimulator::clampToReach(const Arm& arm, const Vec3& wrist_local) const
   return wrist_local;
 }
 
-void HumanSimulator::turnToward(const Vec3& point, double dt) {
+void HumanSimulator::turnToward(const Vec3& point, double dt, double turn_rate) {
   const Vec3 delta = point - position_;
   if (std::hypot(delta.x(), delta.y()) < 1e-6) return;
   const double error = wrapAngle(std::atan2(delta.y(), delta.x()) - yaw_);
-  const double max_turn = kTurnRate * dt;
+  const double max_turn = turn_rate * dt;
   yaw_ = wrapAngle(yaw_ + std::clamp(error, -max_turn, max_turn));
 }
 
-bool HumanSimulator::walkToward(const Vec3& goal, double speed, double stop_distance, double dt) {
+bool HumanSimulator::walkToward(const Vec3& goal, double speed, double stop_distance, double dt, double turn_rate) {
   const Vec3 target(goal.x(), goal.y(), 0.0);
   const Vec3 delta = target - position_;
   const double distance = delta.norm();
   const double remaining = distance - stop_distance;
-  turnToward(target, dt);
+  turnToward(target, dt, turn_rate);
   if (remaining <= 1e-9) return true;
   const double advance = std::min(speed * dt, remaining);
   position_ += delta * (advance / distance);
@@ -147,7 +147,7 @@ void HumanSimulator::step(double dt, const LinkLookup& links) {
         relaxWrist(left, dt);
         relaxWrist(right, dt);
       }
-      if (walkToward(seg.point, seg.speed, 0.0, dt)) finishSegment();
+      if (walkToward(seg.point, seg.speed, 0.0, dt, seg.turn_rate)) finishSegment();
       break;
     case Type::Reach: {
       Arm& active = seg.wrist == 'l' ? left : right;

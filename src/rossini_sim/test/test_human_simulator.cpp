@@ -216,6 +216,34 @@ TEST(HumanSimulator, HeldArmsKeepTheWristOnTheBodyWhileStandingAndWalking) {
   EXPECT_THROW(HumanScript::load(bad, context()), rossini_core::DescriptionError);
 }
 
+TEST(HumanSimulator, TurnRateBoundsHowFastAWalkTurnsTheBody) {
+  // A quarter turn to the left: at the default 4 rad/s it is done in 0.39 s; with turn_rate 1 it takes 1.57 s, while
+  // the walk still goes straight to its point (he side-steps while he turns, e.g. with a load in his hands).
+  const std::string path = writeScript("turn_rate",
+                                       "start: {position: [0.0, 0.0], yaw: 0.0}\nsegments:\n"
+                                       "  - {type: walk_to, point: [0.0, 2.0], speed: 0.5, turn_rate: 1.0}\n"
+                                       "  - {type: walk_to, point: [2.0, 2.0], speed: 0.5}\n");
+  HumanSimulator sim(humanModel(), HumanScript::load(path, context()), context().areas);
+  double max_rate = 0.0, previous = sim.yaw();
+  const double dt = 1.0 / 240.0;
+  while (sim.time() < 1.0 - 1e-9) {
+    sim.step(dt, kNoLinks);
+    max_rate = std::max(max_rate, std::abs(sim.yaw() - previous) / dt);
+    previous = sim.yaw();
+  }
+  EXPECT_NEAR(sim.yaw(), 1.0, 1e-6) << "turned at other than 1 rad/s";
+  EXPECT_LE(max_rate, 1.0 + 1e-6);
+  EXPECT_NEAR(sim.position().x(), 0.0, 1e-9) << "the walk left its straight line while turning";
+  EXPECT_NEAR(sim.position().y(), 0.5, 1e-6);
+  while (sim.segmentIndex() < 1) sim.step(dt, kNoLinks);
+  const double start = sim.time();
+  while (sim.yaw() > 1e-6 && sim.time() < start + 1.0) sim.step(dt, kNoLinks);
+  EXPECT_NEAR(sim.time() - start, (M_PI / 2.0) / HumanSimulator::kTurnRate, 2.0 * dt)
+      << "the next segment should turn at the default rate";
+  expectError("bad_turn_rate", std::string(kHeader) + "  - {type: walk_to, point: [1, 0], speed: 1, turn_rate: 0}\n",
+              "segments[1].turn_rate", "must be > 0");
+}
+
 TEST(HumanSimulator, ApproachStopsAtTheStopDistanceAndTouchReachesTheLink) {
   const Vec3 link(0.3, 0.0, 1.2);
   const HumanSimulator::LinkLookup links = [&](const std::string& name) {

@@ -17,6 +17,8 @@
 
 namespace rossini_sim {
 
+inline constexpr double kDefaultTurnRate = 4.0;  ///< [rad/s] how fast a walking human turns toward where he goes
+
 /// What a script may refer to: the cell's areas and the robot link frames ("<robot>/<link>").
 struct HumanScriptContext {
   std::map<std::string, rossini_core::Aabb> areas;  ///< area id -> box in `world`
@@ -46,15 +48,16 @@ struct HumanSegment {
   Type type = Type::Stand;
   std::size_t index = 0;  ///< position in the script (for messages)
   rossini_core::Vec3 point =
-      rossini_core::Vec3::Zero();  ///< [m] walk_to, hinder, leave: floor point (z = 0); reach: wrist target
-  double speed = 1.0;              ///< [m/s] walking speed, or wrist speed for reach and touch
-  double duration = 0.0;           ///< [s] work_at, stand, hinder (after arriving), touch (contact time)
-  char wrist = 'r';                ///< reach: 'l' or 'r'
-  std::string area;                ///< work_at: area id
-  WristMotion motion;              ///< work_at
-  std::string link;                ///< approach, touch: robot link frame "<robot>/<link>"
-  double stop_distance = 0.0;      ///< [m] approach: horizontal distance to the link at which the human stops
-  bool hold_arms = false;          ///< walk_to, leave, stand: the wrists keep their place on the body (carrying)
+      rossini_core::Vec3::Zero();       ///< [m] walk_to, hinder, leave: floor point (z = 0); reach: wrist target
+  double speed = 1.0;                   ///< [m/s] walking speed, or wrist speed for reach and touch
+  double duration = 0.0;                ///< [s] work_at, stand, hinder (after arriving), touch (contact time)
+  char wrist = 'r';                     ///< reach: 'l' or 'r'
+  std::string area;                     ///< work_at: area id
+  WristMotion motion;                   ///< work_at
+  std::string link;                     ///< approach, touch: robot link frame "<robot>/<link>"
+  double stop_distance = 0.0;           ///< [m] approach: horizontal distance to the link at which the human stops
+  bool hold_arms = false;               ///< walk_to, leave, stand: the wrists keep their place on the body (carrying)
+  double turn_rate = kDefaultTurnRate;  ///< [rad/s] walk_to, leave: how fast the body turns toward where it goes
 };
 
 /// Segments the human plays when the robot starts a given task (only with human_sim's ~follow_tasks, where the

@@ -27,8 +27,8 @@ class HumanSimulator {
   /// Returns the position of a robot link frame in `world`, or nullopt when it is not known (yet).
   using LinkLookup = std::function<std::optional<rossini_core::Vec3>(const std::string& link)>;
 
-  static constexpr double kTurnRate = 4.0;          ///< [rad/s] heading change while walking / facing
-  static constexpr double kFreeWristSpeed = 1.0;    ///< [m/s] wrist speed toward the hanging pose
+  static constexpr double kTurnRate = kDefaultTurnRate;  ///< [rad/s] heading change while walking / facing
+  static constexpr double kFreeWristSpeed = 1.0;         ///< [m/s] wrist speed toward the hanging pose
   static constexpr double kWorkHeight = 1.0;        ///< [m] height of the work point of work_at (clamped into the area)
   static constexpr double kWorkHalfSpacing = 0.12;  ///< [m] lateral offset of each wrist from the work point
   static constexpr double kTouchStandOff = 0.45;
@@ -73,8 +73,9 @@ class HumanSimulator {
 
   Eigen::Isometry3d bodyPose() const;
   /// Moves the body toward a floor point at `speed`; returns true once it is there.
-  bool walkToward(const rossini_core::Vec3& goal, double speed, double stop_distance, double dt);
-  void turnToward(const rossini_core::Vec3& point, double dt);
+  bool walkToward(const rossini_core::Vec3& goal, double speed, double stop_distance, double dt,
+                  double turn_rate = kTurnRate);
+  void turnToward(const rossini_core::Vec3& point, double dt, double turn_rate = kTurnRate);
   /// Moves a wrist toward a target in `world` (clamped into reach) at `speed`; true once there.
   bool moveWrist(Arm& arm, const rossini_core::Vec3& target_world, double speed, double dt);
   /// Moves a wrist toward its hanging pose.
