@@ -1,5 +1,7 @@
 #include <rossini_mobile/predictable_optimizer.h>
 
+#include <rossini_core/projection_qp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -60,7 +62,7 @@ struct TubeQpSolver::Impl {
   const TubeQp* problem = nullptr;
   std::vector<long> assign;  ///< per control point: the fixed entry, or -1 (free: its rows are dropped)
   TubeQpSolution best;
-  int solves = 0;
+  int solves = 0, fallbacks = 0;
   bool complete = true;
 
   static rossini_core::QpWorkspace::Pattern aPattern(std::size_t n, std::size_t max_iso, std::size_t points) {
@@ -122,7 +124,13 @@ struct TubeQpSolver::Impl {
       return;
     }
     load(*problem, assign);
-    const rossini_core::QpResult r = workspace.solve(P, q, A, l, u);
+    // The exact active-set projection first; OSQP when it gives up (see projection_qp.h), and to confirm an
+    // infeasible node, since a node dropped wrongly could lose the optimum.
+    rossini_core::QpResult r = rossini_core::solveProjectionQp(problem->target, A, l, u);
+    if (r.status != rossini_core::QpResult::Status::Solved) {
+      r = workspace.solve(P, q, A, l, u);
+      ++fallbacks;
+    }
     ++solves;
     if (!r.ok()) {
       if (r.status != rossini_core::QpResult::Status::Infeasible) complete = false;
@@ -193,6 +201,7 @@ TubeQpSolution TubeQpSolver::solve(const TubeQp& problem) {
   checkProblem(problem, s.n, s.max_iso, s.points);
   s.best = TubeQpSolution{};
   s.solves = 0;
+  s.fallbacks = 0;
   s.complete = true;
   s.problem = &problem;
   s.assign.assign(s.points, -1);
@@ -224,6 +233,7 @@ TubeQpSolution TubeQpSolver::solve(const TubeQp& problem) {
   s.branch();
   s.problem = nullptr;
   s.best.qp_solves = s.solves;
+  s.best.osqp_solves = s.fallbacks;
   s.best.complete = s.complete;
   if (!s.best.feasible)
     s.best.message = s.complete ? "no input keeps every control point in a cube with the ISO and velocity rows"

@@ -39,6 +39,7 @@ add_library(rossini_core
   src/atomic_file.cpp
   src/linear_program.cpp
   src/quadratic_program.cpp
+  src/projection_qp.cpp
 )
 target_include_directories(rossini_core PUBLIC include)
 # The external include directories reach other packages through catkin_package(DEPENDS ...).

@@ -18,9 +18,12 @@
 /// whose QP solution already lies in some cube of every free control point is feasible, so it is a candidate optimum;
 /// otherwise it branches on one free point over its cubes; a node whose bound is not below the best candidate is
 /// pruned. The first candidate is u = 0 when it is admissible (every point inside a cube's rows now, the box allowing a
-/// stop). The QPs are solved with OSQP (warm started in one workspace), so the result is the optimum up to OSQP's
-/// tolerances (eps_abs, eps_rel; polished): test_predictable_optimizer compares it with the enumeration of every
-/// cube combination. What is not (6.10) as printed:
+/// stop). Every node's QP is a projection of the target onto a polytope, solved exactly (up to rounding, its KKT
+/// conditions checked) by rossini_core::solveProjectionQp; OSQP (warm started in one workspace, polished, to its
+/// tolerances eps_abs, eps_rel) solves the nodes that method gives up on or calls infeasible, so no node is dropped on
+/// the active-set method's word alone. test_predictable_optimizer compares the result with the enumeration of every
+/// cube combination. (With OSQP alone, nodes whose optimum is a degenerate vertex ran to its iteration limit and were
+/// lost: docs/benchmarks.md, "Predictable planner's Optimizer".) What is not (6.10) as printed:
 ///   - a control point's binaries range over the cubes that hold it now, not over its whole tube: it moves from cube
 ///     to cube through their overlap (section 6.1.3 builds the tubes with overlap for this). With the horizon below
 ///     this is what keeps the point inside: x in cube C and x + h J u in C give x + dt J u in C (C is convex).
@@ -83,6 +86,7 @@ struct TubeQpSolution {
   std::vector<std::size_t> choice;  ///< per control point: the entry of its disjunction that holds u
   double cost = 0.0;                ///< || target - u ||^2
   int qp_solves = 0;
+  int osqp_solves = 0;   ///< of qp_solves, those OSQP solved (the active-set method gave up or found no solution)
   bool complete = true;  ///< false: the QP budget ran out (the result is the best found, or none)
   std::string message;   ///< why it is infeasible
 };

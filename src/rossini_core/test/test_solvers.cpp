@@ -1,10 +1,12 @@
 #include "rossini_core/linear_program.h"
+#include "rossini_core/projection_qp.h"
 #include "rossini_core/quadratic_program.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <random>
 #include <string>
@@ -183,4 +185,120 @@ TEST(QpWorkspace, RefusesValuesOutsideThePatternAndRecoversAfterInfeasibility) {
   const auto again = workspace.solve(p.P, p.q, p.A, p.l, p.u);
   ASSERT_TRUE(again.ok()) << again.message;
   EXPECT_LT(kktResidual(p, again.x, again.y), 1e-4);
+}
+
+namespace {
+
+/// A projection problem min |x - t|^2, l <= A x <= u around a feasible point x0; with `degenerate`, many rows pass
+/// through x0 with a bound there (a point on the faces of its cubes, an ISO row at 0: the predictable planner's nodes).
+struct Projection {
+  Eigen::VectorXd target, x0;
+  Eigen::MatrixXd A;
+  Eigen::VectorXd l, u;
+};
+
+Projection randomProjection(std::mt19937& rng, bool degenerate) {
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  std::uniform_int_distribution<int> N(2, 12), M(1, 30);
+  Projection p;
+  const int n = N(rng), m = M(rng);
+  p.x0 = Eigen::VectorXd::NullaryExpr(n, [&]() { return 0.1 * U(rng); });
+  p.target = Eigen::VectorXd::NullaryExpr(n, [&]() { return 2.0 * U(rng); });
+  p.A = Eigen::MatrixXd::NullaryExpr(m, n, [&]() { return U(rng); });
+  for (int i = 0; i < m; ++i) p.A.row(i) *= std::pow(10.0, -3.0 * (U(rng) + 1.0) / 2.0);  // norms 1e-3 .. 1
+  if (degenerate && m > 3) p.A.row(m - 1) = p.A.row(0) + p.A.row(1);                      // a dependent row
+  const Eigen::VectorXd ax = p.A * p.x0;
+  p.l.resize(m);
+  p.u.resize(m);
+  const double inf = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < m; ++i) {
+    const double w = std::abs(U(rng)) * p.A.row(i).norm();
+    const int kind = static_cast<int>((U(rng) + 1.0) * 2.0);  // 0..3
+    const bool tight = degenerate && U(rng) > -0.2;
+    p.l(i) = kind == 0 ? -inf : ax(i) - (tight ? 0.0 : w);
+    p.u(i) = kind == 1 ? inf : ax(i) + (tight && kind != 2 ? 0.0 : w);
+    if (p.l(i) > p.u(i)) std::swap(p.l(i), p.u(i));
+  }
+  return p;
+}
+
+double maxViolation(const Projection& p, const Eigen::VectorXd& x) {
+  const Eigen::VectorXd ax = p.A * x;
+  double v = 0.0;
+  for (Eigen::Index i = 0; i < ax.size(); ++i) v = std::max({v, p.l(i) - ax(i), ax(i) - p.u(i)});
+  return v;
+}
+
+}  // namespace
+
+TEST(ProjectionQp, MatchesOsqpAndSatisfiesKktOnRandomAndDegenerateProblems) {
+  std::mt19937 rng(2026);
+  rossini_core::QpSettings tight;
+  tight.eps_abs = tight.eps_rel = 1e-9;
+  tight.max_iterations = 200000;
+  int osqp_slower = 0, osqp_failed = 0;
+  for (int k = 0; k < 400; ++k) {
+    const Projection p = randomProjection(rng, k % 2 == 1);
+    const Eigen::Index n = p.target.size();
+    const auto exact = rossini_core::solveProjectionQp(p.target, p.A, p.l, p.u);
+    ASSERT_EQ(exact.status, rossini_core::QpResult::Status::Solved) << k << ": " << exact.message;
+    EXPECT_LE(maxViolation(p, exact.x), 1e-9) << k;
+    // KKT with OSQP's sign convention, checked here independently of the solver's own check
+    const Eigen::VectorXd grad = 2.0 * (exact.x - p.target) + p.A.transpose() * exact.y;
+    EXPECT_LT(grad.cwiseAbs().maxCoeff(), 1e-7) << k;
+    const Eigen::VectorXd ax = p.A * exact.x;
+    for (Eigen::Index i = 0; i < ax.size(); ++i) {
+      if (exact.y(i) < -1e-12) {
+        EXPECT_NEAR(ax(i), p.l(i), 1e-8) << k << " row " << i;
+      }
+      if (exact.y(i) > 1e-12) {
+        EXPECT_NEAR(ax(i), p.u(i), 1e-8) << k << " row " << i;
+      }
+    }
+    EXPECT_NEAR(exact.objective, (exact.x - p.target).squaredNorm(), 1e-12);
+    const auto osqp = rossini_core::solveQuadraticProgram(2.0 * Eigen::MatrixXd::Identity(n, n), -2.0 * p.target, p.A,
+                                                          p.l, p.u, tight);
+    // x0 is feasible, so the projection is no farther from the target (the KKT conditions above prove optimality).
+    EXPECT_LE(exact.objective, (p.x0 - p.target).squaredNorm() + 1e-12) << k;
+    if (!osqp.ok()) {  // on degenerate vertices OSQP may stop at its limit or call a feasible problem infeasible
+      ++osqp_failed;
+      continue;
+    }
+    // The projection is unique: OSQP's answer is the same point within its tolerance, and no better.
+    EXPECT_LT((exact.x - osqp.x).norm(), 1e-4) << k;
+    EXPECT_LE(exact.objective, (osqp.x - p.target).squaredNorm() + 1e-6) << k;
+    osqp_slower += osqp.iterations > 1000;
+  }
+  EXPECT_LT(osqp_failed, 40) << "the comparison with OSQP ran on too few problems";
+  std::printf("[          ] 400 projections: OSQP (eps 1e-9) failed on %d, above 1000 iterations on %d\n", osqp_failed,
+              osqp_slower);
+}
+
+TEST(ProjectionQp, ReportsInfeasibilityAndRefusesBadInput) {
+  const double inf = std::numeric_limits<double>::infinity();
+  Eigen::MatrixXd A(3, 2);
+  A << 1, 0, 0, 1, 1, 1;
+  Eigen::VectorXd l(3), u(3);
+  l << 0.0, 0.0, 3.0;  // x >= 0, y >= 0, x + y in [3, inf) and x, y <= 1: x + y <= 2
+  u << 1.0, 1.0, inf;
+  const Eigen::Vector2d t(0.5, 0.5);
+  EXPECT_EQ(rossini_core::solveProjectionQp(t, A, l, u).status, rossini_core::QpResult::Status::Infeasible);
+  l(2) = 1.5;  // feasible now: the projection of (0.5, 0.5) onto x + y >= 1.5 is (0.75, 0.75)
+  const auto r = rossini_core::solveProjectionQp(t, A, l, u);
+  ASSERT_EQ(r.status, rossini_core::QpResult::Status::Solved) << r.message;
+  EXPECT_NEAR(r.x(0), 0.75, 1e-12);
+  EXPECT_NEAR(r.x(1), 0.75, 1e-12);
+  EXPECT_NEAR(r.y(2), -2.0 * 0.25, 1e-12);  // 2 (x - t) = -A^T y: y = -0.5 on the lower bound of row 2
+
+  Eigen::MatrixXd Z = Eigen::MatrixXd::Zero(1, 2);
+  EXPECT_EQ(rossini_core::solveProjectionQp(t, Z, Eigen::VectorXd::Constant(1, 0.1), Eigen::VectorXd::Constant(1, 1.0))
+                .status,
+            rossini_core::QpResult::Status::Infeasible);
+  EXPECT_THROW(rossini_core::solveProjectionQp(Eigen::Vector3d::Zero(), A, l, u), std::invalid_argument);
+  Eigen::VectorXd bad = l;
+  bad(0) = std::nan("");
+  EXPECT_THROW(rossini_core::solveProjectionQp(t, A, bad, u), std::invalid_argument);
+  bad = u;
+  bad(1) = -1.0;  // below its lower bound 0
+  EXPECT_THROW(rossini_core::solveProjectionQp(t, A, l, bad), std::invalid_argument);
 }
