@@ -1,5 +1,7 @@
 #include "rossini_mobile/cbf_controller.h"
 
+#include "rossini_core/projection_qp.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -7,6 +9,28 @@
 
 namespace rossini_mobile {
 namespace {
+
+/// (6.34) solved exactly where OSQP ran out of iterations (a degenerate vertex): with the diagonal weights w,
+/// y = sqrt(w) x turns it into a projection, which rossini_core::solveProjectionQp solves by an active-set method.
+/// Returns the result in x, with OSQP's multipliers and objective for P = diag(w), q; or that method's failure (or
+/// OSQP's result when a weight is 0).
+rossini_core::QpResult solveExactly(const CbfController::Problem& p, const Eigen::VectorXd& w,
+                                    const rossini_core::QpResult& osqp) {
+  if (!((w.array() > 0.0).all() && w.allFinite())) return osqp;  // a zero weight: no projection form
+  const Eigen::VectorXd root = w.cwiseSqrt();
+  const Eigen::VectorXd target = (-p.q.cwiseQuotient(w)).cwiseProduct(root);
+  const Eigen::MatrixXd A = p.A * root.cwiseInverse().asDiagonal();
+  rossini_core::QpResult r = rossini_core::solveProjectionQp(target, A, p.l, p.u);
+  if (r.status != rossini_core::QpResult::Status::Solved) {
+    r.message = "OSQP at its iteration limit, and " + r.message;
+    if (r.status == rossini_core::QpResult::Status::Error) r.status = rossini_core::QpResult::Status::MaxIterations;
+    return r;
+  }
+  r.x = r.x.cwiseQuotient(root);
+  r.y *= 0.5;  // 2 (y - t) + A'^T y' = 0 is W x + q + A^T (y' / 2) = 0
+  r.objective = 0.5 * r.x.dot(w.cwiseProduct(r.x)) + p.q.dot(r.x);
+  return r;
+}
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
@@ -47,6 +71,7 @@ void CbfOptions::validate() const {
   if (!(min_manipulability >= 0.0) || !std::isfinite(min_manipulability))
     throw std::invalid_argument("CBF option min_manipulability must be >= 0 and finite");
   if (!tcp.allFinite()) throw std::invalid_argument("CBF option tcp must be finite");
+  if (task_qp_max_iterations < 1) throw std::invalid_argument("CBF option task_qp_max_iterations must be >= 1");
 }
 
 CbfController::CbfController(const rossini_core::RobotModel& model, CbfOptions options)
@@ -102,8 +127,9 @@ CbfController::CbfController(const rossini_core::RobotModel& model, CbfOptions o
   settings.eps_abs = 1e-6;
   settings.eps_rel = 1e-6;
   settings.max_iterations = 4000;
-  qp_ = std::make_unique<rossini_core::QpWorkspace>(p_task, a_task, settings);
   safety_qp_ = std::make_unique<rossini_core::QpWorkspace>(p_safety, a_safety, settings);
+  settings.max_iterations = options_.task_qp_max_iterations;
+  qp_ = std::make_unique<rossini_core::QpWorkspace>(p_task, a_task, settings);
 }
 
 CbfController::~CbfController() = default;
@@ -388,6 +414,7 @@ CbfOutput CbfController::step(const CbfInputs& in) {
 
   solution_ = qp_->solve(p.P, p.q, p.A, p.l, p.u);
   out.iterations += solution_.iterations;
+  if (solution_.status == rossini_core::QpResult::Status::MaxIterations) solution_ = solveExactly(p, w, solution_);
   if (!solution_.ok()) {
     const std::string error = std::string("the QP (6.34) was not solved: ") + rossini_core::toString(solution_.status) +
                               " (" + solution_.message + ")";

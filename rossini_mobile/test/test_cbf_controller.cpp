@@ -159,6 +159,43 @@ TEST(CbfController, SolutionsSatisfyTheKktConditionsOfProblem634) {
   std::printf("worst KKT residual over 300 random states: %.2e\n", worst);
 }
 
+// Where OSQP stops at its iteration limit (here after 1 iteration, in every cycle), the task QP is solved exactly by
+// the active-set projection: its solution satisfies the same KKT conditions, tighter, and the command is OSQP's
+// optimum (the same controller with the default limit on the same states, within OSQP's tolerance).
+TEST(CbfController, ATaskQpAtOsqpsIterationLimitIsSolvedExactly) {
+  std::mt19937 rng(9);
+  CbfOptions one_iteration;
+  one_iteration.task_qp_max_iterations = 1;
+  CbfController exact(mobileModel(), one_iteration), osqp(mobileModel(), {});
+  double worst = 0.0, worst_difference = 0.0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const CbfInputs in = randomInputs(rng, exact);
+    const CbfOutput out = exact.step(in);
+    ASSERT_TRUE(out.ok) << trial << ": " << out.error;
+    const CbfController::Problem& p = exact.lastProblem();
+    const Eigen::VectorXd& z = exact.lastSolution().x;
+    const Eigen::VectorXd& y = exact.lastSolution().y;
+    const double scale = 1.0 + p.q.cwiseAbs().maxCoeff();
+    double r = (p.P * z + p.q + p.A.transpose() * y).cwiseAbs().maxCoeff() / scale;
+    const Eigen::VectorXd az = p.A * z;
+    for (Eigen::Index i = 0; i < az.size(); ++i) {
+      r = std::max({r, p.l(i) - az(i), az(i) - p.u(i)});
+      if (y(i) < -1e-9) r = std::max(r, std::min(1.0, std::abs(y(i))) * std::abs(az(i) - p.l(i)));
+      if (y(i) > 1e-9) r = std::max(r, std::min(1.0, std::abs(y(i))) * std::abs(az(i) - p.u(i)));
+    }
+    worst = std::max(worst, r);
+    ASSERT_LT(r, 1e-7) << "trial " << trial;
+    const CbfOutput reference = osqp.step(in);
+    ASSERT_TRUE(reference.ok) << trial << ": " << reference.error;
+    worst_difference = std::max(worst_difference, (out.u - reference.u).cwiseAbs().maxCoeff());
+  }
+  EXPECT_LT(worst_difference, 1e-3);
+  std::printf(
+      "300 random states with OSQP stopped after 1 iteration: worst KKT residual %.2e, largest difference "
+      "from OSQP's command %.2e\n",
+      worst, worst_difference);
+}
+
 /// The operator walks away: the end effector is about to leave the sphere (h_Hf ~ 0.05 m), so the robot must move.
 CbfInputs operatorWalkingAway(double speed) {
   CbfInputs in;

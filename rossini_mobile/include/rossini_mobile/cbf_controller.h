@@ -52,6 +52,9 @@ struct CbfOptions {
   double base_weight = 1.0;          ///< [-] w_b of W = diag(w_b, w_m), on v and omega
   double arm_weight = 1.0;           ///< [-] w_m, on every arm joint (w_m >> w_b: the base moves, the arm waits)
   Vec3 tcp = Vec3::Zero();           ///< [m] the controlled end-effector point in the tip link's frame
+  /// OSQP's iteration limit for the task QP; where it is reached (a degenerate vertex), the QP is solved exactly by
+  /// rossini_core::solveProjectionQp instead (diagonal weights make it a projection).
+  int task_qp_max_iterations = 4000;
   /// Throws std::invalid_argument naming the first bad field.
   void validate() const;
 };
