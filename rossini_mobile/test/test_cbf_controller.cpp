@@ -126,6 +126,22 @@ TEST(CbfController, RowsAreTheTimeDerivativesOfTheBarrierFunctions) {
   }
 }
 
+/// The largest violation of the KKT conditions of the controller's last task QP at its solution z and multipliers y:
+/// stationarity (relative to |q|), primal feasibility, and complementarity on the rows whose multiplier exceeds
+/// `active`.
+double kktResidual(const CbfController& controller, double active) {
+  const CbfController::Problem& p = controller.lastProblem();
+  const Eigen::VectorXd &z = controller.lastSolution().x, &y = controller.lastSolution().y;
+  double r = (p.P * z + p.q + p.A.transpose() * y).cwiseAbs().maxCoeff() / (1.0 + p.q.cwiseAbs().maxCoeff());
+  const Eigen::VectorXd az = p.A * z;
+  for (Eigen::Index i = 0; i < az.size(); ++i) {
+    r = std::max({r, p.l(i) - az(i), az(i) - p.u(i)});
+    if (y(i) < -active) r = std::max(r, std::min(1.0, std::abs(y(i))) * std::abs(az(i) - p.l(i)));
+    if (y(i) > active) r = std::max(r, std::min(1.0, std::abs(y(i))) * std::abs(az(i) - p.u(i)));
+  }
+  return r;
+}
+
 // Checked independently of OSQP's status: the returned z and multipliers satisfy the KKT conditions of the
 // problem the controller built (stationarity, primal feasibility, complementarity), so z is its optimum.
 TEST(CbfController, SolutionsSatisfyTheKktConditionsOfProblem634) {
@@ -137,17 +153,7 @@ TEST(CbfController, SolutionsSatisfyTheKktConditionsOfProblem634) {
     const CbfOutput out = controller.step(in);
     ASSERT_TRUE(out.ok) << out.error;
     const CbfController::Problem& p = controller.lastProblem();
-    const Eigen::VectorXd& z = controller.lastSolution().x;
-    const Eigen::VectorXd& y = controller.lastSolution().y;
-    const Eigen::VectorXd grad = p.P * z + p.q + p.A.transpose() * y;
-    const double scale = 1.0 + p.q.cwiseAbs().maxCoeff();
-    double r = grad.cwiseAbs().maxCoeff() / scale;
-    const Eigen::VectorXd az = p.A * z;
-    for (Eigen::Index i = 0; i < az.size(); ++i) {
-      r = std::max({r, p.l(i) - az(i), az(i) - p.u(i)});
-      if (y(i) < -1e-6) r = std::max(r, std::min(1.0, std::abs(y(i))) * std::abs(az(i) - p.l(i)));
-      if (y(i) > 1e-6) r = std::max(r, std::min(1.0, std::abs(y(i))) * std::abs(az(i) - p.u(i)));
-    }
+    const double r = kktResidual(controller, 1e-6);
     worst = std::max(worst, r);
     ASSERT_LT(r, 1e-4) << "trial " << trial;
     // And the command is within the velocity and acceleration limits.
@@ -172,17 +178,7 @@ TEST(CbfController, ATaskQpAtOsqpsIterationLimitIsSolvedExactly) {
     const CbfInputs in = randomInputs(rng, exact);
     const CbfOutput out = exact.step(in);
     ASSERT_TRUE(out.ok) << trial << ": " << out.error;
-    const CbfController::Problem& p = exact.lastProblem();
-    const Eigen::VectorXd& z = exact.lastSolution().x;
-    const Eigen::VectorXd& y = exact.lastSolution().y;
-    const double scale = 1.0 + p.q.cwiseAbs().maxCoeff();
-    double r = (p.P * z + p.q + p.A.transpose() * y).cwiseAbs().maxCoeff() / scale;
-    const Eigen::VectorXd az = p.A * z;
-    for (Eigen::Index i = 0; i < az.size(); ++i) {
-      r = std::max({r, p.l(i) - az(i), az(i) - p.u(i)});
-      if (y(i) < -1e-9) r = std::max(r, std::min(1.0, std::abs(y(i))) * std::abs(az(i) - p.l(i)));
-      if (y(i) > 1e-9) r = std::max(r, std::min(1.0, std::abs(y(i))) * std::abs(az(i) - p.u(i)));
-    }
+    const double r = kktResidual(exact, 1e-9);
     worst = std::max(worst, r);
     ASSERT_LT(r, 1e-7) << "trial " << trial;
     const CbfOutput reference = osqp.step(in);
