@@ -76,6 +76,7 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_predictable_nodelet rossini_mobile_core ${rossini_sim_LIBRARIES} ${catkin_LIBRARIES})
   target_compile_definitions(test_predictable_nodelet PRIVATE ${MOBILE_TEST_DEFINITIONS})
   add_dependencies(test_predictable_nodelet rossini_mobile_nodelets ${catkin_EXPORTED_TARGETS})
+  add_rostest(test/predictable_nodelet_progress.test DEPENDENCIES test_predictable_nodelet)
 endif()
 
 # catkin_lint: the benchmarks and test helpers above are built with the tests and read the source tree

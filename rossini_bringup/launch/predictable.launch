@@ -16,6 +16,7 @@
   <arg name="obstacles" default="true" doc="false: the planners ignore obstacle_1 and obstacle_2 (the thesis removed them for Table 6.1)"/>
   <arg name="lambda_h" default="0.3" doc="[m] the largest cube edge: 0.3 confident, 0.05 unconfident"/>
   <arg name="duration" default="40.0" doc="[s] sim time after the goal at most (the driver exits at q_f; chapter 3 took up to 13 s here, 19.79 s in the thesis)"/>
+  <arg name="time_law" default="nominal" doc="nominal: q_des(t) on sim time (section 6.1.3 as printed) | progress: q_des waits while the robot is held (rossini_mobile::TimeLaw)"/>
   <arg name="real_time_factor" default="1.0"/>
   <arg name="out" default="$(env PWD)/out/predictable/run"/>
   <arg name="tracker_noise" default="0.0005" doc="[m] OptiTrack in the thesis"/>
@@ -47,6 +48,7 @@
     <param name="cell_file" value="$(arg cell_file)"/>
     <param name="robot" value="arm"/>
     <param name="lambda_h" value="$(arg lambda_h)"/>
+    <param name="time_law" value="$(arg time_law)"/>
     <param name="planner_seed" value="1"/>
     <param name="planner_time_limit" value="$(arg planner_time_limit)"/>
   </node>

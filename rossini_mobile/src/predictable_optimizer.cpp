@@ -511,4 +511,25 @@ PredictableInput nominalInput(const rossini_execution::TimedPath& trajectory, do
   return in;
 }
 
+TimeLaw timeLawFromString(const std::string& name) {
+  if (name == "nominal") return TimeLaw::Nominal;
+  if (name == "progress") return TimeLaw::Progress;
+  throw std::invalid_argument("unknown time law '" + name + "' (nominal or progress)");
+}
+
+void TrajectoryClock::record(const Eigen::VectorXd& qd_des, const Eigen::VectorXd& u) {
+  if (law_ == TimeLaw::Nominal) return;
+  if (qd_des.size() != u.size() || !qd_des.allFinite() || !u.allFinite()) {
+    rate_ = 0.0;
+    return;
+  }
+  const double nominal = qd_des.squaredNorm();
+  // Below 1e-12 (|qd_des| < 1 um/s) q_des is at rest (its start and end): nothing to wait for.
+  rate_ = nominal < 1e-12 ? 1.0 : std::clamp(u.dot(qd_des) / nominal, 0.0, 1.0);
+}
+
+void TrajectoryClock::advance(double dt) {
+  if (std::isfinite(dt) && dt > 0.0) tau_ += dt * rate_;
+}
+
 }  // namespace rossini_mobile

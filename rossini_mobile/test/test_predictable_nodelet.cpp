@@ -297,6 +297,7 @@ TEST_F(PredictableNodelet, StaleCapsulesStopItAndItResumes) {
   ASSERT_TRUE(c.state->ok) << c.state->error;
   // The capsules stop coming: within input_timeout (0.1 s) + a cycle the command is zero, the reason named.
   bool stale_seen = false;
+  double tau_stopped = -1.0;
   for (int k = 0; k < 150; ++k) {
     ASSERT_TRUE(c.cycle(false));
     if (k > 51) {
@@ -304,8 +305,13 @@ TEST_F(PredictableNodelet, StaleCapsulesStopItAndItResumes) {
       for (double v : c.state->command) ASSERT_EQ(v, 0.0) << "cycle " << k;
       stale_seen = stale_seen || c.state->error.find("stale") != std::string::npos;
     }
+    if (k == 53) tau_stopped = c.state->trajectory_time;
   }
   EXPECT_TRUE(stale_seen) << c.state->error;
+  // The trajectory's time argument over the 96 stopped cycles since: on sim time under the nominal law, held under
+  // the progress law (rossini_mobile::TimeLaw; predictable_nodelet_progress.test runs this case with it).
+  const std::string law = ros::param::param<std::string>("/predictable/time_law", "nominal");
+  EXPECT_NEAR(c.state->trajectory_time - tau_stopped, law == "progress" ? 0.0 : 96 * kPeriod, 1e-6) << law;
   for (int k = 0; k < 3 && !c.state->ok; ++k) ASSERT_TRUE(c.cycle());
   EXPECT_TRUE(c.state->ok) << "it did not resume on fresh capsules: " << c.state->error;
   for (int k = 0; k < 15000 && !c.state->finished; ++k) {

@@ -35,6 +35,8 @@ using rossini_mobile::PredictableInput;
 using rossini_mobile::PredictableOptimizer;
 using rossini_mobile::PredictableOptions;
 using rossini_mobile::PredictableOutput;
+using rossini_mobile::TimeLaw;
+using rossini_mobile::TrajectoryClock;
 using rossini_mobile::TubeQp;
 using rossini_mobile::TubeQpSolution;
 using rossini_mobile::TubeQpSolver;
@@ -375,16 +377,21 @@ std::pair<Vec3, Vec3> approachingOperator(double t) {
                                                                 0.0)};
 }
 
-Approach runApproach(double lambda_h, bool allow_stops = false) {
+Approach runApproach(double lambda_h, bool allow_stops = false, TimeLaw law = TimeLaw::Nominal) {
   const Scene& s = Scene::get();
   PredictableOptimizer opt = makeOptimizer(lambda_h);
   const double dt = opt.options().period;
   Approach r;
   Eigen::Vector2d held_from = Eigen::Vector2d::Zero();
+  TrajectoryClock clock(law);
+  clock.reset();
   for (double t = 0.0; t < 15.0; t += dt) {
+    if (t > 0.0) clock.advance(dt);
     const auto [where, velocity] = approachingOperator(t);
     const Eigen::VectorXd q_before = opt.virtualState();
-    const PredictableOutput out = opt.step(withHuman(s.reference(t), where, velocity));
+    const PredictableInput reference = s.reference(clock.time());
+    const PredictableOutput out = opt.step(withHuman(reference, where, velocity));
+    clock.record(reference.qd_des, out.stopped ? Eigen::VectorXd::Zero(reference.qd_des.size()) : out.u);
     if (r.arrival < 0.0)
       r.tool_path += (s.chain.tipPose(out.q_v).translation() - s.chain.tipPose(q_before).translation()).norm();
     if (out.stopped && allow_stops) {
@@ -523,6 +530,91 @@ TEST(PredictableOptimizer, AVanishingTubeIsHeldOnItsPathLikeChapter3) {
   for (std::size_t k = 1; k < vanishing.progress.size(); ++k)
     ASSERT_GT(vanishing.progress[k], vanishing.progress[k - 1] - 1e-3) << "it went back along its path at " << k * dt;
   EXPECT_GT(at(confident, 5.5), 0.9) << "the confident operator's robot should have gone past him";
+}
+
+// The progress time law (rossini_mobile::TimeLaw) on the same vanishing tube: q_des waits while the robot is held
+// and then resumes on the nominal time law, so after the operator left the robot goes on along its path at chapter
+// 3's pace, where under the nominal law (above) it lags, pulled by (6.11)'s PD terms toward the ended q_des. What
+// still does not reduce: the hold is farther along the path (the null space of the four control points, above), and
+// the last joints reach q_f through the PD terms once the path has ended.
+TEST(PredictableOptimizer, AVanishingTubeOnTheProgressTimeLawResumesAtChapter3sPace) {
+  const Approach progress = runApproach(0.02, true, TimeLaw::Progress), nominal = runApproach(0.02, true),
+                 chapter3 = runChapter3();
+  const double dt = PredictableOptions().period;
+  const auto at = [dt](const Approach& r, double t) {
+    return r.progress.at(static_cast<std::size_t>(std::lround(t / dt)));
+  };
+  const auto end_of_path = [dt](const Approach& r) {  // [s] the first cycle at 0.99 of the path
+    for (std::size_t k = 0; k < r.progress.size(); ++k)
+      if (r.progress[k] >= 0.99) return static_cast<double>(k) * dt;
+    return -1.0;
+  };
+  // The operator walks away 6-7 s; over 6.5-7.5 s every robot is on its way again (progress per second).
+  const auto pace = [&at](const Approach& r) { return at(r, 7.5) - at(r, 6.5); };
+  std::printf(
+      "lambda_h 0.02 m: held at %.3f / %.3f of the path (progress / nominal law), chapter 3 at %.3f; pace after he "
+      "left (6.5-7.5 s) %.3f / %.3f per s, chapter 3 %.3f; at 0.99 of the path after %.2f / %.2f s, chapter 3 "
+      "%.2f s; within 0.01 of q_f after %.2f / %.2f s, chapter 3 %.2f s; stopped cycles %zu / %zu\n",
+      at(progress, 5.5), at(nominal, 5.5), at(chapter3, 5.5), pace(progress), pace(nominal), pace(chapter3),
+      end_of_path(progress), end_of_path(nominal), end_of_path(chapter3), progress.arrival, nominal.arrival,
+      chapter3.arrival, progress.stops.size(), nominal.stops.size());
+  for (double t : progress.stops) ASSERT_TRUE(t > 1.5 && t < 6.5) << "a stop at " << t << " s, the operator away";
+  EXPECT_LE(progress.deviation, 0.02 * std::sqrt(3.0) + 1e-6) << "a control point left its cubes' diagonal";
+  EXPECT_LT(std::abs(at(progress, 5.5) - at(progress, 4.0)), 0.01) << "held while the operator stands there";
+  // Measured (session 33): 0.300 against chapter 3's 0.294 per s; the nominal law 0.226.
+  EXPECT_NEAR(pace(progress), pace(chapter3), 0.1 * pace(chapter3));
+  EXPECT_LT(pace(nominal), 0.9 * pace(chapter3)) << "the nominal law was expected to lag chapter 3's pace";
+  ASSERT_GT(progress.arrival, 0.0);
+  ASSERT_GT(chapter3.arrival, 0.0);
+  EXPECT_LE(end_of_path(progress), end_of_path(chapter3) + 0.2);
+  EXPECT_LT(progress.arrival, nominal.arrival - 1.0);
+  for (std::size_t k = 1; k < progress.progress.size(); ++k)
+    ASSERT_GT(progress.progress[k], progress.progress[k - 1] - 1e-3) << "it went back along its path at " << k * dt;
+}
+
+TEST(TrajectoryClock, NominalRunsOnAndProgressAdvancesByTheShareOfTheNominalVelocityAchieved) {
+  TrajectoryClock nominal(TimeLaw::Nominal), progress(TimeLaw::Progress);
+  nominal.reset();
+  progress.reset();
+  Eigen::VectorXd qd(3), across(3);
+  qd << 1.0, -2.0, 0.5;
+  across << 2.0, 1.0, 0.0;  // orthogonal to qd: no progress along it
+  nominal.record(qd, Eigen::VectorXd::Zero(3));
+  progress.record(qd, Eigen::VectorXd::Zero(3));
+  nominal.advance(0.1);
+  progress.advance(0.1);
+  EXPECT_DOUBLE_EQ(nominal.time(), 0.1);
+  EXPECT_DOUBLE_EQ(progress.time(), 0.0) << "a stopped robot holds q_des";
+  progress.record(qd, 0.25 * qd + across);
+  EXPECT_DOUBLE_EQ(progress.rate(), 0.25);
+  progress.advance(0.2);
+  EXPECT_DOUBLE_EQ(progress.time(), 0.05);
+  progress.record(qd, 3.0 * qd);
+  EXPECT_DOUBLE_EQ(progress.rate(), 1.0) << "q_des never runs faster than nominal";
+  progress.record(qd, -qd);
+  EXPECT_DOUBLE_EQ(progress.rate(), 0.0) << "nor backwards";
+  progress.record(Eigen::VectorXd::Zero(3), Eigen::VectorXd::Zero(3));
+  EXPECT_DOUBLE_EQ(progress.rate(), 1.0) << "q_des at rest (its start, its end) is not waited on";
+  progress.record(qd, Eigen::VectorXd::Constant(3, std::numeric_limits<double>::quiet_NaN()));
+  EXPECT_DOUBLE_EQ(progress.rate(), 0.0) << "a non-finite input holds q_des";
+  progress.record(qd, Eigen::VectorXd::Zero(2));
+  EXPECT_DOUBLE_EQ(progress.rate(), 0.0) << "an input of the wrong size holds q_des";
+  progress.record(qd, qd);
+  const double before = progress.time();
+  progress.advance(-0.1);
+  progress.advance(std::numeric_limits<double>::quiet_NaN());
+  EXPECT_DOUBLE_EQ(progress.time(), before);
+  progress.reset();
+  EXPECT_EQ(progress.time(), 0.0);
+  EXPECT_EQ(progress.rate(), 1.0);
+  EXPECT_EQ(rossini_mobile::timeLawFromString("nominal"), TimeLaw::Nominal);
+  EXPECT_EQ(rossini_mobile::timeLawFromString("progress"), TimeLaw::Progress);
+  try {
+    rossini_mobile::timeLawFromString("scaled");
+    ADD_FAILURE() << "an unknown time law was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("'scaled'"), std::string::npos) << e.what();
+  }
 }
 
 TEST(PredictableOptimizer, RefusesBadInputWithAStop) {

@@ -228,4 +228,46 @@ PredictablePlan makePredictablePlan(const rossini_core::KinematicChain& chain, c
 /// its end), no operator.
 PredictableInput nominalInput(const rossini_execution::TimedPath& trajectory, double t);
 
+/// How the time argument tau of q_des(tau), qd_des(tau) in (6.11) advances with the control cycles.
+enum class TimeLaw {
+  /// tau = t: q_des runs on whatever the robot does (section 6.1.3 as printed). A robot held at the operator then
+  /// lags q_des, and once he leaves the PD terms of (6.11) pull it to where q_des is (with K^v = I, time constant
+  /// 1 s), not along the nominal time law.
+  Nominal,
+  /// tau advances by dt sigma, sigma = clamp(u . qd_des / |qd_des|^2, 0, 1) (joint space, [m | rad] mixed as the
+  /// chain's joints are; sigma = 1 while qd_des is at rest): the share of the nominal velocity that the last input
+  /// achieved along it. A robot held by its ISO rows holds q_des too and resumes it on the nominal time law, as
+  /// chapter 3's scaled trajectory does (s' = alpha): with lambda_h -> 0 this is the reduction to chapter 3 that
+  /// section 6.1.4 states. Not in the thesis: an option of this workspace (docs/architecture.md).
+  Progress,
+};
+
+/// "nominal" or "progress"; throws std::invalid_argument naming the word otherwise.
+TimeLaw timeLawFromString(const std::string& name);
+
+/// The time argument tau [s] of the nominal trajectory, from the start of a plan, under a TimeLaw. Per cycle: the
+/// caller evaluates q_des(time()), solves, calls record() with what it applied, and advance() at the next cycle.
+class TrajectoryClock {
+ public:
+  explicit TrajectoryClock(TimeLaw law = TimeLaw::Nominal) : law_(law) {}
+  /// tau = 0, rate 1 (a new plan).
+  void reset() {
+    tau_ = 0.0;
+    rate_ = 1.0;
+  }
+  /// The cycle just solved: qd_des [m/s | rad/s] the nominal velocity it was given, u the input applied (zero for a
+  /// stop). Progress: the rate of the next advance() is sigma above; mismatched sizes or non-finite values give 0
+  /// (q_des holds: the fail-safe side). Nominal: the rate stays 1.
+  void record(const Eigen::VectorXd& qd_des, const Eigen::VectorXd& u);
+  /// tau += dt rate, dt [s] the time since the last cycle; a negative or non-finite dt is ignored.
+  void advance(double dt);
+  double time() const { return tau_; }
+  double rate() const { return rate_; }
+  TimeLaw law() const { return law_; }
+
+ private:
+  TimeLaw law_;
+  double tau_ = 0.0, rate_ = 1.0;
+};
+
 }  // namespace rossini_mobile

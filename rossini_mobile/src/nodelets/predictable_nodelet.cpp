@@ -65,6 +65,8 @@ class PredictableNodelet : public nodelet::Nodelet {
     /// (0, 1]: share of the velocity box that q_des(t) uses (TOPP-RA); the rest is the headroom with which q^v and the
     /// robot make up a slowdown (the ISO rows, the base's 50 Hz) before q_des ends
     double trajectory_speed = 0.9;
+    /// how q_des(tau)'s time argument advances (TimeLaw; "nominal": tau = t, section 6.1.3 as printed)
+    TimeLaw time_law = TimeLaw::Nominal;
     PredictableOptions optimizer;  ///< period from the model's control rate unless ~period is set
   };
 
@@ -121,9 +123,10 @@ class PredictableNodelet : public nodelet::Nodelet {
                                ros::TransportHints().tcpNoDelay());
     joint_sub_ = nh.subscribe(rossini_ros::topics::kJointStates, 1, &PredictableNodelet::onJointState, this,
                               ros::TransportHints().tcpNoDelay());
-    NODELET_INFO("predictable %s: %zu joints, %zu control points, lambda_h %.2f m, period %.4f s, K_l %.1f 1/s",
-                 params_.robot.c_str(), joint_names_.size(), capsules_.size(), lambda_h_, params_.optimizer.period,
-                 params_.low_level_gain);
+    NODELET_INFO(
+        "predictable %s: %zu joints, %zu control points, lambda_h %.2f m, period %.4f s, K_l %.1f 1/s, time law %s",
+        params_.robot.c_str(), joint_names_.size(), capsules_.size(), lambda_h_, params_.optimizer.period,
+        params_.low_level_gain, params_.time_law == TimeLaw::Nominal ? "nominal" : "progress");
   }
 
  private:
@@ -145,6 +148,12 @@ class PredictableNodelet : public nodelet::Nodelet {
     p.input_timeout = optionalParam(pnh, "input_timeout", p.input_timeout);
     p.goal_tolerance = optionalParam(pnh, "goal_tolerance", p.goal_tolerance);
     p.trajectory_speed = optionalParam(pnh, "trajectory_speed", p.trajectory_speed);
+    const std::string time_law = optionalParam<std::string>(pnh, "time_law", "nominal");
+    try {
+      p.time_law = timeLawFromString(time_law);
+    } catch (const std::invalid_argument& e) {
+      throw std::runtime_error("parameter " + pnh.resolveName("time_law") + ": " + e.what());
+    }
     rossini_ros::refuseRetiredParam(pnh, "ssm_preset", rossini_ros::safetyValuesInCell(p.cell_file));
     PredictableOptions& o = p.optimizer;
     o.period = optionalParam(pnh, "period", o.period);
@@ -261,7 +270,8 @@ class PredictableNodelet : public nodelet::Nodelet {
     optimizer_ = std::move(optimizer);
     plan_ = std::move(plan);
     plan_lambda_ = lambda_h;
-    plan_start_ = ros::Time();  // set by the next control cycle
+    clock_ = TrajectoryClock(params_.time_law);
+    clock_running_ = false;  // tau = 0 at the next control cycle
     goal_ = goal.q;
     finished_ = false;
     goal_error_.clear();
@@ -307,18 +317,26 @@ class PredictableNodelet : public nodelet::Nodelet {
     Eigen::VectorXd command = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(joint_names_.size()));
     std::string error;
     PredictableInput in;
+    Eigen::VectorXd applied;
     if (!joints.ok()) {
       error = joints.error;
     } else {
       q_ = joints.q;
       if (!optimizer_) error = goal_error_.empty() ? "no goal yet" : goal_error_;
     }
+    if (optimizer_) {
+      if (!clock_running_) {
+        clock_.reset();
+        clock_running_ = true;
+      } else {
+        clock_.advance((now - last_cycle_).toSec());
+      }
+      last_cycle_ = now;
+    }
     if (error.empty()) {
-      if (plan_start_.isZero()) plan_start_ = now;
-      const double t = (now - plan_start_).toSec();
-      state->trajectory_time = t;
+      state->trajectory_time = clock_.time();
       state->duration = plan_.trajectory->duration();
-      in = nominalInput(*plan_.trajectory, t);
+      in = nominalInput(*plan_.trajectory, clock_.time());
       error = humanAt(now, in);
     }
     if (error.empty()) {
@@ -340,10 +358,17 @@ class PredictableNodelet : public nodelet::Nodelet {
         const Eigen::VectorXd& limit = limits_.velocity;
         command = (out.u + scale * correction).cwiseMax(-limit).cwiseMin(limit);
         state->reference.assign(out.u.data(), out.u.data() + out.u.size());
-        finished_ =
-            state->trajectory_time >= state->duration && (q_ - goal_).cwiseAbs().maxCoeff() <= params_.goal_tolerance;
+        applied = out.u;
+        // Under the progress law tau only nears the end as fast as the decelerating q^v lets it (sigma < 1 while u
+        // lags qd_des), so q_des within a tenth of the tolerance of q_f counts as ended too.
+        const bool q_des_ended = state->trajectory_time >= state->duration ||
+                                 (params_.time_law == TimeLaw::Progress &&
+                                  (in.q_des - goal_).cwiseAbs().maxCoeff() <= 0.1 * params_.goal_tolerance);
+        finished_ = q_des_ended && (q_ - goal_).cwiseAbs().maxCoeff() <= params_.goal_tolerance;
       }
     }
+    // The virtual state's input of this cycle; none (a stop, or no step) holds a Progress clock.
+    if (optimizer_) clock_.record(in.qd_des, applied);
     state->finished = optimizer_ && finished_;
     state->ok = error.empty();
     state->error = error;
@@ -393,7 +418,9 @@ class PredictableNodelet : public nodelet::Nodelet {
   std::unique_ptr<PredictableOptimizer> optimizer_;
   PredictablePlan plan_;
   double lambda_h_ = 0.3, plan_lambda_ = 0.3;
-  ros::Time plan_start_;
+  TrajectoryClock clock_;
+  bool clock_running_ = false;
+  ros::Time last_cycle_;
   Eigen::VectorXd q_, goal_;
   bool finished_ = false;
   std::string goal_error_;
