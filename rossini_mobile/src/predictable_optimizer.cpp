@@ -62,7 +62,7 @@ struct TubeQpSolver::Impl {
   const TubeQp* problem = nullptr;
   std::vector<long> assign;  ///< per control point: the fixed entry, or -1 (free: its rows are dropped)
   TubeQpSolution best;
-  int solves = 0, fallbacks = 0;
+  int solves = 0;
   bool complete = true;
 
   static rossini_core::QpWorkspace::Pattern aPattern(std::size_t n, std::size_t max_iso, std::size_t points) {
@@ -127,10 +127,7 @@ struct TubeQpSolver::Impl {
     // The exact active-set projection first; OSQP when it gives up (see projection_qp.h), and to confirm an
     // infeasible node, since a node dropped wrongly could lose the optimum.
     rossini_core::QpResult r = rossini_core::solveProjectionQp(problem->target, A, l, u);
-    if (r.status != rossini_core::QpResult::Status::Solved) {
-      r = workspace.solve(P, q, A, l, u);
-      ++fallbacks;
-    }
+    if (r.status != rossini_core::QpResult::Status::Solved) r = workspace.solve(P, q, A, l, u);
     ++solves;
     if (!r.ok()) {
       if (r.status != rossini_core::QpResult::Status::Infeasible) complete = false;
@@ -201,7 +198,6 @@ TubeQpSolution TubeQpSolver::solve(const TubeQp& problem) {
   checkProblem(problem, s.n, s.max_iso, s.points);
   s.best = TubeQpSolution{};
   s.solves = 0;
-  s.fallbacks = 0;
   s.complete = true;
   s.problem = &problem;
   s.assign.assign(s.points, -1);
@@ -233,7 +229,6 @@ TubeQpSolution TubeQpSolver::solve(const TubeQp& problem) {
   s.branch();
   s.problem = nullptr;
   s.best.qp_solves = s.solves;
-  s.best.osqp_solves = s.fallbacks;
   s.best.complete = s.complete;
   if (!s.best.feasible)
     s.best.message = s.complete ? "no input keeps every control point in a cube with the ISO and velocity rows"
@@ -512,10 +507,12 @@ PredictableInput nominalInput(const rossini_execution::TimedPath& trajectory, do
 }
 
 TimeLaw timeLawFromString(const std::string& name) {
-  if (name == "nominal") return TimeLaw::Nominal;
-  if (name == "progress") return TimeLaw::Progress;
+  for (TimeLaw law : {TimeLaw::Nominal, TimeLaw::Progress})
+    if (name == toString(law)) return law;
   throw std::invalid_argument("unknown time law '" + name + "' (nominal or progress)");
 }
+
+const char* toString(TimeLaw law) { return law == TimeLaw::Nominal ? "nominal" : "progress"; }
 
 void TrajectoryClock::record(const Eigen::VectorXd& qd_des, const Eigen::VectorXd& u) {
   if (law_ == TimeLaw::Nominal) return;

@@ -21,10 +21,12 @@
 #include <cstdio>
 #include <functional>
 #include <limits>
+#include <map>
 #include <memory>
 #include <random>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -384,7 +386,6 @@ Approach runApproach(double lambda_h, bool allow_stops = false, TimeLaw law = Ti
   Approach r;
   Eigen::Vector2d held_from = Eigen::Vector2d::Zero();
   TrajectoryClock clock(law);
-  clock.reset();
   for (double t = 0.0; t < 15.0; t += dt) {
     if (t > 0.0) clock.advance(dt);
     const auto [where, velocity] = approachingOperator(t);
@@ -462,8 +463,23 @@ Approach runChapter3() {
   return r;
 }
 
+/// Each run of the approach once per process (they are deterministic, and several tests compare the same runs); the
+/// expectations inside a run report in the first test that needs it.
+const Approach& approach(double lambda_h, bool allow_stops = false, TimeLaw law = TimeLaw::Nominal) {
+  static std::map<std::tuple<double, bool, TimeLaw>, Approach> runs;
+  const auto key = std::make_tuple(lambda_h, allow_stops, law);
+  auto it = runs.find(key);
+  if (it == runs.end()) it = runs.emplace(key, runApproach(lambda_h, allow_stops, law)).first;
+  return it->second;
+}
+
+const Approach& chapter3Approach() {
+  static const Approach run = runChapter3();
+  return run;
+}
+
 TEST(PredictableOptimizer, AConfidentOperatorIsPassedAnUnconfidentOneAndChapter3WaitFor) {
-  const Approach confident = runApproach(0.5), unconfident = runApproach(0.05), chapter3 = runChapter3();
+  const Approach &confident = approach(0.5), &unconfident = approach(0.05), &chapter3 = chapter3Approach();
   for (const auto& [name, r] : {std::pair<const char*, const Approach&>{"confident (lambda_h 0.5 m)", confident},
                                 {"unconfident (lambda_h 0.05 m)", unconfident}})
     std::printf(
@@ -502,7 +518,7 @@ TEST(PredictableOptimizer, AConfidentOperatorIsPassedAnUnconfidentOneAndChapter3
 // small the branch and bound finds no input within its budget for part of the hold: those cycles stop (the
 // fail-safe answer, as chapter 3's alpha = 0), and they may come only while the operator stands there.
 TEST(PredictableOptimizer, AVanishingTubeIsHeldOnItsPathLikeChapter3) {
-  const Approach vanishing = runApproach(0.02, true), confident = runApproach(0.5), chapter3 = runChapter3();
+  const Approach &vanishing = approach(0.02, true), &confident = approach(0.5), &chapter3 = chapter3Approach();
   const double dt = PredictableOptions().period;
   const auto at = [dt](const Approach& r, double t) {
     return r.progress.at(static_cast<std::size_t>(std::lround(t / dt)));
@@ -538,8 +554,8 @@ TEST(PredictableOptimizer, AVanishingTubeIsHeldOnItsPathLikeChapter3) {
 // still does not reduce: the hold is farther along the path (the null space of the four control points, above), and
 // the last joints reach q_f through the PD terms once the path has ended.
 TEST(PredictableOptimizer, AVanishingTubeOnTheProgressTimeLawResumesAtChapter3sPace) {
-  const Approach progress = runApproach(0.02, true, TimeLaw::Progress), nominal = runApproach(0.02, true),
-                 chapter3 = runChapter3();
+  const Approach &progress = approach(0.02, true, TimeLaw::Progress), &nominal = approach(0.02, true),
+                 &chapter3 = chapter3Approach();
   const double dt = PredictableOptions().period;
   const auto at = [dt](const Approach& r, double t) {
     return r.progress.at(static_cast<std::size_t>(std::lround(t / dt)));

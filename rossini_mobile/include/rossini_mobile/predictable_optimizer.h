@@ -86,7 +86,6 @@ struct TubeQpSolution {
   std::vector<std::size_t> choice;  ///< per control point: the entry of its disjunction that holds u
   double cost = 0.0;                ///< || target - u ||^2
   int qp_solves = 0;
-  int osqp_solves = 0;   ///< of qp_solves, those OSQP solved (the active-set method gave up or found no solution)
   bool complete = true;  ///< false: the QP budget ran out (the result is the best found, or none)
   std::string message;   ///< why it is infeasible
 };
@@ -244,6 +243,8 @@ enum class TimeLaw {
 
 /// "nominal" or "progress"; throws std::invalid_argument naming the word otherwise.
 TimeLaw timeLawFromString(const std::string& name);
+/// The word timeLawFromString() reads.
+const char* toString(TimeLaw law);
 
 /// The time argument tau [s] of the nominal trajectory, from the start of a plan, under a TimeLaw. Per cycle: the
 /// caller evaluates q_des(time()), solves, calls record() with what it applied, and advance() at the next cycle.

@@ -126,7 +126,7 @@ class PredictableNodelet : public nodelet::Nodelet {
     NODELET_INFO(
         "predictable %s: %zu joints, %zu control points, lambda_h %.2f m, period %.4f s, K_l %.1f 1/s, time law %s",
         params_.robot.c_str(), joint_names_.size(), capsules_.size(), lambda_h_, params_.optimizer.period,
-        params_.low_level_gain, params_.time_law == TimeLaw::Nominal ? "nominal" : "progress");
+        params_.low_level_gain, toString(params_.time_law));
   }
 
  private:
@@ -148,7 +148,7 @@ class PredictableNodelet : public nodelet::Nodelet {
     p.input_timeout = optionalParam(pnh, "input_timeout", p.input_timeout);
     p.goal_tolerance = optionalParam(pnh, "goal_tolerance", p.goal_tolerance);
     p.trajectory_speed = optionalParam(pnh, "trajectory_speed", p.trajectory_speed);
-    const std::string time_law = optionalParam<std::string>(pnh, "time_law", "nominal");
+    const std::string time_law = optionalParam<std::string>(pnh, "time_law", toString(p.time_law));
     try {
       p.time_law = timeLawFromString(time_law);
     } catch (const std::invalid_argument& e) {
@@ -270,8 +270,8 @@ class PredictableNodelet : public nodelet::Nodelet {
     optimizer_ = std::move(optimizer);
     plan_ = std::move(plan);
     plan_lambda_ = lambda_h;
-    clock_ = TrajectoryClock(params_.time_law);
-    clock_running_ = false;  // tau = 0 at the next control cycle
+    clock_ = TrajectoryClock(params_.time_law);  // tau = 0 at the next control cycle
+    last_cycle_ = ros::Time();
     goal_ = goal.q;
     finished_ = false;
     goal_error_.clear();
@@ -325,12 +325,7 @@ class PredictableNodelet : public nodelet::Nodelet {
       if (!optimizer_) error = goal_error_.empty() ? "no goal yet" : goal_error_;
     }
     if (optimizer_) {
-      if (!clock_running_) {
-        clock_.reset();
-        clock_running_ = true;
-      } else {
-        clock_.advance((now - last_cycle_).toSec());
-      }
+      if (!last_cycle_.isZero()) clock_.advance((now - last_cycle_).toSec());
       last_cycle_ = now;
     }
     if (error.empty()) {
@@ -419,8 +414,7 @@ class PredictableNodelet : public nodelet::Nodelet {
   PredictablePlan plan_;
   double lambda_h_ = 0.3, plan_lambda_ = 0.3;
   TrajectoryClock clock_;
-  bool clock_running_ = false;
-  ros::Time last_cycle_;
+  ros::Time last_cycle_;  ///< of the plan's last control cycle (zero: none yet)
   Eigen::VectorXd q_, goal_;
   bool finished_ = false;
   std::string goal_error_;
